@@ -1,0 +1,20 @@
+# runswift_add_test(NAME <name> LABEL <subsystem> SOURCES ... LIBS ... [ENV ...])
+# One GoogleTest executable, registered with ctest under a LABEL that names its
+# subsystem, so `ctest -L vision` runs one area alone.
+include(GoogleTest)
+function(runswift_add_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
+  if(NOT T_LABEL)
+    message(FATAL_ERROR "runswift_add_test(${T_NAME}): every test needs a LABEL")
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main
+                        runswift_warnings)
+  gtest_discover_tests(${T_NAME}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+               ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR};${T_ENV}"
+    DISCOVERY_TIMEOUT 30)
+endfunction()

@@ -1,0 +1,22 @@
+# runswift (report §3.1.2): the libraries of each subsystem, then the executable.
+# Include paths are rooted here: #include "types/body.hpp", "utils/llog.hpp", ...
+
+add_library(rs_types STATIC types/body.cpp types/ActionCommand.cpp)
+target_include_directories(rs_types PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_types PRIVATE runswift_warnings)
+
+# One folder per subsystem, each with its own CMakeLists.txt, in dependency order.
+set(RUNSWIFT_SUBSYSTEMS
+  utils blackboard thread
+  perception/kinematics perception/vision perception/localisation perception/behaviour
+  perception
+  motion gamecontroller transmitter receiver offnao)
+foreach(dir IN LISTS RUNSWIFT_SUBSYSTEMS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  add_subdirectory(app)
+endif()
