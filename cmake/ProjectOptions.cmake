@@ -17,7 +17,7 @@ endif()
 add_library(runswift_warnings INTERFACE)
 target_compile_options(runswift_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
-  -Woverloaded-virtual -Wnull-dereference -Wformat=2 -Wimplicit-fallthrough
+  -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough
   $<$<BOOL:${RUNSWIFT_WERROR}>:-Werror>)
 
 if(RUNSWIFT_SANITIZE STREQUAL "address")

@@ -1,0 +1,174 @@
+#include "utils/options.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <boost/program_options/parsers.hpp>
+#include <boost/program_options/value_semantic.hpp>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace options {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// Stores one value into `vm` with boost's own validation of its type; a failure names where.
+void storeOne(po::variables_map& vm, const po::options_description& desc, const std::string& key,
+              const std::string& value, const std::string& where) {
+  po::parsed_options parsed(&desc);
+  po::option opt;
+  opt.string_key = key;
+  opt.value.push_back(value);
+  opt.original_tokens = {key, value};
+  parsed.options.push_back(opt);
+  try {
+    po::store(parsed, vm);
+  } catch (const po::error& e) {
+    throw Error(where + ": bad value '" + value + "' for '" + key + "': " + e.what());
+  }
+}
+
+void applyFile(Loaded& out, const po::options_description& desc, const std::string& path,
+               const std::set<std::string>& fromCommandLine) {
+  std::vector<FileEntry> entries = parseIniFile(path);
+  // Within a file the last occurrence of a key wins; po::store keeps the first, so drop
+  // earlier duplicates before storing.
+  std::map<std::string, std::size_t> last;
+  for (std::size_t i = 0; i < entries.size(); ++i) last[entries[i].key] = i;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const FileEntry& e = entries[i];
+    const std::string where = path + ":" + std::to_string(e.line);
+    if (!desc.find_nothrow(e.key, false))
+      throw Error(where + ": unknown option '" + e.key + "' (see --help for the list)");
+    if (last[e.key] != i) continue;
+    if (fromCommandLine.count(e.key) || out.origin.count(e.key)) continue;  // a higher layer set it
+    storeOne(out.values, desc, e.key, e.value, where);
+    out.origin[e.key] = where;
+  }
+}
+
+}  // namespace
+
+std::string Loaded::describe(const std::string& key) const {
+  const auto it = origin.find(key);
+  return key + " (" + (it == origin.end() ? std::string("default") : "from " + it->second) + ")";
+}
+
+void addGeneralOptions(po::options_description& desc) {
+  desc.add_options()
+      ("help,h", "print every option with its default, then exit")
+      ("robot", po::value<std::string>()->default_value(""),
+       "robot name: reads <config-dir>/<robot>.cfg (default: the host name)")
+      ("config-dir", po::value<std::string>()->default_value(""),
+       "directory holding runswift.cfg and <robot>.cfg (default: /home/nao/data, "
+       "or $RUNSWIFT_CONFIG_DIR)");
+}
+
+std::vector<FileEntry> parseIniFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot read config file: " + std::strerror(errno));
+  std::vector<FileEntry> out;
+  std::string section, raw;
+  int lineNo = 0;
+  while (std::getline(in, raw)) {
+    ++lineNo;
+    std::string line = trim(raw);
+    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
+    const std::string where = path + ":" + std::to_string(lineNo);
+    if (line.front() == '[') {
+      if (line.back() != ']' || line.size() < 3)
+        throw Error(where + ": malformed section header '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos)
+      throw Error(where + ": expected key=value, found '" + line + "'");
+    const std::string key = trim(line.substr(0, eq));
+    if (key.empty()) throw Error(where + ": empty key before '='");
+    out.push_back({section.empty() ? key : section + "." + key, trim(line.substr(eq + 1)), lineNo});
+  }
+  if (in.bad()) throw Error(path + ": read error: " + std::strerror(errno));
+  return out;
+}
+
+std::string hostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "";
+  std::string h(buf);
+  h = h.substr(0, h.find('.'));
+  std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return std::tolower(c); });
+  return h;
+}
+
+Loaded load(int argc, const char* const argv[], const po::options_description& desc,
+            const LoadSettings& settings) {
+  Loaded out;
+  // 1. The command line: highest layer, stored first (po::store keeps the first value).
+  po::parsed_options cmd(&desc);
+  try {
+    cmd = po::command_line_parser(argc, argv).options(desc).run();
+  } catch (const po::error& e) {
+    throw Error(std::string("command line: ") + e.what());
+  }
+  std::set<std::string> fromCommandLine;
+  for (const po::option& o : cmd.options) {
+    if (o.unregistered)
+      throw Error("command line: unknown option '" + o.string_key + "' (see --help)");
+    fromCommandLine.insert(o.string_key);
+  }
+  try {
+    po::store(cmd, out.values);
+  } catch (const po::error& e) {
+    throw Error(std::string("command line: ") + e.what());
+  }
+  for (const std::string& k : fromCommandLine) out.origin[k] = "command line";
+  out.helpRequested = out.values.count("help") > 0;
+
+  auto cmdString = [&](const char* key) -> std::string {
+    return out.values.count(key) && fromCommandLine.count(key) ? out.values[key].as<std::string>()
+                                                                : std::string();
+  };
+  std::string dir = cmdString("config-dir");
+  if (dir.empty()) dir = settings.configDir;
+  if (dir.empty()) {
+    const char* env = std::getenv("RUNSWIFT_CONFIG_DIR");
+    dir = env && *env ? env : "/home/nao/data";
+  }
+  out.robotName = cmdString("robot");
+  if (out.robotName.empty()) out.robotName = settings.robotName;
+  if (out.robotName.empty()) out.robotName = hostName();
+
+  // 2. <robot>.cfg then runswift.cfg: each sets only what no higher layer has set.
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  if (!out.robotName.empty()) files.push_back((fs::path(dir) / (out.robotName + ".cfg")).string());
+  files.push_back((fs::path(dir) / "runswift.cfg").string());
+  for (const std::string& f : files) {
+    std::error_code ec;
+    if (!fs::exists(f, ec)) continue;  // absent layers are normal; unreadable ones are errors
+    applyFile(out, desc, f, fromCommandLine);
+    out.filesRead.insert(out.filesRead.begin(), f);
+  }
+
+  // 3. Defaults for everything left.
+  try {
+    po::notify(out.values);
+  } catch (const po::error& e) {
+    throw Error(std::string("options: ") + e.what());
+  }
+  return out;
+}
+
+}  // namespace options

@@ -1,0 +1,62 @@
+// Options (report §3.5): boost::program_options with four layers, later wins:
+//   defaults in code  <  runswift.cfg  <  <robotname>.cfg  <  command line.
+// Config files are INI: `[section]` then `key=value`, so `[player] number=2` is player.number.
+// Every value remembers where it came from, so an error can name the file, line and key.
+// An unknown key, a malformed value or an unreadable file throws options::Error; main prints
+// it and exits non-zero.
+#pragma once
+
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/variables_map.hpp>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace options {
+
+namespace po = boost::program_options;
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LoadSettings {
+  std::string configDir;  // where runswift.cfg and <robot>.cfg live
+  std::string robotName;  // empty: the host name
+};
+
+struct Loaded {
+  po::variables_map values;
+  std::map<std::string, std::string> origin;  // key -> "file:line", "command line" or absent (default)
+  std::vector<std::string> filesRead;         // in the order applied, lowest first
+  std::string robotName;
+  bool helpRequested = false;
+
+  // "player.number (from /home/nao/data/nao1.cfg:3)" for error messages.
+  std::string describe(const std::string& key) const;
+  template <typename T>
+  const T& get(const std::string& key) const { return values[key].as<T>(); }
+};
+
+// The options every runswift has regardless of subsystem: help, robot, config-dir.
+void addGeneralOptions(po::options_description& desc);
+
+// Parses the command line (argv[0] ignored), finds the config directory and robot name
+// (from the command line, else the defaults in `settings`), then applies the files and the
+// defaults. `desc` must already hold every option of every subsystem.
+Loaded load(int argc, const char* const argv[], const po::options_description& desc,
+            const LoadSettings& settings);
+
+// Parses one INI file into (key, value, line); exposed for tests and tools.
+struct FileEntry {
+  std::string key, value;
+  int line = 0;
+};
+std::vector<FileEntry> parseIniFile(const std::string& path);
+
+// The host name, lower-cased, up to the first dot (robots are named e.g. "heavy").
+std::string hostName();
+
+}  // namespace options
