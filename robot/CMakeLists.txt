@@ -17,6 +17,12 @@ foreach(dir IN LISTS RUNSWIFT_SUBSYSTEMS)
   endif()
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  add_subdirectory(app)
-endif()
+# The runswift executable: main() wires the options, the blackboard and the threads.
+add_library(rs_core_options STATIC CoreOptions.cpp)
+target_include_directories(rs_core_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_core_options PUBLIC rs_types rs_utils PRIVATE runswift_warnings)
+
+add_executable(runswift main.cpp)
+target_link_libraries(runswift PRIVATE rs_core_options rs_perception rs_motion rs_thread
+                      rs_utils rs_types runswift_warnings)
+install(TARGETS runswift RUNTIME DESTINATION bin)

@@ -152,6 +152,7 @@ std::vector<ThreadStats> ThreadWatcher::stats() const {
 void ThreadWatcher::run(Watched& w) {
   const ThreadSpec& spec = w.spec;
   pthread_setname_np(pthread_self(), spec.name.substr(0, 15).c_str());
+  rslog::setThreadMaxLevel(spec.maxLogLevel);
   if (spec.realtimePriority > 0) {
     sched_param p{};
     p.sched_priority = spec.realtimePriority;

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "thread/Module.hpp"
+#include "utils/llog.hpp"
 #include "utils/time.hpp"
 
 struct ThreadSpec {
@@ -41,6 +42,7 @@ struct ThreadSpec {
   rstime::Microseconds period = 0;       // 0: tick back to back (the module blocks itself)
   rstime::Microseconds expectedMax = 0;  // a tick longer than this is an overrun; 0: unchecked
   int realtimePriority = 0;              // SCHED_FIFO priority if > 0 (Motion on the robot)
+  rslog::Level maxLogLevel = rslog::Level::DEBUG3;  // cap on this thread's logging
 };
 
 struct ThreadStats {

@@ -18,6 +18,7 @@ namespace rslog {
 
 namespace detail {
 std::atomic<int> g_level{static_cast<int>(Level::SILENT)};
+thread_local int t_threadMax = static_cast<int>(Level::DEBUG3);
 }
 
 namespace {
@@ -198,6 +199,7 @@ void configure(const Config& config) {
 }
 
 void setLevel(Level l) { detail::g_level.store(static_cast<int>(l), std::memory_order_relaxed); }
+void setThreadMaxLevel(Level l) { detail::t_threadMax = static_cast<int>(l); }
 Level level() { return static_cast<Level>(detail::g_level.load(std::memory_order_relaxed)); }
 void flush() { writer().flush(); }
 void shutdown() { writer().stop(); }

@@ -27,6 +27,7 @@ std::string_view levelName(Level l);
 
 namespace detail {
 extern std::atomic<int> g_level;
+extern thread_local int t_threadMax;  // per-thread cap (e.g. the real-time Motion thread)
 
 struct Voidify {
   void operator&(std::ostream&) {}
@@ -34,8 +35,9 @@ struct Voidify {
 }  // namespace detail
 
 inline bool enabled(Level l) {
-  return l != Level::SILENT &&
-         static_cast<int>(l) <= detail::g_level.load(std::memory_order_relaxed);
+  const int v = static_cast<int>(l);
+  return l != Level::SILENT && v <= detail::g_level.load(std::memory_order_relaxed) &&
+         v <= detail::t_threadMax;
 }
 
 struct Config {
@@ -48,6 +50,8 @@ struct Config {
 // (tests do); lines already queued are written before the new configuration applies.
 void configure(const Config& config);
 void setLevel(Level l);
+// Caps the level for the calling thread only (debug.log.motion=false caps Motion at ERROR).
+void setThreadMaxLevel(Level l);
 Level level();
 
 // Writes everything queued so far and waits until it is on disk (used at shutdown and by

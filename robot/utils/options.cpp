@@ -116,9 +116,20 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
             const LoadSettings& settings) {
   Loaded out;
   // 1. The command line: highest layer, stored first (po::store keeps the first value).
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) == 0) {
+      const auto eq = a.find('=');
+      const auto alias = settings.aliases.find(a.substr(2, eq == std::string::npos ? eq : eq - 2));
+      if (alias != settings.aliases.end())
+        a = "--" + alias->second + (eq == std::string::npos ? "" : a.substr(eq));
+    }
+    args.push_back(a);
+  }
   po::parsed_options cmd(&desc);
   try {
-    cmd = po::command_line_parser(argc, argv).options(desc).run();
+    cmd = po::command_line_parser(args).options(desc).run();
   } catch (const po::error& e) {
     throw Error(std::string("command line: ") + e.what());
   }
@@ -158,6 +169,7 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
   for (const std::string& f : files) {
     std::error_code ec;
     if (!fs::exists(f, ec)) continue;  // absent layers are normal; unreadable ones are errors
+    if (!fs::is_regular_file(f, ec)) throw Error(f + ": not a regular file, cannot read it as config");
     applyFile(out, desc, f, fromCommandLine);
     out.filesRead.insert(out.filesRead.begin(), f);
   }

@@ -25,6 +25,9 @@ class Error : public std::runtime_error {
 struct LoadSettings {
   std::string configDir;  // where runswift.cfg and <robot>.cfg live
   std::string robotName;  // empty: the host name
+  // Command-line shorthands: {"touch", "motion.touch"} makes `--touch Null` mean
+  // `--motion.touch Null`.
+  std::map<std::string, std::string> aliases;
 };
 
 struct Loaded {

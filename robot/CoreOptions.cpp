@@ -1,0 +1,132 @@
+#include "CoreOptions.hpp"
+
+#include <boost/program_options/value_semantic.hpp>
+
+namespace po = options::po;
+
+void addCoreOptions(po::options_description& all) {
+  const CoreConfig d;
+  po::options_description player("Player");
+  player.add_options()
+      ("player.number", po::value<int>()->default_value(d.playerNumber), "player number, 1..11")
+      ("player.team", po::value<int>()->default_value(d.teamNumber), "SPL team number");
+
+  po::options_description debug("Debugging and threads");
+  debug.add_options()
+      ("debug.log", po::value<std::string>()->default_value("SILENT"),
+       "log level: SILENT QUIET ERROR WARNING INFO VERBOSE DEBUG1 DEBUG2 DEBUG3")
+      ("debug.log.motion", po::value<bool>()->default_value(d.logMotion),
+       "let the real-time Motion thread log below ERROR")
+      ("debug.logpath", po::value<std::string>()->default_value(d.logPath),
+       "directory for the per-module log files ('-' for stderr)")
+      ("debug.shutdowntime", po::value<double>()->default_value(d.shutdownTime),
+       "stop after this many seconds (0: run until SIGINT/SIGTERM)")
+      ("debug.perception", po::value<bool>()->default_value(true), "run the Perception thread")
+      ("debug.motion", po::value<bool>()->default_value(true), "run the Motion thread")
+      ("debug.gamecontroller", po::value<bool>()->default_value(true),
+       "run the GameController receiver thread")
+      ("debug.naotransmitter", po::value<bool>()->default_value(true),
+       "run the team-communication transmitter thread")
+      ("debug.naoreceiver", po::value<bool>()->default_value(true),
+       "run the team-communication receiver thread")
+      ("debug.offnaotransmitter", po::value<bool>()->default_value(true),
+       "run the Off-Nao transmitter thread");
+
+  po::options_description motion("Motion");
+  motion.add_options()
+      ("motion.touch", po::value<std::string>()->default_value(d.touch),
+       "where sensors come from: Agent (libagent's shared memory) or Null (offline, 100 Hz)")
+      ("motion.effector", po::value<std::string>()->default_value(d.effector),
+       "where joint commands go: Agent or Null (dropped)")
+      ("motion.priority", po::value<int>()->default_value(d.motionPriority),
+       "SCHED_FIFO priority of the Motion thread (0: normal scheduling)")
+      ("default.body", po::value<std::string>()->default_value("NONE"),
+       "body action while no behaviour runs (e.g. NONE, STAND, DEAD, REF_PICKUP)")
+      ("default.forward", po::value<int>()->default_value(0), "default walk forward, mm/step")
+      ("default.left", po::value<int>()->default_value(0), "default walk left, mm/step")
+      ("default.turn", po::value<float>()->default_value(0.0f), "default walk turn, rad/step")
+      ("default.power", po::value<float>()->default_value(1.0f), "default kick power, 0..1");
+
+  po::options_description vision("Vision");
+  vision.add_options()
+      ("vision.camera", po::value<std::string>()->default_value(d.camera),
+       "camera: Nao (V4L2), Sim (the simulator's shared memory) or None");
+
+  po::options_description speech("Speech");
+  speech.add_options()
+      ("speech.output", po::value<std::string>()->default_value("speaker"),
+       "where SAY() goes: speaker (flite to the sound card), wav, log or none")
+      ("speech.wavdir", po::value<std::string>()->default_value("speech"),
+       "directory for speech.output=wav, one WAV per utterance");
+
+  all.add(player).add(debug).add(motion).add(vision).add(speech);
+}
+
+namespace {
+template <typename Pred>
+void require(const options::Loaded& l, const std::string& key, Pred ok, const std::string& what) {
+  if (!ok()) throw options::Error(l.describe(key) + ": " + what);
+}
+
+std::string oneOf(const options::Loaded& l, const std::string& key,
+                  std::initializer_list<const char*> allowed) {
+  const std::string v = l.get<std::string>(key);
+  std::string list;
+  for (const char* a : allowed) {
+    if (v == a) return v;
+    list += std::string(list.empty() ? "" : ", ") + a;
+  }
+  throw options::Error(l.describe(key) + ": '" + v + "' is not one of " + list);
+}
+}  // namespace
+
+CoreConfig coreConfig(const options::Loaded& l) {
+  CoreConfig c;
+  c.playerNumber = l.get<int>("player.number");
+  require(l, "player.number", [&] { return c.playerNumber >= 1 && c.playerNumber <= 11; },
+          "must be 1..11");
+  c.teamNumber = l.get<int>("player.team");
+  require(l, "player.team", [&] { return c.teamNumber >= 0 && c.teamNumber <= 255; },
+          "must be 0..255");
+
+  const auto level = rslog::levelFromName(l.get<std::string>("debug.log"));
+  require(l, "debug.log", [&] { return level.has_value(); },
+          "'" + l.get<std::string>("debug.log") + "' is not a log level");
+  c.logLevel = *level;
+  c.logMotion = l.get<bool>("debug.log.motion");
+  c.logPath = l.get<std::string>("debug.logpath");
+  c.shutdownTime = l.get<double>("debug.shutdowntime");
+  require(l, "debug.shutdowntime", [&] { return c.shutdownTime >= 0; }, "must be >= 0");
+  c.perception = l.get<bool>("debug.perception");
+  c.motion = l.get<bool>("debug.motion");
+  c.gameController = l.get<bool>("debug.gamecontroller");
+  c.naoTransmitter = l.get<bool>("debug.naotransmitter");
+  c.naoReceiver = l.get<bool>("debug.naoreceiver");
+  c.offnaoTransmitter = l.get<bool>("debug.offnaotransmitter");
+
+  c.touch = oneOf(l, "motion.touch", {"Agent", "Null"});
+  c.effector = oneOf(l, "motion.effector", {"Agent", "Null"});
+  c.camera = oneOf(l, "vision.camera", {"Nao", "Sim", "None"});
+  c.motionPriority = l.get<int>("motion.priority");
+  require(l, "motion.priority", [&] { return c.motionPriority >= 0 && c.motionPriority <= 99; },
+          "must be 0..99");
+
+  const auto body = ActionCommand::actionTypeFromName(l.get<std::string>("default.body"));
+  require(l, "default.body", [&] { return body.has_value(); },
+          "'" + l.get<std::string>("default.body") + "' is not a body action");
+  c.defaultBody.actionType = *body;
+  c.defaultBody.forward = l.get<int>("default.forward");
+  c.defaultBody.left = l.get<int>("default.left");
+  c.defaultBody.turn = l.get<float>("default.turn");
+  c.defaultBody.power = l.get<float>("default.power");
+  require(l, "default.power", [&] { return c.defaultBody.power >= 0 && c.defaultBody.power <= 1; },
+          "must be 0..1");
+
+  const std::string out = oneOf(l, "speech.output", {"speaker", "wav", "log", "none"});
+  c.speech.output = out == "speaker" ? speech::Output::Speaker
+                    : out == "wav"   ? speech::Output::Wav
+                    : out == "log"   ? speech::Output::Log
+                                     : speech::Output::None;
+  c.speech.wavDirectory = l.get<std::string>("speech.wavdir");
+  return c;
+}

@@ -1,0 +1,36 @@
+// The options of runswift's core (§3.5 and the digest's configuration keys): who the robot
+// is, what to log, which threads to run and which seams (Touch/Effector/Camera) to use.
+#pragma once
+
+#include <string>
+
+#include "utils/llog.hpp"
+#include "utils/options.hpp"
+#include "utils/speech.hpp"
+#include "types/ActionCommand.hpp"
+
+struct CoreConfig {
+  int playerNumber = 2;  // 2010 default
+  int teamNumber = 19;   // rUNSWift's SPL team number
+
+  rslog::Level logLevel = rslog::Level::SILENT;
+  bool logMotion = false;  // the Motion thread is real-time: off unless asked (§6.3)
+  std::string logPath = "/var/volatile/runswift";  // a RAM disk on the Nao (§3.2.1)
+  double shutdownTime = 0;  // s; 0: run until SIGINT/SIGTERM
+
+  bool perception = true, motion = true, gameController = true, naoTransmitter = true,
+       naoReceiver = true, offnaoTransmitter = true;
+
+  std::string touch = "Agent";     // Agent | Null
+  std::string effector = "Agent";  // Agent | Null
+  std::string camera = "Nao";      // Nao | Sim | None
+  int motionPriority = 0;          // SCHED_FIFO priority of the Motion thread; 0: normal
+
+  ActionCommand::Body defaultBody{};  // what Motion does while behaviour is not running
+
+  speech::Config speech{};
+};
+
+void addCoreOptions(options::po::options_description& desc);
+// Throws options::Error naming the key and where its value came from.
+CoreConfig coreConfig(const options::Loaded& loaded);
