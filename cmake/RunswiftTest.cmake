@@ -1,9 +1,9 @@
-# runswift_add_test(NAME <name> LABEL <subsystem> SOURCES ... LIBS ... [ENV ...])
+# runswift_add_test(NAME <name> LABEL <subsystem> SOURCES ... LIBS ... [DEFINES ...] [TIMEOUT s])
 # One GoogleTest executable, registered with ctest under a LABEL that names its
 # subsystem, so `ctest -L vision` runs one area alone.
 include(GoogleTest)
 function(runswift_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS;ENV" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS;DEFINES" ${ARGN})
   if(NOT T_LABEL)
     message(FATAL_ERROR "runswift_add_test(${T_NAME}): every test needs a LABEL")
   endif()
@@ -13,8 +13,10 @@ function(runswift_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main
                         runswift_warnings)
+  # Build-time facts a test needs (paths of other targets) go in as compile definitions.
+  target_compile_definitions(${T_NAME} PRIVATE ${T_DEFINES})
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
-               ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR};${T_ENV}"
+               ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}"
     DISCOVERY_TIMEOUT 30)
 endfunction()

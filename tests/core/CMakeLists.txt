@@ -1,0 +1,21 @@
+# Tests of runswift's core: options, llog, speech, blackboard, thread watcher, Null touch, main.
+runswift_add_test(NAME core_options_test LABEL core SOURCES options_test.cpp LIBS rs_utils)
+runswift_add_test(NAME core_llog_test LABEL core SOURCES llog_test.cpp LIBS rs_utils)
+runswift_add_test(NAME core_speech_test LABEL core SOURCES speech_test.cpp LIBS rs_utils)
+runswift_add_test(NAME core_blackboard_test LABEL core SOURCES blackboard_test.cpp
+                  LIBS rs_blackboard rs_utils)
+runswift_add_test(NAME core_watcher_test LABEL core SOURCES watcher_test.cpp LIBS rs_thread)
+runswift_add_test(NAME core_touch_test LABEL core SOURCES null_touch_test.cpp LIBS rs_motion)
+runswift_add_test(NAME core_runswift_test LABEL core SOURCES runswift_process_test.cpp LIBS rs_utils
+                  DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"")
+
+# runswift under valgrind: no invalid access and no definite leak over a short offline run.
+find_program(VALGRIND valgrind)
+if(VALGRIND AND NOT RUNSWIFT_SANITIZE)
+  add_test(NAME core_runswift_valgrind
+           COMMAND ${VALGRIND} --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite
+                   $<TARGET_FILE:runswift> --config-dir ${CMAKE_CURRENT_SOURCE_DIR}/no-config
+                   --touch Null --effector Null --camera None --debug.shutdowntime 2
+                   --debug.logpath - --speech.output log)
+  set_tests_properties(core_runswift_valgrind PROPERTIES LABELS core TIMEOUT 120)
+endif()

@@ -1,0 +1,172 @@
+// llog (§3.2.1): levels, one file per module directory, and that a call below the level
+// costs nothing: no argument evaluated, no system call.
+#include <gtest/gtest.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "utils/llog.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int g_evaluations = 0;
+int sideEffect() { return ++g_evaluations; }
+
+// Kill the process on any system call except exit_group.
+void forbidSyscalls() {
+  sock_filter filter[] = {
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_exit_group, 0, 1),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_KILL_PROCESS),
+  };
+  sock_fprog prog{static_cast<unsigned short>(sizeof filter / sizeof filter[0]), filter};
+  if (prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) _exit(90);
+  if (syscall(SYS_seccomp, SECCOMP_SET_MODE_FILTER, 0, &prog) != 0) _exit(91);
+}
+
+// Runs `body` in a child under the syscall ban; returns the wait status.
+template <typename F>
+int runWithoutSyscalls(F body) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    forbidSyscalls();
+    body();
+    syscall(SYS_exit_group, 0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+}  // namespace
+
+class LlogTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rs-llog-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    rslog::configure({rslog::Level::INFO, dir_.string(), false});
+  }
+  void TearDown() override {
+    rslog::flush();
+    rslog::setLevel(rslog::Level::SILENT);
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(LlogTest, LevelNamesRoundTrip) {
+  for (const char* n : {"SILENT", "QUIET", "ERROR", "WARNING", "INFO", "VERBOSE", "DEBUG1",
+                        "DEBUG2", "DEBUG3"}) {
+    const auto l = rslog::levelFromName(n);
+    ASSERT_TRUE(l.has_value()) << n;
+    EXPECT_EQ(rslog::levelName(*l), n);
+  }
+  EXPECT_FALSE(rslog::levelFromName("LOUD").has_value());
+}
+
+TEST_F(LlogTest, OnlyLevelsAtOrAboveTheCurrentOneAreEnabled) {
+  rslog::setLevel(rslog::Level::WARNING);
+  EXPECT_TRUE(rslog::enabled(rslog::Level::ERROR));
+  EXPECT_TRUE(rslog::enabled(rslog::Level::WARNING));
+  EXPECT_FALSE(rslog::enabled(rslog::Level::INFO));
+  EXPECT_FALSE(rslog::enabled(rslog::Level::DEBUG3));
+  rslog::setLevel(rslog::Level::SILENT);
+  EXPECT_FALSE(rslog::enabled(rslog::Level::QUIET));
+  EXPECT_FALSE(rslog::enabled(rslog::Level::ERROR));
+  rslog::setLevel(rslog::Level::DEBUG3);
+  EXPECT_TRUE(rslog::enabled(rslog::Level::DEBUG3));
+  EXPECT_FALSE(rslog::enabled(rslog::Level::SILENT));  // SILENT is never a message level
+}
+
+TEST_F(LlogTest, LinesGoToTheFileOfTheirModuleDirectory) {
+  llog(INFO) << "hello " << 42;
+  llog(DEBUG1) << "too detailed";
+  rslog::flush();
+  // This file is tests/core/llog_test.cpp: its module is "core".
+  const std::string text = readFile(dir_ / "core.log");
+  EXPECT_NE(text.find("INFO hello 42"), std::string::npos) << text;
+  EXPECT_EQ(text.find("too detailed"), std::string::npos) << text;
+  EXPECT_EQ(rslog::moduleOf("/src/robot/perception/vision/Ball.cpp"), "vision");
+  EXPECT_EQ(rslog::moduleOf("main.cpp"), "runswift");
+}
+
+TEST_F(LlogTest, SuppressedCallsDoNotEvaluateTheirArguments) {
+  rslog::setLevel(rslog::Level::WARNING);
+  g_evaluations = 0;
+  for (int i = 0; i < 100; ++i) llog(DEBUG2) << sideEffect();
+  EXPECT_EQ(g_evaluations, 0);
+  llog(ERROR) << sideEffect();
+  EXPECT_EQ(g_evaluations, 1);
+}
+
+TEST_F(LlogTest, SuppressedCallsMakeNoSystemCall) {
+  rslog::setLevel(rslog::Level::ERROR);
+  // The detector works: a write() in the child kills it.
+  const int control = runWithoutSyscalls([] {
+    const char c = 'x';
+    [[maybe_unused]] auto r = write(2, &c, 1);
+  });
+  ASSERT_TRUE(WIFSIGNALED(control)) << "seccomp did not catch a write";
+  ASSERT_EQ(WTERMSIG(control), SIGSYS);
+
+  const int status = runWithoutSyscalls([] {
+    for (int i = 0; i < 100000; ++i) {
+      llog(INFO) << "suppressed " << i << ' ' << std::string(200, 'x');
+      llog(DEBUG3) << 3.14 << "also suppressed";
+    }
+  });
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "a suppressed llog call made a system call (status " << status << ")";
+}
+
+TEST_F(LlogTest, ThreadCapLimitsOnlyThatThread) {
+  rslog::setLevel(rslog::Level::DEBUG3);
+  bool capped = true, errorAllowed = false;
+  std::thread t([&] {
+    rslog::setThreadMaxLevel(rslog::Level::ERROR);
+    capped = !rslog::enabled(rslog::Level::INFO);
+    errorAllowed = rslog::enabled(rslog::Level::ERROR);
+  });
+  t.join();
+  EXPECT_TRUE(capped);
+  EXPECT_TRUE(errorAllowed);
+  EXPECT_TRUE(rslog::enabled(rslog::Level::INFO));  // this thread is not capped
+}
+
+TEST_F(LlogTest, ManyThreadsLogCompleteLines) {
+  constexpr int kThreads = 4, kLines = 200;
+  std::vector<std::thread> ts;
+  for (int t = 0; t < kThreads; ++t)
+    ts.emplace_back([t] {
+      for (int i = 0; i < kLines; ++i) llog(INFO) << "thread " << t << " line " << i << " end";
+    });
+  for (auto& t : ts) t.join();
+  rslog::flush();
+  std::ifstream in(dir_ / "core.log");
+  std::string line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.find("thread ") == std::string::npos) continue;
+    EXPECT_EQ(line.substr(line.size() - 3), "end") << line;
+    ++count;
+  }
+  EXPECT_EQ(count + static_cast<int>(rslog::droppedLines()), kThreads * kLines);
+}

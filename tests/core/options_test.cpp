@@ -1,0 +1,168 @@
+// Options (§3.5): the four layers in order and every error case, each naming where.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <boost/program_options/value_semantic.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "utils/options.hpp"
+
+namespace fs = std::filesystem;
+namespace po = options::po;
+
+class OptionsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rs-options-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    options::addGeneralOptions(desc_);
+    desc_.add_options()
+        ("player.number", po::value<int>()->default_value(2), "")
+        ("player.team", po::value<int>()->default_value(19), "")
+        ("debug.log", po::value<std::string>()->default_value("SILENT"), "")
+        ("debug.log.motion", po::value<bool>()->default_value(false), "")
+        ("motion.touch", po::value<std::string>()->default_value("Agent"), "");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+
+  options::Loaded load(std::vector<std::string> args, std::string robot = "testbot") {
+    std::vector<const char*> argv = {"runswift"};
+    for (auto& a : args) argv.push_back(a.c_str());
+    options::LoadSettings s;
+    s.configDir = dir_.string();
+    s.robotName = robot;
+    s.aliases = {{"touch", "motion.touch"}};
+    return options::load(static_cast<int>(argv.size()), argv.data(), desc_, s);
+  }
+
+  std::string errorOf(std::vector<std::string> args) {
+    try {
+      load(std::move(args));
+    } catch (const options::Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+  po::options_description desc_;
+};
+
+TEST_F(OptionsTest, DefaultsWhenNoFiles) {
+  const auto l = load({});
+  EXPECT_EQ(l.get<int>("player.number"), 2);
+  EXPECT_EQ(l.get<std::string>("motion.touch"), "Agent");
+  EXPECT_TRUE(l.filesRead.empty());
+  EXPECT_EQ(l.describe("player.number"), "player.number (default)");
+}
+
+TEST_F(OptionsTest, EachLayerOverridesTheOneBelow) {
+  write("runswift.cfg", "[player]\nnumber=3\nteam=7\n[debug]\nlog=ERROR\nlog.motion=TRUE\n");
+  write("testbot.cfg", "[player]\nnumber=4\n[debug]\nlog=WARNING\n");
+  const auto l = load({"--debug.log", "DEBUG1"});
+  EXPECT_EQ(l.get<int>("player.team"), 7);                     // runswift.cfg over default
+  EXPECT_EQ(l.get<int>("player.number"), 4);                   // robot file over runswift.cfg
+  EXPECT_EQ(l.get<std::string>("debug.log"), "DEBUG1");        // command line over both
+  EXPECT_TRUE(l.get<bool>("debug.log.motion"));                // "TRUE" as the 2010 files wrote it
+  EXPECT_EQ(l.origin.at("player.team"), (dir_ / "runswift.cfg").string() + ":3");
+  EXPECT_EQ(l.origin.at("player.number"), (dir_ / "testbot.cfg").string() + ":2");
+  EXPECT_EQ(l.origin.at("debug.log"), "command line");
+  ASSERT_EQ(l.filesRead.size(), 2u);
+  EXPECT_EQ(l.filesRead[0], (dir_ / "runswift.cfg").string());
+}
+
+TEST_F(OptionsTest, RobotNameFromCommandLineSelectsItsFile) {
+  write("heavy.cfg", "[player]\nnumber=5\n");
+  write("testbot.cfg", "[player]\nnumber=4\n");
+  EXPECT_EQ(load({"--robot", "heavy"}).get<int>("player.number"), 5);
+  EXPECT_EQ(load({}).get<int>("player.number"), 4);
+}
+
+TEST_F(OptionsTest, RobotNameDefaultsToHostName) {
+  const auto l = load({}, "");
+  EXPECT_EQ(l.robotName, options::hostName());
+}
+
+TEST_F(OptionsTest, ConfigDirFromCommandLine) {
+  const fs::path other = dir_ / "other";
+  fs::create_directories(other);
+  std::ofstream(other / "runswift.cfg") << "player.number=9\n";
+  EXPECT_EQ(load({"--config-dir", other.string()}).get<int>("player.number"), 9);
+}
+
+TEST_F(OptionsTest, LastOccurrenceInAFileWins) {
+  write("runswift.cfg", "[player]\nnumber=3\nnumber=6\n");
+  const auto l = load({});
+  EXPECT_EQ(l.get<int>("player.number"), 6);
+  EXPECT_EQ(l.origin.at("player.number"), (dir_ / "runswift.cfg").string() + ":3");
+}
+
+TEST_F(OptionsTest, AliasOnTheCommandLine) {
+  EXPECT_EQ(load({"--touch", "Null"}).get<std::string>("motion.touch"), "Null");
+  EXPECT_EQ(load({"--touch=Null"}).get<std::string>("motion.touch"), "Null");
+}
+
+TEST_F(OptionsTest, UnknownKeyInFileNamesFileLineAndKey) {
+  write("runswift.cfg", "# comment\n[player]\nnumber=3\nnumbr=4\n");
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find((dir_ / "runswift.cfg").string() + ":4"), std::string::npos) << e;
+  EXPECT_NE(e.find("player.numbr"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, MalformedValueInFileNamesFileLineAndKey) {
+  write("testbot.cfg", "[player]\n\nnumber=two\n");
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find((dir_ / "testbot.cfg").string() + ":3"), std::string::npos) << e;
+  EXPECT_NE(e.find("player.number"), std::string::npos) << e;
+  EXPECT_NE(e.find("two"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, MalformedBoolInFile) {
+  write("runswift.cfg", "[debug]\nlog.motion=perhaps\n");
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find("runswift.cfg:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("debug.log.motion"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, LineWithoutEquals) {
+  write("runswift.cfg", "[player]\nnumber 3\n");
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find("runswift.cfg:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("key=value"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, MalformedSectionHeader) {
+  write("runswift.cfg", "[player\nnumber=3\n");
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find("runswift.cfg:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("section"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, UnreadableFile) {
+  fs::create_directories(dir_ / "runswift.cfg");  // exists but cannot be read as a file
+  const std::string e = errorOf({});
+  EXPECT_NE(e.find((dir_ / "runswift.cfg").string()), std::string::npos) << e;
+  EXPECT_THROW(options::parseIniFile((dir_ / "missing.cfg").string()), options::Error);
+}
+
+TEST_F(OptionsTest, UnknownCommandLineOption) {
+  const std::string e = errorOf({"--player.nmber", "3"});
+  EXPECT_NE(e.find("command line"), std::string::npos) << e;
+  EXPECT_NE(e.find("player.nmber"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, MalformedCommandLineValue) {
+  const std::string e = errorOf({"--player.number", "x"});
+  EXPECT_NE(e.find("command line"), std::string::npos) << e;
+  EXPECT_NE(e.find("player.number"), std::string::npos) << e;
+}
+
+TEST_F(OptionsTest, FileErrorsAreCheckedEvenWhenCommandLineSetsTheKey) {
+  write("runswift.cfg", "[player]\nnumbr=4\n");
+  EXPECT_FALSE(errorOf({"--player.number", "3"}).empty());
+}

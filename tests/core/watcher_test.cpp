@@ -1,0 +1,133 @@
+// The thread watcher (§3.1.2): a module that throws and one that segfaults (and one that
+// divides by zero) are rebuilt while another thread keeps ticking; overruns are counted.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <csignal>
+#include <stdexcept>
+
+#include "thread/ThreadWatcher.hpp"
+
+namespace {
+
+std::atomic<int> g_constructed{0};
+
+class Counter : public Module {
+ public:
+  explicit Counter(std::atomic<long>& n) : n_(n) {}
+  void tick() override { ++n_; }
+
+ private:
+  std::atomic<long>& n_;
+};
+
+// Fails on its third tick, in the way given.
+enum class Failure { Throw, Segfault, DivideByZero };
+class Faulty : public Module {
+ public:
+  explicit Faulty(Failure f) : f_(f) { ++g_constructed; }
+  void tick() override {
+    if (++ticks_ < 3) return;
+    switch (f_) {
+      case Failure::Throw:
+        throw std::runtime_error("deliberate");
+      case Failure::Segfault: {
+        volatile int* volatile p = nullptr;
+        *p = 1;  // a real invalid write, not raise()
+        break;
+      }
+      case Failure::DivideByZero: {
+        // Both operands volatile: GCC turns 1/x into a compare, which never traps.
+        volatile int numerator = 7, zero = 0;
+        volatile int x = numerator / zero;
+        static_cast<void>(x);
+        break;
+      }
+    }
+  }
+
+ private:
+  Failure f_;
+  int ticks_ = 0;
+};
+
+class Slow : public Module {
+ public:
+  void tick() override { rstime::sleepForUs(3000); }
+};
+
+ThreadStats statsOf(const ThreadWatcher& w, const std::string& name) {
+  for (const auto& s : w.stats())
+    if (s.name == name) return s;
+  return {};
+}
+
+void expectRecovery(Failure f) {
+  g_constructed = 0;
+  std::atomic<long> healthyTicks{0};
+  ThreadWatcher w;
+  w.start({"healthy", [&] { return std::make_unique<Counter>(healthyTicks); }, 1000, 0, 0});
+  w.start({"faulty", [f] { return std::make_unique<Faulty>(f); }, 1000, 0, 0});
+  // Wait (bounded) for three rebuilds.
+  for (int i = 0; i < 2000 && g_constructed < 4; ++i) rstime::sleepForUs(5000);
+  const long before = healthyTicks.load();
+  rstime::sleepForUs(50'000);
+  w.requestStop();
+  w.join();
+  EXPECT_GE(g_constructed.load(), 4) << "the module was not rebuilt after each failure";
+  EXPECT_GT(healthyTicks.load(), before) << "the other thread stopped ticking";
+  const ThreadStats s = statsOf(w, "faulty");
+  if (f == Failure::Throw) {
+    EXPECT_GE(s.exceptions, 3u);
+    EXPECT_EQ(s.crashes, 0u);
+  } else {
+    EXPECT_GE(s.crashes, 3u);
+    EXPECT_EQ(s.exceptions, 0u);
+  }
+}
+
+}  // namespace
+
+TEST(ThreadWatcher, RebuildsAModuleThatThrows) { expectRecovery(Failure::Throw); }
+TEST(ThreadWatcher, RebuildsAModuleThatSegfaults) { expectRecovery(Failure::Segfault); }
+TEST(ThreadWatcher, RebuildsAModuleThatDividesByZero) { expectRecovery(Failure::DivideByZero); }
+
+TEST(ThreadWatcher, CountsOverruns) {
+  ThreadWatcher w;
+  w.start({"slow", [] { return std::make_unique<Slow>(); }, 0, 1000, 0});
+  rstime::sleepForUs(50'000);
+  w.requestStop();
+  w.join();
+  const ThreadStats s = statsOf(w, "slow");
+  EXPECT_GT(s.ticks, 0u);
+  EXPECT_EQ(s.overruns, s.ticks);  // every 3 ms tick is over its 1 ms budget
+}
+
+TEST(ThreadWatcher, PeriodicThreadTicksAtItsPeriod) {
+  std::atomic<long> n{0};
+  ThreadWatcher w;
+  w.start({"periodic", [&] { return std::make_unique<Counter>(n); }, 10'000, 0, 0});
+  rstime::sleepForUs(500'000);
+  w.requestStop();
+  w.join();
+  // 50 ticks expected; a loose bound (shared machine).
+  EXPECT_GE(n.load(), 35);
+  EXPECT_LE(n.load(), 55);
+}
+
+TEST(ThreadWatcher, ConstructorFailureIsRetried) {
+  std::atomic<int> attempts{0};
+  std::atomic<long> n{0};
+  ThreadWatcher w;
+  w.start({"flaky",
+           [&]() -> std::unique_ptr<Module> {
+             if (++attempts < 3) throw std::runtime_error("not yet");
+             return std::make_unique<Counter>(n);
+           },
+           1000, 0, 0});
+  for (int i = 0; i < 400 && n == 0; ++i) rstime::sleepForUs(5000);
+  w.requestStop();
+  w.join();
+  EXPECT_GE(attempts.load(), 3);
+  EXPECT_GT(n.load(), 0);
+}
