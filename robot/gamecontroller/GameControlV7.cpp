@@ -106,4 +106,21 @@ Parsed<ReturnData, Rejection> decodeReturn(std::span<const std::uint8_t> bytes) 
   return rd;
 }
 
+std::string_view penaltyName(std::uint16_t p) {
+  switch (p) {
+    case 0: return "NONE";
+    case 1: return "BALL_HOLDING";
+    case 2: return "PLAYER_PUSHING";
+    case 3: return "OBSTRUCTION";
+    case 4: return "INACTIVE_PLAYER";
+    case 5: return "ILLEGAL_DEFENDER";
+    case 6: return "LEAVING_THE_FIELD";
+    case 7: return "PLAYING_WITH_HANDS";
+    case 8: return "REQUEST_FOR_PICKUP";
+    case 14: return "SUBSTITUTE";
+    case kPenaltyManual: return "MANUAL";
+    default: return "UNKNOWN";
+  }
+}
+
 }  // namespace gc::v7

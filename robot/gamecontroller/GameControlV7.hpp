@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "gamecontroller/Parsed.hpp"
@@ -97,5 +98,8 @@ Parsed<ControlData, Rejection> decode(std::span<const std::uint8_t> bytes);
 
 std::vector<std::uint8_t> encodeReturn(const ReturnData& r);
 Parsed<ReturnData, Rejection> decodeReturn(std::span<const std::uint8_t> bytes);
+
+// PENALTY_SPL_* names of this version ("NONE", "BALL_HOLDING", ...); "UNKNOWN" otherwise.
+std::string_view penaltyName(std::uint16_t penalty);
 
 }  // namespace gc::v7

@@ -1,0 +1,26 @@
+# The GameController (§3.4.1): the protocol codecs (pure, fuzzed), the game logic and the
+# receiver thread's module.
+add_library(rs_gamecontroller_codec STATIC
+  GameControlV7.cpp
+  GameControlV18.cpp
+  GameInfo.cpp
+  GameInterpreter.cpp)
+target_include_directories(rs_gamecontroller_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_gamecontroller_codec PRIVATE runswift_warnings)
+
+add_library(rs_gamecontroller STATIC
+  GameControllerConfig.cpp
+  GameControllerCore.cpp
+  GameControllerReceiver.cpp)
+target_include_directories(rs_gamecontroller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_gamecontroller
+  PUBLIC rs_gamecontroller_codec rs_udp rs_types rs_utils rs_blackboard Boost::program_options
+  PRIVATE runswift_warnings)
+
+# The parser sources the libFuzzer targets (utils/fuzz) compile with clang.
+set(RS_GAMECONTROLLER_PARSER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/GameControlV7.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/GameControlV18.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/GameInfo.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/GameInterpreter.cpp
+  CACHE INTERNAL "GameController parser sources for the fuzz targets")

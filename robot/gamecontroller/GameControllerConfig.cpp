@@ -1,0 +1,190 @@
+#include "gamecontroller/GameControllerConfig.hpp"
+
+#include <stdexcept>
+
+#include "gamecontroller/GameControlV18.hpp"
+#include "gamecontroller/GameControlV7.hpp"
+
+namespace po = boost::program_options;
+
+namespace gc {
+namespace {
+
+const GameControllerConfig kDefaults{};
+
+template <typename T>
+T get(const po::variables_map& vm, const std::string& key, T fallback) {
+  if (!vm.count(key)) return fallback;
+  try {
+    return vm[key].as<T>();
+  } catch (const boost::bad_any_cast&) {
+    throw std::invalid_argument(key + ": option has an unexpected type");
+  }
+}
+
+// player.team / player.number belong to the lead's options; accept int or unsigned.
+long numberOption(const po::variables_map& vm, const std::string& key, long fallback) {
+  if (!vm.count(key)) return fallback;
+  const boost::any& v = vm[key].value();
+  if (const int* i = boost::any_cast<int>(&v)) return *i;
+  if (const unsigned* u = boost::any_cast<unsigned>(&v)) return *u;
+  if (const long* l = boost::any_cast<long>(&v)) return *l;
+  if (const std::string* s = boost::any_cast<std::string>(&v)) {
+    try {
+      return std::stol(*s);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(key + ": '" + *s + "' is not a number");
+    }
+  }
+  throw std::invalid_argument(key + ": option has an unexpected type");
+}
+
+template <typename T>
+T inRange(long v, long lo, long hi, const std::string& key) {
+  if (v < lo || v > hi)
+    throw std::invalid_argument(key + ": " + std::to_string(v) + " is outside " +
+                                std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<T>(v);
+}
+
+}  // namespace
+
+std::uint16_t GameControllerConfig::effectiveReturnPort() const {
+  if (returnPort != 0) return returnPort;
+  return version == static_cast<int>(v7::kVersion) ? 3838 : 3939;
+}
+
+void addGameControllerOptions(po::options_description& options) {
+  const GameControllerConfig& d = kDefaults;
+  options.add_options()
+      ("gamecontroller.connect", po::value<bool>()->default_value(d.connect),
+       "listen for a GameController (false: play the fallback game below)")
+      ("gamecontroller.version", po::value<int>()->default_value(d.version),
+       "RoboCupGameControlData version: 7 (2010) or 18 (today's GameController)")
+      ("gamecontroller.address", po::value<std::string>()->default_value(d.bindAddress),
+       "local address to receive GameController packets on")
+      ("gamecontroller.port", po::value<int>()->default_value(d.port),
+       "UDP port of the GameController broadcasts")
+      ("gamecontroller.returnport", po::value<int>()->default_value(d.returnPort),
+       "UDP port of the GameController's return packets (0: 3838 for v7, 3939 for v18)")
+      ("gamecontroller.timeout", po::value<int>()->default_value(static_cast<int>(d.timeoutUs / 1000)),
+       "ms of silence after which the GameController is lost and another may be latched on")
+      ("gamecontroller.manualhold", po::value<int>()->default_value(static_cast<int>(d.manualHoldUs / 1000)),
+       "ms a chest-button penalise/unpenalise holds before the GameController must confirm it")
+      ("gamecontroller.statusrate", po::value<double>()->default_value(d.statusRateHz),
+       "Hz of v18 status packets to the GameController (0: none)")
+      ("gamecontroller.penaliseclicks", po::value<int>()->default_value(d.penaliseClicks),
+       "chest-button clicks that penalise/unpenalise")
+      ("gamecontroller.state", po::value<std::string>()->default_value("INITIAL"),
+       "fallback state: INITIAL, READY, SET, PLAYING, FINISHED, STANDBY")
+      ("gamecontroller.secondarystate", po::value<std::string>()->default_value("NORMAL"),
+       "fallback secondary state: NORMAL, PENALTYSHOOT, OVERTIME, TIMEOUT")
+      ("gamecontroller.ourcolour", po::value<std::string>()->default_value("blue"),
+       "fallback team colour (blue, red; v18 also yellow, black, white, ...)")
+      ("gamecontroller.opponentteam", po::value<int>()->default_value(d.opponentTeam),
+       "fallback opponent team number")
+      ("gamecontroller.ourscore", po::value<int>()->default_value(d.ourScore), "fallback score")
+      ("gamecontroller.opponentscore", po::value<int>()->default_value(d.opponentScore),
+       "fallback opponent score")
+      ("gamecontroller.firsthalf", po::value<bool>()->default_value(d.firstHalf),
+       "fallback: first half")
+      ("gamecontroller.kickoffteam", po::value<std::string>()->default_value("red"),
+       "fallback kick-off team colour (ours means we kick off)")
+      ("gamecontroller.secsremaining", po::value<int>()->default_value(d.secsRemaining),
+       "fallback seconds remaining in the half");
+}
+
+GameControllerConfig gameControllerConfig(const po::variables_map& vm) {
+  GameControllerConfig c;
+  c.connect = get(vm, "gamecontroller.connect", c.connect);
+  c.version = get(vm, "gamecontroller.version", c.version);
+  c.bindAddress = get(vm, "gamecontroller.address", c.bindAddress);
+  c.port = inRange<std::uint16_t>(get(vm, "gamecontroller.port", int{c.port}), 1, 65535,
+                                  "gamecontroller.port");
+  c.returnPort = inRange<std::uint16_t>(get(vm, "gamecontroller.returnport", int{c.returnPort}), 0,
+                                        65535, "gamecontroller.returnport");
+  c.timeoutUs = 1000 * inRange<long>(get(vm, "gamecontroller.timeout", 3000), 100, 600000,
+                                     "gamecontroller.timeout");
+  c.manualHoldUs = 1000 * inRange<long>(get(vm, "gamecontroller.manualhold", 2000), 0, 600000,
+                                        "gamecontroller.manualhold");
+  c.statusRateHz = get(vm, "gamecontroller.statusrate", c.statusRateHz);
+  c.penaliseClicks = get(vm, "gamecontroller.penaliseclicks", c.penaliseClicks);
+  c.teamNumber = inRange<std::uint8_t>(numberOption(vm, "player.team", c.teamNumber), 0, 255,
+                                       "player.team");
+  c.playerNumber = inRange<std::uint8_t>(numberOption(vm, "player.number", c.playerNumber), 1, 255,
+                                         "player.number");
+
+  const std::string state = get<std::string>(vm, "gamecontroller.state", "INITIAL");
+  if (auto s = gameStateFromName(state)) c.state = *s;
+  else throw std::invalid_argument("gamecontroller.state: '" + state +
+                                   "' is not INITIAL, READY, SET, PLAYING, FINISHED or STANDBY");
+  const std::string secondary = get<std::string>(vm, "gamecontroller.secondarystate", "NORMAL");
+  if (auto p = gamePhaseFromName(secondary)) c.secondaryState = *p;
+  else throw std::invalid_argument("gamecontroller.secondarystate: '" + secondary +
+                                   "' is not NORMAL, PENALTYSHOOT, OVERTIME or TIMEOUT");
+  const std::string colour = get<std::string>(vm, "gamecontroller.ourcolour", "blue");
+  if (auto t = teamColourFromName(colour)) c.ourColour = *t;
+  else throw std::invalid_argument("gamecontroller.ourcolour: '" + colour + "' is not a team colour");
+  const std::string kickoff = get<std::string>(vm, "gamecontroller.kickoffteam", "red");
+  if (auto t = teamColourFromName(kickoff)) c.kickoffTeam = *t;
+  else throw std::invalid_argument("gamecontroller.kickoffteam: '" + kickoff + "' is not a team colour");
+  c.opponentTeam = inRange<std::uint8_t>(get(vm, "gamecontroller.opponentteam", 1), 0, 255,
+                                         "gamecontroller.opponentteam");
+  c.ourScore = inRange<std::uint8_t>(get(vm, "gamecontroller.ourscore", 0), 0, 255,
+                                     "gamecontroller.ourscore");
+  c.opponentScore = inRange<std::uint8_t>(get(vm, "gamecontroller.opponentscore", 0), 0, 255,
+                                          "gamecontroller.opponentscore");
+  c.firstHalf = get(vm, "gamecontroller.firsthalf", c.firstHalf);
+  c.secsRemaining = inRange<std::int32_t>(get(vm, "gamecontroller.secsremaining", 600), 0, 100000,
+                                          "gamecontroller.secsremaining");
+  validate(c);
+  return c;
+}
+
+void validate(const GameControllerConfig& c) {
+  if (c.version != static_cast<int>(v7::kVersion) && c.version != v18::kVersion)
+    throw std::invalid_argument("gamecontroller.version: " + std::to_string(c.version) +
+                                " is not a supported protocol version (7 or 18)");
+  if (c.port == 0) throw std::invalid_argument("gamecontroller.port: 0 is not a port");
+  const std::size_t maxPlayers =
+      c.version == static_cast<int>(v7::kVersion) ? v7::kMaxPlayers : v18::kMaxPlayers;
+  if (c.playerNumber < 1 || c.playerNumber > maxPlayers)
+    throw std::invalid_argument("player.number: " + std::to_string(c.playerNumber) +
+                                " is outside 1.." + std::to_string(maxPlayers) +
+                                " of GameController version " + std::to_string(c.version));
+  if (c.version == static_cast<int>(v7::kVersion) &&
+      (c.ourColour > TeamColour::Red || c.kickoffTeam > TeamColour::Red))
+    throw std::invalid_argument(
+        "gamecontroller.ourcolour/kickoffteam: version 7 knows only blue and red");
+  if (!(c.statusRateHz >= 0 && c.statusRateHz <= 50))
+    throw std::invalid_argument("gamecontroller.statusrate: " + std::to_string(c.statusRateHz) +
+                                " is outside 0..50 Hz");
+  if (c.penaliseClicks < 1 || c.penaliseClicks > 9)
+    throw std::invalid_argument("gamecontroller.penaliseclicks: " +
+                                std::to_string(c.penaliseClicks) + " is outside 1..9");
+  if (c.timeoutUs <= 0) throw std::invalid_argument("gamecontroller.timeout: must be positive");
+}
+
+GameInfo fallbackGameInfo(const GameControllerConfig& c) {
+  GameInfo g;
+  g.source = Source::Fallback;
+  g.protocolVersion = c.version;
+  g.state = c.state;
+  g.phase = c.secondaryState;
+  g.firstHalf = c.firstHalf;
+  g.kickoff = c.kickoffTeam == c.ourColour ? Kickoff::Us : Kickoff::Them;
+  g.secsRemaining = c.secsRemaining;
+  g.ourTeam = c.teamNumber;
+  g.opponentTeam = c.opponentTeam;
+  g.ourColour = c.ourColour;
+  g.opponentColour = c.ourColour == TeamColour::Blue ? TeamColour::Red : TeamColour::Blue;
+  // Assumed (unsure): in the 2010 GameController's default pairing the blue team defends the
+  // blue goal; a real GameController packet overrides this at once.
+  if (c.version == static_cast<int>(v7::kVersion))
+    g.ourGoalColour = c.ourColour == TeamColour::Blue ? GoalColour::Blue : GoalColour::Yellow;
+  g.ourScore = c.ourScore;
+  g.opponentScore = c.opponentScore;
+  return g;
+}
+
+}  // namespace gc

@@ -1,0 +1,55 @@
+// Configuration of the GameController receiver: the 2010 keys (digest §3.3, the fallback game
+// used when no GameController is heard) plus the protocol version, ports and timeouts.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <cstdint>
+#include <string>
+
+#include "gamecontroller/GameInfo.hpp"
+#include "utils/time.hpp"
+
+namespace gc {
+
+struct GameControllerConfig {
+  // gamecontroller.connect: listen for a GameController at all.
+  bool connect = true;
+  int version = 7;                       // 7 (2010) or 18 (today's GameController)
+  std::string bindAddress = "0.0.0.0";
+  std::uint16_t port = 3838;             // RoboCupGameControlData broadcasts
+  std::uint16_t returnPort = 0;          // 0: the version's own (v7 3838, v18 3939)
+  std::uint8_t teamNumber = 19;          // player.team (digest §3.2: 19)
+  std::uint8_t playerNumber = 2;         // player.number
+  // Silence after which the GameController counts as lost and the latch is released.
+  rstime::Microseconds timeoutUs = 3'000'000;
+  // How long a chest-button request overrides the GameController before it must confirm it.
+  rstime::Microseconds manualHoldUs = 2'000'000;
+  double statusRateHz = 1.0;             // v18 status packets to the GameController
+  int penaliseClicks = 1;                // chest clicks that mean penalise/unpenalise
+
+  // The game used when no GameController is heard (digest §3.3, all [C] defaults).
+  GameState state = GameState::Initial;
+  GamePhase secondaryState = GamePhase::Normal;
+  TeamColour ourColour = TeamColour::Blue;
+  std::uint8_t opponentTeam = 1;
+  std::uint8_t ourScore = 0;
+  std::uint8_t opponentScore = 0;
+  bool firstHalf = true;
+  TeamColour kickoffTeam = TeamColour::Red;
+  std::int32_t secsRemaining = 600;
+
+  std::uint16_t effectiveReturnPort() const;
+};
+
+// gamecontroller.* keys, each with its default and help.
+void addGameControllerOptions(boost::program_options::options_description& options);
+// Reads them (and player.team / player.number when present). Throws std::invalid_argument
+// naming the key for a bad value (unknown state, version 9, port 0, ...).
+GameControllerConfig gameControllerConfig(const boost::program_options::variables_map& vm);
+// Checks a config built in code (tests, tools); throws std::invalid_argument naming the field.
+void validate(const GameControllerConfig& c);
+
+// The fallback game of a config, from our team's point of view.
+GameInfo fallbackGameInfo(const GameControllerConfig& c);
+
+}  // namespace gc

@@ -1,0 +1,106 @@
+#include "gamecontroller/GameInterpreter.hpp"
+
+#include <algorithm>
+
+namespace gc {
+
+ParsedGame interpret(const v7::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
+  int us = -1;
+  for (int i = 0; i < 2; ++i)
+    if (d.teams[static_cast<std::size_t>(i)].teamNumber == ourTeam) us = i;
+  if (us < 0) return Rejection::NotOurTeam;
+  const v7::TeamInfo& ours = d.teams[static_cast<std::size_t>(us)];
+  const v7::TeamInfo& theirs = d.teams[static_cast<std::size_t>(1 - us)];
+
+  GameInfo g;
+  g.source = Source::GameController;
+  g.protocolVersion = static_cast<int>(v7::kVersion);
+  g.state = static_cast<GameState>(d.state);
+  g.phase = static_cast<GamePhase>(d.secondaryState);
+  g.firstHalf = d.firstHalf != 0;
+  // v7 names the kick-off team by colour.
+  g.kickoff = d.kickOffTeam == v7::kDropBall      ? Kickoff::DropBall
+              : d.kickOffTeam == ours.teamColour ? Kickoff::Us
+                                                 : Kickoff::Them;
+  g.secsRemaining = static_cast<std::int32_t>(std::min<std::uint32_t>(d.secsRemaining, 0x7FFFFFFF));
+  g.playersPerTeam = d.playersPerTeam;
+  g.ourTeam = ours.teamNumber;
+  g.opponentTeam = theirs.teamNumber;
+  g.ourColour = static_cast<TeamColour>(ours.teamColour);
+  g.opponentColour = static_cast<TeamColour>(theirs.teamColour);
+  g.ourGoalColour = ours.goalColour == v7::kGoalYellow ? GoalColour::Yellow : GoalColour::Blue;
+  g.ourScore = ours.score;
+  g.opponentScore = theirs.score;
+  if (ourPlayer >= 1 && ourPlayer <= v7::kMaxPlayers) {
+    const v7::RobotInfo& me = ours.players[ourPlayer - 1u];
+    g.penalty = me.penalty;
+    g.secsTillUnpenalised = me.secsTillUnpenalised;
+    g.penalised = me.penalty != v7::kPenaltyNone;
+  }
+  return g;
+}
+
+ParsedGame interpret(const v18::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
+  int us = -1;
+  for (int i = 0; i < 2; ++i)
+    if (d.teams[static_cast<std::size_t>(i)].teamNumber == ourTeam) us = i;
+  if (us < 0) return Rejection::NotOurTeam;
+  const v18::TeamInfo& ours = d.teams[static_cast<std::size_t>(us)];
+  const v18::TeamInfo& theirs = d.teams[static_cast<std::size_t>(1 - us)];
+
+  GameInfo g;
+  g.source = Source::GameController;
+  g.protocolVersion = v18::kVersion;
+  g.packetNumber = d.packetNumber;
+  g.state = static_cast<GameState>(d.state);
+  g.phase = static_cast<GamePhase>(d.gamePhase);
+  g.setPlay = static_cast<SetPlay>(d.setPlay);
+  g.setPlayOurs = g.setPlay != SetPlay::None && d.kickingTeam == ourTeam;
+  g.firstHalf = d.firstHalf != 0;
+  // v18 names the kicking team by number; any other number is nobody's kick-off.
+  g.kickoff = d.kickingTeam == ours.teamNumber     ? Kickoff::Us
+              : d.kickingTeam == theirs.teamNumber ? Kickoff::Them
+                                                   : Kickoff::DropBall;
+  g.secsRemaining = d.secsRemaining;
+  g.secondaryTime = d.secondaryTime;
+  g.playersPerTeam = d.playersPerTeam;
+  g.ourTeam = ours.teamNumber;
+  g.opponentTeam = theirs.teamNumber;
+  g.ourColour = static_cast<TeamColour>(ours.fieldPlayerColour);
+  g.opponentColour = static_cast<TeamColour>(theirs.fieldPlayerColour);
+  g.ourGoalColour = GoalColour::None;
+  g.ourScore = ours.score;
+  g.opponentScore = theirs.score;
+  g.goalkeeper = ours.goalkeeper;
+  g.messageBudget = ours.messageBudget;
+  if (ourPlayer >= 1 && ourPlayer <= v18::kMaxPlayers) {
+    const v18::RobotInfo& me = ours.players[ourPlayer - 1u];
+    g.penalty = me.penalty;
+    g.secsTillUnpenalised = me.secsTillUnpenalised;
+    g.penalised = me.penalty != v18::kPenaltyNone;  // SUBSTITUTE too: it must not play
+  }
+  return g;
+}
+
+ParsedGame parseGamePacket(int version, std::span<const std::uint8_t> bytes, std::uint8_t ourTeam,
+                           std::uint8_t ourPlayer) {
+  if (version == static_cast<int>(v7::kVersion)) {
+    auto d = v7::decode(bytes);
+    if (!d) return d.rejection();
+    return interpret(*d, ourTeam, ourPlayer);
+  }
+  auto d = v18::decode(bytes);
+  if (!d) return d.rejection();
+  return interpret(*d, ourTeam, ourPlayer);
+}
+
+int sniffVersion(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < 5 || bytes[0] != 'R' || bytes[1] != 'G' || bytes[2] != 'm' || bytes[3] != 'e')
+    return 0;
+  // v7's version is a uint32 (7 0 0 0), v18's a uint8 followed by the packet number.
+  if (bytes.size() >= 8 && bytes[4] == 7 && bytes[5] == 0 && bytes[6] == 0 && bytes[7] == 0) return 7;
+  if (bytes[4] == v18::kVersion) return v18::kVersion;
+  return 0;
+}
+
+}  // namespace gc

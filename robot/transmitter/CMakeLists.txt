@@ -1,0 +1,18 @@
+# Team communication, sending side (§3.4.2), and the boost::asio UDP endpoint every network
+# thread uses.
+add_library(rs_udp STATIC UdpSocket.cpp)
+target_include_directories(rs_udp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_udp PUBLIC rs_utils Boost::boost Threads::Threads PRIVATE runswift_warnings)
+
+add_library(rs_teampacket STATIC TeamPacket.cpp)
+target_include_directories(rs_teampacket PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_teampacket PUBLIC rs_types PRIVATE runswift_warnings)
+
+add_library(rs_transmitter STATIC TeamCommConfig.cpp TeamTransmitter.cpp)
+target_include_directories(rs_transmitter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_transmitter
+  PUBLIC rs_teampacket rs_udp rs_types rs_utils rs_blackboard Boost::program_options
+  PRIVATE runswift_warnings)
+
+set(RS_TEAMPACKET_PARSER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TeamPacket.cpp
+  CACHE INTERNAL "Team packet parser sources for the fuzz targets")

@@ -1,0 +1,95 @@
+#include "transmitter/TeamCommConfig.hpp"
+
+#include <stdexcept>
+
+#include "transmitter/TeamPacket.hpp"
+#include "transmitter/UdpSocket.hpp"
+
+namespace po = boost::program_options;
+
+namespace teamcomm {
+namespace {
+
+const TeamCommConfig kDefaults{};
+
+template <typename T>
+T get(const po::variables_map& vm, const std::string& key, T fallback) {
+  if (!vm.count(key)) return fallback;
+  try {
+    return vm[key].as<T>();
+  } catch (const boost::bad_any_cast&) {
+    throw std::invalid_argument(key + ": option has an unexpected type");
+  }
+}
+
+long numberOption(const po::variables_map& vm, const std::string& key, long fallback) {
+  if (!vm.count(key)) return fallback;
+  const boost::any& v = vm[key].value();
+  if (const int* i = boost::any_cast<int>(&v)) return *i;
+  if (const unsigned* u = boost::any_cast<unsigned>(&v)) return *u;
+  if (const long* l = boost::any_cast<long>(&v)) return *l;
+  throw std::invalid_argument(key + ": option has an unexpected type");
+}
+
+long inRange(long v, long lo, long hi, const std::string& key) {
+  if (v < lo || v > hi)
+    throw std::invalid_argument(key + ": " + std::to_string(v) + " is outside " +
+                                std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+}  // namespace
+
+void addTeamCommOptions(po::options_description& options) {
+  const TeamCommConfig& d = kDefaults;
+  options.add_options()
+      ("transmitter.address", po::value<std::string>()->default_value(d.address),
+       "team broadcast address")
+      ("transmitter.port", po::value<int>()->default_value(d.port),
+       "team communication UDP port (sending and receiving)")
+      ("transmitter.rate", po::value<double>()->default_value(d.rateHz),
+       "team packets per second")
+      ("receiver.address", po::value<std::string>()->default_value(d.bindAddress),
+       "local address to receive team packets on")
+      ("receiver.players", po::value<int>()->default_value(d.players),
+       "player numbers of our team are 1..this; packets from others are dropped")
+      ("receiver.timeout", po::value<int>()->default_value(static_cast<int>(d.timeoutUs / 1000)),
+       "ms after which a team-mate's data ages out");
+}
+
+TeamCommConfig teamCommConfig(const po::variables_map& vm) {
+  TeamCommConfig c;
+  c.address = get(vm, "transmitter.address", c.address);
+  c.port = static_cast<std::uint16_t>(
+      inRange(get(vm, "transmitter.port", int{c.port}), 1, 65535, "transmitter.port"));
+  c.rateHz = get(vm, "transmitter.rate", c.rateHz);
+  c.bindAddress = get(vm, "receiver.address", c.bindAddress);
+  c.players = static_cast<std::uint8_t>(
+      inRange(get(vm, "receiver.players", int{c.players}), 1, kMaxPlayer, "receiver.players"));
+  c.timeoutUs = 1000 * inRange(get(vm, "receiver.timeout", 2000), 100, 600000, "receiver.timeout");
+  c.teamNumber = static_cast<std::uint8_t>(
+      inRange(numberOption(vm, "player.team", c.teamNumber), 0, 255, "player.team"));
+  c.playerNumber = static_cast<std::uint8_t>(
+      inRange(numberOption(vm, "player.number", c.playerNumber), 1, kMaxPlayer, "player.number"));
+  validate(c);
+  return c;
+}
+
+void validate(const TeamCommConfig& c) {
+  net::parseIPv4(c.address, "transmitter.address");
+  net::parseIPv4(c.bindAddress, "receiver.address");
+  if (c.port == 0) throw std::invalid_argument("transmitter.port: 0 is not a port");
+  if (!(c.rateHz > 0 && c.rateHz <= 50))
+    throw std::invalid_argument("transmitter.rate: " + std::to_string(c.rateHz) +
+                                " is outside (0, 50] Hz");
+  if (c.players < 1 || c.players > kMaxPlayer)
+    throw std::invalid_argument("receiver.players: " + std::to_string(c.players) +
+                                " is outside 1.." + std::to_string(kMaxPlayer));
+  if (c.playerNumber < 1 || c.playerNumber > c.players)
+    throw std::invalid_argument("player.number: " + std::to_string(c.playerNumber) +
+                                " is outside 1..receiver.players (" + std::to_string(c.players) +
+                                ")");
+  if (c.timeoutUs <= 0) throw std::invalid_argument("receiver.timeout: must be positive");
+}
+
+}  // namespace teamcomm
