@@ -40,6 +40,8 @@ void addCoreOptions(po::options_description& all) {
        "where joint commands go: Agent or Null (dropped)")
       ("motion.priority", po::value<int>()->default_value(d.motionPriority),
        "SCHED_FIFO priority of the Motion thread (0: normal scheduling)")
+      ("motion.path", po::value<std::string>()->default_value(d.posPath),
+       "directory of the .pos keyframe scripts (getupFront.pos, getupBack.pos, goalieSit.pos)")
       ("default.body", po::value<std::string>()->default_value("NONE"),
        "body action while no behaviour runs (e.g. NONE, STAND, DEAD, REF_PICKUP)")
       ("default.forward", po::value<int>()->default_value(0), "default walk forward, mm/step")
@@ -108,6 +110,7 @@ CoreConfig coreConfig(const options::Loaded& l) {
   c.effector = oneOf(l, "motion.effector", {"Agent", "Null"});
   c.camera = oneOf(l, "vision.camera", {"Nao", "Sim", "None"});
   c.motionPriority = l.get<int>("motion.priority");
+  c.posPath = l.get<std::string>("motion.path");
   require(l, "motion.priority", [&] { return c.motionPriority >= 0 && c.motionPriority <= 99; },
           "must be 0..99");
 

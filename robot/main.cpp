@@ -12,7 +12,8 @@
 #include "blackboard/Blackboard.hpp"
 #include "motion/MotionAdapter.hpp"
 #include "motion/effector/NullEffector.hpp"
-#include "motion/generator/DeadGenerator.hpp"
+#include "motion/generator/DistributedGenerator.hpp"
+#include "motion/generator/PosFile.hpp"
 #include "motion/touch/NullTouch.hpp"
 #include "perception/PerceptionAdapter.hpp"
 #include "thread/ThreadWatcher.hpp"
@@ -99,12 +100,13 @@ int main(int argc, char** argv) {
         // Build the seams once up front so a bad seam option fails at start, not in a thread.
         makeTouch(config);
         makeEffector(config);
+        makeStandardGenerators(config.posPath);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
         watcher.start({"motion",
                        [&] {
                          return std::make_unique<MotionAdapter>(blackboard, makeTouch(config),
-                                                                std::make_unique<DeadGenerator>(),
+                                                                makeStandardGenerators(config.posPath),
                                                                 makeEffector(config));
                        },
                        0, 20'000, config.motionPriority,
@@ -118,7 +120,7 @@ int main(int argc, char** argv) {
                        [&] { return std::make_unique<PerceptionAdapter>(blackboard, config.defaultBody); },
                        33'333, 33'333, 0});
       }
-    } catch (const options::Error& e) {
+    } catch (const std::runtime_error& e) {  // options::Error, PosFileError
       std::cerr << "runswift: " << e.what() << '\n';
       watcher.requestStop();
       watcher.join();

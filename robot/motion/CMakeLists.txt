@@ -2,6 +2,13 @@
 add_library(rs_motion STATIC
   touch/NullTouch.cpp
   effector/NullEffector.cpp
+  generator/Poses.cpp
+  generator/PosFile.cpp
+  generator/ActionGenerator.cpp
+  generator/StandGenerator.cpp
+  generator/HeadGenerator.cpp
+  generator/ClippedGenerator.cpp
+  generator/DistributedGenerator.cpp
   MotionAdapter.cpp)
 target_include_directories(rs_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_motion PUBLIC rs_types rs_utils rs_blackboard rs_thread

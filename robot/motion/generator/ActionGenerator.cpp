@@ -1,0 +1,51 @@
+#include "motion/generator/ActionGenerator.hpp"
+
+#include <cmath>
+
+#include "types/Coords.hpp"
+
+ActionGenerator::ActionGenerator(std::string name, std::vector<Keyframe> script)
+    : name_(std::move(name)), script_(std::move(script)) {}
+
+void ActionGenerator::reset() {
+  running_ = false;
+  started_ = false;
+  index_ = 0;
+  tMs_ = 0;
+}
+
+float ActionGenerator::totalDurationMs() const {
+  float t = 0;
+  for (const Keyframe& k : script_) t += k.durationMs;
+  return t;
+}
+
+JointValues ActionGenerator::makeJoints(const ActionCommand::All&, const SensorValues& sensors,
+                                        Odometry&) {
+  if (!started_) {
+    from_.angles = sensors.jointAngles;
+    from_.stiffness = script_.front().stiffness;
+    started_ = running_ = true;
+    index_ = 0;
+    tMs_ = 0;
+  }
+  JointValues out;
+  if (!running_) {  // finished: hold the last pose
+    out.angles = script_.back().angles;
+    out.stiffnesses.fill(script_.back().stiffness);
+    return out;
+  }
+  tMs_ += 10.0f;  // one DCM cycle
+  const Keyframe& to = script_[index_];
+  const float s = std::min(1.0f, tMs_ / to.durationMs);
+  const float ease = (1.0f - std::cos(units::PI * s)) / 2.0f;
+  for (std::size_t j = 0; j < body::Joints::NUM; ++j)
+    out.angles[j] = from_.angles[j] + (to.angles[j] - from_.angles[j]) * ease;
+  out.stiffnesses.fill(to.stiffness);
+  if (s >= 1.0f) {
+    from_ = to;
+    tMs_ = 0;
+    if (++index_ == script_.size()) running_ = false;
+  }
+  return out;
+}

@@ -1,0 +1,229 @@
+// The body generators and the switching rules of §6.3.3.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "motion/generator/ActionGenerator.hpp"
+#include "motion/generator/ClippedGenerator.hpp"
+#include "motion/generator/DistributedGenerator.hpp"
+#include "motion/generator/Poses.hpp"
+#include "motion/generator/StandGenerator.hpp"
+#include "types/Coords.hpp"
+
+using Body = ActionCommand::Body;
+using namespace body::Joints;
+
+namespace {
+
+ActionCommand::All ask(Body::ActionType t) {
+  ActionCommand::All a;
+  a.body.actionType = t;
+  return a;
+}
+
+// A generator that needs `stopTicks` cycles to stop once asked (a walk finishing its step).
+class Slowstop : public Generator {
+ public:
+  explicit Slowstop(int stopTicks) : stopTicks_(stopTicks) {}
+  JointValues makeJoints(const ActionCommand::All&, const SensorValues& s, Odometry&) override {
+    if (stopping_ && left_ > 0) --left_;
+    JointValues j;
+    j.angles = s.jointAngles;
+    j.stiffnesses.fill(1);
+    ++ticks;
+    return j;
+  }
+  bool isActive() const override { return !stopping_ || left_ > 0; }
+  void stop() override {
+    if (!stopping_) left_ = stopTicks_;
+    stopping_ = true;
+  }
+  void reset() override { stopping_ = false; }
+  int ticks = 0;
+
+ private:
+  int stopTicks_, left_ = 0;
+  bool stopping_ = false;
+};
+
+std::string posLine(float kneeDeg, float ms) {
+  std::string s;
+  for (std::size_t j = 0; j < NUM; ++j) {
+    float v = 0;
+    if (j == LKneePitch || j == RKneePitch) v = kneeDeg;
+    if (j == LShoulderRoll) v = 10;
+    if (j == RShoulderRoll) v = -10;
+    if (j == LElbowRoll) v = -10;
+    if (j == RElbowRoll) v = 10;
+    s += std::to_string(v) + " ";
+  }
+  return s + std::to_string(ms) + "\n";
+}
+
+}  // namespace
+
+TEST(PosFile, ParsesDegreesAndDurations) {
+  const auto frames = parsePos("# comment\n" + posLine(60, 500) + "\n" + posLine(20, 250), "t.pos");
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_NEAR(frames[0].angles[LKneePitch], units::deg2rad(60), 1e-6);
+  EXPECT_FLOAT_EQ(frames[1].durationMs, 250);
+  EXPECT_FLOAT_EQ(frames[0].stiffness, 1.0f);
+}
+
+TEST(PosFile, ErrorsNameFileAndLine) {
+  auto err = [](const std::string& text) {
+    try {
+      parsePos(text, "bad.pos");
+    } catch (const PosFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(err("# c\n1 2 3\n").find("bad.pos:2: expected 21 joint angles"), std::string::npos);
+  EXPECT_NE(err(posLine(60, 0)).find("bad.pos:1: the duration must be positive"), std::string::npos);
+  EXPECT_NE(err(posLine(400, 10)).find("KneePitch"), std::string::npos);
+  std::string nan = posLine(60, 10);
+  nan.replace(0, 1, "x");
+  EXPECT_NE(err(nan).find("is not a number"), std::string::npos);
+  EXPECT_NE(err("# only comments\n").find("no keyframes"), std::string::npos);
+  EXPECT_THROW(loadPosFile("/nonexistent/x.pos"), PosFileError);
+}
+
+TEST(PosFile, ShippedScriptsParse) {
+  for (const char* f : {"goalieSit.pos"})
+    EXPECT_NO_THROW(loadPosFile(std::string(RUNSWIFT_POS_DIR) + "/" + f)) << f;
+}
+
+TEST(ActionGenerator, ReachesEachKeyframeOnTime) {
+  ActionGenerator g("t", parsePos(posLine(60, 500) + posLine(20, 250), "t"));
+  SensorValues s;
+  Odometry o;
+  JointValues j;
+  for (int i = 0; i < 50; ++i) j = g.makeJoints({}, s, o);
+  EXPECT_NEAR(j.angles[LKneePitch], units::deg2rad(60), 1e-4);
+  EXPECT_TRUE(g.isActive());
+  for (int i = 0; i < 25; ++i) j = g.makeJoints({}, s, o);
+  EXPECT_NEAR(j.angles[LKneePitch], units::deg2rad(20), 1e-4);
+  EXPECT_FALSE(g.isActive());
+  g.stop();  // ignored: scripts play to the end
+  g.reset();
+  j = g.makeJoints({}, s, o);
+  EXPECT_TRUE(g.isActive());
+  EXPECT_LT(j.angles[LKneePitch], units::deg2rad(1));  // starts again from the measured pose
+}
+
+TEST(StandGenerator, ReachesStandWithoutExceedingItsSpeed) {
+  StandGenerator g(500, 0.5f, 1.0f);
+  SensorValues s;  // all joints at 0
+  Odometry o;
+  JointValues prev;
+  prev.angles = s.jointAngles;
+  int ticks = 0;
+  while (ticks < 1000) {
+    const JointValues j = g.makeJoints({}, s, o);
+    ++ticks;
+    for (std::size_t k = 0; k < NUM; ++k)
+      EXPECT_LE(std::abs(j.angles[k] - prev.angles[k]), limits[k].maxVelocity * 0.5f * 0.01f + 1e-5)
+          << names[k];
+    prev = j;
+    if (!g.isActive()) break;
+  }
+  const auto stand = poses::stand();
+  for (std::size_t k = 0; k < NUM; ++k) EXPECT_NEAR(prev.angles[k], stand[k], 1e-5) << names[k];
+  EXPECT_GE(ticks, 50);  // at least its minimum duration
+}
+
+TEST(ClippedGenerator, ClipsRangeVelocityAndNaN) {
+  class Wild : public Generator {
+   public:
+    JointValues makeJoints(const ActionCommand::All&, const SensorValues&, Odometry&) override {
+      JointValues j;
+      j.angles.fill(100.0f);  // far out of every range
+      j.angles[HeadYaw] = std::nanf("");
+      j.stiffnesses.fill(1);
+      return j;
+    }
+    bool isActive() const override { return true; }
+    void stop() override {}
+    void reset() override {}
+  };
+  ClippedGenerator g(std::make_unique<Wild>());
+  SensorValues s;
+  Odometry o;
+  JointValues j = g.makeJoints({}, s, o);
+  EXPECT_FLOAT_EQ(j.angles[HeadYaw], 0.0f);  // NaN holds the previous (measured) angle
+  for (std::size_t k = 1; k < NUM; ++k) {
+    const float expected = std::clamp(0.0f, limits[k].min, limits[k].max) + limits[k].maxVelocity * 0.01f;
+    EXPECT_NEAR(j.angles[k], std::min(expected, limits[k].max), 1e-5) << names[k];
+  }
+  for (int i = 0; i < 200; ++i) j = g.makeJoints({}, s, o);
+  for (std::size_t k = 1; k < NUM; ++k) EXPECT_FLOAT_EQ(j.angles[k], limits[k].max) << names[k];
+  EXPECT_GT(g.clippedRange(), 0u);
+  EXPECT_GT(g.clippedVelocity(), 0u);
+  EXPECT_GT(g.rejectedNaN(), 0u);
+}
+
+TEST(DistributedGenerator, EqualPriorityWaitsForTheRunningActionToStop) {
+  DistributedGenerator d;
+  auto walk = std::make_shared<Slowstop>(5);
+  d.set(Body::WALK, walk);
+  d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
+  SensorValues s;
+  Odometry o;
+  d.makeJoints(ask(Body::WALK), s, o);
+  EXPECT_EQ(d.current(), Body::WALK);
+  int ticks = 0;
+  while (d.current() == Body::WALK && ticks < 100) {
+    d.makeJoints(ask(Body::STAND), s, o);
+    ++ticks;
+  }
+  EXPECT_EQ(d.current(), Body::STAND);
+  EXPECT_GE(ticks, 5);  // it waited for the walk to finish stopping
+}
+
+TEST(DistributedGenerator, HigherPriorityInterruptsAtOnce) {
+  DistributedGenerator d;
+  d.set(Body::WALK, std::make_shared<Slowstop>(1000));
+  d.set(Body::GETUP_FRONT, std::make_shared<ActionGenerator>("g", parsePos(posLine(60, 500), "g")), true);
+  SensorValues s;
+  Odometry o;
+  d.makeJoints(ask(Body::WALK), s, o);
+  d.makeJoints(ask(Body::GETUP_FRONT), s, o);
+  EXPECT_EQ(d.current(), Body::GETUP_FRONT);
+  // ... and DEAD interrupts even a get-up.
+  d.makeJoints(ask(Body::DEAD), s, o);
+  EXPECT_EQ(d.current(), Body::DEAD);
+}
+
+TEST(DistributedGenerator, NoneKeepsTheRunningActionAndMissingOnesStand) {
+  DistributedGenerator d;
+  d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
+  SensorValues s;
+  Odometry o;
+  d.makeJoints(ask(Body::STAND), s, o);
+  d.makeJoints(ask(Body::NONE), s, o);
+  EXPECT_EQ(d.current(), Body::STAND);
+  d.makeJoints(ask(Body::KICK), s, o);  // no kick in this tree
+  EXPECT_EQ(d.current(), Body::STAND);
+}
+
+TEST(DistributedGenerator, HeadFollowsRequestUnlessTheBodyUsesIt) {
+  DistributedGenerator d;
+  d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
+  SensorValues s;
+  Odometry o;
+  ActionCommand::All a = ask(Body::STAND);
+  a.head.yaw = 0.5f;
+  JointValues j;
+  for (int i = 0; i < 100; ++i) j = d.makeJoints(a, s, o);
+  EXPECT_NEAR(j.angles[HeadYaw], 0.5f, 1e-5);
+}
+
+TEST(StandardGenerators, BuildFromTheShippedScripts) {
+  auto g = makeStandardGenerators(RUNSWIFT_POS_DIR);
+  SensorValues s;
+  Odometry o;
+  JointValues j;
+  for (int i = 0; i < 300; ++i) j = g->makeJoints(ask(Body::INITIAL), s, o);
+  EXPECT_GT(j.angles[LKneePitch], 0.5f);  // on its way to the 60 degree stand
+}
