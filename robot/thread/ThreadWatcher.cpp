@@ -100,17 +100,24 @@ struct ThreadWatcher::Watched {
   std::thread thread;
   mutable std::mutex statsMutex;
   ThreadStats stats;
-  std::vector<std::unique_ptr<Module>> leaked;  // modules abandoned after a crash
 };
+
+namespace {
+// Modules abandoned after a crash: never destroyed (their destructors could fault again),
+// but kept reachable so leak checkers report real leaks, not these.
+void bury(std::unique_ptr<Module> m) {
+  static std::mutex mutex;
+  static auto* graveyard = new std::vector<Module*>();
+  std::lock_guard<std::mutex> lock(mutex);
+  graveyard->push_back(m.release());
+}
+}  // namespace
 
 ThreadWatcher::ThreadWatcher() { installFaultHandlers(); }
 
 ThreadWatcher::~ThreadWatcher() {
   requestStop();
   join();
-  // Leaked modules are deliberately not destroyed: see the header.
-  for (auto& w : threads_)
-    for (auto& m : w->leaked) static_cast<void>(m.release());
 }
 
 void ThreadWatcher::installFaultHandlers() {
@@ -225,7 +232,7 @@ void ThreadWatcher::run(Watched& w) {
       llog(ERROR) << spec.name << ": " << signalName(t_faultSignal) << " at address "
                   << const_cast<void*>(t_faultAddress) << "; abandoning the module and rebuilding it";
       SAY("crash detected in " + spec.name);
-      w.leaked.push_back(std::move(module));  // see the header: leaked on purpose
+      bury(std::move(module));  // see the header: leaked on purpose
     }
     if (threw || crashed) {
       restartDelay = std::min<rstime::Microseconds>(std::max<rstime::Microseconds>(restartDelay * 2, 10'000), 1'000'000);

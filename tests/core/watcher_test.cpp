@@ -21,6 +21,19 @@ class Counter : public Module {
   std::atomic<long>& n_;
 };
 
+// Real faults, not raise(). UBSan would report them as undefined behaviour before the CPU
+// traps, which is not what this test is about, so these two are exempt from it.
+__attribute__((no_sanitize("undefined"))) void writeThroughNull() {
+  volatile int* volatile p = nullptr;
+  *p = 1;
+}
+__attribute__((no_sanitize("undefined"))) void divideByZero() {
+  // Both operands volatile: GCC turns 1/x into a compare, which never traps.
+  volatile int numerator = 7, zero = 0;
+  volatile int x = numerator / zero;
+  static_cast<void>(x);
+}
+
 // Fails on its third tick, in the way given.
 enum class Failure { Throw, Segfault, DivideByZero };
 class Faulty : public Module {
@@ -31,18 +44,12 @@ class Faulty : public Module {
     switch (f_) {
       case Failure::Throw:
         throw std::runtime_error("deliberate");
-      case Failure::Segfault: {
-        volatile int* volatile p = nullptr;
-        *p = 1;  // a real invalid write, not raise()
+      case Failure::Segfault:
+        writeThroughNull();
         break;
-      }
-      case Failure::DivideByZero: {
-        // Both operands volatile: GCC turns 1/x into a compare, which never traps.
-        volatile int numerator = 7, zero = 0;
-        volatile int x = numerator / zero;
-        static_cast<void>(x);
+      case Failure::DivideByZero:
+        divideByZero();
         break;
-      }
     }
   }
 
