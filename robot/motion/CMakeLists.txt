@@ -22,5 +22,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/touch/AgentTouch.cpp)
     effector/AgentEffector.cpp)
   target_include_directories(rs_motion_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(rs_motion_agent PUBLIC rs_types rs_utils agent_block
-                        PRIVATE runswift_warnings)
+                        PRIVATE Boost::program_options runswift_warnings)
 endif()
