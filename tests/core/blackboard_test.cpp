@@ -21,7 +21,8 @@ TEST(Blackboard, SnapshotsAreConsistentUnderConcurrentWrites) {
   std::atomic<std::uint64_t> torn{0}, reads{0};
   std::thread writer([&] {
     Wide w;
-    for (std::uint64_t i = 1; i <= 20000; ++i) {
+    // Write until the readers have overlapped with plenty of writes (bounded, for a slow box).
+    for (std::uint64_t i = 1; i <= 20000 || (reads < 3000 && i < 5'000'000); ++i) {
       w.v.fill(i);
       section.write(w);
     }
@@ -44,8 +45,8 @@ TEST(Blackboard, SnapshotsAreConsistentUnderConcurrentWrites) {
   writer.join();
   for (auto& t : readers) t.join();
   EXPECT_EQ(torn.load(), 0u);
-  EXPECT_GT(reads.load(), 0u);
-  EXPECT_EQ(section.read().v[0], 20000u);
+  EXPECT_GE(reads.load(), 3000u);
+  EXPECT_GE(section.read().v[0], 20000u);
 }
 
 TEST(Blackboard, ASecondWriterThreadIsRefused) {
