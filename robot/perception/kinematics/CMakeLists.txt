@@ -1,0 +1,16 @@
+# Kinematics and camera geometry (§4.3-4.7, §6.6.1, Appendix B): forward kinematics, leg IK,
+# centre of mass, the per-frame camera geometry vision uses (horizon, body exclusion,
+# pixel <-> ground). Motion links it for the IK and the CoM.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(rs_kinematics STATIC
+  ForwardKinematics.cpp
+  LegIK.cpp
+  CameraGeometry.cpp
+  BodyExclusion.cpp
+  Kinematics.cpp
+  KinematicsConfig.cpp)
+target_include_directories(rs_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rs_kinematics
+  PUBLIC rs_types Eigen3::Eigen
+  PRIVATE Boost::program_options runswift_warnings)

@@ -1,0 +1,105 @@
+#include "perception/kinematics/Kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "perception/kinematics/BodyExclusion.hpp"
+#include "perception/kinematics/ForwardKinematics.hpp"
+
+namespace kinematics {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+namespace {
+
+RigidTransform toPlain(const Isometry3d& t) {
+  RigidTransform r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.R[i][j] = static_cast<float>(t.linear()(i, j));
+  r.t = {static_cast<float>(t.translation().x()), static_cast<float>(t.translation().y()),
+         static_cast<float>(t.translation().z())};
+  return r;
+}
+
+void checkIntrinsics(const CameraIntrinsics& in, const char* which) {
+  const bool fovOk = std::isfinite(in.horizontalFovRad) && in.horizontalFovRad > 0 &&
+                     in.horizontalFovRad < 3.14159265f;
+  if (in.width < 1 || in.width > CameraIntrinsics::MAX_WIDTH || in.height < 1 ||
+      in.height > 65535 || !fovOk)
+    throw std::invalid_argument(std::string(which) + " camera intrinsics " +
+                                std::to_string(in.width) + "x" + std::to_string(in.height) +
+                                ", horizontal FOV " + std::to_string(in.horizontalFovRad) +
+                                " rad: need width 1.." + std::to_string(CameraIntrinsics::MAX_WIDTH) +
+                                ", height 1..65535, FOV in (0, pi)");
+}
+
+// Appendix A.2: the origin on the ground midway between the two soles, x midway between the
+// feet's directions, z up. Built in the support sole's frame, whose x-y plane is the ground
+// (§4.3); the other foot may be in the air, so it is projected onto the ground.
+Isometry3d robotInSupportSole(const Isometry3d& otherInSupport) {
+  const Vector3d o = otherInSupport.translation();
+  const double otherYaw = std::atan2(otherInSupport.linear()(1, 0), otherInSupport.linear()(0, 0));
+  Isometry3d r = Isometry3d::Identity();
+  r.translation() = Vector3d(0.5 * o.x(), 0.5 * o.y(), 0);
+  r.linear() = rotZ(0.5 * otherYaw);
+  return r;
+}
+
+}  // namespace
+
+SupportFoot supportFootFromFsrs(const SensorValues& s) {
+  using S = body::Sensors::SensorCode;
+  const float left = s.sensors[S::LFootFsrFrontLeft] + s.sensors[S::LFootFsrFrontRight] +
+                     s.sensors[S::LFootFsrRearLeft] + s.sensors[S::LFootFsrRearRight];
+  const float right = s.sensors[S::RFootFsrFrontLeft] + s.sensors[S::RFootFsrFrontRight] +
+                      s.sensors[S::RFootFsrRearLeft] + s.sensors[S::RFootFsrRearRight];
+  return right > left ? SupportFoot::Right : SupportFoot::Left;
+}
+
+Kinematics::Kinematics(const KinematicsConfig& config, const CameraIntrinsics& top,
+                       const CameraIntrinsics& bottom)
+    : config_(config), intrinsics_{top, bottom} {
+  checkIntrinsics(top, "top");
+  checkIntrinsics(bottom, "bottom");
+}
+
+void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
+                        RobotGeometry& out) const {
+  using J = body::Joints::JointCode;
+  // §4.7 bodyPitchOffset: the torso leans forward on its legs by that much more than the
+  // joint sensors say. Forward lean is a smaller (more negative) HipPitch with the feet fixed.
+  JointAngles j = joints;
+  const float lean = static_cast<float>(config_.bodyPitchOffsetRad());
+  j[J::LHipPitch] -= lean;
+  j[J::RHipPitch] -= lean;
+  const BodyPose body = forwardKinematics(j, config_.mountOffsets());
+
+  const Side s = support == SupportFoot::Left ? Side::Left : Side::Right;
+  const Side other = s == Side::Left ? Side::Right : Side::Left;
+  const Isometry3d torsoInSupport = body.soleOf(s).inverse();
+  const Isometry3d robotInSupport = robotInSupportSole(torsoInSupport * body.soleOf(other));
+  const Isometry3d torsoToRobot = robotInSupport.inverse() * torsoInSupport;
+
+  out.support = support;
+  out.torsoToRobot = toPlain(torsoToRobot);
+  for (Side side : BOTH_SIDES)
+    out.sole[static_cast<int>(side)] = toPlain(torsoToRobot * body.soleOf(side));
+  const Vector3d com = torsoToRobot * centreOfMass(body);
+  out.centreOfMass = {static_cast<float>(com.x()), static_cast<float>(com.y()),
+                      static_cast<float>(com.z())};
+  for (Camera c : {Camera::Top, Camera::Bottom}) {
+    CameraGeometry& g = out.camera[static_cast<int>(c)];
+    setCameraPose(g, c, intrinsics(c), toPlain(torsoToRobot * body.cameraOf(c)));
+    projectBody(body, body.cameraOf(c), g);  // §4.6
+  }
+}
+
+RobotGeometry Kinematics::update(const SensorValues& sensors) const {
+  RobotGeometry g;
+  update(sensors.jointAngles, supportFootFromFsrs(sensors), g);
+  return g;
+}
+
+}  // namespace kinematics

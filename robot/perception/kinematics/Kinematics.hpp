@@ -1,0 +1,57 @@
+// The Perception thread's kinematics stage (§4.3): once per camera frame, from the joint
+// angles and foot sensors, the chain support foot -> leg -> torso -> neck -> camera, combined
+// with the support-foot -> robot-relative transform (Appendix A.2) and cached for vision as
+// plain data: both cameras' CameraGeometry (pose, horizon, body exclusion), the soles, the
+// torso and the centre of mass, all robot-relative.
+//
+// §4.3 assumes the support foot is flat on the ground; if it is tilted "all of the calculations
+// fall apart" (nothing here estimates that tilt).
+#pragma once
+
+#include <array>
+
+#include "perception/kinematics/CameraGeometry.hpp"
+#include "perception/kinematics/CameraIntrinsics.hpp"
+#include "perception/kinematics/KinematicsConfig.hpp"
+#include "types/SensorValues.hpp"
+#include "types/body.hpp"
+
+namespace kinematics {
+
+enum class SupportFoot { Left, Right };
+
+// §4.3: the foot whose four FSRs sum higher carries the robot; on a tie (standing, or both
+// unloaded) the left, since either is then flat.
+SupportFoot supportFootFromFsrs(const SensorValues& s);
+
+struct RobotGeometry {
+  SupportFoot support = SupportFoot::Left;
+  RigidTransform torsoToRobot;              // the torso frame's pose, robot-relative
+  std::array<RigidTransform, 2> sole;       // [Side]: both soles, robot-relative
+  Point3 centreOfMass;                      // mm, robot-relative
+  std::array<CameraGeometry, 2> camera;     // [Camera]
+
+  const CameraGeometry& cameraOf(Camera c) const { return camera[static_cast<int>(c)]; }
+};
+
+class Kinematics {
+ public:
+  // Throws std::invalid_argument on intrinsics it cannot hold (width 1..MAX_WIDTH, height
+  // 1..65535, field of view in (0, 180) degrees).
+  explicit Kinematics(const KinematicsConfig& config = {}, const CameraIntrinsics& top = {},
+                      const CameraIntrinsics& bottom = {});
+
+  // Everything for one frame. Angles in body::Joints order (rad).
+  void update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
+              RobotGeometry& out) const;
+  RobotGeometry update(const SensorValues& sensors) const;
+
+  const KinematicsConfig& config() const { return config_; }
+  const CameraIntrinsics& intrinsics(Camera c) const { return intrinsics_[static_cast<int>(c)]; }
+
+ private:
+  KinematicsConfig config_;
+  std::array<CameraIntrinsics, 2> intrinsics_;
+};
+
+}  // namespace kinematics

@@ -1,0 +1,62 @@
+#include "perception/kinematics/KinematicsConfig.hpp"
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kinematics {
+
+namespace po = boost::program_options;
+
+namespace {
+constexpr double DEG = 3.14159265358979323846 / 180.0;
+constexpr float MAX_OFFSET_DEG = 45;
+
+struct Key {
+  const char* name;
+  float KinematicsConfig::*field;
+  const char* help;
+};
+constexpr Key KEYS[] = {
+    {"kinematics.cameraoffsetXtop", &KinematicsConfig::cameraOffsetXTop,
+     "top camera yaw offset (deg, + turns it left), §4.7"},
+    {"kinematics.cameraoffsetYtop", &KinematicsConfig::cameraOffsetYTop,
+     "top camera pitch offset (deg, + looks further down), §4.7"},
+    {"kinematics.cameraoffsetXbottom", &KinematicsConfig::cameraOffsetXBottom,
+     "bottom camera yaw offset (deg, + turns it left), §4.7"},
+    {"kinematics.cameraoffsetYbottom", &KinematicsConfig::cameraOffsetYBottom,
+     "bottom camera pitch offset (deg, + looks further down), §4.7"},
+    {"kinematics.bodyPitchOffset", &KinematicsConfig::bodyPitchOffset,
+     "torso pitch offset on the support leg (deg, + leans forward), §4.7"},
+};
+}  // namespace
+
+CameraMountOffsets KinematicsConfig::mountOffsets() const {
+  return {cameraOffsetXTop * DEG, cameraOffsetYTop * DEG, cameraOffsetXBottom * DEG,
+          cameraOffsetYBottom * DEG};
+}
+
+double KinematicsConfig::bodyPitchOffsetRad() const { return bodyPitchOffset * DEG; }
+
+void addKinematicsOptions(po::options_description& desc) {
+  const KinematicsConfig defaults;
+  auto add = desc.add_options();
+  for (const Key& k : KEYS)
+    add(k.name, po::value<float>()->default_value(defaults.*(k.field)), k.help);
+}
+
+KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
+  KinematicsConfig c;
+  for (const Key& k : KEYS) {
+    if (!vm.count(k.name)) continue;
+    const float v = vm[k.name].as<float>();
+    if (!std::isfinite(v) || std::abs(v) > MAX_OFFSET_DEG)
+      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) +
+                                  ": must be an angle in degrees within +-45");
+    c.*(k.field) = v;
+  }
+  return c;
+}
+
+}  // namespace kinematics

@@ -1,0 +1,47 @@
+// Per-robot kinematics calibration (§3.5, §4.7): the five kinematics.* keys of the 2010 code
+// (digest §3.3), all in degrees, default 0. They usually live in <robot>.cfg, e.g.
+//   [kinematics]
+//   cameraoffsetXbottom=0.0
+//   cameraoffsetYbottom=1.0
+//   cameraoffsetXtop=0.4
+//   cameraoffsetYtop=-2.9
+//   bodyPitchOffset=2.5
+// "X" is the camera's yaw offset (positive turns it left), "Y" its pitch offset (positive looks
+// further down), as in the 2010 code where X was added to the head yaw and Y to the camera's
+// tilt. bodyPitchOffset (§4.7, the "body offset" found looking over the shoulder) tilts the
+// torso on the support leg: positive leans it forward, so the cameras look further down too.
+#pragma once
+
+
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
+
+namespace kinematics {
+
+// §4.7: the per-robot camera mount errors, applied where the camera sits on the head (yaw
+// about the head's z axis, then pitch added to the camera's tilt; positive pitch looks further
+// down, positive yaw further left, as HeadPitch and HeadYaw). Radians; the config keys
+// below are in degrees.
+struct CameraMountOffsets {
+  double topYaw = 0, topPitch = 0, bottomYaw = 0, bottomPitch = 0;
+};
+
+struct KinematicsConfig {
+  float cameraOffsetXTop = 0;     // deg, kinematics.cameraoffsetXtop
+  float cameraOffsetYTop = 0;     // deg, kinematics.cameraoffsetYtop
+  float cameraOffsetXBottom = 0;  // deg, kinematics.cameraoffsetXbottom
+  float cameraOffsetYBottom = 0;  // deg, kinematics.cameraoffsetYbottom
+  float bodyPitchOffset = 0;      // deg, kinematics.bodyPitchOffset
+
+  CameraMountOffsets mountOffsets() const;  // in radians
+  double bodyPitchOffsetRad() const;
+};
+
+void addKinematicsOptions(boost::program_options::options_description& desc);
+// Throws std::invalid_argument naming the key if a value is not a finite angle within
+// +-45 degrees (a calibration offset larger than that is a typo, not a mount error).
+KinematicsConfig kinematicsConfig(const boost::program_options::variables_map& vm);
+
+}  // namespace kinematics

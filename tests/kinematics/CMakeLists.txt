@@ -1,0 +1,17 @@
+# Kinematics tests (ctest -L kinematics). The URDF and the B-Human frames come from
+# RUNSWIFT_SHARED_DIR, which runswift_add_test puts in the environment.
+runswift_add_test(NAME kinematics_model_test LABEL kinematics
+  SOURCES ModelTest.cpp Urdf.cpp
+  LIBS rs_kinematics Boost::boost)
+runswift_add_test(NAME kinematics_ik_test LABEL kinematics
+  SOURCES LegIKTest.cpp
+  LIBS rs_kinematics)
+runswift_add_test(NAME kinematics_camera_test LABEL kinematics
+  SOURCES CameraGeometryTest.cpp
+  LIBS rs_kinematics)
+runswift_add_test(NAME kinematics_body_test LABEL kinematics
+  SOURCES BodyExclusionTest.cpp
+  LIBS rs_kinematics)
+runswift_add_test(NAME kinematics_config_test LABEL kinematics
+  SOURCES KinematicsConfigTest.cpp
+  LIBS rs_kinematics Boost::program_options)

@@ -1,0 +1,59 @@
+// The five kinematics.* options (§3.5, digest §3.3): defaults 0, read from an INI stream
+// (the report's example), bad values named.
+#include <gtest/gtest.h>
+
+#include <boost/program_options.hpp>
+#include <sstream>
+
+#include "perception/kinematics/KinematicsConfig.hpp"
+
+namespace po = boost::program_options;
+using namespace kinematics;
+
+namespace {
+po::variables_map parse(const std::string& ini) {
+  po::options_description desc;
+  addKinematicsOptions(desc);
+  po::variables_map vm;
+  std::istringstream in(ini);
+  po::store(po::parse_config_file(in, desc), vm);
+  po::notify(vm);
+  return vm;
+}
+}  // namespace
+
+TEST(KinematicsConfig, DefaultsAreZero) {
+  const KinematicsConfig c = kinematicsConfig(parse(""));
+  EXPECT_EQ(c.cameraOffsetXTop, 0);
+  EXPECT_EQ(c.cameraOffsetYTop, 0);
+  EXPECT_EQ(c.cameraOffsetXBottom, 0);
+  EXPECT_EQ(c.cameraOffsetYBottom, 0);
+  EXPECT_EQ(c.bodyPitchOffset, 0);
+}
+
+TEST(KinematicsConfig, ReadsTheReportsExample) {
+  const KinematicsConfig c = kinematicsConfig(parse(
+      "[kinematics]\ncameraoffsetXbottom=0.0\ncameraoffsetYbottom=1.0\ncameraoffsetXtop=0.4\n"
+      "cameraoffsetYtop=-2.9\nbodyPitchOffset=2.5\n"));
+  EXPECT_FLOAT_EQ(c.cameraOffsetXBottom, 0.0f);
+  EXPECT_FLOAT_EQ(c.cameraOffsetYBottom, 1.0f);
+  EXPECT_FLOAT_EQ(c.cameraOffsetXTop, 0.4f);
+  EXPECT_FLOAT_EQ(c.cameraOffsetYTop, -2.9f);
+  EXPECT_FLOAT_EQ(c.bodyPitchOffset, 2.5f);
+  const CameraMountOffsets o = c.mountOffsets();
+  EXPECT_NEAR(o.topPitch, -2.9 * 3.14159265358979 / 180, 1e-7);
+  EXPECT_NEAR(o.topYaw, 0.4 * 3.14159265358979 / 180, 1e-7);
+  EXPECT_NEAR(o.bottomPitch, 1.0 * 3.14159265358979 / 180, 1e-7);
+  EXPECT_NEAR(c.bodyPitchOffsetRad(), 2.5 * 3.14159265358979 / 180, 1e-7);
+}
+
+TEST(KinematicsConfig, BadValuesNameTheKey) {
+  EXPECT_THROW(parse("[kinematics]\ncameraoffsetXtop=abc\n"), po::error);
+  try {
+    kinematicsConfig(parse("[kinematics]\nbodyPitchOffset=90\n"));
+    FAIL() << "90 degrees accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematics.bodyPitchOffset"), std::string::npos);
+  }
+  EXPECT_THROW(kinematicsConfig(parse("[kinematics]\ncameraoffsetYbottom=nan\n")), std::invalid_argument);
+}
