@@ -10,6 +10,7 @@ set(RUNSWIFT_SUBSYSTEMS
   utils blackboard thread
   perception/kinematics perception/vision perception/localisation perception/behaviour
   perception
+  motion/sensors motion/walk
   motion gamecontroller transmitter receiver offnao)
 foreach(dir IN LISTS RUNSWIFT_SUBSYSTEMS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
