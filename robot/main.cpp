@@ -11,9 +11,12 @@
 #include "CoreOptions.hpp"
 #include "blackboard/Blackboard.hpp"
 #include "motion/MotionAdapter.hpp"
+#include "motion/effector/AgentEffector.hpp"
 #include "motion/effector/NullEffector.hpp"
 #include "motion/generator/DistributedGenerator.hpp"
 #include "motion/generator/PosFile.hpp"
+#include "motion/touch/AgentTouch.hpp"
+#include "motion/touch/FilteredTouch.hpp"
 #include "motion/touch/NullTouch.hpp"
 #include "perception/PerceptionAdapter.hpp"
 #include "thread/ThreadWatcher.hpp"
@@ -23,17 +26,31 @@
 
 namespace {
 
-std::unique_ptr<Touch> makeTouch(const CoreConfig& c) {
-  if (c.touch == "Null") return std::make_unique<NullTouch>();
-  throw options::Error("motion.touch=" + c.touch +
-                       ": this build has no libagent seam yet; use motion.touch=Null");
-}
+// The Motion seams. The libagent connection is made once per process and shared by Touch and
+// Effector; a Motion module rebuilt after a crash reuses it (it holds the runswift lock).
+class Seams {
+ public:
+  Seams(const CoreConfig& c, const options::Loaded& l) : config_(c) {
+    if (c.touch == "Agent" || c.effector == "Agent")
+      agent_ = std::make_shared<agentblock::AgentClient>(agentConnectionConfig(l.values));
+  }
+  std::unique_ptr<Touch> touch() const {
+    std::unique_ptr<Touch> t;
+    if (config_.touch == "Null")
+      t = std::make_unique<NullTouch>();
+    else
+      t = std::make_unique<AgentTouch>(agent_);
+    return std::make_unique<FilteredTouch>(std::move(t));  // §6.16 sonar filter
+  }
+  std::unique_ptr<Effector> effector() const {
+    if (config_.effector == "Null") return std::make_unique<NullEffector>();
+    return std::make_unique<AgentEffector>(agent_);
+  }
 
-std::unique_ptr<Effector> makeEffector(const CoreConfig& c) {
-  if (c.effector == "Null") return std::make_unique<NullEffector>();
-  throw options::Error("motion.effector=" + c.effector +
-                       ": this build has no libagent seam yet; use motion.effector=Null");
-}
+ private:
+  const CoreConfig& config_;
+  std::shared_ptr<agentblock::AgentClient> agent_;
+};
 
 void printSummary(const std::vector<ThreadStats>& stats, double seconds) {
   std::printf("runswift ran for %.2f s\n", seconds);
@@ -63,6 +80,7 @@ int main(int argc, char** argv) {
   options::po::options_description desc("runswift options (files: runswift.cfg < <robot>.cfg < command line)");
   options::addGeneralOptions(desc);
   addCoreOptions(desc);
+  addAgentConnectionOptions(desc);
 
   CoreConfig config;
   options::Loaded loaded;
@@ -91,23 +109,24 @@ int main(int argc, char** argv) {
   for (const std::string& f : loaded.filesRead) llog(INFO) << "config file: " << f;
 
   Blackboard blackboard;
+  std::unique_ptr<Seams> seams;  // outlives the watcher's threads
   const rstime::Microseconds started = rstime::nowUs();
   int exitCode = 0;
   {
     ThreadWatcher watcher;
     try {
       if (config.motion) {
-        // Build the seams once up front so a bad seam option fails at start, not in a thread.
-        makeTouch(config);
-        makeEffector(config);
+        // Connect and load once up front, so a missing libagent or a bad script fails at
+        // start with a clear message, not inside a thread.
+        seams = std::make_unique<Seams>(config, loaded);
         makeStandardGenerators(config.posPath);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
         watcher.start({"motion",
                        [&] {
-                         return std::make_unique<MotionAdapter>(blackboard, makeTouch(config),
+                         return std::make_unique<MotionAdapter>(blackboard, seams->touch(),
                                                                 makeStandardGenerators(config.posPath),
-                                                                makeEffector(config));
+                                                                seams->effector());
                        },
                        0, 20'000, config.motionPriority,
                        config.logMotion ? rslog::Level::DEBUG3 : rslog::Level::ERROR});

@@ -15,12 +15,10 @@ target_link_libraries(rs_motion PUBLIC rs_types rs_utils rs_blackboard rs_thread
                       PRIVATE runswift_warnings)
 
 # --- The libagent seams: AgentTouch, AgentEffector, FilteredTouch (libagent issue) ---
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/touch/AgentTouch.cpp)
-  add_library(rs_motion_agent STATIC
-    touch/AgentTouch.cpp
-    touch/FilteredTouch.cpp
-    effector/AgentEffector.cpp)
-  target_include_directories(rs_motion_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-  target_link_libraries(rs_motion_agent PUBLIC rs_types rs_utils agent_block
+add_library(rs_motion_agent STATIC
+  touch/AgentTouch.cpp
+  touch/FilteredTouch.cpp
+  effector/AgentEffector.cpp)
+target_include_directories(rs_motion_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rs_motion_agent PUBLIC rs_types rs_utils agent_block
                         PRIVATE Boost::program_options runswift_warnings)
-endif()
