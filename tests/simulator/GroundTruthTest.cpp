@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "GroundTruth.hpp"
+
+namespace {
+std::string tempPath(const char* tag) { return "/tmp/sim_truth_" + std::string(tag) + std::to_string(getpid()) + ".csv"; }
+}  // namespace
+
+TEST(GroundTruth, WritesAndReadsBack) {
+  const std::string path = tempPath("rt");
+  {
+    sim::GroundTruthWriter w(path);
+    for (int t = 1; t <= 3; ++t) {
+      sim::GroundTruthFrame f;
+      f.timeUs = t * 10000;
+      f.objects.push_back({"robot0", 100.0 * t, -50, 300, 0.5, 1, 2, t == 3});
+      f.objects.push_back({"ball", 1, 2, 28, 0, 500, -250, false});
+      w.write(f);
+    }
+  }
+  const auto frames = sim::readGroundTruth(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[2].timeUs, 30000);
+  const sim::ObjectTruth* r = frames[2].find("robot0");
+  ASSERT_NE(r, nullptr);
+  EXPECT_NEAR(r->x, 300, 0.01);
+  EXPECT_NEAR(r->heading, 0.5, 1e-5);
+  EXPECT_TRUE(r->fallen);
+  EXPECT_FALSE(frames[0].find("robot0")->fallen);
+  EXPECT_NEAR(frames[1].find("ball")->vy, -250, 0.1);
+}
+
+TEST(GroundTruth, MalformedFilesNameTheLine) {
+  const std::string path = tempPath("bad");
+  std::ofstream(path) << "# comment\n" << sim::GROUND_TRUTH_HEADER << "\n10000,ball,1,2,3,0,0,0,0\n10000,ball,1,x,3,0,0,0,0\n";
+  try {
+    sim::readGroundTruth(path);
+    FAIL() << "accepted a malformed row";
+  } catch (const sim::GroundTruthError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4:"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "time,object\n";
+  EXPECT_THROW(sim::readGroundTruth(path), sim::GroundTruthError);
+  std::remove(path.c_str());
+  EXPECT_THROW(sim::readGroundTruth("/nonexistent/truth.csv"), sim::GroundTruthError);
+}

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <fstream>
+
+#include "SimConfig.hpp"
+#include "WorldSetup.hpp"
+
+namespace {
+
+std::string writeTemp(const std::string& text) {
+  static int counter = 0;
+  const std::string path =
+      "/tmp/sim_config_test_" + std::to_string(getpid()) + "_" + std::to_string(++counter) + ".cfg";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::string& text) {
+  const std::string path = writeTemp(text);
+  try {
+    sim::loadSimulatorConfig(path);
+  } catch (const sim::ConfigError& e) {
+    std::remove(path.c_str());
+    return e.what();
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+}  // namespace
+
+TEST(SimConfig, DefaultsAreThe2010Field) {
+  const sim::FieldGeometry f;
+  EXPECT_EQ(f.length, 6050);
+  EXPECT_EQ(f.width, 4050);
+  EXPECT_EQ(f.lineWidth, 50);
+  EXPECT_EQ(f.centreCircleDiameter, 1250);
+  EXPECT_EQ(f.goalBoxLength, 650);
+  EXPECT_EQ(f.goalBoxWidth, 2250);
+  EXPECT_EQ(f.penaltyCrossX, 1200);
+  EXPECT_EQ(f.goalWidth, 1400);
+  EXPECT_EQ(f.goalPostDiameter, 100);
+  EXPECT_EQ(f.goalPostHeight, 800);
+  EXPECT_FLOAT_EQ(f.goalPostX(), 2975);  // GOAL_POST_ABS_X_DIST = FIELD_LENGTH/2 - 50
+  EXPECT_EQ(sim::BallConfig{}.radius, 28);
+  EXPECT_EQ(sim::CameraConfig{}.width, 640);
+  EXPECT_FLOAT_EQ(sim::CameraConfig{}.hfovDeg, 46.4f);
+}
+
+TEST(SimConfig, TheShippedFileDescribesThe2010Field) {
+  const sim::SimConfig c = sim::loadSimulatorConfig(sim::defaultConfigPath());
+  const sim::FieldGeometry d;
+  EXPECT_EQ(c.field.length, d.length);
+  EXPECT_EQ(c.field.width, d.width);
+  EXPECT_EQ(c.field.goalWidth, d.goalWidth);
+  EXPECT_EQ(c.field.centreCircleDiameter, d.centreCircleDiameter);
+  EXPECT_EQ(c.ball.radius, 28);
+  EXPECT_EQ(c.ball.mass, 55);
+  EXPECT_EQ(c.physics.substeps, 5);
+  EXPECT_NE(c.robot.urdf.find("nao_v32.urdf"), std::string::npos);
+}
+
+TEST(SimConfig, FileValuesOverrideDefaultsAndKeepTheRest) {
+  const std::string path = writeTemp("[field]\nlength = 9050\n[ball]\nradius=32.5\n[colours]\nball = 1 0 0 1\n");
+  const sim::SimConfig c = sim::loadSimulatorConfig(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(c.field.length, 9050);
+  EXPECT_EQ(c.field.width, 4050);
+  EXPECT_FLOAT_EQ(c.ball.radius, 32.5f);
+  EXPECT_EQ(c.colours.ball[1], 0);
+}
+
+TEST(SimConfig, ErrorsNameFileLineAndKey) {
+  std::string e = errorOf("[field]\nlength = 6050\nlenght = 6000\n");
+  EXPECT_NE(e.find(":3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("field.lenght"), std::string::npos) << e;
+
+  e = errorOf("[ball]\nradius = big\n");
+  EXPECT_NE(e.find(":2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("ball.radius"), std::string::npos) << e;
+
+  e = errorOf("[colours]\nball = 1 0.5\n");
+  EXPECT_NE(e.find("colours.ball"), std::string::npos) << e;
+
+  e = errorOf("[field]\ngoal_box_width = 5000\n");
+  EXPECT_NE(e.find("field.goal_box_width"), std::string::npos) << e;
+
+  e = errorOf("[camera]\nwidth = 641\n");
+  EXPECT_NE(e.find("camera.width"), std::string::npos) << e;
+
+  e = errorOf("no equals sign here\n");
+  EXPECT_NE(e.find(":1:"), std::string::npos) << e;
+
+  EXPECT_THROW(sim::loadSimulatorConfig("/nonexistent/sim.cfg"), sim::ConfigError);
+}
+
+TEST(SimConfig, CommandLineOverridesOnlyWhatItSets) {
+  namespace po = boost::program_options;
+  po::options_description desc;
+  sim::addSimulatorOptions(desc);
+  const char* argv[] = {"prog", "--field.width", "5000", "--colours.carpet", "0 1 0 1"};
+  po::variables_map vm;
+  po::store(po::parse_command_line(5, argv, desc), vm);
+  po::notify(vm);
+  sim::SimConfig base;
+  base.field.length = 7000;
+  const sim::SimConfig c = sim::simulatorConfig(vm, base);
+  EXPECT_EQ(c.field.width, 5000);
+  EXPECT_EQ(c.field.length, 7000);
+  EXPECT_EQ(c.colours.carpet[1], 1);
+  EXPECT_EQ(sim::simulatorConfig(vm).field.length, 6050);
+}

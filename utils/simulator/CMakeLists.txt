@@ -1,0 +1,26 @@
+# The simulator (issue 4): a MuJoCo world of 1-6 Naos on a 2010 SPL field, their sensors at
+# 100 Hz and their cameras rendered offscreen (OSMesa), as a library for the later DCM glue
+# plus the standalone demo and benchmark programs.
+find_package(mujoco REQUIRED)       # Debian's libmujoco-dev; its target is mujoco::mujoco
+find_library(OSMESA_LIB OSMesa REQUIRED)   # libosmesa6-dev: offscreen GL without a display
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_package(PNG REQUIRED)         # libpng-dev: frame dumps for people to look at
+
+add_library(sim_world STATIC
+  SimConfig.cpp Urdf.cpp FieldXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
+  GroundTruth.cpp YuvFrame.cpp CameraRenderer.cpp SimWorld.cpp WorldSetup.cpp Png.cpp)
+target_include_directories(sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sim_world SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+target_compile_definitions(sim_world PRIVATE
+  RUNSWIFT_SHARED_DIR_DEFAULT="${RUNSWIFT_SHARED_DIR}"
+  RUNSWIFT_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sim_world PUBLIC rs_types rs_utils mujoco::mujoco Boost::program_options
+                      PRIVATE ${OSMESA_LIB} PNG::PNG runswift_warnings)
+
+# The standalone demo: robots holding STAND, optional cameras, PNG and ground-truth dumps.
+add_executable(simworld simworld.cpp)
+target_link_libraries(simworld PRIVATE sim_world Boost::program_options runswift_warnings)
+
+# The benchmark: simulated seconds per wall second, with and without cameras.
+add_executable(simworld_bench simworld_bench.cpp)
+target_link_libraries(simworld_bench PRIVATE sim_world Boost::program_options runswift_warnings)

@@ -1,0 +1,59 @@
+// The Nao's joint motors as the DCM drives them (§6.3, §6.12): a position servo whose
+// stiffness scales both its gains and its torque limit, a target that slews no faster than
+// the motor's maximum velocity, a current drawn in proportion to torque, and a first-order
+// thermal model heated by that current, so hard work warms the joints (§6.12 reads the
+// temperatures; libagent warns when they run hot).
+#pragma once
+
+#include "SimConfig.hpp"
+
+namespace sim {
+
+struct ServoGains {
+  double kp = 0;      // N m/rad
+  double kd = 0;      // N m s/rad
+  double maxTorque = 0;  // N m
+};
+
+// Stiffness 0..1 scales gains and torque limit together, as the DCM's Hardness scales the
+// motor's current limit: at 0 the joint is limp. Values outside 0..1 are clamped.
+ServoGains scaledGains(double kp, double kd, double effort, double stiffness);
+
+// Moves `setpoint` towards `target` by at most maxVelocity * dt: the motor cannot follow a
+// target faster than its no-load speed (URDF velocity limit).
+double slew(double setpoint, double target, double maxVelocity, double dt);
+
+// Current (A) a motor with this stall torque draws to produce `torque`.
+double motorCurrent(double torque, double effort, const MotorConfig& m);
+
+// One joint's winding temperature: C dT/dt = R_w I^2 - (T - T_ambient) / R_th.
+class ThermalModel {
+ public:
+  explicit ThermalModel(const MotorConfig& m) : m_(m), temperature_(m.ambientTemperature) {}
+  void step(double current, double dt);  // A, s
+  double temperature() const { return temperature_; }  // deg C
+  void setTemperature(double t) { temperature_ = t; }
+  // Where the temperature settles at a constant current.
+  double steadyState(double current) const;
+
+ private:
+  MotorConfig m_;
+  double temperature_;
+};
+
+// The battery: charge falls with the current drawn (A h), the pack current reads negative
+// while discharging, as the DCM reports it.
+class BatteryModel {
+ public:
+  explicit BatteryModel(const PowerConfig& p) : p_(p), charge_(p.initialCharge) {}
+  void step(double motorCurrents, double dt);  // sum of joint currents (A), s
+  double charge() const { return charge_; }    // 0..1
+  double current() const { return current_; }  // A, negative discharging
+
+ private:
+  PowerConfig p_;
+  double charge_;
+  double current_ = 0;
+};
+
+}  // namespace sim

@@ -1,0 +1,519 @@
+#include "SimWorld.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <stdexcept>
+
+#include "CameraRenderer.hpp"
+#include "FootSensors.hpp"
+#include "MotorModel.hpp"
+#include "Urdf.hpp"
+#include "WorldXml.hpp"
+#include "types/Coords.hpp"
+
+namespace sim {
+
+namespace J = body::Joints;
+namespace S = body::Sensors;
+
+namespace {
+
+constexpr int BUTTONS = 5;
+constexpr S::SensorCode BUTTON_SENSOR[BUTTONS] = {S::ChestBoardButton, S::LFootBumperLeft, S::LFootBumperRight,
+                                                  S::RFootBumperLeft, S::RFootBumperRight};
+constexpr double FALLEN_TILT = 50 * M_PI / 180;  // rad from vertical
+constexpr double FALLEN_HEIGHT = 0.15;           // m of torso height
+
+}  // namespace
+
+JointValues standPose(float stiffness) {
+  using units::deg2rad;
+  JointValues v;
+  v.angles[J::LHipPitch] = v.angles[J::RHipPitch] = deg2rad(-30);
+  v.angles[J::LKneePitch] = v.angles[J::RKneePitch] = deg2rad(60);
+  v.angles[J::LAnklePitch] = v.angles[J::RAnklePitch] = deg2rad(-30);
+  v.angles[J::LShoulderPitch] = v.angles[J::RShoulderPitch] = deg2rad(90);
+  v.angles[J::LShoulderRoll] = deg2rad(8);
+  v.angles[J::RShoulderRoll] = deg2rad(-8);
+  v.angles[J::LElbowYaw] = deg2rad(-90);
+  v.angles[J::RElbowYaw] = deg2rad(90);
+  v.angles[J::LElbowRoll] = deg2rad(-30);
+  v.angles[J::RElbowRoll] = deg2rad(30);
+  v.stiffnesses.fill(stiffness);
+  return v;
+}
+
+struct SimWorld::Robot {
+  int index = 0;
+  Team team = Team::Red;
+  int torso = -1, leftFoot = -1, rightFoot = -1;  // body ids
+  int rootQpos = -1, rootDof = -1;
+  std::array<int, J::NUM> qpos{}, dof{}, actuator{};
+  int coupledQpos = -1, coupledDof = -1;
+  std::array<double, J::NUM> kp{}, kd{}, effort{}, maxVelocity{}, lower{}, upper{};
+  std::array<double, J::NUM> target{}, setpoint{}, stiffness{}, torqueSum{}, current{};
+  std::vector<ThermalModel> thermal;
+  BatteryModel battery;
+  int accAdr = -1, gyroAdr = -1, imuSite = -1;
+  int sonarSite[2] = {-1, -1}, soleSite[2] = {-1, -1};
+  int camera[2] = {-1, -1};  // Top, Bottom
+  int footGeom[2] = {-1, -1};
+  FsrLayout fsr[2];
+  SensorValues sensors{};
+  std::array<double, S::NUM> fsrAccum{};
+  bool buttons[BUTTONS] = {};
+  double releaseAt[BUTTONS] = {-1, -1, -1, -1, -1};  // s of sim time, -1: held until released
+  bool sonarFailed = false;
+  std::array<float, body::Sonar::NUM> sonar{};
+  Vec3 pushForce{0, 0, 0};
+  double pushUntil = -1;  // s
+  double mass = 0;
+
+  explicit Robot(const SimConfig& c) : battery(c.power) {}
+};
+
+int SimWorld::siteId(const std::string& name) const {
+  const int id = mj_name2id(m_, mjOBJ_SITE, name.c_str());
+  if (id < 0) throw std::runtime_error("simulator model: no site '" + name + "'");
+  return id;
+}
+
+int SimWorld::bodyId(const std::string& name) const {
+  const int id = mj_name2id(m_, mjOBJ_BODY, name.c_str());
+  if (id < 0) throw std::runtime_error("simulator model: no body '" + name + "'");
+  return id;
+}
+
+SimWorld::SimWorld(const SimConfig& config, const std::vector<RobotSetup>& setups)
+    : config_(config), rng_(config.sensors.seed) {
+  validate(config_, "simulator config");
+  if (config_.robot.urdf.empty()) config_.robot.urdf = defaultModelPath();
+  const UrdfRobot nao = loadUrdf(config_.robot.urdf);
+  std::vector<Team> teams;
+  for (const RobotSetup& s : setups) teams.push_back(s.team);
+  xml_ = worldXml(config_, nao, teams);
+
+  // Load the generated MJCF from memory through MuJoCo's virtual file system.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "runswift_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml_.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot allocate the model in its virtual file system");
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml_.data(), xml_.size());
+  char error[1024] = {};
+  m_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!m_) throw std::runtime_error(std::string("MuJoCo rejected the generated world model: ") + error);
+  d_ = mj_makeData(m_);
+
+  ballBody_ = bodyId("ball");
+  ballQpos_ = m_->jnt_qposadr[m_->body_jntadr[ballBody_]];
+  ballDof_ = m_->jnt_dofadr[m_->body_jntadr[ballBody_]];
+
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    auto r = std::make_unique<Robot>(config_);
+    r->index = static_cast<int>(i);
+    r->team = setups[i].team;
+    const std::string p = robotPrefix(r->index);
+    r->torso = bodyId(p + robotnames::TORSO);
+    r->leftFoot = bodyId(p + robotnames::LEFT_FOOT_BODY);
+    r->rightFoot = bodyId(p + robotnames::RIGHT_FOOT_BODY);
+    r->rootQpos = m_->jnt_qposadr[m_->body_jntadr[r->torso]];
+    r->rootDof = m_->jnt_dofadr[m_->body_jntadr[r->torso]];
+    for (std::size_t j = 0; j < J::NUM; ++j) {
+      const std::string jn = p + std::string(J::names[j]);
+      const int jid = mj_name2id(m_, mjOBJ_JOINT, jn.c_str());
+      const int aid = mj_name2id(m_, mjOBJ_ACTUATOR, jn.c_str());
+      if (jid < 0 || aid < 0) throw std::runtime_error("simulator model: no joint or actuator '" + jn + "'");
+      const UrdfJoint& u = *nao.joint(std::string(J::names[j]));
+      r->qpos[j] = m_->jnt_qposadr[jid];
+      r->dof[j] = m_->jnt_dofadr[jid];
+      r->actuator[j] = aid;
+      r->kp[j] = servoKp(config_.motor, u.effort);
+      r->kd[j] = r->kp[j] * config_.motor.dampingRatio;
+      r->effort[j] = u.effort;
+      r->maxVelocity[j] = u.velocity;
+      r->lower[j] = u.lower;
+      r->upper[j] = u.upper;
+      r->thermal.emplace_back(config_.motor);
+    }
+    const int coupled = mj_name2id(m_, mjOBJ_JOINT, (p + robotnames::COUPLED_HIP).c_str());
+    if (coupled < 0) throw std::runtime_error("simulator model: no joint " + p + robotnames::COUPLED_HIP);
+    r->coupledQpos = m_->jnt_qposadr[coupled];
+    r->coupledDof = m_->jnt_dofadr[coupled];
+    const int acc = mj_name2id(m_, mjOBJ_SENSOR, (p + robotnames::ACCELEROMETER).c_str());
+    const int gyro = mj_name2id(m_, mjOBJ_SENSOR, (p + robotnames::GYROMETER).c_str());
+    if (acc < 0 || gyro < 0) throw std::runtime_error("simulator model: no IMU sensors for " + p);
+    r->accAdr = m_->sensor_adr[acc];
+    r->gyroAdr = m_->sensor_adr[gyro];
+    r->imuSite = siteId(p + robotnames::ACCELEROMETER_SITE);
+    r->sonarSite[0] = siteId(p + robotnames::LEFT_SONAR_SITE);
+    r->sonarSite[1] = siteId(p + robotnames::RIGHT_SONAR_SITE);
+    r->soleSite[0] = siteId(p + robotnames::LEFT_SOLE_SITE);
+    r->soleSite[1] = siteId(p + robotnames::RIGHT_SOLE_SITE);
+    r->camera[0] = mj_name2id(m_, mjOBJ_CAMERA, (p + robotnames::CAMERA_TOP).c_str());
+    r->camera[1] = mj_name2id(m_, mjOBJ_CAMERA, (p + robotnames::CAMERA_BOTTOM).c_str());
+    r->footGeom[0] = mj_name2id(m_, mjOBJ_GEOM, (p + robotnames::LEFT_FOOT_GEOM).c_str());
+    r->footGeom[1] = mj_name2id(m_, mjOBJ_GEOM, (p + robotnames::RIGHT_FOOT_GEOM).c_str());
+    if (r->camera[0] < 0 || r->camera[1] < 0 || r->footGeom[0] < 0 || r->footGeom[1] < 0)
+      throw std::runtime_error("simulator model: no cameras or feet for " + p);
+    // The FSR pads in the foot frame (their sites live on the ankle body).
+    for (int side = 0; side < 2; ++side) {
+      const char* const* names = side == 0 ? robotnames::LEFT_FSR_SITES : robotnames::RIGHT_FSR_SITES;
+      double pos[4][2];
+      for (int k = 0; k < 4; ++k) {
+        const int s = siteId(p + names[k]);
+        pos[k][0] = m_->site_pos[3 * s];
+        pos[k][1] = m_->site_pos[3 * s + 1];
+      }
+      r->fsr[side] = {(pos[0][0] + pos[1][0]) / 2, (pos[2][0] + pos[3][0]) / 2, (pos[0][1] + pos[2][1]) / 2,
+                      (pos[1][1] + pos[3][1]) / 2};
+    }
+    for (int b = 0; b < m_->nbody; ++b)
+      if (m_->body_rootid[b] == r->torso) r->mass += m_->body_mass[b];
+    robots_.push_back(std::move(r));
+    // Limp until commanded, as a Nao whose DCM has not set any stiffness yet.
+    for (std::size_t j = 0; j < J::NUM; ++j) applyStiffness(static_cast<int>(i), static_cast<int>(j));
+  }
+  geomRobot_.assign(m_->ngeom, -1);
+  for (int g = 0; g < m_->ngeom; ++g) {
+    const int root = m_->body_rootid[m_->geom_bodyid[g]];
+    for (const auto& r : robots_)
+      if (root == r->torso) geomRobot_[g] = r->index;
+  }
+
+  mj_forward(m_, d_);
+  placeBall(0, 0);
+  for (std::size_t i = 0; i < setups.size(); ++i)
+    placeRobot(static_cast<int>(i), setups[i].x, setups[i].y, setups[i].theta, setups[i].pose);
+}
+
+SimWorld::~SimWorld() {
+  renderer_.reset();  // before the model it was built from
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+const SensorValues& SimWorld::sensors(int robot) const { return robots_.at(robot)->sensors; }
+
+void SimWorld::applyStiffness(int robot, int j) {
+  Robot& r = *robots_[robot];
+  const ServoGains g = scaledGains(r.kp[j], r.kd[j], r.effort[j], r.stiffness[j]);
+  const int a = r.actuator[j];
+  m_->actuator_gainprm[a * mjNGAIN] = g.kp;
+  m_->actuator_biasprm[a * mjNBIAS + 1] = -g.kp;
+  m_->actuator_biasprm[a * mjNBIAS + 2] = -g.kd;
+  m_->actuator_forcerange[2 * a] = -g.maxTorque;
+  m_->actuator_forcerange[2 * a + 1] = g.maxTorque;
+}
+
+void SimWorld::command(int robot, const JointValues& joints) {
+  Robot& r = *robots_.at(robot);
+  for (std::size_t j = 0; j < J::NUM; ++j) {
+    const double a = joints.angles[j];
+    if (std::isfinite(a)) r.target[j] = std::clamp(a, r.lower[j], r.upper[j]);
+    const float s = joints.stiffnesses[j];
+    if (s >= 0 && std::isfinite(s) && s != r.stiffness[j]) {
+      r.stiffness[j] = std::min(1.0f, s);
+      applyStiffness(robot, static_cast<int>(j));
+    }
+  }
+}
+
+void SimWorld::step10ms() {
+  const int n = config_.physics.substeps;
+  const double dt = m_->opt.timestep;
+  for (auto& r : robots_) r->torqueSum.fill(0);
+  for (int k = 0; k < n; ++k) {
+    for (auto& rp : robots_) {
+      Robot& r = *rp;
+      for (std::size_t j = 0; j < J::NUM; ++j) {
+        r.setpoint[j] = slew(r.setpoint[j], r.target[j], r.maxVelocity[j], dt);
+        d_->ctrl[r.actuator[j]] = r.setpoint[j];
+      }
+      mjtNum* f = d_->xfrc_applied + 6 * r.torso;
+      const bool pushing = d_->time < r.pushUntil;
+      for (int i = 0; i < 3; ++i) f[i] = pushing ? r.pushForce[i] : 0;
+    }
+    mj_step(m_, d_);
+    for (auto& r : robots_)
+      for (std::size_t j = 0; j < J::NUM; ++j) r->torqueSum[j] += std::fabs(d_->actuator_force[r->actuator[j]]);
+  }
+  ++cycle_;
+  const double cycleS = 0.01;
+  for (auto& rp : robots_) {
+    Robot& r = *rp;
+    for (int b = 0; b < BUTTONS; ++b)
+      if (r.releaseAt[b] >= 0 && d_->time >= r.releaseAt[b]) r.buttons[b] = false, r.releaseAt[b] = -1;
+    double total = 0;
+    for (std::size_t j = 0; j < J::NUM; ++j) {
+      r.current[j] = motorCurrent(r.torqueSum[j] / n, r.effort[j], config_.motor);
+      r.thermal[j].step(r.current[j], cycleS);
+      total += r.current[j];
+    }
+    r.battery.step(total, cycleS);
+  }
+  for (int i = 0; i < robotCount(); ++i) {
+    if (cycle_ % 10 == 0) sampleSonar(i);  // §6.15: every 100 ms
+    sampleSensors(i);
+  }
+  if (truthWriter_) truthWriter_->write(groundTruth());
+}
+
+void SimWorld::sampleSensors(int robot) {
+  Robot& r = *robots_[robot];
+  SensorValues& s = r.sensors;
+  std::mt19937& rng = rng_;
+  auto noisy = [&](double v, float fraction) {
+    if (fraction <= 0) return v;
+    std::normal_distribution<double> n(1.0, fraction);
+    return v * n(rng);
+  };
+  for (std::size_t j = 0; j < J::NUM; ++j) {
+    s.jointAngles[j] = static_cast<float>(d_->qpos[r.qpos[j]]);
+    s.jointStiffnesses[j] = static_cast<float>(r.stiffness[j]);
+    s.jointTemperatures[j] = static_cast<float>(r.thermal[j].temperature());
+    s.jointCurrents[j] = static_cast<float>(r.current[j]);
+  }
+  // The Nao reports the negated specific force (see SimWorld.hpp).
+  const mjtNum* acc = d_->sensordata + r.accAdr;
+  s.sensors[S::InertialAccX] = static_cast<float>(-noisy(acc[0], config_.sensors.accelNoise));
+  s.sensors[S::InertialAccY] = static_cast<float>(-noisy(acc[1], config_.sensors.accelNoise));
+  s.sensors[S::InertialAccZ] = static_cast<float>(-noisy(acc[2], config_.sensors.accelNoise));
+  const mjtNum* gyr = d_->sensordata + r.gyroAdr;
+  s.sensors[S::InertialGyrX] = static_cast<float>(noisy(gyr[0], config_.sensors.gyroNoise));
+  s.sensors[S::InertialGyrY] = static_cast<float>(noisy(gyr[1], config_.sensors.gyroNoise));
+  // Torso roll and pitch from the IMU's orientation: Aldebaran's filter is exact at rest.
+  const mjtNum* R = d_->site_xmat + 9 * r.imuSite;
+  s.sensors[S::InertialAngleX] = static_cast<float>(std::atan2(R[7], R[8]));
+  s.sensors[S::InertialAngleY] = static_cast<float>(std::atan2(-R[6], std::hypot(R[7], R[8])));
+
+  // FSRs (§6.14): each sole contact's force along the sole normal, shared among the pads.
+  std::array<double, 8> fsr{};
+  const double g = std::fabs(m_->opt.gravity[2]);
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    for (int side = 0; side < 2; ++side) {
+      if (con.geom1 != r.footGeom[side] && con.geom2 != r.footGeom[side]) continue;
+      const int footBody = side == 0 ? r.leftFoot : r.rightFoot;
+      const mjtNum* Rf = d_->xmat + 9 * footBody;
+      const mjtNum* pf = d_->xpos + 3 * footBody;
+      const Vec3 zFoot{Rf[2], Rf[5], Rf[8]};
+      const Vec3 normal{con.frame[0], con.frame[1], con.frame[2]};
+      const double along = std::fabs(dot(zFoot, normal));
+      mjtNum f6[6];
+      mj_contactForce(m_, d_, c, f6);
+      // Local contact point: only the underside presses the pads.
+      const Vec3 rel{con.pos[0] - pf[0], con.pos[1] - pf[1], con.pos[2] - pf[2]};
+      const double lx = Rf[0] * rel[0] + Rf[3] * rel[1] + Rf[6] * rel[2];
+      const double ly = Rf[1] * rel[0] + Rf[4] * rel[1] + Rf[7] * rel[2];
+      const double lz = Rf[2] * rel[0] + Rf[5] * rel[1] + Rf[8] * rel[2];
+      const double soleZ = m_->site_pos[3 * r.soleSite[side] + 2];
+      if (along < 0.5 || lz > soleZ + 0.005) continue;
+      const auto share = shareAmongFsrs(r.fsr[side], lx, ly, f6[0] * along);
+      for (int k = 0; k < 4; ++k) fsr[4 * side + k] += share[k];
+    }
+  }
+  for (int k = 0; k < 8; ++k)
+    s.sensors[S::LFootFsrFrontLeft + k] = static_cast<float>(std::max(0.0, noisy(fsr[k] / g, config_.sensors.fsrNoise)));
+
+  for (int b = 0; b < BUTTONS; ++b) s.sensors[BUTTON_SENSOR[b]] = r.buttons[b] ? 1.0f : 0.0f;
+  s.sensors[S::BatteryCharge] = static_cast<float>(r.battery.charge());
+  s.sensors[S::BatteryCurrent] = static_cast<float>(r.battery.current());
+  s.sonar = r.sonar;
+}
+
+void SimWorld::sampleSonar(int robot) {
+  namespace Sn = body::Sonar;
+  Robot& r = *robots_[robot];
+  if (r.sonarFailed) {
+    r.sonar.fill(Sn::ERROR_VALUE);
+    return;
+  }
+  // Sonar hears goals, robots and the ball, not the carpet or its paint.
+  const mjtByte groups[mjNGROUP] = {1, 0, 1, 1, 0, 0};
+  const double half = config_.sensors.sonarHalfAngle * M_PI / 180;
+  for (int side = 0; side < 2; ++side) {
+    const mjtNum* p = d_->site_xpos + 3 * r.sonarSite[side];
+    const mjtNum* R = d_->site_xmat + 9 * r.sonarSite[side];
+    std::vector<double> hits;
+    for (int ia = -2; ia <= 2; ++ia)
+      for (int ib = -1; ib <= 1; ++ib) {
+        const double a = half * ia / 2, b = half * ib / 2;
+        const Vec3 local{std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)};
+        const mjtNum dir[3] = {R[0] * local[0] + R[1] * local[1] + R[2] * local[2],
+                               R[3] * local[0] + R[4] * local[1] + R[5] * local[2],
+                               R[6] * local[0] + R[7] * local[1] + R[8] * local[2]};
+        mjtNum start[3] = {p[0], p[1], p[2]};
+        double travelled = 0;
+        for (int tries = 0; tries < 8; ++tries) {  // step through the robot's own shell and the carpet
+          int geom = -1;
+          const mjtNum dist = mj_ray(m_, d_, start, dir, groups, 1, -1, &geom);
+          if (dist < 0) break;
+          // mj_ray does not filter planes by group in MuJoCo 2.2, so check the group here too.
+          const int group = m_->geom_group[geom];
+          if (geomRobot_[geom] != robot && group >= 0 && group < mjNGROUP && groups[group]) {
+            hits.push_back(travelled + dist);
+            break;
+          }
+          travelled += dist + 1e-4;
+          for (int i = 0; i < 3; ++i) start[i] += dir[i] * (dist + 1e-4);
+        }
+      }
+    const std::vector<float> echoes = sonarEchoes(hits, Sn::ECHOES, Sn::MIN_RANGE, Sn::MAX_RANGE);
+    for (std::size_t e = 0; e < Sn::ECHOES; ++e)
+      r.sonar[Sn::index(side == 0 ? Sn::Left : Sn::Right, e)] = echoes[e];
+  }
+}
+
+YuvFrame SimWorld::render(int robot, Camera camera) {
+  const Robot& r = *robots_.at(robot);
+  if (!renderer_) renderer_ = std::make_unique<CameraRenderer>(m_, config_.camera);
+  return renderer_->render(m_, d_, r.camera[camera == Camera::Top ? 0 : 1], timeUs());
+}
+
+CameraPose SimWorld::cameraPose(int robot, Camera camera) const {
+  const Robot& r = *robots_.at(robot);
+  const int c = r.camera[camera == Camera::Top ? 0 : 1];
+  CameraPose p;
+  for (int i = 0; i < 3; ++i) p.position[i] = d_->cam_xpos[3 * c + i];
+  for (int i = 0; i < 9; ++i) p.rotation[i] = d_->cam_xmat[9 * c + i];
+  p.width = config_.camera.width;
+  p.height = config_.camera.height;
+  p.focalPx = (p.width / 2.0) / std::tan(config_.camera.hfovDeg * M_PI / 360.0);
+  return p;
+}
+
+void SimWorld::push(int robot, const Vec3& impulse, double duration) {
+  Robot& r = *robots_.at(robot);
+  if (!(duration > 0)) throw std::invalid_argument("push duration must be > 0");
+  r.pushForce = scale(impulse, 1 / duration);
+  r.pushUntil = d_->time + duration - 1e-9;
+}
+
+void SimWorld::setButton(int robot, Button button, bool pressed) {
+  Robot& r = *robots_.at(robot);
+  const int b = static_cast<int>(button);
+  r.buttons[b] = pressed;
+  r.releaseAt[b] = -1;
+  r.sensors.sensors[BUTTON_SENSOR[b]] = pressed ? 1.0f : 0.0f;
+}
+
+void SimWorld::pressButton(int robot, Button button, double seconds) {
+  setButton(robot, button, true);
+  robots_.at(robot)->releaseAt[static_cast<int>(button)] = d_->time + seconds - 1e-9;
+}
+
+void SimWorld::setSonarFailed(int robot, bool failed) {
+  robots_.at(robot)->sonarFailed = failed;
+  sampleSonar(robot);
+  robots_[robot]->sensors.sonar = robots_[robot]->sonar;
+}
+
+void SimWorld::placeRobot(int robot, double x, double y, double theta, const JointValues& pose) {
+  Robot& r = *robots_.at(robot);
+  mjtNum* q = d_->qpos + r.rootQpos;
+  q[0] = x / 1000;
+  q[1] = y / 1000;
+  q[2] = 0.5;
+  q[3] = std::cos(theta / 2);
+  q[4] = q[5] = 0;
+  q[6] = std::sin(theta / 2);
+  for (std::size_t j = 0; j < J::NUM; ++j) {
+    const double a = std::clamp(static_cast<double>(pose.angles[j]), r.lower[j], r.upper[j]);
+    d_->qpos[r.qpos[j]] = a;
+    r.target[j] = r.setpoint[j] = a;
+    d_->ctrl[r.actuator[j]] = a;
+  }
+  d_->qpos[r.coupledQpos] = d_->qpos[r.qpos[J::LHipYawPitch]];
+  for (int i = 0; i < 6; ++i) d_->qvel[r.rootDof + i] = 0;
+  for (std::size_t j = 0; j < J::NUM; ++j) d_->qvel[r.dof[j]] = 0;
+  d_->qvel[r.coupledDof] = 0;
+  // Lower the robot until its lowest sole corner touches the carpet.
+  mj_kinematics(m_, d_);
+  double lowest = 1e9;
+  for (int g : r.footGeom) {
+    const mjtNum* R = d_->geom_xmat + 9 * g;
+    const mjtNum* size = m_->geom_size + 3 * g;
+    const double z = d_->geom_xpos[3 * g + 2] -
+                     (std::fabs(R[6]) * size[0] + std::fabs(R[7]) * size[1] + std::fabs(R[8]) * size[2]);
+    lowest = std::min(lowest, z);
+  }
+  q[2] -= lowest;
+  JointValues stiff = pose;
+  for (float& a : stiff.angles) a = NAN;  // angles already set
+  command(robot, stiff);
+  r.pushUntil = -1;
+  mj_forward(m_, d_);
+  sampleSonar(robot);
+  sampleSensors(robot);
+}
+
+void SimWorld::placeBall(double x, double y, double vx, double vy) {
+  mjtNum* q = d_->qpos + ballQpos_;
+  q[0] = x / 1000;
+  q[1] = y / 1000;
+  q[2] = config_.ball.radius / 1000;
+  q[3] = 1;
+  q[4] = q[5] = q[6] = 0;
+  mjtNum* v = d_->qvel + ballDof_;
+  v[0] = vx / 1000;
+  v[1] = vy / 1000;
+  v[2] = 0;
+  // Rolling without slipping from the start: spin about the axis across the motion.
+  const double r = config_.ball.radius / 1000;
+  v[3] = -v[1] / r;
+  v[4] = v[0] / r;
+  v[5] = 0;
+  mj_forward(m_, d_);
+}
+
+GroundTruthFrame SimWorld::groundTruth() const {
+  GroundTruthFrame f;
+  f.timeUs = timeUs();
+  for (const auto& rp : robots_) {
+    const Robot& r = *rp;
+    ObjectTruth o;
+    o.object = "robot" + std::to_string(r.index);
+    const mjtNum* l = d_->site_xpos + 3 * r.soleSite[0];
+    const mjtNum* rr = d_->site_xpos + 3 * r.soleSite[1];
+    o.x = (l[0] + rr[0]) / 2 * 1000;
+    o.y = (l[1] + rr[1]) / 2 * 1000;
+    o.z = d_->xpos[3 * r.torso + 2] * 1000;
+    const mjtNum* R = d_->xmat + 9 * r.torso;
+    o.heading = units::normaliseAngle(static_cast<float>(std::atan2(R[3], R[0])));
+    o.vx = d_->qvel[r.rootDof] * 1000;
+    o.vy = d_->qvel[r.rootDof + 1] * 1000;
+    o.fallen = fallen(r.index);
+    f.objects.push_back(o);
+  }
+  ObjectTruth b;
+  b.object = "ball";
+  b.x = d_->xpos[3 * ballBody_] * 1000;
+  b.y = d_->xpos[3 * ballBody_ + 1] * 1000;
+  b.z = d_->xpos[3 * ballBody_ + 2] * 1000;
+  b.vx = d_->qvel[ballDof_] * 1000;
+  b.vy = d_->qvel[ballDof_ + 1] * 1000;
+  f.objects.push_back(b);
+  return f;
+}
+
+void SimWorld::recordGroundTruth(const std::string& path) {
+  truthWriter_ = std::make_unique<GroundTruthWriter>(path);
+  truthWriter_->write(groundTruth());
+}
+
+bool SimWorld::fallen(int robot) const {
+  const Robot& r = *robots_.at(robot);
+  const mjtNum* R = d_->xmat + 9 * r.torso;
+  return R[8] < std::cos(FALLEN_TILT) || d_->xpos[3 * r.torso + 2] < FALLEN_HEIGHT;
+}
+
+double SimWorld::robotMass(int robot) const { return robots_.at(robot)->mass; }
+double SimWorld::torsoHeight(int robot) const { return d_->xpos[3 * robots_.at(robot)->torso + 2]; }
+
+}  // namespace sim

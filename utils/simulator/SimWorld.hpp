@@ -1,0 +1,139 @@
+// The simulated world: one to six Naos, the ball and the 2010 SPL field in MuJoCo, advanced
+// one DCM cycle (10 ms, §6.3) at a time. This is the interface the DCM glue (SimDcm, later)
+// drives: each cycle it hands over each robot's JointValues, steps, and copies out each
+// robot's SensorValues; at 30 frames/s it renders each camera.
+//
+// Frames and units: the world frame is the field frame of the report's Appendix A with +x
+// towards the yellow goal (SimConfig::field.yellowGoalAtPositiveX); robot poses and the ball
+// are set and reported in mm and rad. Sensors follow SensorValues.hpp; the accelerometer
+// follows the Nao's sign: it reports the negated specific force, so a robot standing still
+// reads AccZ = -9.81 m/s^2 and leaning forward raises AccX (§6.8: "as the robot leans forward
+// ... the x-accelerometer also shows an increase").
+//
+// Not thread-safe: one thread owns a SimWorld (rendering binds an OSMesa context to it).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "GroundTruth.hpp"
+#include "Pose.hpp"
+#include "RobotXml.hpp"
+#include "SimConfig.hpp"
+#include "YuvFrame.hpp"
+#include "types/JointValues.hpp"
+#include "types/SensorValues.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace sim {
+
+class CameraRenderer;
+
+enum class Camera { Top, Bottom };
+enum class Button { Chest, LeftFootLeft, LeftFootRight, RightFootLeft, RightFootRight };
+
+struct RobotSetup {
+  Team team = Team::Red;
+  double x = 0, y = 0;  // mm, field frame
+  double theta = 0;     // rad, heading
+  JointValues pose;     // initial joint angles and stiffnesses; see standPose()
+};
+
+// STAND (§6.3.1): "legs with a 60° knee bend and equal hip and ankle bends of -30°", arms
+// down at the sides with the forearms forward, every joint at `stiffness`.
+JointValues standPose(float stiffness = 1.0f);
+
+// A camera's pose as MuJoCo holds it: position (m) and rotation whose columns are the
+// camera's right, up and backward axes in the world (it looks along -column 2).
+struct CameraPose {
+  Vec3 position;
+  Mat3 rotation;
+  double focalPx;  // pinhole focal length in pixels, from the horizontal field of view
+  int width, height;
+};
+
+class SimWorld {
+ public:
+  // Builds the world from the config (field, model file) and places the robots. Throws
+  // ConfigError or UrdfError naming what is wrong, std::runtime_error if MuJoCo rejects it.
+  SimWorld(const SimConfig& config, const std::vector<RobotSetup>& robots);
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  int robotCount() const { return static_cast<int>(robots_.size()); }
+  const SimConfig& config() const { return config_; }
+
+  // One DCM cycle: config.physics.substeps MuJoCo steps of 10 ms / substeps, then every
+  // robot's sensors are sampled (sonar every 10th cycle, §6.15: every 100 ms).
+  void step10ms();
+  std::int64_t timeUs() const { return cycle_ * 10'000; }
+  std::uint64_t cycle() const { return cycle_; }
+
+  // The sensors sampled at the end of the last cycle (or at placement).
+  const SensorValues& sensors(int robot) const;
+
+  // The joint targets for the coming cycles: angles in rad (clamped to the joint limits),
+  // stiffness 0..1; a stiffness < 0 leaves that joint's stiffness as it is.
+  void command(int robot, const JointValues& joints);
+
+  // Renders one camera now, as YUV422 (YUYV) stamped with the simulation time.
+  YuvFrame render(int robot, Camera camera);
+  CameraPose cameraPose(int robot, Camera camera) const;
+
+  // Perturbations and the people around the field.
+  // A push: `impulse` (N s, world frame) spread over `duration` seconds at the torso's centre
+  // of mass height.
+  void push(int robot, const Vec3& impulse, double duration = 0.05);
+  void setButton(int robot, Button button, bool pressed);
+  void pressButton(int robot, Button button, double seconds);  // released again after `seconds`
+  void setSonarFailed(int robot, bool failed);  // §6.15: the sonar sticks at 0.02 m
+
+  // Teleports a robot (mm, rad) standing on its soles in `pose`, at rest.
+  void placeRobot(int robot, double x, double y, double theta, const JointValues& pose);
+  // Puts the ball on the ground at (x, y) mm rolling with (vx, vy) mm/s.
+  void placeBall(double x, double y, double vx = 0, double vy = 0);
+
+  // Every robot's and the ball's true state now.
+  GroundTruthFrame groundTruth() const;
+  // Writes one ground-truth frame per cycle to `path` from now on (GroundTruth.hpp format).
+  void recordGroundTruth(const std::string& path);
+
+  // Fallen: the torso's up axis more than 50 degrees from vertical, or the torso below 15 cm.
+  bool fallen(int robot) const;
+  double robotMass(int robot) const;  // kg
+  double torsoHeight(int robot) const;  // m
+
+  // For tests and tools that need MuJoCo itself, and the generated MJCF text.
+  const mjModel_* model() const { return m_; }
+  const std::string& mjcf() const { return xml_; }
+  mjData_* data() { return d_; }
+
+ private:
+  struct Robot;
+  void sampleSensors(int robot);
+  void sampleSonar(int robot);
+  void applyStiffness(int robot, int joint);
+  int siteId(const std::string& name) const;
+  int bodyId(const std::string& name) const;
+
+  SimConfig config_;
+  std::string xml_;
+  std::mt19937 rng_;
+  mjModel_* m_ = nullptr;
+  mjData_* d_ = nullptr;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  int ballBody_ = -1;
+  int ballQpos_ = -1, ballDof_ = -1;
+  std::vector<int> geomRobot_;  // robot index owning each geom, -1 for the world
+  std::uint64_t cycle_ = 0;
+  std::unique_ptr<CameraRenderer> renderer_;
+  std::unique_ptr<GroundTruthWriter> truthWriter_;
+};
+
+}  // namespace sim

@@ -1,0 +1,90 @@
+// simworld_bench: how fast the simulator runs on this machine, in simulated seconds per wall
+// second (issue 4's targets: at least 5x real time for one robot without cameras, at least
+// 0.5x for one robot with both cameras at 30 frames/s). Prints figures; asserts nothing.
+//
+//   simworld_bench [--seconds-scale 1]
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "SimWorld.hpp"
+#include "WorldSetup.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+
+struct Result {
+  double simulated, wall;
+  long frames;
+};
+
+Result run(const sim::SimConfig& config, int robots, bool cameras, double seconds) {
+  sim::SimWorld world(config, sim::kickOffSetups(robots));
+  sim::FrameClock clock(config.camera.fps);
+  const JointValues stand = sim::standPose(1.0f);
+  long frames = 0;
+  if (cameras) world.render(0, sim::Camera::Top);  // the GL context's start-up is not the steady rate
+  const auto start = std::chrono::steady_clock::now();
+  const auto cycles = static_cast<long>(seconds * 100);
+  for (long c = 0; c < cycles; ++c) {
+    for (int r = 0; r < robots; ++r) world.command(r, stand);
+    world.step10ms();
+    if (cameras && clock.due(world.timeUs()))
+      for (int r = 0; r < robots; ++r)
+        for (sim::Camera cam : {sim::Camera::Top, sim::Camera::Bottom}) {
+          const sim::YuvFrame f = world.render(r, cam);
+          frames += f.yuyv.empty() ? 0 : 1;
+        }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {cycles / 100.0, wall, frames};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description desc("simworld_bench options");
+  desc.add_options()("help,h", "print the options and exit")(
+      "config", po::value<std::string>()->default_value(sim::defaultConfigPath()), "simulator settings file")(
+      "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time");
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+  } catch (const po::error& e) {
+    std::cerr << "simworld_bench: " << e.what() << '\n';
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  try {
+    const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
+    const double k = vm["seconds-scale"].as<double>();
+    struct Case {
+      const char* name;
+      int robots;
+      bool cameras;
+      double seconds;
+      double target;
+    } cases[] = {{"1 robot, no cameras", 1, false, 20 * k, 5.0},
+                 {"1 robot, 2 cameras at 30 fps", 1, true, 5 * k, 0.5},
+                 {"6 robots, 12 cameras at 30 fps", 6, true, 2 * k, 0}};
+    std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle, %dx%d frames\n", config.physics.substeps,
+                config.camera.width, config.camera.height);
+    for (const Case& c : cases) {
+      const Result r = run(config, c.robots, c.cameras, c.seconds);
+      std::printf("  %-32s %6.2f s simulated in %6.2f s wall: %6.2fx real time", c.name, r.simulated, r.wall,
+                  r.simulated / r.wall);
+      if (c.cameras) std::printf(", %5.1f frames/s rendered", r.frames / r.wall);
+      if (c.target > 0) std::printf("  (target >= %.1fx)", c.target);
+      std::printf("\n");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "simworld_bench: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
