@@ -1,0 +1,16 @@
+# Vision (§4.8-4.16): colour table, saliency scan, field edge, regions, robots, ball, goal
+# posts, field lines, and the Camera seam. No OpenCV and no Eigen here: the hot loops run on
+# plain arrays with no allocation per frame.
+add_library(rs_vision STATIC
+  ColourTable.cpp
+  ColourKernel.cpp
+  Saliency.cpp
+  FieldEdge.cpp
+  RegionBuilder.cpp
+  RobotDetector.cpp
+  BallDetector.cpp
+  GoalDetector.cpp
+  FieldLineDetector.cpp
+  Vision.cpp)
+target_include_directories(rs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rs_vision PUBLIC rs_kinematics rs_types PRIVATE runswift_warnings)

@@ -1,0 +1,149 @@
+#include "perception/vision/FieldEdge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vision {
+
+namespace {
+
+// A small deterministic generator (xorshift32): the same frame always gives the same lines.
+struct Rng {
+  std::uint32_t s;
+  std::uint32_t next() {
+    s ^= s << 13;
+    s ^= s >> 17;
+    s ^= s << 5;
+    return s;
+  }
+};
+
+// Total least squares through the points flagged in `use`: the line through their centroid
+// along the principal direction.
+bool fitLine(const std::int16_t* xs, const std::int16_t* ys, const bool* use, int n,
+             EdgeLineSal& out) {
+  double sx = 0, sy = 0;
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    if (use[i]) sx += xs[i], sy += ys[i], ++m;
+  if (m < 2) return false;
+  const double mx = sx / m, my = sy / m;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (int i = 0; i < n; ++i)
+    if (use[i]) {
+      const double dx = xs[i] - mx, dy = ys[i] - my;
+      sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+    }
+  // Direction of largest spread; the normal is perpendicular to it.
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  double t1 = -std::sin(theta), t2 = std::cos(theta);
+  if (t2 < 0) t1 = -t1, t2 = -t2;
+  out.t1 = static_cast<float>(t1);
+  out.t2 = static_cast<float>(t2);
+  out.t3 = static_cast<float>(-(t1 * mx + t2 * my));
+  return true;
+}
+
+}  // namespace
+
+void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const VisionParams& p,
+                     FieldEdgeResult& r) {
+  const int cols = s.cols, rows = s.rows;
+  std::array<std::int16_t, MAX_SAL_COLS> px{}, py{};
+  int n = 0, greenAtTop = 0;
+  for (int x = 0; x < cols; ++x) {
+    const std::uint8_t* col = s.column(x);
+    const int top = geo.horizon[static_cast<std::size_t>(x)];
+    int cand = -1, run = 0;
+    for (int y = top; y < rows; ++y) {
+      const std::uint8_t c = col[y];
+      if (c == Background) break;
+      if (c == Green) {
+        if (run == 0) cand = y;
+        if (++run >= p.greenRunToAccept) {
+          // §4.10 black-border rule: green with the (black) border below it is a
+          // neighbouring field; take the top-most green not above a black pixel.
+          int yb = -1;
+          for (int k = y + 1; k < std::min(rows, y + 1 + p.blackLookahead); ++k) {
+            if (col[k] == Background) break;
+            if (col[k] == Black) { yb = k; break; }
+          }
+          if (yb < 0) break;
+          run = 0;
+          cand = -1;
+          y = yb;
+        }
+      } else {
+        run = 0;
+        cand = -1;  // §4.10: a black (border) pixel below the green resets it, as does noise
+      }
+    }
+    if (run < p.greenRunToAccept) cand = -1;
+    r.candidate[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(cand);
+    if (cand >= 0) {
+      px[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(x);
+      py[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(cand);
+      ++n;
+      if (cand <= top) ++greenAtTop;
+    }
+  }
+  r.numCandidates = n;
+  r.numLines = 0;
+
+  // §4.10 RANSAC twice: the second run on what the first line did not explain.
+  std::array<bool, MAX_SAL_COLS> alive{}, inl{};
+  std::fill_n(alive.begin(), n, true);
+  Rng rng{0x9e3779b9u};
+  for (int line = 0; line < 2; ++line) {
+    int nAlive = 0;
+    for (int i = 0; i < n; ++i) nAlive += alive[static_cast<std::size_t>(i)];
+    if (nAlive < p.ransacMinInliers) break;
+    int best = 0;
+    float bt1 = 0, bt2 = 0, bt3 = 0;
+    for (int it = 0; it < p.ransacIterations; ++it) {
+      const int a = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
+      const int b = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
+      if (a == b || !alive[static_cast<std::size_t>(a)] || !alive[static_cast<std::size_t>(b)]) continue;
+      const float dx = static_cast<float>(px[static_cast<std::size_t>(b)] - px[static_cast<std::size_t>(a)]);
+      const float dy = static_cast<float>(py[static_cast<std::size_t>(b)] - py[static_cast<std::size_t>(a)]);
+      const float len = std::sqrt(dx * dx + dy * dy);
+      if (len < 1) continue;
+      const float t1 = -dy / len, t2 = dx / len;
+      const float t3 = -(t1 * px[static_cast<std::size_t>(a)] + t2 * py[static_cast<std::size_t>(a)]);
+      int count = 0;
+      for (int i = 0; i < n; ++i)
+        count += alive[static_cast<std::size_t>(i)] &&
+                 std::abs(t1 * px[static_cast<std::size_t>(i)] + t2 * py[static_cast<std::size_t>(i)] + t3) <= p.ransacInlierSal;
+      if (count > best) best = count, bt1 = t1, bt2 = t2, bt3 = t3;
+    }
+    if (best < p.ransacMinInliers) break;
+    for (int i = 0; i < n; ++i)
+      inl[static_cast<std::size_t>(i)] = alive[static_cast<std::size_t>(i)] &&
+          std::abs(bt1 * px[static_cast<std::size_t>(i)] + bt2 * py[static_cast<std::size_t>(i)] + bt3) <= p.ransacInlierSal;
+    EdgeLineSal l;
+    if (!fitLine(px.data(), py.data(), inl.data(), n, l) || std::abs(l.t2) < 0.3f) break;  // steeper than ~73 deg: not a field edge
+    l.inliers = best;
+    r.lines[static_cast<std::size_t>(r.numLines++)] = l;
+    for (int i = 0; i < n; ++i)
+      if (inl[static_cast<std::size_t>(i)]) alive[static_cast<std::size_t>(i)] = false;
+  }
+
+  r.wholeImageIsField = r.numLines == 0 && greenAtTop >= std::min(p.minGreenTopColumns, cols / 2);
+  for (int x = 0; x < cols; ++x) {
+    int e;
+    if (r.numLines > 0) {
+      float row = -1e9f;
+      for (int k = 0; k < r.numLines; ++k) row = std::max(row, r.lines[static_cast<std::size_t>(k)].rowAt(static_cast<float>(x)));
+      e = static_cast<int>(std::ceil(std::clamp(row, -1.0f, static_cast<float>(rows))));
+    } else if (r.wholeImageIsField) {
+      e = 0;
+    } else {
+      const int c = r.candidate[static_cast<std::size_t>(x)];
+      e = c >= 0 ? c : rows;
+    }
+    e = std::max(e, static_cast<int>(geo.horizon[static_cast<std::size_t>(x)]));
+    r.edgeRow[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(std::clamp(e, 0, rows));
+  }
+}
+
+}  // namespace vision

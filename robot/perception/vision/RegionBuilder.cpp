@@ -1,0 +1,351 @@
+#include "perception/vision/RegionBuilder.hpp"
+
+#include <algorithm>
+
+namespace vision {
+
+namespace {
+
+constexpr std::int16_t I16(int v) { return static_cast<std::int16_t>(v); }
+
+bool startsRun(std::uint8_t c) { return c == Orange || c == White || c == Red || c == Blue; }
+
+// Everything the join rules need to know about a finished run.
+struct RunInfo {
+  Run run;
+  std::uint16_t count[NUM_COLOURS];
+  int robotLo, robotHi;  // y range of its robot-coloured pixels (lo > hi: none)
+  bool orange() const { return count[Orange] > 0; }
+  bool robot() const { return count[Red] + count[Blue] > 0; }
+};
+
+}  // namespace
+
+int RegionBuilder::find(RegionResult& r, int i) {
+  while (r.parent[static_cast<std::size_t>(i)] != i) {
+    const int p = r.parent[static_cast<std::size_t>(i)];
+    r.parent[static_cast<std::size_t>(i)] = r.parent[static_cast<std::size_t>(p)];
+    i = p;
+  }
+  return i;
+}
+
+void RegionBuilder::addRun(RegionResult& r, int ri, const Run& run, int robotLo, int robotHi,
+                           const std::uint16_t* counts) {
+  Region& g = r.regions[static_cast<std::size_t>(ri)];
+  const int runIndex = r.numRuns++;
+  r.runs[static_cast<std::size_t>(runIndex)] = run;
+  r.runs[static_cast<std::size_t>(runIndex)].next = -1;
+  if (g.numRuns == 0) {
+    g.minX = g.maxX = run.x;
+    g.minY = run.startY;
+    g.maxY = run.endY;
+    g.firstRun = I16(runIndex);
+  } else {
+    g.minX = std::min(g.minX, run.x);
+    g.maxX = std::max(g.maxX, run.x);
+    g.minY = std::min(g.minY, run.startY);
+    g.maxY = std::max(g.maxY, run.endY);
+    r.runs[static_cast<std::size_t>(g.lastRun)].next = I16(runIndex);
+  }
+  g.lastRun = I16(runIndex);
+  for (int c = 0; c < NUM_COLOURS; ++c) g.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(g.count[static_cast<std::size_t>(c)] + counts[c]);
+  if (robotLo <= robotHi) {
+    if (g.robotMaxX < 0) {
+      g.robotMinX = g.robotMaxX = run.x;
+      g.robotMinY = I16(robotLo);
+      g.robotMaxY = I16(robotHi);
+    } else {
+      g.robotMinX = std::min<std::int16_t>(g.robotMinX, run.x);
+      g.robotMaxX = std::max<std::int16_t>(g.robotMaxX, run.x);
+      g.robotMinY = std::min<std::int16_t>(g.robotMinY, I16(robotLo));
+      g.robotMaxY = std::max<std::int16_t>(g.robotMaxY, I16(robotHi));
+    }
+    g.rightMostRobotX = run.x;
+  }
+  g.numFieldEdgeRuns = I16(g.numFieldEdgeRuns + run.fieldEdge);
+  ++g.numRuns;
+  g.totalLength += run.length();
+}
+
+// §4.11.1: the region without the left-most run is folded into the other and marked deleted
+// (never removed: the array stays sorted by left-most run).
+int RegionBuilder::merge(RegionResult& r, int a, int b) {
+  Region& A0 = r.regions[static_cast<std::size_t>(a)];
+  Region& B0 = r.regions[static_cast<std::size_t>(b)];
+  const bool aKeeps = A0.minX < B0.minX || (A0.minX == B0.minX && a < b);
+  const int keep = aKeeps ? a : b, gone = aKeeps ? b : a;
+  Region& K = r.regions[static_cast<std::size_t>(keep)];
+  Region& G = r.regions[static_cast<std::size_t>(gone)];
+  for (int c = 0; c < NUM_COLOURS; ++c) K.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(K.count[static_cast<std::size_t>(c)] + G.count[static_cast<std::size_t>(c)]);
+  K.minX = std::min(K.minX, G.minX);
+  K.maxX = std::max(K.maxX, G.maxX);
+  K.minY = std::min(K.minY, G.minY);
+  K.maxY = std::max(K.maxY, G.maxY);
+  if (G.robotMaxX >= 0) {
+    if (K.robotMaxX < 0) {
+      K.robotMinX = G.robotMinX, K.robotMaxX = G.robotMaxX, K.robotMinY = G.robotMinY, K.robotMaxY = G.robotMaxY;
+    } else {
+      K.robotMinX = std::min(K.robotMinX, G.robotMinX);
+      K.robotMaxX = std::max(K.robotMaxX, G.robotMaxX);
+      K.robotMinY = std::min(K.robotMinY, G.robotMinY);
+      K.robotMaxY = std::max(K.robotMaxY, G.robotMaxY);
+    }
+  }
+  K.rightMostRobotX = std::max(K.rightMostRobotX, G.rightMostRobotX);
+  K.numFieldEdgeRuns = I16(K.numFieldEdgeRuns + G.numFieldEdgeRuns);
+  K.numRuns = I16(K.numRuns + G.numRuns);
+  K.totalLength += G.totalLength;
+  // Splice the run lists; the run order within a region does not matter to the users.
+  r.runs[static_cast<std::size_t>(K.lastRun)].next = G.firstRun;
+  K.lastRun = G.lastRun;
+  G.deleted = true;
+  G.type = RegionType::Deleted;
+  r.parent[static_cast<std::size_t>(gone)] = I16(keep);
+  return keep;
+}
+
+void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const VisionParams& p,
+                          RegionResult& r) {
+  r.numRegions = r.numRuns = r.numRobotRegions = 0;
+  int nPrev = 0;
+  const int cols = s.cols, rows = s.rows;
+
+  auto canJoin = [&](const Region& g, const RunInfo& ri) {
+    if (g.hasOrange() != ri.orange()) return false;  // balls apart from lines and robots
+    const int gap = ri.run.fieldEdge ? p.joinGapOnFieldEdge : p.joinGap;
+    const bool regRobot = g.robotPixels() > 0;
+    if (ri.robot() && !regRobot && g.width() >= gap) return false;
+    if (!ri.robot() && regRobot && ri.run.x - g.rightMostRobotX >= gap) return false;
+    if (!ri.orange()) {
+      // Run length within 1/2..2x of the region's average. Not for ball regions: a circle's
+      // runs grow from its rim to its middle.
+      const float avg = g.averageRun(), len = static_cast<float>(ri.run.length());
+      if (len * p.runLengthRatio < avg || len > avg * p.runLengthRatio) return false;
+    }
+    return true;
+  };
+
+  for (int x = 0; x < cols; ++x) {
+    int nCur = 0, searchFrom = 0;
+    const std::uint8_t* col = s.column(x);
+    const int start = edge.edgeRow[static_cast<std::size_t>(x)];
+
+    auto finish = [&](RunInfo& ri) {
+      Run& run = ri.run;
+      if (run.endY < run.startY) return;
+      const int len = run.length();
+      if (ri.count[Unclassified] == len && len < p.minUnclassifiedRun) return;  // edge jitter
+      // The constant-time join: the previous column's runs sorted by start y.
+      int joined = -1;
+      for (int i = searchFrom; i < nPrev; ++i) {
+        const ColumnRun& pr = prev_[static_cast<std::size_t>(i)];
+        if (pr.endY < run.startY) {
+          if (i == searchFrom) ++searchFrom;  // above this run, so above every later one too
+          continue;
+        }
+        if (pr.startY > run.endY) break;
+        const int g = find(r, pr.region);
+        if (g == joined) continue;
+        if (!canJoin(r.regions[static_cast<std::size_t>(g)], ri)) continue;
+        if (joined < 0) {
+          if (r.numRuns >= RegionResult::MAX_RUNS) return;
+          addRun(r, g, run, ri.robotLo, ri.robotHi, ri.count);
+          joined = g;
+        } else {
+          joined = merge(r, joined, g);
+        }
+      }
+      if (joined < 0) {
+        if (r.numRegions >= RegionResult::MAX_REGIONS || r.numRuns >= RegionResult::MAX_RUNS) return;
+        joined = r.numRegions++;
+        r.regions[static_cast<std::size_t>(joined)] = Region{};
+        r.parent[static_cast<std::size_t>(joined)] = I16(joined);
+        addRun(r, joined, run, ri.robotLo, ri.robotHi, ri.count);
+      }
+      cur_[static_cast<std::size_t>(nCur++)] = {I16(joined), run.startY, run.endY};
+    };
+
+    // §4.11.1 the run rules.
+    bool inRun = false, orangeRun = false;
+    int greens = 0, unclassified = 0;
+    RunInfo ri{};
+    int y = start;
+    for (; y < rows; ++y) {
+      const std::uint8_t c = col[y];
+      if (c == Background) break;
+      if (inRun) {
+        auto add = [&](std::uint8_t k) {
+          ++ri.count[k];
+          if (k == Red || k == Blue) {
+            ri.robotLo = std::min(ri.robotLo, y);
+            ri.robotHi = std::max(ri.robotHi, y);
+          }
+        };
+        // Ends the run at endY, dropping its `trail` trailing pixels of colour `k`.
+        auto endAt = [&](int endY, Colour k, int trail) {
+          ri.run.endY = I16(endY);
+          ri.count[k] = static_cast<std::uint16_t>(ri.count[k] - trail);
+          inRun = false;
+          finish(ri);
+        };
+        if (orangeRun) {
+          // An orange run ends on green, white or a robot colour, or a few unclassified.
+          if (c == Green || c == White || c == Red || c == Blue) {
+            endAt(y - 1 - unclassified, Unclassified, unclassified);  // c may start a run
+          } else {
+            add(c);
+            if (c != Unclassified) unclassified = 0;
+            else if (++unclassified >= p.unclassifiedRunEnd) endAt(y - unclassified, Unclassified, unclassified);
+            continue;
+          }
+        } else {
+          // Any other run ends on orange or on more than one green in a row.
+          if (c == Orange) {
+            endAt(y - 1 - greens, Green, greens);  // the orange starts a ball run
+          } else {
+            add(c);
+            if (c != Green) greens = 0;
+            else if (++greens >= 2) endAt(y - greens, Green, greens);
+            continue;
+          }
+        }
+      }
+      if (startsRun(c) || (c == Unclassified && y == start)) {
+        inRun = true;
+        orangeRun = c == Orange;
+        greens = unclassified = 0;
+        ri = RunInfo{};
+        ri.run.x = I16(x);
+        ri.run.startY = I16(y);
+        ri.run.fieldEdge = y <= start + 1;
+        ri.robotLo = rows;
+        ri.robotHi = -1;
+        ++ri.count[c];
+        if (c == Red || c == Blue) ri.robotLo = ri.robotHi = y;
+      }
+    }
+    if (inRun) {
+      const int trail = orangeRun ? unclassified : greens;
+      ri.run.endY = I16(y - 1 - trail);
+      ri.count[orangeRun ? Unclassified : Green] =
+          static_cast<std::uint16_t>(ri.count[orangeRun ? Unclassified : Green] - trail);
+      finish(ri);
+    }
+    std::swap(prev_, cur_);
+    nPrev = nCur;
+  }
+  classify(s, p, r);
+}
+
+void RegionBuilder::classify(const Saliency& s, const VisionParams& p, RegionResult& r) {
+  const int cols = s.cols, rows = s.rows;
+  auto team = [](const Region& g) -> int {  // 0 none, 1 red, 2 blue
+    if (g.robotPixels() == 0) return 0;
+    return g.count[Red] >= g.count[Blue] ? 1 : 2;
+  };
+  auto robotTeam = [](const RobotRegion& b) -> int {
+    if (b.count[Red] + b.count[Blue] == 0) return 0;
+    return b.count[Red] >= b.count[Blue] ? 1 : 2;
+  };
+  auto addTo = [&](int k, int i) {
+    RobotRegion& b = r.robots[static_cast<std::size_t>(k)];
+    Region& g = r.regions[static_cast<std::size_t>(i)];
+    b.minX = std::min(b.minX, g.minX), b.maxX = std::max(b.maxX, g.maxX);
+    b.minY = std::min(b.minY, g.minY), b.maxY = std::max(b.maxY, g.maxY);
+    if (g.robotMaxX >= 0) {
+      if (b.robotMaxX < 0) {
+        b.robotMinX = g.robotMinX, b.robotMaxX = g.robotMaxX, b.robotMinY = g.robotMinY, b.robotMaxY = g.robotMaxY;
+      } else {
+        b.robotMinX = std::min(b.robotMinX, g.robotMinX), b.robotMaxX = std::max(b.robotMaxX, g.robotMaxX);
+        b.robotMinY = std::min(b.robotMinY, g.robotMinY), b.robotMaxY = std::max(b.robotMaxY, g.robotMaxY);
+      }
+    }
+    for (int c = 0; c < NUM_COLOURS; ++c) b.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(b.count[static_cast<std::size_t>(c)] + g.count[static_cast<std::size_t>(c)]);
+    b.numFieldEdgeRuns = I16(b.numFieldEdgeRuns + g.numFieldEdgeRuns);
+    g.type = RegionType::Robot;
+    g.robot = I16(k);
+  };
+  auto markDeletedIfNoise = [&](Region& g) {
+    // §4.11.2 regions that carry no information.
+    const bool tall = g.height() > g.width();
+    if (g.width() < p.minRegionWidth ||
+        ((g.minX == 0 || g.maxX == cols - 1) && tall && g.averageRun() * 3 > static_cast<float>(g.height())) ||
+        (g.numFieldEdgeRuns > 0 && g.height() < p.minFieldEdgeRegionHeight)) {
+      g.type = RegionType::Deleted;
+    }
+  };
+
+  const int n = r.numRegions;
+  for (int i = 0; i < n; ++i) {
+    Region& g = r.regions[static_cast<std::size_t>(i)];
+    if (g.deleted || g.type != RegionType::Unknown) continue;
+    if (g.hasOrange()) {  // [C] BALL_CLASS_THRESH 1
+      g.type = RegionType::Ball;
+      continue;
+    }
+    const bool edgeHeavy = g.numFieldEdgeRuns * 2 > g.width() && g.averageRun() * 2 > static_cast<float>(g.height());
+    if ((g.robotPixels() > 0 || edgeHeavy) && r.numRobotRegions < RegionResult::MAX_ROBOT_REGIONS) {
+      const int k = r.numRobotRegions++;
+      RobotRegion& b = r.robots[static_cast<std::size_t>(k)];
+      b = RobotRegion{};
+      b.minX = g.minX, b.maxX = g.maxX, b.minY = g.minY, b.maxY = g.maxY;
+      addTo(k, i);
+      for (int j = i + 1; j < n; ++j) {
+        Region& h = r.regions[static_cast<std::size_t>(j)];
+        if (h.deleted || h.type != RegionType::Unknown) continue;
+        if (h.minX > b.maxX) break;
+        if (h.hasOrange()) continue;
+        const int ht = team(h), bt = robotTeam(b);
+        if (ht && bt && ht != bt) break;
+        const bool tall = h.height() > h.width();
+        if (h.robotPixels() > 0) {
+          if (h.count[Red] > 0 && h.count[Blue] == 0 && h.count[White] == 0 && h.minY > b.maxY) {
+            h.type = RegionType::Deleted;  // all red below the robot: a badly classified ball
+            continue;
+          }
+          addTo(k, j);
+        } else if ((h.numFieldEdgeRuns > 1 && tall) || h.numFieldEdgeRuns * 3 > 2 * h.width() ||
+                   (h.minX >= b.minX && h.maxX <= b.maxX && h.minY >= b.minY && h.maxY <= b.maxY) ||
+                   (tall && h.maxY <= b.maxY + 2 && h.averageRun() * 2 > static_cast<float>(h.height()))) {
+          addTo(k, j);
+        }
+      }
+      continue;
+    }
+    markDeletedIfNoise(g);
+  }
+
+  // Regions starting left of a robot region and overlapping its left side (the forward pass
+  // only grows robots to the right).
+  for (int i = n - 1; i >= 0; --i) {
+    Region& g = r.regions[static_cast<std::size_t>(i)];
+    if (g.deleted || (g.type != RegionType::Unknown && g.type != RegionType::Deleted) || g.hasOrange()) continue;
+    for (int k = r.numRobotRegions - 1; k >= 0; --k) {
+      const RobotRegion& b = r.robots[static_cast<std::size_t>(k)];
+      if (g.minX < b.minX && g.maxX + 1 >= b.minX && g.height() > g.width() &&
+          (g.numFieldEdgeRuns > 0 || g.averageRun() * 2 > static_cast<float>(g.height()))) {
+        addTo(k, i);
+        break;
+      }
+    }
+  }
+
+  // Vertical field lines mistaken for robots: no robot colour, touching the bottom, narrow.
+  for (int k = 0; k < r.numRobotRegions; ++k) {
+    RobotRegion& b = r.robots[static_cast<std::size_t>(k)];
+    if (b.count[Red] + b.count[Blue] == 0 && b.maxY >= rows - 1 && b.width() < p.verticalLineMaxWidth) {
+      b.deleted = true;
+      for (int i = 0; i < n; ++i) {
+        Region& g = r.regions[static_cast<std::size_t>(i)];
+        if (g.robot == k && g.type == RegionType::Robot) g.type = RegionType::FieldLine, g.robot = -1;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    Region& g = r.regions[static_cast<std::size_t>(i)];
+    if (!g.deleted && g.type == RegionType::Unknown) g.type = RegionType::FieldLine;
+  }
+}
+
+}  // namespace vision

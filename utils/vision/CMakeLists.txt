@@ -1,0 +1,23 @@
+# Vision tools (§4.8-4.17): frame loading and drawing (OpenCV for PNG I/O, tools only),
+# the `vision` runner, the evaluator, the colour trainer and the benchmark.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(rs_vision_tools STATIC FrameSet.cpp Overlay.cpp)
+target_include_directories(rs_vision_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rs_vision_tools SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(rs_vision_tools PUBLIC rs_vision rs_kinematics ${OpenCV_LIBS}
+                      nlohmann_json::nlohmann_json PRIVATE runswift_warnings)
+
+add_executable(vision_yuv2png yuv2png.cpp)
+target_link_libraries(vision_yuv2png PRIVATE rs_vision_tools runswift_warnings)
+
+target_sources(rs_vision_tools PRIVATE Samples.cpp)
+
+add_executable(vision_train train.cpp)
+target_link_libraries(vision_train PRIVATE rs_vision_tools runswift_warnings)
+
+target_sources(rs_vision_tools PRIVATE DetectionsJson.cpp)
+
+add_executable(vision vision.cpp)
+target_link_libraries(vision PRIVATE rs_vision_tools runswift_warnings)
