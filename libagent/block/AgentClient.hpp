@@ -50,6 +50,8 @@ class AgentClient {
   // is valid until the next call. Throws AgentTimeout.
   const SensorFrame& waitForFrame();
   std::uint64_t lastReadSequence() const { return lastRead_; }
+  // The frame the newest waitForFrame() returned (valid until the next call).
+  const SensorFrame& lastFrame() const { return block_->sensors.readSlot(); }
 
   // Fill commandSlot(), then publishCommands() (stamps sequence, basedOnSequence, writtenNs,
   // flags and pid, publishes and wakes a lockstep host).

@@ -262,6 +262,7 @@ void Agent::pre() {
 
   bool fresh = false;
   if (const agentblock::CommandFrame* c = endpoint_.takeCommands()) {
+    ++status_.counters.commandsTaken;
     if (accepted(c->writerPid)) {
       command_ = *c;
       haveCommand_ = true;

@@ -1,0 +1,237 @@
+// Each chest-button gesture (§6.13, digest §1.3.2) gives its action and nothing else: exactly
+// one system command (or none), the mode change it should, no click passed to runswift unless
+// libagent does not handle that length, nothing spoken.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <optional>
+
+#include "InProcessRunswift.hpp"
+#include "TestSupport.hpp"
+
+using namespace dcmhost;
+using libagent::AgentMode;
+using libagent::SystemCommand;
+using testsupport::hostConfig;
+
+namespace {
+void press(DcmHost& h, bool chest, bool bumper) {
+  h.sensors().sensors[body::Sensors::ChestBoardButton] = chest ? 1.0f : 0.0f;
+  h.sensors().sensors[body::Sensors::RFootBumperLeft] = bumper ? 1.0f : 0.0f;
+}
+
+// n taps (3 cycles pressed, 6 released), then 30 cycles released so the click completes.
+void tap(DcmHost& h, int n, bool bumper = false) {
+  for (int i = 0; i < n; ++i) {
+    press(h, true, bumper);
+    h.run(3);
+    press(h, false, bumper);
+    h.run(6);
+  }
+  press(h, false, false);
+  h.run(30);
+}
+
+void hold(DcmHost& h, int cycles, bool bumper = false) {
+  press(h, true, bumper);
+  h.run(static_cast<std::uint64_t>(cycles));
+  press(h, false, false);
+  h.run(30);
+}
+
+struct Expect {
+  std::optional<SystemCommand> command;
+  AgentMode mode = AgentMode::NoContact;
+  bool headLimp = false;
+  std::uint64_t passed = 0;
+};
+
+void check(const DcmHost& h, const Expect& e, const char* what) {
+  SCOPED_TRACE(what);
+  const auto s = h.status();
+  if (e.command) {
+    ASSERT_EQ(h.commands().size(), 1u);
+    EXPECT_EQ(h.commands()[0].command, *e.command) << libagent::name(h.commands()[0].command);
+  } else {
+    EXPECT_TRUE(h.commands().empty());
+  }
+  EXPECT_EQ(s.mode, e.mode) << libagent::name(s.mode);
+  EXPECT_EQ(s.headLimp, e.headLimp);
+  EXPECT_EQ(s.counters.passedClicks, e.passed);
+  EXPECT_TRUE(h.spoken().empty());
+}
+}  // namespace
+
+TEST(Buttons, TwoClicksToggleStiffness) {
+  DcmHost h(hostConfig("b2"));
+  h.run(5);
+  tap(h, 2);
+  check(h, {std::nullopt, AgentMode::Limp}, "2 clicks");
+  // Limp blinks the chest green.
+  bool green = false, red = false;
+  for (int i = 0; i < 100; ++i) {
+    h.cycle();
+    green |= h.dcm().last()->leds[body::LEDs::ChestGreen] == 1.0f;
+    red |= h.dcm().last()->leds[body::LEDs::ChestRed] == 1.0f;
+  }
+  EXPECT_TRUE(green);
+  EXPECT_FALSE(red);
+  tap(h, 2);
+  check(h, {std::nullopt, AgentMode::NoContact}, "2 more clicks: no runswift is asking, so no contact");
+}
+
+TEST(Buttons, TwoClicksTakeStiffnessFromRunswiftAndGiveItBack) {
+  DcmHost h(hostConfig("b2rs"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  const JointValues pose = testsupport::holdPose(h);
+  rs.takeControl(h, pose);
+  ASSERT_EQ(h.status().mode, AgentMode::Runswift);
+  auto stepTap = [&](bool pressed) {
+    press(h, pressed, false);
+    rs.step(pose);
+    h.cycle();
+  };
+  for (int t = 0; t < 2; ++t) {
+    for (int i = 0; i < 3; ++i) stepTap(true);
+    for (int i = 0; i < 6; ++i) stepTap(false);
+  }
+  bool sawStanding = false;
+  for (int i = 0; i < 30; ++i) {
+    press(h, false, false);
+    sawStanding |= rs.step(pose).standing;
+    h.cycle();
+  }
+  EXPECT_FALSE(sawStanding);
+  EXPECT_EQ(h.status().mode, AgentMode::Limp);
+  for (float s : h.dcm().last()->stiffnesses) EXPECT_EQ(s, 0.0f);
+  // Stiffness back: runswift is asking, so it gets control with a new standing event.
+  for (int t = 0; t < 2; ++t) {
+    for (int i = 0; i < 3; ++i) stepTap(true);
+    for (int i = 0; i < 6; ++i) stepTap(false);
+  }
+  for (int i = 0; i < 30; ++i) {
+    press(h, false, false);
+    sawStanding |= rs.step(pose).standing;
+    h.cycle();
+  }
+  EXPECT_TRUE(sawStanding);
+  EXPECT_EQ(h.status().mode, AgentMode::Runswift);
+  EXPECT_GT(h.dcm().last()->stiffnesses[body::Joints::LKneePitch], 0.0f);
+  EXPECT_TRUE(h.commands().empty());
+  EXPECT_EQ(h.status().counters.passedClicks, 0u);
+}
+
+TEST(Buttons, TwoClicksWithABumperToggleTheHeadOnly) {
+  DcmHost h(hostConfig("b2b"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  const JointValues pose = testsupport::holdPose(h);
+  rs.takeControl(h, pose);
+  for (int t = 0; t < 2; ++t) {
+    for (int i = 0; i < 9; ++i) {
+      press(h, i < 3, true);
+      rs.step(pose);
+      h.cycle();
+    }
+  }
+  for (int i = 0; i < 30; ++i) {
+    press(h, false, false);
+    rs.step(pose);
+    h.cycle();
+  }
+  check(h, {std::nullopt, AgentMode::Runswift, true}, "2 clicks + bumper");
+  const auto* f = h.dcm().last();
+  EXPECT_EQ(f->stiffnesses[body::Joints::HeadYaw], 0.0f);
+  EXPECT_EQ(f->stiffnesses[body::Joints::HeadPitch], 0.0f);
+  EXPECT_EQ(f->stiffnesses[body::Joints::LKneePitch], 0.8f) << "the body stays runswift's";
+  EXPECT_EQ(f->leds[body::LEDs::LeftEyeRed0], 1.0f) << "top eye segment shows the limp head";
+  EXPECT_EQ(f->leds[body::LEDs::RightEyeRed0], 1.0f);
+}
+
+TEST(Buttons, ThreeClicksStartRunswiftWhenNoneIsAttached) {
+  DcmHost h(hostConfig("b3"));
+  tap(h, 3);
+  check(h, {SystemCommand::StartRunswift}, "3 clicks");
+}
+
+TEST(Buttons, ThreeClicksStopTheAttachedRunswift) {
+  DcmHost h(hostConfig("b3stop"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  tap(h, 3);
+  check(h, {SystemCommand::StopRunswift}, "3 clicks, runswift attached");
+  EXPECT_EQ(h.commands()[0].runswiftPid, ::getpid());
+}
+
+TEST(Buttons, ThreeClicksWithABumperRestartNaoqi) {
+  DcmHost h(hostConfig("b3b"));
+  tap(h, 3, true);
+  check(h, {SystemCommand::RestartNaoqi}, "3 clicks + bumper");
+}
+
+TEST(Buttons, FourClicksRestartNetworking) {
+  DcmHost h(hostConfig("b4"));
+  tap(h, 4);
+  check(h, {SystemCommand::RestartNetworking}, "4 clicks");
+}
+
+TEST(Buttons, FourClicksWithABumperFlashTheChestBoard) {
+  DcmHost h(hostConfig("b4b"));
+  tap(h, 4, true);
+  check(h, {SystemCommand::FlashChestBoard}, "4 clicks + bumper");
+}
+
+TEST(Buttons, HoldingHalts) {
+  DcmHost h(hostConfig("hold"));
+  hold(h, 350);
+  check(h, {SystemCommand::Halt}, "hold 3.5 s");
+}
+
+TEST(Buttons, HoldingWithABumperFlashesAll) {
+  DcmHost h(hostConfig("holdb"));
+  hold(h, 350, true);
+  check(h, {SystemCommand::FlashAll}, "hold 3.5 s + bumper");
+}
+
+TEST(Buttons, OtherClicksGoToRunswiftExactlyOnce) {
+  DcmHost h(hostConfig("pass"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  std::vector<int> seen;
+  auto cycleAndRead = [&] {
+    h.cycle();
+    const TouchFrame f = rs.touch.read();
+    if (f.buttons.chestClicks) seen.push_back(f.buttons.chestClicks);
+  };
+  for (int n : {1, 5}) {
+    for (int i = 0; i < n; ++i) {
+      press(h, true, false);
+      for (int k = 0; k < 3; ++k) cycleAndRead();
+      press(h, false, false);
+      for (int k = 0; k < 6; ++k) cycleAndRead();
+    }
+    for (int k = 0; k < 30; ++k) cycleAndRead();
+  }
+  EXPECT_EQ(seen, (std::vector<int>{1, 5}));
+  check(h, {std::nullopt, AgentMode::NoContact, false, 2}, "1 and 5 clicks");
+}
+
+TEST(Buttons, AClickRunswiftWasTooSlowToSeeIsStillDeliveredOnce) {
+  DcmHost h(hostConfig("passlate"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  h.cycle();
+  rs.touch.read();
+  tap(h, 1);  // runswift reads nothing meanwhile
+  EXPECT_EQ(rs.touch.read().buttons.chestClicks, 1);
+  h.cycle();
+  EXPECT_EQ(rs.touch.read().buttons.chestClicks, 0);
+}
+
+TEST(Buttons, LibagentsClicksNeverReachRunswift) {
+  DcmHost h(hostConfig("nopass"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  h.cycle();
+  rs.touch.read();
+  tap(h, 3);
+  tap(h, 4);
+  h.cycle();
+  EXPECT_EQ(rs.touch.read().buttons.chestClicks, 0);
+  EXPECT_EQ(h.status().counters.passedClicks, 0u);
+}
