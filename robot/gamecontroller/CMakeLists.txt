@@ -16,11 +16,3 @@ target_include_directories(rs_gamecontroller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(rs_gamecontroller
   PUBLIC rs_gamecontroller_codec rs_udp rs_types rs_utils rs_blackboard Boost::program_options
   PRIVATE runswift_warnings)
-
-# The parser sources the libFuzzer targets (utils/fuzz) compile with clang.
-set(RS_GAMECONTROLLER_PARSER_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/GameControlV7.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/GameControlV18.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/GameInfo.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/GameInterpreter.cpp
-  CACHE INTERNAL "GameController parser sources for the fuzz targets")

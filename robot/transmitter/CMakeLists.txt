@@ -13,6 +13,3 @@ target_include_directories(rs_transmitter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_transmitter
   PUBLIC rs_teampacket rs_udp rs_types rs_utils rs_blackboard Boost::program_options
   PRIVATE runswift_warnings)
-
-set(RS_TEAMPACKET_PARSER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TeamPacket.cpp
-  CACHE INTERNAL "Team packet parser sources for the fuzz targets")

@@ -1,0 +1,12 @@
+# GameController tools (issue 8): gc_listener (a command-line GameControllerTester) and
+# gc_sender (the project's own GameController for simulated matches and tests).
+add_library(rs_gc_tools STATIC GcJson.cpp Pcap.cpp GameModel.cpp GameScript.cpp
+            GameControllerSender.cpp)
+target_include_directories(rs_gc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_gc_tools PUBLIC rs_gamecontroller_codec rs_udp PRIVATE runswift_warnings)
+
+add_executable(gc_listener gc_listener.cpp)
+target_link_libraries(gc_listener PRIVATE rs_gc_tools Boost::program_options runswift_warnings)
+
+add_executable(gc_sender gc_sender.cpp)
+target_link_libraries(gc_sender PRIVATE rs_gc_tools Boost::program_options runswift_warnings)

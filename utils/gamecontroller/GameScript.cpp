@@ -1,0 +1,287 @@
+#include "GameScript.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "gamecontroller/GameControlV18.hpp"
+#include "gamecontroller/GameControlV7.hpp"
+
+namespace gcsim {
+namespace {
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool equalsNoCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::toupper(static_cast<unsigned char>(a[i])) != std::toupper(static_cast<unsigned char>(b[i])))
+      return false;
+  return true;
+}
+
+class LineParser {
+ public:
+  LineParser(const std::string& source, int line) : where_(source + ":" + std::to_string(line) + ": ") {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw ScriptError(where_ + what); }
+
+  long integer(std::string_view s, long lo, long hi, const char* what) const {
+    long v = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size())
+      fail(std::string(what) + " '" + std::string(s) + "' is not a whole number");
+    if (v < lo || v > hi)
+      fail(std::string(what) + " " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+           std::to_string(hi));
+    return v;
+  }
+
+  double seconds(std::string_view s, const char* what) const {
+    // from_chars for double is in GCC 11+; strtod needs a terminated copy.
+    const std::string copy(s);
+    char* end = nullptr;
+    const double v = std::strtod(copy.c_str(), &end);
+    if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(v) || v < 0 || v > 1e6)
+      fail(std::string(what) + " '" + copy + "' is not a number of seconds in 0..1000000");
+    return v;
+  }
+
+ private:
+  std::string where_;
+};
+
+int penaltyCode(std::string_view s) {
+  if (equalsNoCase(s, "UNKNOWN")) return -1;
+  for (int code = 0; code < 16; ++code) {
+    if (equalsNoCase(gc::v7::penaltyName(static_cast<std::uint16_t>(code)), s)) return code;
+    if (equalsNoCase(gc::v18::penaltyName(static_cast<std::uint8_t>(code)), s)) return code;
+  }
+  int v = -1;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec == std::errc() && p == s.data() + s.size() && v >= 0 && v <= 255) return v;
+  return -1;
+}
+
+}  // namespace
+
+GameScript parseGameScript(std::string_view text, const std::string& source) {
+  GameScript script;
+  script.source = source;
+  double clock = 0;
+  std::vector<int> teams;  // declared team numbers
+  bool ended = false;
+  int lineNo = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
+    ++lineNo;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    std::vector<std::string_view> w = split(line);
+    if (w.empty()) continue;
+    LineParser lp(source, lineNo);
+    if (ended) lp.fail("nothing may follow 'end'");
+
+    if (equalsNoCase(w[0], "at")) {
+      if (w.size() < 2) lp.fail("'at' needs a time in seconds");
+      const double t = lp.seconds(w[1], "time");
+      if (t < clock) lp.fail("time " + std::string(w[1]) + " s is before the previous command's");
+      clock = t;
+      w.erase(w.begin(), w.begin() + 2);
+      if (w.empty()) continue;
+    }
+    if (equalsNoCase(w[0], "wait")) {
+      if (w.size() != 2) lp.fail("'wait' needs exactly one time in seconds");
+      clock += lp.seconds(w[1], "wait");
+      continue;
+    }
+
+    ScriptCommand c;
+    std::string joined;
+    for (auto s : w) joined += (joined.empty() ? "" : " ") + std::string(s);
+    c.text = joined;
+    const std::string_view cmd = w[0];
+    auto args = [&](std::size_t lo, std::size_t hi, const char* usage) {
+      if (w.size() - 1 < lo || w.size() - 1 > hi) lp.fail("usage: " + std::string(usage));
+    };
+    auto teamArg = [&](std::string_view s) {
+      const int t = static_cast<int>(lp.integer(s, 0, 255, "team"));
+      if (std::find(teams.begin(), teams.end(), t) == teams.end())
+        lp.fail("team " + std::to_string(t) + " is not one of the 'teams' of this script");
+      return t;
+    };
+    auto playerArg = [&](std::string_view s) {
+      return static_cast<int>(lp.integer(s, 1, static_cast<long>(kMaxPlayers), "player"));
+    };
+
+    if (equalsNoCase(cmd, "teams")) {
+      args(2, 2, "teams <blue team> <red team>");
+      c.kind = ScriptCommand::Teams;
+      c.team = static_cast<int>(lp.integer(w[1], 0, 255, "team"));
+      c.team2 = static_cast<int>(lp.integer(w[2], 0, 255, "team"));
+      if (c.team == c.team2) lp.fail("the two teams must have different numbers");
+      teams = {c.team, c.team2};
+    } else if (equalsNoCase(cmd, "players")) {
+      args(1, 1, "players <n>");
+      c.kind = ScriptCommand::Players;
+      c.number = static_cast<int>(lp.integer(w[1], 1, static_cast<long>(kMaxPlayers), "players"));
+    } else if (equalsNoCase(cmd, "state")) {
+      args(1, 1, "state INITIAL|READY|SET|PLAYING|FINISHED|STANDBY");
+      c.kind = ScriptCommand::State;
+      auto s = gc::gameStateFromName(w[1]);
+      if (!s) lp.fail("unknown state '" + std::string(w[1]) + "'");
+      c.state = *s;
+    } else if (equalsNoCase(cmd, "secondary")) {
+      args(1, 1, "secondary NORMAL|PENALTYSHOOT|OVERTIME|TIMEOUT");
+      c.kind = ScriptCommand::Secondary;
+      auto p = gc::gamePhaseFromName(w[1]);
+      if (!p) lp.fail("unknown secondary state '" + std::string(w[1]) + "'");
+      c.phase = *p;
+    } else if (equalsNoCase(cmd, "setplay")) {
+      args(1, 2, "setplay <set play> [<team>]");
+      c.kind = ScriptCommand::SetPlayCmd;
+      auto s = gc::setPlayFromName(w[1]);
+      if (!s) lp.fail("unknown set play '" + std::string(w[1]) + "'");
+      c.setPlay = *s;
+      if (w.size() == 3) {
+        c.team = teamArg(w[2]);
+        c.flag = true;
+      } else if (c.setPlay != gc::SetPlay::None) {
+        lp.fail("a set play needs the team that takes it");
+      }
+    } else if (equalsNoCase(cmd, "kickoff")) {
+      args(1, 1, "kickoff <team>|DROPBALL");
+      c.kind = ScriptCommand::Kickoff;
+      if (equalsNoCase(w[1], "DROPBALL")) c.flag = true;
+      else c.team = teamArg(w[1]);
+    } else if (equalsNoCase(cmd, "goal")) {
+      args(1, 1, "goal <team>");
+      c.kind = ScriptCommand::Goal;
+      c.team = teamArg(w[1]);
+    } else if (equalsNoCase(cmd, "score")) {
+      args(2, 2, "score <team> <n>");
+      c.kind = ScriptCommand::Score;
+      c.team = teamArg(w[1]);
+      c.number = static_cast<int>(lp.integer(w[2], 0, 255, "score"));
+    } else if (equalsNoCase(cmd, "half")) {
+      args(1, 1, "half first|second");
+      c.kind = ScriptCommand::Half;
+      if (equalsNoCase(w[1], "first")) c.flag = true;
+      else if (equalsNoCase(w[1], "second")) c.flag = false;
+      else lp.fail("half is 'first' or 'second', not '" + std::string(w[1]) + "'");
+    } else if (equalsNoCase(cmd, "secs")) {
+      args(1, 1, "secs <n>");
+      c.kind = ScriptCommand::Secs;
+      c.number = static_cast<int>(lp.integer(w[1], 0, 32767, "seconds"));
+    } else if (equalsNoCase(cmd, "secondarytime")) {
+      args(1, 1, "secondarytime <n>");
+      c.kind = ScriptCommand::SecondaryTime;
+      c.number = static_cast<int>(lp.integer(w[1], 0, 32767, "seconds"));
+    } else if (equalsNoCase(cmd, "penalise") || equalsNoCase(cmd, "penalize")) {
+      args(3, 4, "penalise <team> <player> <penalty> [<secs>]");
+      c.kind = ScriptCommand::Penalise;
+      c.team = teamArg(w[1]);
+      c.player = playerArg(w[2]);
+      c.number = penaltyCode(w[3]);
+      if (c.number <= 0) lp.fail("'" + std::string(w[3]) + "' is not a penalty (a name or 1..255)");
+      if (w.size() == 5) c.seconds = lp.seconds(w[4], "penalty time");
+    } else if (equalsNoCase(cmd, "unpenalise") || equalsNoCase(cmd, "unpenalize")) {
+      args(2, 2, "unpenalise <team> <player>");
+      c.kind = ScriptCommand::Unpenalise;
+      c.team = teamArg(w[1]);
+      c.player = playerArg(w[2]);
+    } else if (equalsNoCase(cmd, "colour") || equalsNoCase(cmd, "color")) {
+      args(2, 2, "colour <team> <colour>");
+      c.kind = ScriptCommand::Colour;
+      c.team = teamArg(w[1]);
+      auto col = gc::teamColourFromName(w[2]);
+      if (!col) lp.fail("unknown colour '" + std::string(w[2]) + "'");
+      c.colour = *col;
+    } else if (equalsNoCase(cmd, "goalkeeper")) {
+      args(2, 2, "goalkeeper <team> <player>");
+      c.kind = ScriptCommand::Goalkeeper;
+      c.team = teamArg(w[1]);
+      c.player = playerArg(w[2]);
+    } else if (equalsNoCase(cmd, "end")) {
+      args(0, 0, "end");
+      c.kind = ScriptCommand::End;
+      ended = true;
+    } else {
+      lp.fail("unknown command '" + std::string(cmd) + "'");
+    }
+    script.events.push_back(ScriptEvent{clock, lineNo, std::move(c)});
+  }
+  return script;
+}
+
+GameScript loadGameScript(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScriptError(path + ": cannot open the game script");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parseGameScript(s.str(), path);
+}
+
+void apply(const ScriptCommand& c, GameModel& g) {
+  TeamModel* t = g.team(c.team);
+  switch (c.kind) {
+    case ScriptCommand::Teams: {
+      const gc::TeamColour a = g.teams[0].colour, b = g.teams[1].colour;
+      g.teams = {};
+      g.teams[0].number = static_cast<std::uint8_t>(c.team);
+      g.teams[0].colour = a;
+      g.teams[1].number = static_cast<std::uint8_t>(c.team2);
+      g.teams[1].colour = b;
+      g.kickingTeam = c.team;
+      break;
+    }
+    case ScriptCommand::Players: g.playersPerTeam = static_cast<std::uint8_t>(c.number); break;
+    case ScriptCommand::State: g.state = c.state; break;
+    case ScriptCommand::Secondary: g.phase = c.phase; break;
+    case ScriptCommand::SetPlayCmd:
+      g.setPlay = c.setPlay;
+      if (c.flag) g.kickingTeam = c.team;
+      break;
+    case ScriptCommand::Kickoff: g.kickingTeam = c.flag ? -1 : c.team; break;
+    case ScriptCommand::Goal:
+      if (t && t->score < 255) ++t->score;
+      break;
+    case ScriptCommand::Score:
+      if (t) t->score = static_cast<std::uint8_t>(c.number);
+      break;
+    case ScriptCommand::Half: g.firstHalf = c.flag; break;
+    case ScriptCommand::Secs: g.secsRemaining = c.number; break;
+    case ScriptCommand::SecondaryTime: g.secondaryTime = c.number; break;
+    case ScriptCommand::Penalise:
+      if (t)
+        t->players[static_cast<std::size_t>(c.player - 1)] =
+            PlayerModel{static_cast<std::uint16_t>(c.number), c.seconds, c.seconds > 0};
+      break;
+    case ScriptCommand::Unpenalise:
+      if (t) t->players[static_cast<std::size_t>(c.player - 1)] = PlayerModel{};
+      break;
+    case ScriptCommand::Colour:
+      if (t) t->colour = c.colour;
+      break;
+    case ScriptCommand::Goalkeeper:
+      if (t) t->goalkeeper = static_cast<std::uint8_t>(c.player);
+      break;
+    case ScriptCommand::End: break;
+  }
+}
+
+}  // namespace gcsim
