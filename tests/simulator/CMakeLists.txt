@@ -5,8 +5,8 @@ runswift_add_test(NAME test_sim_units LABEL simulator
           GroundTruthTest.cpp
   LIBS sim_world)
 runswift_add_test(NAME test_sim_physics LABEL simulator TIMEOUT 300
-  SOURCES StandTest.cpp SensorsTest.cpp BallTest.cpp
+  SOURCES StandTest.cpp SensorsTest.cpp BallTest.cpp DeterminismTest.cpp
   LIBS sim_world)
 runswift_add_test(NAME test_sim_camera LABEL simulator TIMEOUT 300
-  SOURCES CameraTest.cpp
+  SOURCES CameraTest.cpp CameraEffectsTest.cpp
   LIBS sim_world)
