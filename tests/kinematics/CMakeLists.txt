@@ -15,3 +15,9 @@ runswift_add_test(NAME kinematics_body_test LABEL kinematics
 runswift_add_test(NAME kinematics_config_test LABEL kinematics
   SOURCES KinematicsConfigTest.cpp
   LIBS rs_kinematics Boost::program_options)
+runswift_add_test(NAME kinematics_realdata_test LABEL kinematics
+  SOURCES RealDataTest.cpp
+  LIBS rs_kinematics_bhuman)
+runswift_add_test(NAME kinematics_realframes_test LABEL kinematics
+  SOURCES RealFramesTest.cpp
+  LIBS rs_kinematics_frames)

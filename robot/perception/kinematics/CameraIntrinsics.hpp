@@ -1,13 +1,13 @@
 // The Nao V3's two cameras and their pinhole model. Plain data, no Eigen: vision includes it.
 //
-// Defaults (§3.2 of the digest, and the 2009/2010 teams' model in
-// ../shared/data/bhuman2009/README.md): 640x480 per camera, square pixels, horizontal opening
-// angle 46.4 degrees, principal point at the image centre. The 2010 code's projection uses the
-// 46.4 degrees (`ez = 1/tan(46.4/2)`); its PIXEL_SIZE (0.00126536 at focal length 1, 44.1
-// degrees) is the other candidate. utils/kinematics/kinematics_overlay fits the field lines of
-// the real B-Human frames with both and 46.4 fits better (see that tool's report), so it is the
-// default.
-//
+// Defaults: 640x480 per camera (§3.2 of the digest), square pixels, principal point at the
+// image centre, and the focal length of the 2010 code's PIXEL_SIZE (0.00126536 at focal length
+// 1: f = 790.3 px, a horizontal opening angle of 44.09 degrees). The 2010 code also used 46.4
+// degrees (`ez = 1/tan(46.4/2)`, B-Human's value too, ../shared/data/bhuman2009/README.md) and
+// Aldebaran quotes 47.8. The real B-Human frames decide: fitting the field lines of frames 0-5
+// (centre circle, halfway line, goal area) through our chain, 44.1 degrees leaves a robust RMS
+// line residual of 9-17 mm against 13-20 mm for 46.4 and 17-21 mm for 47.8
+// (`kinematics_overlay --compare-fov 42,44.1,46.4,47.8,50 0 1 2 3 4 5`).
 // Pixel coordinates: u = column (right), v = row (down), pixel centres at integers, so the
 // centre of a 640x480 image is (319.5, 239.5).
 #pragma once
@@ -24,7 +24,7 @@ struct CameraIntrinsics {
 
   int width = 640;   // px
   int height = 480;  // px
-  float horizontalFovRad = 46.4f * 3.14159265358979f / 180.0f;
+  float horizontalFovRad = 0.76947285f;  // 2 atan(320 * 0.00126536): 44.09 degrees
 
   float focalPx() const { return 0.5f * static_cast<float>(width) / std::tan(0.5f * horizontalFovRad); }
   float cx() const { return 0.5f * static_cast<float>(width - 1); }
