@@ -21,3 +21,11 @@ target_sources(rs_vision_tools PRIVATE DetectionsJson.cpp)
 
 add_executable(vision vision.cpp)
 target_link_libraries(vision PRIVATE rs_vision_tools runswift_warnings)
+
+add_executable(vision_label_ball label_ball.cpp)
+target_link_libraries(vision_label_ball PRIVATE rs_vision_tools runswift_warnings)
+
+target_sources(rs_vision_tools PRIVATE Evaluation.cpp)
+
+add_executable(vision_eval eval.cpp)
+target_link_libraries(vision_eval PRIVATE rs_vision_tools runswift_warnings)

@@ -36,7 +36,7 @@ struct VisionParams {
   // §4.14 ball.
   int fineScanThreshold = 15;      // [C] FINE_SCAN_THRESHOLD (region pixels)
   int largeScanThreshold = 150;    // [C] LARGE_SCAN_THRESHOLD
-  int ballEdgeV = 18;              // [T] |V(p+1) - V(p-1)| of a ball edge
+  int ballEdgeV = 30;              // [T] |V(p+1) - V(p-1)| of a ball edge
   int noiseGreenDistance = 10;     // §4.14: green within 10 px of a region
   int noiseMaxPixels = 100;        // §4.14
   int circleRepeats = 40;          // §4.14.2 [C] NUM_CENTRE_REPEATS

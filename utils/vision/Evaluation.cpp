@@ -1,0 +1,181 @@
+#include "Evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace vision::tools {
+
+std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::map<std::string, FrameLabels> out;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
+    std::istringstream ss(line);
+    std::string frame, kind;
+    if (!(ss >> frame)) continue;
+    auto fail = [&](const std::string& what) { throw std::runtime_error(path + ":" + std::to_string(n) + ": " + what); };
+    if (!(ss >> kind)) fail("expected a label kind after the frame");
+    FrameLabels& f = out[frame];
+    if (kind == "ball") {
+      std::string a;
+      if (!(ss >> a)) fail("ball needs u v r, partial, none or ignore");
+      if (a == "partial") f.ball = FrameLabels::Ball::Partial;
+      else if (a == "none") f.ball = FrameLabels::Ball::None;
+      else if (a == "ignore") f.ball = FrameLabels::Ball::Ignore;
+      else {
+        try {
+          f.ballU = std::stof(a);
+        } catch (const std::exception&) {
+          fail("ball: \"" + a + "\" is not a number, partial, none or ignore");
+        }
+        if (!(ss >> f.ballV >> f.ballR) || f.ballR <= 0) fail("ball needs u v radius > 0");
+        f.ball = FrameLabels::Ball::Whole;
+      }
+    } else if (kind == "post") {
+      std::string colour, side;
+      FrameLabels::Post p{};
+      if (!(ss >> colour >> side >> p.u >> p.v)) fail("post needs colour side u v");
+      const auto c = colourFromName(colour);
+      if (!c || (*c != Blue && *c != Yellow)) fail("post colour must be blue or yellow");
+      p.colour = *c;
+      if (side == "left") p.side = PostSide::Left;
+      else if (side == "right") p.side = PostSide::Right;
+      else if (side == "either") p.side = PostSide::Either;
+      else fail("post side must be left, right or either");
+      f.posts.push_back(p);
+      f.postsJudged = true;
+    } else if (kind == "posts") {
+      std::string a;
+      if (!(ss >> a) || a != "none") fail("expected \"posts none\"");
+      f.postsJudged = true;
+    } else if (kind == "edge") {
+      std::array<float, 4> e{};
+      if (!(ss >> e[0] >> e[1] >> e[2] >> e[3]) || e[0] == e[2]) fail("edge needs u0 v0 u1 v1 with u0 != u1");
+      f.edge = e;
+    } else {
+      fail("unknown label kind \"" + kind + "\"");
+    }
+    std::string extra;
+    if (ss >> extra) fail("unexpected \"" + extra + "\"");
+  }
+  return out;
+}
+
+Evaluation evaluate(const std::map<std::string, FrameLabels>& labels,
+                    const std::map<std::string, VisionFrame>& dets, int width) {
+  Evaluation e;
+  for (const auto& [name, L] : labels) {
+    const auto it = dets.find(name);
+    if (it == dets.end()) continue;
+    const VisionFrame& d = it->second;
+    using B = FrameLabels::Ball;
+    if (L.ball == B::Whole) {
+      ++e.wholeFrames;
+      if (d.ballSeen) {
+        const float err = std::hypot(d.ball.centreU - L.ballU, d.ball.centreV - L.ballV);
+        if (err <= std::max(L.ballR, 4.0f)) {
+          ++e.wholeFound;
+          e.centreErrors.push_back(err);
+          e.radiusErrors.push_back(std::abs(d.ball.radiusPx - L.ballR));
+        } else {
+          ++e.misplaced;
+        }
+      }
+    } else if (L.ball == B::None) {
+      ++e.noneFrames;
+      e.falsePositives += d.ballSeen;
+    }
+    if (L.postsJudged) {
+      e.labelledPosts += static_cast<int>(L.posts.size());
+      e.postsReported += d.numPosts;
+      std::vector<bool> used(L.posts.size(), false);
+      for (int i = 0; i < d.numPosts; ++i) {
+        const PostDetection& p = d.posts[static_cast<std::size_t>(i)];
+        const float u = 0.5f * static_cast<float>(p.box.left + p.box.right), v = static_cast<float>(p.box.bottom);
+        int best = -1;
+        float bestErr = 30;  // px: a base further than this is another post
+        for (std::size_t k = 0; k < L.posts.size(); ++k) {
+          if (used[k] || L.posts[k].colour != p.colour) continue;
+          const float err = std::hypot(u - L.posts[k].u, v - L.posts[k].v);
+          if (err < bestErr) bestErr = err, best = static_cast<int>(k);
+        }
+        if (best < 0) continue;
+        used[static_cast<std::size_t>(best)] = true;
+        ++e.postsMatched;
+        e.postErrors.push_back(bestErr);
+        e.sidesRight += p.side == L.posts[static_cast<std::size_t>(best)].side;
+      }
+      e.postsFound = e.postsMatched;
+    }
+    if (L.edge) {
+      ++e.edgeFrames;
+      if (d.numEdges > 0) {
+        ++e.edgeFound;
+        const auto& l = *L.edge;
+        float sum = 0;
+        int n = 0;
+        for (int u = 0; u < width; u += 8) {
+          const float lv = l[1] + (l[3] - l[1]) * (static_cast<float>(u) - l[0]) / (l[2] - l[0]);
+          float dv = -1e9f;
+          for (int k = 0; k < d.numEdges; ++k) {
+            const auto& g = d.edges[static_cast<std::size_t>(k)];
+            dv = std::max(dv, -(g.t1 * static_cast<float>(u) + g.t3) / g.t2);
+          }
+          sum += std::abs(dv - lv);
+          ++n;
+        }
+        e.edgeErrors.push_back(sum / static_cast<float>(n));
+      }
+    }
+  }
+  return e;
+}
+
+namespace {
+std::string stats(std::vector<float> v, const char* unit) {
+  if (v.empty()) return "n/a";
+  std::sort(v.begin(), v.end());
+  double mean = 0;
+  for (float x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "median %.2f%s, mean %.2f%s, p95 %.2f%s, max %.2f%s", v[v.size() / 2], unit, mean, unit,
+                v[std::min(v.size() - 1, v.size() * 95 / 100)], unit, v.back(), unit);
+  return buf;
+}
+double pct(int a, int b) { return b ? 100.0 * a / b : 0.0; }
+}  // namespace
+
+std::string Evaluation::report() const {
+  char buf[1024];
+  std::string s;
+  int under2 = 0;
+  for (float x : centreErrors) under2 += x < 2.0f;
+  std::snprintf(buf, sizeof buf,
+                "ball: recall %d/%d = %.1f%% (whole balls found), misplaced %d, false positives %d/%d ball-free frames\n"
+                "      precision %.1f%%, centre error %s, under 2 px: %d/%zu\n"
+                "      radius error %s\n",
+                wholeFound, wholeFrames, pct(wholeFound, wholeFrames), misplaced, falsePositives, noneFrames,
+                pct(wholeFound, wholeFound + misplaced + falsePositives), stats(centreErrors, " px").c_str(), under2,
+                centreErrors.size(), stats(radiusErrors, " px").c_str());
+  s += buf;
+  std::snprintf(buf, sizeof buf,
+                "posts: recall %d/%d = %.1f%%, precision %d/%d = %.1f%%, side right %d/%d, base error %s\n",
+                postsMatched, labelledPosts, pct(postsMatched, labelledPosts), postsMatched, postsReported,
+                pct(postsMatched, postsReported), sidesRight, postsMatched, stats(postErrors, " px").c_str());
+  s += buf;
+  std::snprintf(buf, sizeof buf, "field edge: found in %d/%d labelled frames, mean row error per frame %s\n", edgeFound,
+                edgeFrames, stats(edgeErrors, " px").c_str());
+  s += buf;
+  return s;
+}
+
+}  // namespace vision::tools
