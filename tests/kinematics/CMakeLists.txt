@@ -21,3 +21,8 @@ runswift_add_test(NAME kinematics_realdata_test LABEL kinematics
 runswift_add_test(NAME kinematics_realframes_test LABEL kinematics
   SOURCES RealFramesTest.cpp
   LIBS rs_kinematics_frames)
+runswift_add_test(NAME kinematics_cli_test LABEL kinematics
+  SOURCES CliTest.cpp
+  LIBS Boost::boost)
+target_compile_definitions(kinematics_cli_test PRIVATE KINEMATICS_TOOL="$<TARGET_FILE:kinematics>")
+add_dependencies(kinematics_cli_test kinematics)

@@ -18,3 +18,7 @@ target_link_libraries(rs_kinematics_frames PUBLIC rs_kinematics_bhuman ${OpenCV_
 
 add_executable(kinematics_overlay kinematics_overlay.cpp)
 target_link_libraries(kinematics_overlay PRIVATE rs_kinematics_frames runswift_warnings)
+
+# `kinematics fk|ik ...`: FK and IK from the command line as JSON.
+add_executable(kinematics kinematics_cli.cpp)
+target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options runswift_warnings)
