@@ -22,3 +22,7 @@ target_link_libraries(kinematics_overlay PRIVATE rs_kinematics_frames runswift_w
 # `kinematics fk|ik ...`: FK and IK from the command line as JSON.
 add_executable(kinematics kinematics_cli.cpp)
 target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options runswift_warnings)
+
+# Time per kinematics update and per IK call (prints figures; not a test).
+add_executable(kinematics_benchmark kinematics_benchmark.cpp)
+target_link_libraries(kinematics_benchmark PRIVATE rs_kinematics runswift_warnings)

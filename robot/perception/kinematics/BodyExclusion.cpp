@@ -26,6 +26,16 @@ float cross(const P2& o, const P2& a, const P2& b) {
 // Lowers bodyRow under the top edge of the convex hull of `pts` (image coordinates).
 void rasteriseTop(P2* pts, int n, CameraGeometry& g) {
   if (n == 0) return;
+  // Cull boxes wholly below, left or right of the image (most of them, most of the time).
+  float minU = pts[0].u, maxU = pts[0].u, minV = pts[0].v;
+  for (int i = 1; i < n; ++i) {
+    minU = std::min(minU, pts[i].u);
+    maxU = std::max(maxU, pts[i].u);
+    minV = std::min(minV, pts[i].v);
+  }
+  if (minV >= static_cast<float>(g.intrinsics.height) - 0.5f || maxU < -0.5f ||
+      minU > static_cast<float>(g.intrinsics.width) - 0.5f)
+    return;
   std::sort(pts, pts + n, [](const P2& a, const P2& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
   // Andrew's monotone chain, the "lower" hull in (u, v): with v growing downwards that is
   // the box's top edge in the image.
