@@ -29,3 +29,6 @@ target_sources(rs_vision_tools PRIVATE Evaluation.cpp)
 
 add_executable(vision_eval eval.cpp)
 target_link_libraries(vision_eval PRIVATE rs_vision_tools runswift_warnings)
+
+add_executable(vision_bench bench.cpp)
+target_link_libraries(vision_bench PRIVATE rs_vision_tools runswift_warnings)

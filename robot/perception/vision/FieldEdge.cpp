@@ -115,6 +115,7 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
         count += alive[static_cast<std::size_t>(i)] &&
                  std::abs(t1 * px[static_cast<std::size_t>(i)] + t2 * py[static_cast<std::size_t>(i)] + t3) <= p.ransacInlierSal;
       if (count > best) best = count, bt1 = t1, bt2 = t2, bt3 = t3;
+      if (best * 10 >= nAlive * 9) break;  // nearly every point agrees: no better line exists
     }
     if (best < p.ransacMinInliers) break;
     for (int i = 0; i < n; ++i)

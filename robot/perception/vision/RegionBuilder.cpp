@@ -139,7 +139,7 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
       // The constant-time join: the previous column's runs sorted by start y.
       int joined = -1;
       for (int i = searchFrom; i < nPrev; ++i) {
-        const ColumnRun& pr = prev_[static_cast<std::size_t>(i)];
+        const ColumnRun& pr = prev_[i];
         if (pr.endY < run.startY) {
           if (i == searchFrom) ++searchFrom;  // above this run, so above every later one too
           continue;
@@ -163,7 +163,7 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
         r.parent[static_cast<std::size_t>(joined)] = I16(joined);
         addRun(r, joined, run, ri.robotLo, ri.robotHi, ri.count);
       }
-      cur_[static_cast<std::size_t>(nCur++)] = {I16(joined), run.startY, run.endY};
+      cur_[nCur++] = {I16(joined), run.startY, run.endY};
     };
 
     // §4.11.1 the run rules.
@@ -172,6 +172,9 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
     RunInfo ri{};
     int y = start;
     for (; y < rows; ++y) {
+      if (!inRun)  // most of a column is field: skip it in a tight loop
+        while (y < rows && col[y] == Green) ++y;
+      if (y >= rows) break;
       const std::uint8_t c = col[y];
       if (c == Background) break;
       if (inRun) {

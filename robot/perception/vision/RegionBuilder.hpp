@@ -79,7 +79,9 @@ class RegionBuilder {
   struct ColumnRun {
     std::int16_t region, startY, endY;
   };
-  std::array<ColumnRun, MAX_SAL_ROWS> prev_{}, cur_{};
+  std::array<ColumnRun, MAX_SAL_ROWS> bufA_{}, bufB_{};
+  ColumnRun* prev_ = bufA_.data();
+  ColumnRun* cur_ = bufB_.data();
 };
 
 }  // namespace vision

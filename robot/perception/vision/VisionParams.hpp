@@ -10,7 +10,7 @@ struct VisionParams {
   // §4.10 field edge.
   int minGreenTopColumns = 25;     // [C] MIN_GREEN_THRESHOLD: green at the top of so many
                                    // columns and no edge found: the whole image is field
-  int ransacIterations = 40;       // [T]
+  int ransacIterations = 20;       // [T]
   float ransacInlierSal = 1.0f;    // [T] max distance of an inlier (saliency px)
   int ransacMinInliers = 12;       // [T] fewer: no line
   int greenRunToAccept = 2;        // [T] a candidate needs this many greens in a row (JPEG noise)

@@ -1,0 +1,94 @@
+// vision_bench: the pipeline's speed on 640x480 frames made from the real half-height frames by
+// doubling their rows, cycled in recording order (never one frame repeated: caches and branch
+// predictors would learn it). Prints median and p99 per stage and for the whole frame.
+// Under `valgrind --tool=callgrind` run it with --callgrind: fewer passes, and the instruction
+// count per frame comes from callgrind's total divided by the frames printed.
+//   vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "FrameSet.hpp"
+#include "perception/vision/Vision.hpp"
+
+using namespace vision;
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> a;
+  bool callgrind = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    if (k == "--callgrind") { callgrind = true; continue; }
+    if (i + 1 < argc) a[k] = argv[++i];
+  }
+  if (!a.count("--frames") || !a.count("--table")) {
+    std::fprintf(stderr, "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind]\n");
+    return 2;
+  }
+  try {
+    const int passes = a.count("--passes") ? std::stoi(a["--passes"]) : (callgrind ? 1 : 20);
+    auto table = std::make_shared<const ColourTable>(ColourTable::load(a["--table"]));
+    const auto frames = tools::loadFrameSet(a["--frames"]);
+    struct Full {
+      std::vector<std::uint8_t> yuyv;
+      kinematics::CameraGeometry g;
+      YuvImage im;
+    };
+    std::vector<Full> full;
+    full.reserve(frames.size());
+    for (const auto& f : frames) {
+      if (!f.geometry) continue;
+      Full x;
+      x.yuyv = f.rowStep == 2 ? tools::doubleRows(f) : f.yuyv;
+      x.g = *f.geometry;
+      x.im.data = x.yuyv.data();
+      x.im.width = f.width;
+      x.im.height = f.storedRows * f.rowStep;
+      x.im.strideBytes = 2 * f.width;
+      x.im.rowStep = 1;
+      full.push_back(std::move(x));
+      full.back().im.data = full.back().yuyv.data();
+    }
+    if (full.empty()) throw std::runtime_error("no frames with a camera pose");
+    Vision vis(table);
+    VisionFrame out;
+    std::vector<std::array<std::int64_t, NUM_STAGES + 1>> t;
+    t.reserve(full.size() * static_cast<std::size_t>(passes));
+    int balls = 0;
+    for (int p = 0; p < passes; ++p)
+      for (const auto& f : full) {
+        StageTimes st;
+        const auto t0 = std::chrono::steady_clock::now();
+        vis.process(f.im, f.g, out, callgrind ? nullptr : &st);
+        const auto t1 = std::chrono::steady_clock::now();
+        std::array<std::int64_t, NUM_STAGES + 1> row{};
+        for (int s = 0; s < NUM_STAGES; ++s) row[static_cast<std::size_t>(s)] = st.ns[static_cast<std::size_t>(s)];
+        row[NUM_STAGES] = std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
+        t.push_back(row);
+        balls += out.ballSeen;
+      }
+    std::printf("vision_bench: %zu frames x %d passes = %zu frames of %dx%d, in recording order (%d balls)\n",
+                full.size(), passes, t.size(), full[0].im.width, full[0].im.height, balls);
+    if (callgrind) {
+      std::printf("frames processed: %zu (divide callgrind's Ir for Vision::process by this)\n", t.size());
+      return 0;
+    }
+    std::printf("%-16s %10s %10s\n", "stage", "median us", "p99 us");
+    for (int s = 0; s <= NUM_STAGES; ++s) {
+      std::vector<std::int64_t> v;
+      v.reserve(t.size());
+      for (const auto& r : t) v.push_back(r[static_cast<std::size_t>(s)]);
+      std::sort(v.begin(), v.end());
+      std::printf("%-16s %10.2f %10.2f\n", s < NUM_STAGES ? stageNames[static_cast<std::size_t>(s)] : "total",
+                  static_cast<double>(v[v.size() / 2]) / 1000.0, static_cast<double>(v[v.size() * 99 / 100]) / 1000.0);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vision_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
