@@ -269,7 +269,9 @@ void Agent::pre() {
       fresh = true;
       const std::uint64_t now = nowNs();
       status_.lastCommandLatencyNs = now > c->writtenNs ? now - c->writtenNs : 0;
-      if ((c->flags & agentblock::kRequestControl) && c->basedOnSequence + kRecentFrames >= sequence_)
+      // basedOnSequence 0: written before reading any frame, so it cannot have seen "standing".
+      if ((c->flags & agentblock::kRequestControl) && c->basedOnSequence != 0 &&
+          c->basedOnSequence + kRecentFrames >= sequence_)
         lastRequestSequence_ = sequence_;
     } else {
       ++status_.counters.ignoredCommands;

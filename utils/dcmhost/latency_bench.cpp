@@ -9,7 +9,11 @@
 //             (about one period minus runswift's own cycle); the figure shows that nothing adds
 //             to it.
 //
-//   libagent_latency_bench [--cycles 10000] [--warmup 200] [--period-us 10000] [--rt]
+//   With --clock lockstep (the simulator's clock) the host instead waits for each command, so
+//   the effector figure is the pure hand-over: write -> futex wake of the host -> pre-cycle.
+//
+//   libagent_latency_bench [--clock realtime|lockstep] [--cycles 10000] [--warmup 200]
+//                          [--period-us 10000] [--rt]
 // Prints median, p99 and max of each. Not a test: no thresholds.
 #include <sched.h>
 #include <sys/wait.h>
@@ -108,6 +112,7 @@ int main(int argc, char** argv) {
       ("cycles", po::value<std::uint64_t>()->default_value(10000), "measured cycles")
       ("warmup", po::value<std::uint64_t>()->default_value(200), "cycles before measuring")
       ("period-us", po::value<std::int64_t>()->default_value(10000), "DCM period (us)")
+      ("clock", po::value<std::string>()->default_value("realtime"), "realtime | lockstep")
       ("rt", "ask for SCHED_FIFO in both processes (reported if refused)");
   po::variables_map vm;
   try {
@@ -150,7 +155,11 @@ int main(int argc, char** argv) {
     dcmhost::DcmHostConfig config;
     config.agentLibrary = vm["agent"].as<std::string>();
     config.agent.names = cc.names;
-    config.clock = dcmhost::HostClock::RealTime;
+    const std::string clock = vm["clock"].as<std::string>();
+    if (clock == "realtime") config.clock = dcmhost::HostClock::RealTime;
+    else if (clock == "lockstep") config.clock = dcmhost::HostClock::Lockstep;
+    else throw std::invalid_argument("--clock must be realtime or lockstep, not '" + clock + "'");
+    config.lockstepTimeoutUs = 100'000;
     config.periodUs = vm["period-us"].as<std::int64_t>();
     config.record = false;
     dcmhost::DcmHost host(config);
@@ -179,7 +188,8 @@ int main(int argc, char** argv) {
   std::string load;
   std::ifstream("/proc/loadavg") >> load;
   std::cout << hostInfo << "; " << std::thread::hardware_concurrency() << " CPUs, load average " << load
-            << ", period " << vm["period-us"].as<std::int64_t>() << " us\n"
+            << ", clock " << vm["clock"].as<std::string>() << ", period " << vm["period-us"].as<std::int64_t>()
+            << " us\n"
             << childOut
             << "AgentEffector::actuate() -> next pre-cycle:  " << stats(read)
             << (rt ? (gotRt ? ", SCHED_FIFO" : ", SCHED_FIFO refused") : "") << "\n";
