@@ -19,7 +19,7 @@ std::string_view name(AgentMode m);
 struct AgentCounters {
   std::uint64_t cycles = 0;             // post-cycles
   std::uint64_t commandsTaken = 0;      // command frames taken from the block (any mode)
-  std::uint64_t commandsForwarded = 0;  // pre-cycles that sent runswift's command
+  std::uint64_t commandsForwarded = 0;  // pre-cycles that sent runswift's newest command (re-sent while late)
   std::uint64_t missedCycles = 0;       // pre-cycles in Runswift mode without a new command
   std::uint64_t nanDropped = 0;         // joint values that were NaN: previous value held
   std::uint64_t rangeClamped = 0;       // angles outside the joint's range: clamped
