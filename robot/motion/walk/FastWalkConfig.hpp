@@ -1,0 +1,63 @@
+// FastWalk's parameters (§6.8, digest M11), defaults in one place. Walk requests are per step
+// (Appendix A.3: the swing foot's move; a step is half a walk cycle): forward and left in mm
+// the robot travels per step, turn in rad it turns per step. Sideways and turning steps open
+// the feet on one step and close them on the next, so they travel twice as far on the opening
+// step and not at all relative to the stance foot on the closing one.
+#pragma once
+
+namespace walk {
+
+struct FastWalkConfig {
+  // §6.8.2 gait timing.
+  float cycleS = 0.38f;   // T: one full cycle, two steps (§6.8.4)
+  float liftFrac = 0.5f;  // fraction of T spent lifting each foot (100% of its half)
+  float movFrac = 0.4f;   // fraction of T spent placing it (80% of its half, centred)
+  float liftMm = 14.0f;   // swing foot's lift at mid-step
+  float rockMm = 6.0f;    // lateral sway of the torso over the stance foot, mm at mid-step
+  float legBendDeg = 30;  // §6.6.1 legBend (walk.b): the crouch, equal to the STAND pose's
+  float torsoLeanDeg = 0.0f;  // a constant forward lean
+  float leanPerForward = 0.0f;  // rad of extra lean per mm/step of forward
+  // §6.8.1 step 3/4/9 limits, per step ([C] limForwardPatter 60, limLeftPatter 30,
+  // limTurnPatter 0.35).
+  float maxForwardMm = 60;
+  float maxBackwardMm = 40;
+  float maxLeftMm = 30;
+  float maxTurnRad = 0.35f;
+  // §6.8.1 step 5: how fast the walk's current forward/left/turn follow the target, per second.
+  float forwardAccel = 60;   // mm/step per s speeding up
+  float forwardDecel = 45;   // mm/step per s slowing down (§6.8.5: slower deceleration)
+  float leftAccel = 60;      // mm/step per s
+  float turnAccel = 0.8f;    // rad/step per s
+  // §6.8.4 coronal synchronisation: the coronal CoP filter, and how early in a step a zero
+  // crossing may end it (a crossing right after a switch is sensor noise).
+  float copCoronalAlpha = 0.5f;
+  float minStepFrac = 0.5f;  // of T/2
+  // §6.8.4 sagittal feedback, added to both hip pitches:
+  //   low  = 0.99 low  + 0.01 * gainLow  * copX   (bias a robot has to lean)
+  //   high = 0.8  high + 0.2  * gainHigh * copX   (unwanted rocking)
+  //   acc  = 0.5  acc  + 0.5  * gainAcc  * accX   (unwanted rocking)
+  //   hip pitch += low - high - acc + headPitchGain * headPitch
+  // The report's gains are DEG2RAD(0.01), DEG2RAD(0.03) per CoP unit and DEG2RAD(0.2) per raw
+  // accelerometer unit (64 per g), given here in rad per mm and per m/s^2.
+  float copLowAlpha = 0.01f;
+  float copLowGain = 0.000175f;   // rad/mm: DEG2RAD(0.01)
+  float copHighAlpha = 0.2f;
+  float copHighGain = 0.000524f;  // rad/mm: DEG2RAD(0.03)
+  float accAlpha = 0.5f;
+  float accGain = 0.0228f;        // rad per m/s^2: DEG2RAD(0.2) * 64 / 9.81
+  float copTargetMm = 0.0f;       // sagittal CoP the feedback steers to (robot frame)
+  float maxFeedbackRad = 0.15f;   // clamp of the summed sagittal correction
+  float headPitchGain = 1.0f / 30;  // [C] headPitchAdj = HeadPitch / 30: the head's 476 g
+  // §6.8.1 step 12: odometry slip ("generally a 0.9 slip for each of forward, left and turn").
+  float slipForward = 0.9f;
+  float slipLeft = 0.9f;
+  float slipTurn = 0.9f;
+  // Arms and stiffness.
+  float armSwing = 0.004f;       // rad of shoulder pitch per mm of the opposite foot's x
+  float legStiffness = 1.0f;
+  float armStiffness = 0.4f;
+  float pickupStiffness = 0.3f;  // §6.8.1 step 17: standing at low stiffness when lifted
+  float blendS = 0.4f;           // from the pose the walk was entered in to its stance
+};
+
+}  // namespace walk

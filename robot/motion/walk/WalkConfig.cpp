@@ -1,0 +1,95 @@
+#include "motion/walk/WalkConfig.hpp"
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace walk {
+
+namespace po = boost::program_options;
+
+namespace {
+
+struct FastKey {
+  const char* name;
+  float FastWalkConfig::*field;
+  float min, max;
+  const char* help;
+};
+
+// Every FastWalk parameter as walk.* (the 2010 walk.b is the leg bend of every walk).
+constexpr FastKey FAST_KEYS[] = {
+    {"walk.b", &FastWalkConfig::legBendDeg, 10, 50, "leg bend (crouch) of the walks, deg (§6.6.1)"},
+    {"walk.fast.cycle", &FastWalkConfig::cycleS, 0.2f, 1.0f, "FastWalk cycle time T, s (§6.8.4: 0.38)"},
+    {"walk.fast.liftfrac", &FastWalkConfig::liftFrac, 0.1f, 0.5f, "fraction of T lifting each foot (§6.8.2)"},
+    {"walk.fast.movfrac", &FastWalkConfig::movFrac, 0.1f, 0.5f, "fraction of T placing each foot (§6.8.2)"},
+    {"walk.fast.lift", &FastWalkConfig::liftMm, 0, 50, "swing foot lift, mm"},
+    {"walk.fast.rock", &FastWalkConfig::rockMm, 0, 40, "coronal sway of the torso over the stance foot, mm"},
+    {"walk.fast.lean", &FastWalkConfig::torsoLeanDeg, -15, 15, "constant forward lean of the torso, deg"},
+    {"walk.fast.leanperforward", &FastWalkConfig::leanPerForward, -0.01f, 0.01f,
+     "extra forward lean per mm/step of forward, rad"},
+    {"walk.fast.maxforward", &FastWalkConfig::maxForwardMm, 0, 100, "forward limit, mm/step ([C] limForwardPatter 60)"},
+    {"walk.fast.maxbackward", &FastWalkConfig::maxBackwardMm, 0, 100, "backward limit, mm/step"},
+    {"walk.fast.maxleft", &FastWalkConfig::maxLeftMm, 0, 60, "sideways limit, mm/step ([C] limLeftPatter 30)"},
+    {"walk.fast.maxturn", &FastWalkConfig::maxTurnRad, 0, 0.8f, "turn limit, rad/step ([C] limTurnPatter 0.35)"},
+    {"walk.fast.forwardaccel", &FastWalkConfig::forwardAccel, 1, 500, "forward speed-up, mm/step per s"},
+    {"walk.fast.forwarddecel", &FastWalkConfig::forwardDecel, 1, 500, "forward slow-down, mm/step per s"},
+    {"walk.fast.leftaccel", &FastWalkConfig::leftAccel, 1, 500, "sideways change, mm/step per s"},
+    {"walk.fast.turnaccel", &FastWalkConfig::turnAccel, 0.01f, 10, "turn change, rad/step per s"},
+    {"walk.fast.copalpha", &FastWalkConfig::copCoronalAlpha, 0.01f, 1, "coronal CoP filter coefficient (§6.8.4)"},
+    {"walk.fast.minstep", &FastWalkConfig::minStepFrac, 0, 1, "earliest CoP re-timing, fraction of T/2"},
+    {"walk.fast.lowalpha", &FastWalkConfig::copLowAlpha, 0, 1, "low-frequency CoP filter coefficient (§6.8.4: 0.01)"},
+    {"walk.fast.lowgain", &FastWalkConfig::copLowGain, -0.01f, 0.01f, "low-frequency CoP gain, rad/mm"},
+    {"walk.fast.highalpha", &FastWalkConfig::copHighAlpha, 0, 1, "high-frequency CoP filter coefficient (§6.8.4: 0.2)"},
+    {"walk.fast.highgain", &FastWalkConfig::copHighGain, -0.01f, 0.01f, "high-frequency CoP gain, rad/mm"},
+    {"walk.fast.accalpha", &FastWalkConfig::accAlpha, 0, 1, "accelerometer filter coefficient (§6.8.4: 0.5)"},
+    {"walk.fast.accgain", &FastWalkConfig::accGain, -0.2f, 0.2f, "accelerometer gain, rad per m/s^2"},
+    {"walk.fast.coptarget", &FastWalkConfig::copTargetMm, -50, 50, "sagittal CoP the feedback steers to, mm"},
+    {"walk.fast.maxfeedback", &FastWalkConfig::maxFeedbackRad, 0, 0.5f, "limit of the sagittal correction, rad"},
+    {"walk.fast.headpitchgain", &FastWalkConfig::headPitchGain, -1, 1, "hip pitch per head pitch ([C] 1/30)"},
+    {"walk.fast.slipforward", &FastWalkConfig::slipForward, 0.1f, 2, "odometry slip factor, forward (§6.8.1: 0.9)"},
+    {"walk.fast.slipleft", &FastWalkConfig::slipLeft, 0.1f, 2, "odometry slip factor, left (§6.8.1: 0.9)"},
+    {"walk.fast.slipturn", &FastWalkConfig::slipTurn, 0.1f, 2, "odometry slip factor, turn (§6.8.1: 0.9)"},
+    {"walk.fast.armswing", &FastWalkConfig::armSwing, -0.05f, 0.05f, "shoulder pitch per mm of the other foot, rad"},
+    {"walk.fast.legstiffness", &FastWalkConfig::legStiffness, 0.1f, 1, "leg stiffness while walking"},
+    {"walk.fast.armstiffness", &FastWalkConfig::armStiffness, 0, 1, "arm and head stiffness while walking"},
+    {"walk.fast.pickupstiffness", &FastWalkConfig::pickupStiffness, 0, 1, "stiffness while picked up (§6.8.1 step 17)"},
+    {"walk.fast.blend", &FastWalkConfig::blendS, 0.05f, 3, "time to blend into the walk's stance, s"},
+};
+
+}  // namespace
+
+void addWalkOptions(po::options_description& desc) {
+  const WalkConfig d;
+  auto add = desc.add_options();
+  add("motion.walk", po::value<std::string>()->default_value(d.walk),
+      "the walk WALK runs: Fast or Slow ([C] default Fast)");
+  for (const FastKey& k : FAST_KEYS)
+    add(k.name, po::value<float>()->default_value(d.fast.*(k.field)), k.help);
+}
+
+WalkConfig walkConfig(const po::variables_map& vm) {
+  WalkConfig c;
+  if (vm.count("motion.walk")) {
+    c.walk = vm["motion.walk"].as<std::string>();
+    if (c.walk != "Fast" && c.walk != "Slow")
+      throw std::invalid_argument("motion.walk = '" + c.walk + "': must be Fast or Slow");
+  }
+  for (const FastKey& k : FAST_KEYS) {
+    if (!vm.count(k.name)) continue;
+    const float v = vm[k.name].as<float>();
+    if (!std::isfinite(v) || v < k.min || v > k.max)
+      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
+                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
+    c.fast.*(k.field) = v;
+  }
+  // Cross-checks: the placement window must fit in a step.
+  if (c.fast.movFrac > c.fast.liftFrac + 1e-6f)
+    throw std::invalid_argument("walk.fast.movfrac = " + std::to_string(c.fast.movFrac) +
+                                ": the foot cannot move longer than it is lifted (walk.fast.liftfrac = " +
+                                std::to_string(c.fast.liftFrac) + ")");
+  return c;
+}
+
+}  // namespace walk

@@ -1,0 +1,26 @@
+// The walks' and kicks' configuration (keys walk.*, kick.* and motion.walk), defaults in one
+// place: the structs below. `addWalkOptions` declares every key with its default and help;
+// `walkConfig` reads them back and checks their ranges, naming the key on error.
+#pragma once
+
+#include <string>
+
+#include "motion/walk/FastWalkConfig.hpp"
+
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
+
+namespace walk {
+
+struct WalkConfig {
+  std::string walk = "Fast";  // motion.walk: what WALK means (Fast or Slow; [C] default Fast)
+  FastWalkConfig fast;
+};
+
+void addWalkOptions(boost::program_options::options_description& desc);
+// Throws std::invalid_argument naming the key and the allowed range.
+WalkConfig walkConfig(const boost::program_options::variables_map& vm);
+
+}  // namespace walk

@@ -1,0 +1,105 @@
+#include "SimRig.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "WorldSetup.hpp"
+#include "motion/generator/ActionGenerator.hpp"
+#include "motion/generator/ClippedGenerator.hpp"
+#include "motion/generator/DistributedGenerator.hpp"
+#include "motion/generator/Poses.hpp"
+#include "motion/generator/StandGenerator.hpp"
+#include "motion/walk/WalkGenerators.hpp"
+
+#ifndef RUNSWIFT_SOURCE_DIR
+#define RUNSWIFT_SOURCE_DIR "."
+#endif
+
+namespace motiontools {
+
+using Body = ActionCommand::Body;
+
+std::string defaultPosDir() { return std::string(RUNSWIFT_SOURCE_DIR) + "/config/pos"; }
+
+namespace {
+
+// The tree the Motion thread runs (DistributedGenerator::makeStandardGenerators) plus the
+// walks, built the way the lead's wiring will: STAND, INITIAL, REF_PICKUP, the .pos actions,
+// the walks and kicks, all wrapped in the ClippedGenerator.
+std::unique_ptr<Generator> makeTree(const std::string& posDir, const walk::WalkConfig& wc,
+                                    walk::FastWalkGenerator*& fast) {
+  auto d = std::make_unique<DistributedGenerator>();
+  d->set(Body::STAND, std::make_shared<StandGenerator>(500.0f, 0.5f, 1.0f));
+  d->set(Body::INITIAL, std::make_shared<StandGenerator>(1500.0f, 0.15f, 1.0f));
+  d->set(Body::REF_PICKUP, std::make_shared<StandGenerator>(500.0f, 0.3f, 0.3f));
+  const std::pair<Body::ActionType, const char*> scripts[] = {
+      {Body::GETUP_FRONT, "getupFront.pos"}, {Body::GETUP_BACK, "getupBack.pos"},
+      {Body::GOALIE_SIT, "goalieSit.pos"}};
+  for (const auto& [action, file] : scripts) {
+    const std::filesystem::path p = std::filesystem::path(posDir) / file;
+    if (std::filesystem::exists(p))
+      d->set(action, std::make_shared<ActionGenerator>(file, loadPosFile(p.string())),
+             action != Body::GOALIE_SIT);
+  }
+  for (walk::WalkSlot& s : walk::makeWalkGenerators(wc)) {
+    if (s.action == Body::FAST) fast = dynamic_cast<walk::FastWalkGenerator*>(s.generator.get());
+    d->set(s.action, std::move(s.generator), s.usesHead);
+  }
+  return std::make_unique<ClippedGenerator>(std::move(d));
+}
+
+}  // namespace
+
+SimRig::SimRig(const RigOptions& o) {
+  sim::SimConfig config = sim::loadSimulatorConfig(o.simConfig.empty() ? sim::defaultConfigPath() : o.simConfig);
+  config.sensors.seed = o.seed;
+  if (o.sensorNoise) {
+    config.sensors.accelNoise = 0.01f;
+    config.sensors.gyroNoise = 0.05f;
+    config.sensors.fsrNoise = 0.2f;
+  }
+  sim::RobotSetup r;
+  r.x = o.x;
+  r.y = o.y;
+  r.theta = o.theta;
+  r.pose.angles = poses::stand();
+  r.pose.stiffnesses.fill(1.0f);
+  world_ = std::make_unique<sim::SimWorld>(config, std::vector<sim::RobotSetup>{r});
+  world_->placeBall(o.x, o.y + 1500);  // out of the way unless a scenario moves it
+  tree_ = makeTree(o.posDir.empty() ? defaultPosDir() : o.posDir, o.walk, fast_);
+}
+
+SimRig::~SimRig() = default;
+
+void SimRig::tick(const ActionCommand::All& request) {
+  Odometry delta;
+  const auto t0 = std::chrono::steady_clock::now();
+  const JointValues j = tree_->makeJoints(request, world_->sensors(0), delta);
+  lastTickNs_ = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  odometry_ += delta;
+  track_.add(delta);
+  world_->command(0, j);
+  world_->step10ms();
+  if (onTick_) onTick_();
+}
+
+void SimRig::run(const ActionCommand::All& request, double seconds, const std::function<bool()>& until) {
+  const long n = std::lround(seconds * 100);
+  for (long i = 0; i < n; ++i) {
+    tick(request);
+    if (until && until()) return;
+  }
+}
+
+void SimRig::resetOdometry() {
+  odometry_ = {};
+  track_ = {};
+}
+
+sim::ObjectTruth SimRig::truth() const {
+  const sim::GroundTruthFrame f = world_->groundTruth();
+  return f.objects.at(0);
+}
+
+}  // namespace motiontools
