@@ -19,7 +19,8 @@ struct LayoutId {
 LayoutId thisLayout();
 
 // nullopt when `theirs` matches this build; otherwise the reason, naming both layouts, e.g.
-// "libagent's block is layout v1 (2624 bytes), this runswift expects v2 (2688 bytes)".
+// "libagent uses shared-block layout v2 (2560 bytes), this runswift uses v1 (2496 bytes);
+// rebuild and upload both libagent and runswift (nao_sync -ar)".
 // `theirRole` and `ourRole` are "libagent" or "runswift".
 std::optional<std::string> layoutMismatch(const LayoutId& theirs, const char* theirRole,
                                           const char* ourRole);
