@@ -11,6 +11,9 @@ add_library(rs_vision STATIC
   BallDetector.cpp
   GoalDetector.cpp
   FieldLineDetector.cpp
-  Vision.cpp)
+  Vision.cpp
+  VisionConfig.cpp
+  camera/CameraSettings.cpp
+  camera/NaoCamera.cpp)
 target_include_directories(rs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-target_link_libraries(rs_vision PUBLIC rs_kinematics rs_types PRIVATE runswift_warnings)
+target_link_libraries(rs_vision PUBLIC rs_kinematics rs_types PRIVATE Boost::program_options runswift_warnings)

@@ -1,0 +1,35 @@
+// Vision's options (§3.5 style: `section.key`, defaults in one place): which Camera seam, the
+// device nodes, the colour table file (§4.8) and the camera controls (§4.8, §4.16).
+//   [vision]
+//   camera=nao                 nao | sim | replay
+//   top_device=/dev/video0
+//   bottom_device=/dev/video1
+//   colour_table=config/vision/bhuman2009.ctable
+//   exposure=-1  ...           -1: leave the driver's value
+//   camera_controls=           extra "cid:value,..." (cid from V4L2_CID_BASE), as in 2010
+#pragma once
+
+#include <string>
+
+#include "perception/vision/camera/CameraSettings.hpp"
+
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
+
+namespace vision {
+
+struct VisionConfig {
+  std::string camera = "nao";
+  std::string topDevice = "/dev/video0";
+  std::string bottomDevice = "/dev/video1";
+  std::string colourTable = "config/vision/bhuman2009.ctable";
+  CameraSettings settings;
+};
+
+void addVisionOptions(boost::program_options::options_description& desc);
+// Throws std::invalid_argument naming the key and the bad value.
+VisionConfig visionConfig(const boost::program_options::variables_map& vm);
+
+}  // namespace vision

@@ -1,0 +1,13 @@
+# Vision tests (ctest -L vision): calibration files, region builder, the pipeline on synthetic
+# frames, the camera seam's error paths and options, and the real B-Human frames.
+runswift_add_test(NAME test_vision_colour LABEL vision
+  SOURCES ColourCalibrationTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_regions LABEL vision
+  SOURCES RegionBuilderTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_pipeline LABEL vision
+  SOURCES PipelineTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_camera LABEL vision
+  SOURCES CameraTest.cpp LIBS rs_vision Boost::program_options)
+runswift_add_test(NAME test_vision_real_frames LABEL vision TIMEOUT 60
+  SOURCES RealFramesTest.cpp LIBS rs_vision_tools
+  DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
