@@ -99,6 +99,7 @@ std::vector<Setting> settings(SimConfig& c) {
       {"camera.seed", &c.camera.seed, "noise seed"},
       {"physics.substeps", &c.physics.substeps, "MuJoCo steps per 10 ms DCM cycle"},
       {"physics.solver_iterations", &c.physics.solverIterations, "constraint solver iterations"},
+      {"physics.integrator", &c.physics.integrator, "euler or implicit"},
   };
 }
 
@@ -273,6 +274,8 @@ void validate(const SimConfig& c, const std::string& where) {
     fail("camera noise, blur and drift settings must be >= 0");
   if (c.physics.substeps < 1 || c.physics.substeps > 100) fail("physics.substeps must be 1..100");
   if (c.physics.solverIterations < 1) fail("physics.solver_iterations must be >= 1");
+  if (c.physics.integrator != "euler" && c.physics.integrator != "implicit")
+    fail("physics.integrator must be 'euler' or 'implicit', not '" + c.physics.integrator + "'");
 }
 
 }  // namespace sim

@@ -126,6 +126,10 @@ struct CameraConfig {
 struct PhysicsConfig {
   int substeps = 5;  // per 10 ms DCM cycle: a 2 ms MuJoCo step
   int solverIterations = 50;
+  // "euler" (semi-implicit; joint damping implicit) or "implicit" (also the servos' damping).
+  // At 2 ms steps the servos are stable with Euler, which MuJoCo 2.2 runs 2-10x faster: its
+  // implicit integrator factorises a dense matrix over all robots' joints.
+  std::string integrator = "euler";
 };
 
 struct SimConfig {

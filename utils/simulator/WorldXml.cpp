@@ -23,9 +23,10 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
   // The URDF's inertias are used as given; balanceinertia repairs any that break the triangle
   // inequality by rounding.
   o << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\" balanceinertia=\"true\" boundinertia=\"1e-9\"/>\n";
-  // One MuJoCo step is a 1/substeps share of the 10 ms DCM cycle. Implicit integration keeps
-  // the stiff servos stable; elliptic cones model the ball's rolling friction well.
-  o << "  <option timestep=\"" << num(0.01 / config.physics.substeps) << "\" integrator=\"implicit\""
+  // One MuJoCo step is a 1/substeps share of the 10 ms DCM cycle (PhysicsConfig says why Euler);
+  // elliptic friction cones model the ball's rolling friction well.
+  o << "  <option timestep=\"" << num(0.01 / config.physics.substeps) << "\" integrator=\""
+    << (config.physics.integrator == "implicit" ? "implicit" : "Euler") << "\""
     << " cone=\"elliptic\" solver=\"Newton\" iterations=\"" << config.physics.solverIterations
     << "\" gravity=\"0 0 -9.81\"/>\n";
   o << "  <size njmax=\"" << 600 + 500 * n << "\" nconmax=\"" << 100 + 120 * n << "\"/>\n";
