@@ -145,7 +145,7 @@ void validate(const GameControllerConfig& c) {
   if (c.version != static_cast<int>(v7::kVersion) && c.version != v18::kVersion)
     throw std::invalid_argument("gamecontroller.version: " + std::to_string(c.version) +
                                 " is not a supported protocol version (7 or 18)");
-  if (c.port == 0) throw std::invalid_argument("gamecontroller.port: 0 is not a port");
+  // port 0 (any free port) is allowed here for tests; the option itself must be 1..65535.
   const std::size_t maxPlayers =
       c.version == static_cast<int>(v7::kVersion) ? v7::kMaxPlayers : v18::kMaxPlayers;
   if (c.playerNumber < 1 || c.playerNumber > maxPlayers)

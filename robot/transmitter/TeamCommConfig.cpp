@@ -78,7 +78,7 @@ TeamCommConfig teamCommConfig(const po::variables_map& vm) {
 void validate(const TeamCommConfig& c) {
   net::parseIPv4(c.address, "transmitter.address");
   net::parseIPv4(c.bindAddress, "receiver.address");
-  if (c.port == 0) throw std::invalid_argument("transmitter.port: 0 is not a port");
+  // port 0 (any free port) is allowed here for tests; the option itself must be 1..65535.
   if (!(c.rateHz > 0 && c.rateHz <= 50))
     throw std::invalid_argument("transmitter.rate: " + std::to_string(c.rateHz) +
                                 " is outside (0, 50] Hz");

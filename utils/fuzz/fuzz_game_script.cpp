@@ -17,15 +17,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const gcsim::ScriptError&) {
     return 0;
   }
-  gcsim::GameModel game;
-  double t = 0;
-  for (const auto& e : script.events) {
-    FUZZ_CHECK(e.atS >= t);
-    game.advance(e.atS - t);
-    t = e.atS;
-    gcsim::apply(e.command, game);
-    FUZZ_CHECK(gc::v7::decode(game.encode(7)).ok());
-    FUZZ_CHECK(gc::v18::decode(game.encode(18)).ok());
+  for (int version : {7, 18}) {
+    gcsim::GameScript resolved = script;
+    try {
+      gcsim::resolvePenalties(resolved, version);
+    } catch (const gcsim::ScriptError&) {
+      continue;  // a penalty name of the other version
+    }
+    gcsim::GameModel game;
+    double t = 0;
+    for (const auto& e : resolved.events) {
+      FUZZ_CHECK(e.atS >= t);
+      game.advance(e.atS - t);
+      t = e.atS;
+      gcsim::apply(e.command, game);
+      FUZZ_CHECK(gc::v7::decode(game.encode(7)).ok());
+      FUZZ_CHECK(gc::v18::decode(game.encode(18)).ok());
+    }
   }
   return 0;
 }

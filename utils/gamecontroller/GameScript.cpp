@@ -63,15 +63,19 @@ class LineParser {
   std::string where_;
 };
 
-int penaltyCode(std::string_view s) {
-  if (equalsNoCase(s, "UNKNOWN")) return -1;
-  for (int code = 0; code < 16; ++code) {
-    if (equalsNoCase(gc::v7::penaltyName(static_cast<std::uint16_t>(code)), s)) return code;
-    if (equalsNoCase(gc::v18::penaltyName(static_cast<std::uint8_t>(code)), s)) return code;
-  }
-  int v = -1;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc() && p == s.data() + s.size() && v >= 0 && v <= 255) return v;
+bool isPenaltyName(std::string_view s, int version) {
+  for (int code = 1; code < 16; ++code)
+    if (equalsNoCase(gc::penaltyName(version, static_cast<std::uint16_t>(code)), s) &&
+        !equalsNoCase(s, "UNKNOWN"))
+      return true;
+  return false;
+}
+
+int penaltyCode(std::string_view s, int version) {
+  for (int code = 1; code < 16; ++code)
+    if (!equalsNoCase(s, "UNKNOWN") &&
+        equalsNoCase(gc::penaltyName(version, static_cast<std::uint16_t>(code)), s))
+      return code;
   return -1;
 }
 
@@ -196,8 +200,16 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
       c.kind = ScriptCommand::Penalise;
       c.team = teamArg(w[1]);
       c.player = playerArg(w[2]);
-      c.number = penaltyCode(w[3]);
-      if (c.number <= 0) lp.fail("'" + std::string(w[3]) + "' is not a penalty (a name or 1..255)");
+      int code = -1;
+      const auto [p, ec] = std::from_chars(w[3].data(), w[3].data() + w[3].size(), code);
+      if (ec == std::errc() && p == w[3].data() + w[3].size() && code >= 1 && code <= 255) {
+        c.number = code;
+      } else if (isPenaltyName(w[3], 7) || isPenaltyName(w[3], 18)) {
+        c.number = -1;  // resolved for the version played
+        c.penalty = std::string(w[3]);
+      } else {
+        lp.fail("'" + std::string(w[3]) + "' is not a penalty (a name or 1..255)");
+      }
       if (w.size() == 5) c.seconds = lp.seconds(w[4], "penalty time");
     } else if (equalsNoCase(cmd, "unpenalise") || equalsNoCase(cmd, "unpenalize")) {
       args(2, 2, "unpenalise <team> <player>");
@@ -236,6 +248,17 @@ GameScript loadGameScript(const std::string& path) {
   return parseGameScript(s.str(), path);
 }
 
+void resolvePenalties(GameScript& script, int version) {
+  for (ScriptEvent& e : script.events) {
+    ScriptCommand& c = e.command;
+    if (c.kind != ScriptCommand::Penalise || c.penalty.empty()) continue;
+    c.number = penaltyCode(c.penalty, version);
+    if (c.number < 0)
+      throw ScriptError(script.source + ":" + std::to_string(e.line) + ": penalty '" + c.penalty +
+                        "' does not exist in version " + std::to_string(version));
+  }
+}
+
 void apply(const ScriptCommand& c, GameModel& g) {
   TeamModel* t = g.team(c.team);
   switch (c.kind) {
@@ -267,7 +290,7 @@ void apply(const ScriptCommand& c, GameModel& g) {
     case ScriptCommand::Secs: g.secsRemaining = c.number; break;
     case ScriptCommand::SecondaryTime: g.secondaryTime = c.number; break;
     case ScriptCommand::Penalise:
-      if (t)
+      if (t && c.number > 0)
         t->players[static_cast<std::size_t>(c.player - 1)] =
             PlayerModel{static_cast<std::uint16_t>(c.number), c.seconds, c.seconds > 0};
       break;

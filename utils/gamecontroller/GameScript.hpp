@@ -13,8 +13,10 @@
 //   half first|second
 //   secs <n>                seconds remaining in the half (the clock runs while PLAYING)
 //   secondarytime <n>
-//   penalise <team> <player> <penalty> [<secs>]   name of either version or a number; no
-//                                                 secs: until unpenalised
+//   penalise <team> <player> <penalty> [<secs>]   a number, or a PENALTY_* name of the
+//                                                 version played (names differ: v7's
+//                                                 REQUEST_FOR_PICKUP is 8, v18's 7); no secs:
+//                                                 until unpenalised
 //   unpenalise <team> <player>
 //   colour <team> <colour>  BLUE, RED, YELLOW, BLACK, WHITE, GREEN, ORANGE, PURPLE, BROWN, GRAY
 //   goalkeeper <team> <player>
@@ -41,6 +43,7 @@ struct ScriptCommand {
   int team2 = 0;     // Teams: the second
   int player = 0;
   int number = 0;    // Players, Score, Secs, SecondaryTime, Penalise: the penalty code
+  std::string penalty;  // Penalise: the penalty name as written (number -1 until resolved)
   double seconds = 0;  // Penalise: its duration (0: until unpenalised)
   bool flag = false;   // Half: first; Kickoff: drop ball; SetPlay: has a team
   gc::GameState state = gc::GameState::Initial;
@@ -70,7 +73,11 @@ class ScriptError : public std::runtime_error {
 GameScript parseGameScript(std::string_view text, const std::string& source);
 GameScript loadGameScript(const std::string& path);
 
-// Applies one command to the game (commands were validated by the parser).
+// Turns penalty names into the codes of protocol `version`; throws ScriptError naming the line
+// of a name that version does not have. Needed before apply() when a script names penalties.
+void resolvePenalties(GameScript& script, int version);
+
+// Applies one command to the game (commands were validated by the parser and resolved).
 void apply(const ScriptCommand& c, GameModel& game);
 
 }  // namespace gcsim

@@ -1,0 +1,25 @@
+# Network tests (issue 8): GameController codecs and logic, team communication, the tools.
+# Everything runs on loopback with ports the kernel hands out, so tests can run concurrently.
+runswift_add_test(NAME test_gc_codec LABEL network
+  SOURCES test_gc_v7_codec.cpp test_gc_v18_codec.cpp
+  LIBS rs_gamecontroller_codec)
+runswift_add_test(NAME test_gc_core LABEL network
+  SOURCES test_gc_core.cpp
+  LIBS rs_gamecontroller)
+runswift_add_test(NAME test_gc_loopback LABEL network
+  SOURCES test_gc_loopback.cpp
+  LIBS rs_gamecontroller rs_gc_tools)
+runswift_add_test(NAME test_team_packet LABEL network
+  SOURCES test_team_packet.cpp test_teammate_tracker.cpp
+  LIBS rs_receiver rs_transmitter)
+runswift_add_test(NAME test_team_loopback LABEL network
+  SOURCES test_team_loopback.cpp
+  LIBS rs_receiver rs_transmitter)
+runswift_add_test(NAME test_network_config LABEL network
+  SOURCES test_network_config.cpp
+  LIBS rs_gamecontroller rs_transmitter)
+runswift_add_test(NAME test_gc_tools LABEL network
+  SOURCES test_game_script.cpp test_pcap.cpp test_gc_listener.cpp
+  LIBS rs_gc_tools)
+target_compile_definitions(test_gc_tools PRIVATE GC_LISTENER="$<TARGET_FILE:gc_listener>")
+add_dependencies(test_gc_tools gc_listener)
