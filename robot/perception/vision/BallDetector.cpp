@@ -252,7 +252,7 @@ void BallDetector::detect(const FullRes& img, const Saliency& s, const SaliencyG
   if (r > p.maxBallRadius) return reject("radius too large");
   if (r < p.minBallRadius) return reject("radius too small");
   const int sx = std::clamp(static_cast<int>(cu) / D, 0, s.cols - 1);
-  if (cv < static_cast<float>(edge.edgeRow[static_cast<std::size_t>(sx)] * D) - r * 0.5f)
+  if (cv < static_cast<float>((edge.edgeRow[static_cast<std::size_t>(sx)] - p.edgeMargin) * D) - r * 0.5f)
     return reject("centre above the field edge");
   int minU = 1 << 20, maxU = -1, minV = 1 << 20, maxV = -1;
   for (int i = 0; i < dbg_.numPoints; ++i) {

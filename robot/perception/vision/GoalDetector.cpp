@@ -49,7 +49,15 @@ bool measurePost(const FullRes& img, Colour goal, const Candidate& c, const Visi
     const int u = std::clamp(c.u + 4 * k, 0, W - 1);
     int v = v0;
     if (isGoal(img.colour(u, v), goal)) {
-      while (v - step >= 0 && img.yuvDiff(u, v, u, v - step) <= p.goalEdgeTop) v -= step;
+      // Up to an edge; a JPEG-blurred top has no single strong step, so three pixels in a
+      // row without goal colour end the scan too.
+      int off = 0;
+      while (v - step >= 0 && img.yuvDiff(u, v, u, v - step) <= p.goalEdgeTop) {
+        v -= step;
+        off = isGoal(img.colour(u, v), goal) ? 0 : off + 1;
+        if (off >= 3) break;
+      }
+      v += off * step;
       if (v - step < 0) topAtImageEdge = true;
     } else {
       while (v < bottom && !isGoal(img.colour(u, v), goal)) v += step;
@@ -66,9 +74,21 @@ bool measurePost(const FullRes& img, Colour goal, const Candidate& c, const Visi
   const int lines = 5;
   for (int k = 0; k < lines; ++k) {
     const int v = (top + (bottom - top) / 4 + (bottom - top) / 2 * k / (lines - 1)) / step * step;
-    int l = c.u, r = c.u;
-    while (l - 2 >= 0 && img.yuvDiff(l, v, l - 2, v) <= p.goalEdgeSide) --l;
-    while (r + 2 < W && img.yuvDiff(r, v, r + 2, v) <= p.goalEdgeSide) ++r;
+    // Out to an edge, or (blur) to the third pixel in a row without goal colour.
+    int l = c.u, r = c.u, off = 0;
+    while (l - 2 >= 0 && img.yuvDiff(l, v, l - 2, v) <= p.goalEdgeSide) {
+      --l;
+      off = isGoal(img.colour(l, v), goal) ? 0 : off + 1;
+      if (off >= 3) break;
+    }
+    l += off;
+    off = 0;
+    while (r + 2 < W && img.yuvDiff(r, v, r + 2, v) <= p.goalEdgeSide) {
+      ++r;
+      off = isGoal(img.colour(r, v), goal) ? 0 : off + 1;
+      if (off >= 3) break;
+    }
+    r -= off;
     if (l - 2 < 0) leftAtEdge = true;
     if (r + 2 >= W) rightAtEdge = true;
     bool goalSeen = false;

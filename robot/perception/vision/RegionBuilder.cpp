@@ -129,7 +129,7 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
   for (int x = 0; x < cols; ++x) {
     int nCur = 0, searchFrom = 0;
     const std::uint8_t* col = s.column(x);
-    const int start = edge.edgeRow[static_cast<std::size_t>(x)];
+    const int start = std::max(0, edge.edgeRow[static_cast<std::size_t>(x)] - p.edgeMargin);
 
     auto finish = [&](RunInfo& ri) {
       Run& run = ri.run;

@@ -10,13 +10,15 @@ struct VisionParams {
   // §4.10 field edge.
   int minGreenTopColumns = 25;     // [C] MIN_GREEN_THRESHOLD: green at the top of so many
                                    // columns and no edge found: the whole image is field
-  int ransacIterations = 20;       // [T]
+  int ransacIterations = 40;       // [T]
   float ransacInlierSal = 1.0f;    // [T] max distance of an inlier (saliency px)
   int ransacMinInliers = 12;       // [T] fewer: no line
   int greenRunToAccept = 2;        // [T] a candidate needs this many greens in a row (JPEG noise)
   int blackLookahead = 8;          // [T] rows below a green run searched for the black border
 
   // §4.11 region builder.
+  int edgeMargin = 2;              // [T] rows above the fitted field edge still scanned: a
+                                   // ball on the goal line sits on the edge (§4.17)
   int unclassifiedRunEnd = 3;      // [T] "a few" unclassified pixels end an orange run
   int minUnclassifiedRun = 10;     // §4.11.1: shorter all-unclassified runs are dropped
   int joinGap = 5;                 // [C] REGION_JOIN_GAP
