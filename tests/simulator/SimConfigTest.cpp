@@ -4,7 +4,9 @@
 #include <boost/program_options.hpp>
 #include <fstream>
 
+#include "FieldXml.hpp"
 #include "SimConfig.hpp"
+#include "types/FieldGeometry.hpp"
 #include "WorldSetup.hpp"
 
 namespace {
@@ -111,4 +113,30 @@ TEST(SimConfig, CommandLineOverridesOnlyWhatItSets) {
   EXPECT_EQ(c.field.length, 7000);
   EXPECT_EQ(c.colours.carpet[1], 1);
   EXPECT_EQ(sim::simulatorConfig(vm).field.length, 6050);
+}
+
+// The simulated field is the one runswift's perception assumes (robot/types/FieldGeometry.hpp),
+// except the carpet beside the side lines: the world has the rules' 675 mm where the 2010 code
+// (and FieldGeometry.hpp) has rUNSWift's lab's 80 mm.
+TEST(SimConfig, TheWorldIsTheFieldRunswiftExpects) {
+  const sim::FieldGeometry f = sim::loadSimulatorConfig(sim::defaultConfigPath()).field;
+  EXPECT_EQ(f.lineWidth, field::LINE_WIDTH);
+  EXPECT_EQ(f.length, field::LENGTH);
+  EXPECT_EQ(f.width, field::WIDTH);
+  EXPECT_EQ(f.borderLength, field::LENGTH_OFFSET);
+  EXPECT_EQ(f.goalBoxLength, field::GOAL_BOX_LENGTH);
+  EXPECT_EQ(f.goalBoxWidth, field::GOAL_BOX_WIDTH);
+  EXPECT_EQ(f.penaltyCrossX, field::MARKER_CENTER_X);
+  EXPECT_EQ(f.penaltyCrossSize, field::MARKER_SIZE);
+  EXPECT_EQ(f.centreCircleDiameter, field::CENTER_CIRCLE_DIAMETER);
+  EXPECT_EQ(f.goalPostHeight, field::GOAL_POST_HEIGHT);
+  EXPECT_EQ(f.goalBarDiameter, field::GOAL_BAR_DIAMETER);
+  EXPECT_EQ(f.goalSupport, field::GOAL_SUPPORT_SIZE);
+  EXPECT_EQ(sim::loadSimulatorConfig(sim::defaultConfigPath()).ball.radius, field::BALL_RADIUS);
+  for (const auto& p : field::goalPosts()) {
+    const sim::GoalPost g = sim::goalPost(f, p.x > 0, p.y > 0);
+    EXPECT_NEAR(g.x * 1000, p.x, 1e-3);
+    EXPECT_NEAR(g.y * 1000, p.y, 1e-3);
+    EXPECT_NEAR(g.radius * 2000, field::GOAL_POST_DIAMETER, 1e-3);
+  }
 }

@@ -244,6 +244,9 @@ void SimWorld::step10ms() {
       for (std::size_t j = 0; j < J::NUM; ++j) r->torqueSum[j] += std::fabs(d_->actuator_force[r->actuator[j]]);
   }
   ++cycle_;
+  // mj_step leaves positions integrated past the forces and contacts it computed; one more
+  // forward pass makes every sensor below read the same instant, the end of the cycle.
+  mj_forward(m_, d_);
   const double cycleS = 0.01;
   for (auto& rp : robots_) {
     Robot& r = *rp;

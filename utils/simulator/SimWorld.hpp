@@ -37,16 +37,16 @@ class CameraRenderer;
 enum class Camera { Top, Bottom };
 enum class Button { Chest, LeftFootLeft, LeftFootRight, RightFootLeft, RightFootRight };
 
+// STAND (§6.3.1): "legs with a 60° knee bend and equal hip and ankle bends of -30°", arms
+// down at the sides with the forearms forward, every joint at `stiffness`.
+JointValues standPose(float stiffness = 1.0f);
+
 struct RobotSetup {
   Team team = Team::Red;
   double x = 0, y = 0;  // mm, field frame
   double theta = 0;     // rad, heading
-  JointValues pose;     // initial joint angles and stiffnesses; see standPose()
+  JointValues pose = standPose(1.0f);  // initial joint angles and stiffnesses
 };
-
-// STAND (§6.3.1): "legs with a 60° knee bend and equal hip and ankle bends of -30°", arms
-// down at the sides with the forearms forward, every joint at `stiffness`.
-JointValues standPose(float stiffness = 1.0f);
 
 // A camera's pose as MuJoCo holds it: position (m) and rotation whose columns are the
 // camera's right, up and backward axes in the world (it looks along -column 2).

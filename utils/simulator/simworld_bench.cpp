@@ -3,9 +3,12 @@
 // 0.5x for one robot with both cameras at 30 frames/s). Prints figures; asserts nothing.
 //
 //   simworld_bench [--seconds-scale 1]
+#include <sys/resource.h>
+
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "SimWorld.hpp"
@@ -16,9 +19,17 @@ namespace po = boost::program_options;
 namespace {
 
 struct Result {
-  double simulated, wall;
+  double simulated, wall, cpu;
   long frames;
 };
+
+// CPU seconds this process (all its threads: llvmpipe renders on several) has used: on a shared
+// machine the wall figure depends on the neighbours, the CPU one much less.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
 
 Result run(const sim::SimConfig& config, int robots, bool cameras, double seconds) {
   sim::SimWorld world(config, sim::kickOffSetups(robots));
@@ -27,6 +38,7 @@ Result run(const sim::SimConfig& config, int robots, bool cameras, double second
   long frames = 0;
   if (cameras) world.render(0, sim::Camera::Top);  // the GL context's start-up is not the steady rate
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = cpuSeconds();
   const auto cycles = static_cast<long>(seconds * 100);
   for (long c = 0; c < cycles; ++c) {
     for (int r = 0; r < robots; ++r) world.command(r, stand);
@@ -39,7 +51,7 @@ Result run(const sim::SimConfig& config, int robots, bool cameras, double second
         }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {cycles / 100.0, wall, frames};
+  return {cycles / 100.0, wall, cpuSeconds() - cpuStart, frames};
 }
 
 }  // namespace
@@ -72,12 +84,15 @@ int main(int argc, char** argv) {
     } cases[] = {{"1 robot, no cameras", 1, false, 20 * k, 5.0},
                  {"1 robot, 2 cameras at 30 fps", 1, true, 5 * k, 0.5},
                  {"6 robots, 12 cameras at 30 fps", 6, true, 2 * k, 0}};
-    std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle, %dx%d frames\n", config.physics.substeps,
-                config.camera.width, config.camera.height);
+    std::string load;
+    std::getline(std::ifstream("/proc/loadavg"), load);
+    std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle (%s), %dx%d frames; load average %s\n",
+                config.physics.substeps, config.physics.integrator.c_str(), config.camera.width,
+                config.camera.height, load.substr(0, 14).c_str());
     for (const Case& c : cases) {
       const Result r = run(config, c.robots, c.cameras, c.seconds);
-      std::printf("  %-32s %6.2f s simulated in %6.2f s wall: %6.2fx real time", c.name, r.simulated, r.wall,
-                  r.simulated / r.wall);
+      std::printf("  %-32s %6.2f s simulated in %6.2f s wall: %6.2fx real time (%6.2f sim s per CPU s)", c.name,
+                  r.simulated, r.wall, r.simulated / r.wall, r.simulated / r.cpu);
       if (c.cameras) std::printf(", %5.1f frames/s rendered", r.frames / r.wall);
       if (c.target > 0) std::printf("  (target >= %.1fx)", c.target);
       std::printf("\n");
