@@ -1,5 +1,6 @@
 #include "transmitter/UdpSocket.hpp"
 
+#include <algorithm>
 #include <array>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
@@ -68,13 +69,16 @@ std::optional<Datagram> UdpSocket::receive(rstime::Microseconds timeoutUs) {
                                 });
   }
   if (m.io.stopped()) m.io.restart();
+  const rstime::Microseconds deadline = rstime::nowUs() + std::max<rstime::Microseconds>(timeoutUs, 0);
   // The outstanding receive stays queued across calls, so no datagram is lost between ticks.
-  m.io.run_one_for(std::chrono::microseconds(timeoutUs > 0 ? timeoutUs : 0));
+  m.io.run_one_for(std::chrono::microseconds(std::max<rstime::Microseconds>(timeoutUs, 0)));
   std::optional<Datagram> out = std::move(m.ready);
   m.ready.reset();
   if (m.lastError) {
     error_ = m.lastError.message();
     m.lastError = {};
+    // A failing socket completes at once; wait out the timeout so callers never spin.
+    rstime::sleepUntilUs(deadline);
   }
   return out;
 }

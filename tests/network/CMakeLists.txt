@@ -20,6 +20,7 @@ runswift_add_test(NAME test_network_config LABEL network
   LIBS rs_gamecontroller rs_transmitter)
 runswift_add_test(NAME test_gc_tools LABEL network
   SOURCES test_game_script.cpp test_pcap.cpp test_gc_listener.cpp
-  LIBS rs_gc_tools)
-target_compile_definitions(test_gc_tools PRIVATE GC_LISTENER="$<TARGET_FILE:gc_listener>")
-add_dependencies(test_gc_tools gc_listener)
+  LIBS rs_gc_tools Threads::Threads)
+target_compile_definitions(test_gc_tools PRIVATE GC_LISTENER="$<TARGET_FILE:gc_listener>"
+                                                 GC_SENDER="$<TARGET_FILE:gc_sender>")
+add_dependencies(test_gc_tools gc_listener gc_sender)

@@ -8,7 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include <thread>
+
+#include "GameControllerSender.hpp"
 #include "GameModel.hpp"
+#include "NetTestUtil.hpp"
 #include "Pcap.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 
@@ -19,8 +23,8 @@ struct Result {
   std::string out;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(GC_LISTENER) + " " + args + " 2>&1";
+Result run(const std::string& args, const char* program = GC_LISTENER) {
+  const std::string cmd = std::string(program) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -107,6 +111,51 @@ TEST(GcListener, BadCommandLinesFail) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("unknown magic number"), std::string::npos) << r.out;
   std::remove(junk.c_str());
+}
+
+TEST(GcListener, ListensLive) {
+  const std::uint16_t port = nettest::freeUdpPort();
+  gcsim::SenderOptions o;
+  o.address = "127.0.0.1";
+  o.port = port;
+  o.returnPort = nettest::freeUdpPort();
+  o.bindAddress = "127.0.0.1";
+  o.rateHz = 20;
+  gcsim::GameControllerSender sender(o, gcsim::parseGameScript("teams 19 1\nstate READY\nat 30 end\n", "t"));
+  std::atomic<bool> stop{false};
+  std::thread t([&] { sender.run(stop); });
+  const Result r = run("--bind 127.0.0.1 --port " + std::to_string(port) + " --count 3 --timeout 10");
+  stop = true;
+  t.join();
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto l = lines(r.out);
+  ASSERT_EQ(l.size(), 3u) << r.out;
+  for (const auto& line : l) {
+    EXPECT_NE(line.find("\"from\":\"127.0.0.1:" + std::to_string(o.returnPort) + "\""), std::string::npos) << line;
+    EXPECT_NE(line.find("\"stateName\":\"READY\""), std::string::npos) << line;
+  }
+}
+
+TEST(GcSender, RunsAScriptAndRejectsBadOnes) {
+  const std::string dir = ::testing::TempDir();
+  const std::string good = dir + "good_" + std::to_string(getpid()) + ".gcs";
+  const std::string bad = dir + "bad_" + std::to_string(getpid()) + ".gcs";
+  std::ofstream(good) << "teams 19 1\nstate READY\nat 0.2 state PLAYING\ngoal 1\nend\n";
+  std::ofstream(bad) << "teams 19 1\n\nat 1 state PLAYNG\n";
+  const std::string ports = " --address 127.0.0.1 --port " + std::to_string(nettest::freeUdpPort()) +
+                            " --return-port " + std::to_string(nettest::freeUdpPort()) + " --bind 127.0.0.1";
+  Result r = run("--script " + good + ports, GC_SENDER);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"line\":3,\"command\":\"state PLAYING\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"command\":\"end\""), std::string::npos) << r.out;
+  r = run("--script " + bad + ports, GC_SENDER);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(bad + ":3: unknown state 'PLAYNG'"), std::string::npos) << r.out;
+  r = run("--script " + good + ports + " --version 12", GC_SENDER);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("version 12 is not 7 or 18"), std::string::npos) << r.out;
+  std::remove(good.c_str());
+  std::remove(bad.c_str());
 }
 
 }  // namespace

@@ -10,6 +10,9 @@ if(NOT RUNSWIFT_CLANGXX)
 endif()
 
 set(RUNSWIFT_FUZZ_RUNS 200000 CACHE STRING "Executions per fuzz target in ctest")
+# The script target plays a whole game per input, checking the packets after every command;
+# half the executions and scripts of at most 1 KiB (~50 lines) keep it to seconds.
+math(EXPR fuzz_runs_slow "${RUNSWIFT_FUZZ_RUNS} / 2")
 
 add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
 target_link_libraries(make_fuzz_seeds PRIVATE rs_gc_tools rs_teampacket runswift_warnings)
@@ -37,9 +40,9 @@ file(GLOB fuzz_headers ${robot}/gamecontroller/*.hpp ${robot}/transmitter/*.hpp
      ${robot}/receiver/*.hpp ${robot}/types/*.hpp ${robot}/utils/time.hpp ${tools}/*.hpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 
-# fuzz_target(<name> <seed subdir> <max len> <sources...>)
+# fuzz_target(<name> <seed subdir> <max len> <runs> <sources...>)
 set(fuzz_binaries)
-function(fuzz_target name seeds maxlen)
+function(fuzz_target name seeds maxlen runs)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
   add_custom_command(
     OUTPUT ${out}
@@ -50,21 +53,38 @@ function(fuzz_target name seeds maxlen)
   set(fuzz_binaries ${fuzz_binaries} ${out} PARENT_SCOPE)
   add_test(NAME ${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${out} ${fuzz_seeds}/${seeds}
-                   ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${RUNSWIFT_FUZZ_RUNS} ${maxlen})
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${runs} ${maxlen})
   set_tests_properties(${name} PROPERTIES LABELS network TIMEOUT 300)
 endfunction()
 
-fuzz_target(fuzz_gc_v7 gc_v7 512 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gc_v7.cpp ${gc_codec})
-fuzz_target(fuzz_gc_v18 gc_v18 512 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gc_v18.cpp ${gc_codec})
-fuzz_target(fuzz_team_packet team_packet 2048
+fuzz_target(fuzz_gc_v7 gc_v7 512 ${RUNSWIFT_FUZZ_RUNS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gc_v7.cpp ${gc_codec})
+fuzz_target(fuzz_gc_v18 gc_v18 512 ${RUNSWIFT_FUZZ_RUNS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gc_v18.cpp ${gc_codec})
+fuzz_target(fuzz_team_packet team_packet 2048 ${RUNSWIFT_FUZZ_RUNS}
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_team_packet.cpp ${robot}/transmitter/TeamPacket.cpp
   ${robot}/receiver/TeammateTracker.cpp ${robot}/types/ActionCommand.cpp)
-fuzz_target(fuzz_pcap pcap 4096 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_pcap.cpp ${tools}/Pcap.cpp)
-fuzz_target(fuzz_game_script game_script 4096
+fuzz_target(fuzz_pcap pcap 4096 ${RUNSWIFT_FUZZ_RUNS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_pcap.cpp ${tools}/Pcap.cpp)
+fuzz_target(fuzz_game_script game_script 1024 ${fuzz_runs_slow}
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_game_script.cpp ${tools}/GameScript.cpp ${tools}/GameModel.cpp
   ${tools}/GcJson.cpp ${gc_codec})
-fuzz_target(fuzz_selfcheck selfcheck 64 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_selfcheck.cpp)
-# The harness must fail on a sanitizer report; this target has one on purpose.
-set_tests_properties(fuzz_selfcheck PROPERTIES WILL_FAIL TRUE)
+# The harness must fail on a sanitizer report; this target has one on purpose. Its test passes
+# only if the report is there and run_fuzz.sh exited non-zero.
+set(out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_selfcheck)
+add_custom_command(
+  OUTPUT ${out}
+  COMMAND ${RUNSWIFT_CLANGXX} ${fuzz_flags} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_selfcheck.cpp -o ${out}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_selfcheck.cpp
+  COMMENT "libFuzzer target fuzz_selfcheck (clang++)"
+  VERBATIM)
+list(APPEND fuzz_binaries ${out})
+add_test(NAME fuzz_selfcheck
+         COMMAND sh -c "\"$0\" \"$@\"; echo \"run_fuzz.sh exit=$?\""
+                 ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${out} ${fuzz_seeds}/selfcheck
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/fuzz_selfcheck 1000 64)
+set_tests_properties(fuzz_selfcheck PROPERTIES LABELS network TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "ERROR: AddressSanitizer: heap-buffer-overflow"
+  FAIL_REGULAR_EXPRESSION "run_fuzz.sh exit=0")
 
 add_custom_target(runswift_fuzzers ALL DEPENDS ${fuzz_binaries} ${fuzz_seeds}/stamp)
