@@ -10,6 +10,7 @@
 
 #include "FieldXml.hpp"
 #include "SimTestWorld.hpp"
+#include "perception/kinematics/CameraIntrinsics.hpp"
 
 namespace J = body::Joints;
 
@@ -163,4 +164,15 @@ TEST(Camera, BottomCameraLooksFortyDegreesDown) {
   EXPECT_GT(top.position[2], bottom.position[2] + 0.04);
   const sim::YuvFrame f = w.render(0, sim::Camera::Bottom);
   EXPECT_EQ(f.yuyv.size(), 640u * 480 * 2);
+}
+
+TEST(Camera, RendersWithTheIntrinsicsRunswiftAssumes) {
+  sim::SimWorld w(simtest::config(), {simtest::standingAt(0, 0, 0)});
+  const kinematics::CameraIntrinsics k;
+  for (sim::Camera c : {sim::Camera::Top, sim::Camera::Bottom}) {
+    const sim::CameraPose p = w.cameraPose(0, c);
+    EXPECT_EQ(p.width, k.width);
+    EXPECT_EQ(p.height, k.height);
+    EXPECT_NEAR(p.focalPx, k.focalPx(), 0.1);
+  }
 }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <fstream>
 
 #include "FieldXml.hpp"
@@ -48,7 +49,9 @@ TEST(SimConfig, DefaultsAreThe2010Field) {
   EXPECT_FLOAT_EQ(f.goalPostX(), 2975);  // GOAL_POST_ABS_X_DIST = FIELD_LENGTH/2 - 50
   EXPECT_EQ(sim::BallConfig{}.radius, 28);
   EXPECT_EQ(sim::CameraConfig{}.width, 640);
-  EXPECT_FLOAT_EQ(sim::CameraConfig{}.hfovDeg, 46.4f);
+  // PIXEL_SIZE 0.00126536 at focal length 1: f = 790.3 px.
+  const float focal = 320 / std::tan(sim::CameraConfig{}.hfovDeg * 3.14159265f / 360);
+  EXPECT_NEAR(focal, 1 / 0.00126536f, 0.1f);
 }
 
 TEST(SimConfig, TheShippedFileDescribesThe2010Field) {

@@ -110,7 +110,11 @@ struct SensorConfig {
 struct CameraConfig {
   int width = 640;    // §3.2 [C] IMAGE_WIDTH
   int height = 480;   // IMAGE_HEIGHT
-  float hfovDeg = 46.4f;  // §3.2 [C]: the projection's horizontal field of view
+  // Horizontal field of view: the 2010 code's PIXEL_SIZE 0.00126536 at focal length 1 (§3.2 [C]),
+  // 2 atan(320 * PIXEL_SIZE) = 44.09 degrees, f = 790.3 px; the same as runswift's kinematics
+  // (perception/kinematics/CameraIntrinsics.hpp), which found it fits real Nao frames better
+  // than the 46.4 degrees the same code's horizon projection used.
+  float hfovDeg = 44.0875f;
   float fps = 30;         // CAMERA_FRAMERATE, per camera
   float nearClip = 0.01f;  // m
   float farClip = 30.0f;   // m
