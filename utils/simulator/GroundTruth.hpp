@@ -12,8 +12,9 @@
 //    point on the ground midway between its soles, the origin of the robot-relative frame
 //    (Appendix A.2); for the ball, its centre;
 //  - z_mm: a robot's torso height above the carpet, the ball centre's height;
-//  - heading_rad: a robot's torso yaw in (-pi, pi]; 0 for the ball;
-//  - vx_mm_s, vy_mm_s: velocity over the ground (the torso's for a robot);
+//  - heading_rad: a robot's heading in (-pi, pi], the average direction of its two feet over
+//    the ground (Appendix A.2's robot-relative frame); 0 for the ball;
+//  - vx_mm_s, vy_mm_s: velocity over the ground (the torso's for a robot, the ball's centre);
 //  - fallen: 1 if the robot is down (SimWorld::fallen), else 0; always 0 for the ball.
 #pragma once
 

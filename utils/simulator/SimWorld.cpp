@@ -240,6 +240,12 @@ void SimWorld::step10ms() {
       for (int i = 0; i < 3; ++i) f[i] = pushing ? r.pushForce[i] : 0;
     }
     mj_step(m_, d_);
+    // MuJoCo quietly resets a diverged simulation to its initial state; a teleported robot
+    // would poison every test, so divergence is an error here.
+    if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
+        d_->warning[mjWARN_BADQVEL].number > 0)
+      throw std::runtime_error("simulator: the physics diverged at t = " + std::to_string(d_->time) +
+                               " s (lower physics.substeps' step or stiffen the model)");
     for (auto& r : robots_)
       for (std::size_t j = 0; j < J::NUM; ++j) r->torqueSum[j] += std::fabs(d_->actuator_force[r->actuator[j]]);
   }
@@ -487,8 +493,10 @@ GroundTruthFrame SimWorld::groundTruth() const {
     o.x = (l[0] + rr[0]) / 2 * 1000;
     o.y = (l[1] + rr[1]) / 2 * 1000;
     o.z = d_->xpos[3 * r.torso + 2] * 1000;
-    const mjtNum* R = d_->xmat + 9 * r.torso;
-    o.heading = units::normaliseAngle(static_cast<float>(std::atan2(R[3], R[0])));
+    // Appendix A.2: the robot-relative frame's heading is the average of the feet directions.
+    const mjtNum* Rl = d_->xmat + 9 * r.leftFoot;
+    const mjtNum* Rr = d_->xmat + 9 * r.rightFoot;
+    o.heading = units::normaliseAngle(static_cast<float>(std::atan2(Rl[3] + Rr[3], Rl[0] + Rr[0])));
     o.vx = d_->qvel[r.rootDof] * 1000;
     o.vy = d_->qvel[r.rootDof + 1] * 1000;
     o.fallen = fallen(r.index);
