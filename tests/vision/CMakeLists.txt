@@ -11,3 +11,5 @@ runswift_add_test(NAME test_vision_camera LABEL vision
 runswift_add_test(NAME test_vision_real_frames LABEL vision TIMEOUT 60
   SOURCES RealFramesTest.cpp LIBS rs_vision_tools
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+runswift_add_test(NAME test_vision_field_edge LABEL vision
+  SOURCES FieldEdgeTest.cpp LIBS rs_vision)

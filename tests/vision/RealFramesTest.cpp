@@ -29,7 +29,7 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
   const tools::Evaluation e = tools::evaluate(labels, dets);
   std::printf("%s", e.report().c_str());
   EXPECT_GE(e.wholeFrames, 90);
-  EXPECT_GE(e.wholeFound, e.wholeFrames * 90 / 100);
+  EXPECT_GE(e.wholeFound * 100, e.wholeFrames * 95);  // issue 6: at least 95% of whole balls
   EXPECT_EQ(e.falsePositives, 0);
   EXPECT_EQ(e.misplaced, 0);
   std::vector<float> c = e.centreErrors;

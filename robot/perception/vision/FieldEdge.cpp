@@ -94,6 +94,21 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
   std::array<bool, MAX_SAL_COLS> alive{}, inl{};
   std::fill_n(alive.begin(), n, true);
   Rng rng{0x9e3779b9u};
+  // §4.10 the field is the intersection of the half-planes below the lines: two edges of one
+  // convex field meet at a corner, and each edge's points lie on the field side of the other.
+  // So the second line is sought only among the points on or below the first, and must leave
+  // the first line's consensus on or below itself. Otherwise it is noise: green clutter
+  // beyond the field above the first line, or the goal line a few rows under the edge
+  // (nearly parallel to it), which would cut visible field off, and the balls on it.
+  std::array<std::int16_t, MAX_SAL_COLS> firstX{}, firstY{};
+  int numFirst = 0;
+  auto cutsOff = [&](float t1, float t2, float t3) {
+    if (t2 < 0) t1 = -t1, t2 = -t2, t3 = -t3;  // above the line: negative
+    int above = 0;
+    for (int i = 0; i < numFirst; ++i)
+      above += t1 * firstX[static_cast<std::size_t>(i)] + t2 * firstY[static_cast<std::size_t>(i)] + t3 < -p.ransacInlierSal;
+    return above * 10 > numFirst;  // more than a tenth: noise near the corner allowed
+  };
   for (int line = 0; line < 2; ++line) {
     int nAlive = 0;
     for (int i = 0; i < n; ++i) nAlive += alive[static_cast<std::size_t>(i)];
@@ -114,7 +129,9 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
       for (int i = 0; i < n; ++i)
         count += alive[static_cast<std::size_t>(i)] &&
                  std::abs(t1 * px[static_cast<std::size_t>(i)] + t2 * py[static_cast<std::size_t>(i)] + t3) <= p.ransacInlierSal;
-      if (count > best) best = count, bt1 = t1, bt2 = t2, bt3 = t3;
+      if (count <= best) continue;
+      if (line == 1 && cutsOff(t1, t2, t3)) continue;
+      best = count, bt1 = t1, bt2 = t2, bt3 = t3;
       if (best * 10 >= nAlive * 9) break;  // nearly every point agrees: no better line exists
     }
     if (best < p.ransacMinInliers) break;
@@ -126,7 +143,16 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     l.inliers = best;
     r.lines[static_cast<std::size_t>(r.numLines++)] = l;
     for (int i = 0; i < n; ++i)
-      if (inl[static_cast<std::size_t>(i)]) alive[static_cast<std::size_t>(i)] = false;
+      if (inl[static_cast<std::size_t>(i)]) {
+        alive[static_cast<std::size_t>(i)] = false;
+        if (line == 0) {
+          firstX[static_cast<std::size_t>(numFirst)] = px[static_cast<std::size_t>(i)];
+          firstY[static_cast<std::size_t>(numFirst)] = py[static_cast<std::size_t>(i)];
+          ++numFirst;
+        }
+      } else if (line == 0 && l.t1 * px[static_cast<std::size_t>(i)] + l.t2 * py[static_cast<std::size_t>(i)] + l.t3 < -p.ransacInlierSal) {
+        alive[static_cast<std::size_t>(i)] = false;  // above the first edge: outside the field
+      }
   }
 
   r.wholeImageIsField = r.numLines == 0 && greenAtTop >= std::min(p.minGreenTopColumns, cols / 2);

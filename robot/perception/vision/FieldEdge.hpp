@@ -1,6 +1,8 @@
 // §4.10 field-edge detection on the saliency image: per column the first green below the
 // horizon (the top-most green not above a black pixel, for neighbouring fields), then RANSAC
-// for a line t1 x + t2 y + t3 = 0, its consensus removed, RANSAC again for a second line.
+// for a line t1 x + t2 y + t3 = 0, its consensus removed, RANSAC again for a second line
+// among the points on or below the first, kept only if it leaves the first line's consensus
+// on or below itself (two edges of one convex field meet at a corner).
 // The field edge row of each column (what the region builder scans below) is the lower of
 // the lines there: the field is the intersection of the half-planes below them.
 #pragma once
