@@ -71,14 +71,15 @@ GoalPost goalPost(const FieldGeometry& f, bool positiveX, bool leftPost) {
 
 std::string materialsXml(const Colours& c) {
   std::ostringstream o;
-  auto mat = [&](const char* name, const Rgba& colour) {
+  auto mat = [&](const char* name, const Rgba& colour, double emission = 0) {
     // No specular highlight: a camera's colour classes should not depend on the view angle.
-    o << "    <material name=\"" << name << "\" rgba=\"" << rgba(colour)
+    o << "    <material name=\"" << name << "\" rgba=\"" << rgba(colour) << "\" emission=\"" << num(emission)
       << "\" specular=\"0\" shininess=\"0\" reflectance=\"0\"/>\n";
   };
   mat("carpet", c.carpet);
   mat("floor", c.floor);
-  mat("line", c.line);
+  // Paint glows a little so the 2 mm edges of the line segments read as line, not as seams.
+  mat("line", c.line, 0.6);
   mat("yellow_goal", c.yellowGoal);
   mat("blue_goal", c.blueGoal);
   mat("goal_support", c.goalSupport);
@@ -94,9 +95,9 @@ std::string fieldXml(const SimConfig& config) {
   const FieldGeometry& f = config.field;
   std::ostringstream o;
   o << "    <light name=\"sun\" directional=\"true\" castshadow=\"false\" pos=\"0 0 6\" dir=\"0 0 -1\""
-       " diffuse=\"0.55 0.55 0.55\" specular=\"0 0 0\"/>\n";
+       " diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\"/>\n";
   o << "    <light name=\"side\" directional=\"true\" castshadow=\"false\" pos=\"0 0 6\" dir=\"0.3 0.2 -1\""
-       " diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\"/>\n";
+       " diffuse=\"0.25 0.25 0.25\" specular=\"0 0 0\"/>\n";
   // The carpet: the one collision plane (infinite for contacts; drawn at its real size).
   const double carpetX = (f.length / 2 + f.borderLength) * MM;
   const double carpetY = (f.width / 2 + f.borderWidth) * MM;
@@ -130,7 +131,8 @@ std::string fieldXml(const SimConfig& config) {
   // The centre circle as tangent segments; 72 keeps the polygon within 0.6 mm of the circle.
   const double r = f.centreCircleDiameter * MM / 2 - h;
   const int segments = 72;
-  const double halfChord = r * std::tan(M_PI / segments) * 1.02;  // slight overlap closes the joints
+  // Long enough to meet at the line's outer edge: no notches there, overlap on the inside.
+  const double halfChord = (r + h) * std::tan(M_PI / segments) * 1.01;
   for (int i = 0; i < segments; ++i) {
     const double a = 2 * M_PI * i / segments;
     line(o, "circle_" + std::to_string(i), r * std::cos(a), r * std::sin(a), halfChord, h, a + M_PI / 2);

@@ -36,7 +36,8 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
     << "    <global offwidth=\"" << cam.width << "\" offheight=\"" << cam.height << "\"/>\n"
     << "    <quality shadowsize=\"0\" offsamples=\"" << cam.multisamples << "\" numslices=\"20\" numstacks=\"10\"/>\n"
     << "    <map znear=\"" << num(cam.nearClip) << "\" zfar=\"" << num(cam.farClip) << "\"/>\n"
-    << "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\"/>\n"
+    // A hall's diffuse light: enough ambient that upright surfaces (posts, bands) keep their colour.
+    << "    <headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "  </visual>\n";
   o << "  <asset>\n" << materialsXml(config.colours) << "  </asset>\n";
   o << "  <worldbody>\n" << fieldXml(config) << ballXml(config);
