@@ -3,6 +3,8 @@
 // the support foot and the robot-relative frame.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <random>
 
@@ -12,6 +14,14 @@
 
 using namespace kinematics;
 using J = body::Joints::JointCode;
+
+namespace {
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
 
 namespace {
 
@@ -80,7 +90,7 @@ TEST(CameraGeometry, PixelToGroundToPixelWithinAHundredthOfAPixel) {
   }
   EXPECT_GT(tested, 5000);
   EXPECT_LT(worst, 0.01);
-  RecordProperty("worst_px", std::to_string(worst));
+  RecordProperty("worst_px", sci(worst));
 }
 
 TEST(CameraGeometry, HorizonIsTheImageOfTheGroundAtInfinity) {

@@ -4,6 +4,7 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -37,9 +38,19 @@ pt::ptree json(const std::string& text) {
   return t;
 }
 
+// Numbers are read from the tree's text: boost's get<double> trips GCC's maybe-uninitialized
+// warning under ASan (-Werror).
+double value(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  EXPECT_TRUE(!text.empty() && !*end) << "'" << text << "' is not a number";
+  return v;
+}
+double dbl(const pt::ptree& t, const std::string& path) { return value(t.get<std::string>(path)); }
+
 std::vector<double> numbers(const pt::ptree& array) {
   std::vector<double> v;
-  for (const auto& [k, c] : array) v.push_back(c.get_value<double>());
+  for (const auto& [k, c] : array) v.push_back(value(c.data()));
   return v;
 }
 
@@ -57,8 +68,8 @@ TEST(KinematicsTool, ForwardKinematicsAtZero) {
   const auto cam = numbers(t.get_child("torso_frame.bottom_camera.position_mm"));
   EXPECT_NEAR(cam[0], 48.8, 1e-3);
   EXPECT_NEAR(cam[2], 150.31, 1e-3);
-  EXPECT_NEAR(t.get<double>("robot_relative.bottom_camera.height_mm"), 483.32, 1e-3);
-  EXPECT_NEAR(t.get<double>("mass_kg"), 4.836, 1e-3);
+  EXPECT_NEAR(dbl(t, "robot_relative.bottom_camera.height_mm"), 483.32, 1e-3);
+  EXPECT_NEAR(dbl(t, "mass_kg"), 4.836, 1e-3);
   // Camera relative to the sole: 333.01 + 150.31 up.
   const auto fromSole = numbers(t.get_child("camera_from_sole.right_sole.bottom_camera.position_mm"));
   EXPECT_NEAR(fromSole[2], 483.32, 1e-3);
@@ -79,13 +90,13 @@ TEST(KinematicsTool, FkThenIkRoundTrip) {
   const pt::ptree s = json(ik.out);
   EXPECT_EQ(s.get<std::string>("left.status"), "ok");
   const pt::ptree& first = s.get_child("left.solutions").begin()->second;
-  EXPECT_NEAR(first.get<double>("joints_rad.LHipYawPitch"), -0.2, 1e-4);
-  EXPECT_NEAR(first.get<double>("joints_rad.LHipRoll"), 0.1, 1e-4);
-  EXPECT_NEAR(first.get<double>("joints_rad.LHipPitch"), -0.6, 1e-4);
-  EXPECT_NEAR(first.get<double>("joints_rad.LKneePitch"), 1.1, 1e-4);
-  EXPECT_NEAR(first.get<double>("joints_rad.LAnklePitch"), -0.4, 1e-4);
-  EXPECT_NEAR(first.get<double>("joints_rad.LAnkleRoll"), -0.05, 1e-4);
-  EXPECT_LT(first.get<double>("position_error_mm"), 1e-3);
+  EXPECT_NEAR(dbl(first, "joints_rad.LHipYawPitch"), -0.2, 1e-4);
+  EXPECT_NEAR(dbl(first, "joints_rad.LHipRoll"), 0.1, 1e-4);
+  EXPECT_NEAR(dbl(first, "joints_rad.LHipPitch"), -0.6, 1e-4);
+  EXPECT_NEAR(dbl(first, "joints_rad.LKneePitch"), 1.1, 1e-4);
+  EXPECT_NEAR(dbl(first, "joints_rad.LAnklePitch"), -0.4, 1e-4);
+  EXPECT_NEAR(dbl(first, "joints_rad.LAnkleRoll"), -0.05, 1e-4);
+  EXPECT_LT(dbl(first, "position_error_mm"), 1e-3);
 }
 
 TEST(KinematicsTool, BothFeetShareTheHipYawPitch) {
@@ -93,12 +104,12 @@ TEST(KinematicsTool, BothFeetShareTheHipYawPitch) {
   ASSERT_EQ(r.status, 0) << r.out;
   const pt::ptree t = json(r.out);
   EXPECT_EQ(t.get<std::string>("shared_hip_yaw_pitch.status"), "ok");
-  const double hyp = t.get<double>("shared_hip_yaw_pitch.hip_yaw_pitch_rad");
+  const double hyp = dbl(t, "shared_hip_yaw_pitch.hip_yaw_pitch_rad");
   EXPECT_LT(hyp, 0);  // toes out
   const pt::ptree& l = t.get_child("shared_hip_yaw_pitch.left.solutions").begin()->second;
   const pt::ptree& rr = t.get_child("shared_hip_yaw_pitch.right.solutions").begin()->second;
-  EXPECT_DOUBLE_EQ(l.get<double>("joints_rad.LHipYawPitch"), hyp);
-  EXPECT_DOUBLE_EQ(rr.get<double>("joints_rad.RHipYawPitch"), hyp);
+  EXPECT_DOUBLE_EQ(dbl(l, "joints_rad.LHipYawPitch"), hyp);
+  EXPECT_DOUBLE_EQ(dbl(rr, "joints_rad.RHipYawPitch"), hyp);
 }
 
 TEST(KinematicsTool, UnreachableAndBadInputAreReported) {
@@ -119,7 +130,7 @@ TEST(KinematicsTool, CalibrationOptionsApply) {
   const ToolRun a = run("fk HeadPitch=0.2"), b = run("fk HeadPitch=0.2 --kinematics.cameraoffsetYbottom=2");
   ASSERT_EQ(a.status, 0);
   ASSERT_EQ(b.status, 0);
-  const double pa = json(a.out).get<double>("robot_relative.bottom_camera.pitch_rad");
-  const double pb = json(b.out).get<double>("robot_relative.bottom_camera.pitch_rad");
+  const double pa = dbl(json(a.out), "robot_relative.bottom_camera.pitch_rad");
+  const double pb = dbl(json(b.out), "robot_relative.bottom_camera.pitch_rad");
   EXPECT_NEAR(pb - pa, 2 * 3.14159265 / 180, 1e-5);
 }

@@ -2,6 +2,8 @@
 // 0.1 mrad; unreachable poses are reported, never answered wrongly; the shared HipYawPitch.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <random>
 
@@ -9,6 +11,14 @@
 
 using namespace kinematics;
 using J = body::Joints::JointCode;
+
+namespace {
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
 
 namespace {
 
@@ -58,8 +68,8 @@ TEST(LegIK, RoundTripTenThousandRandomReachablePosesPerLeg) {
     }
     EXPECT_LT(worstPos, POS_TOL_MM) << sideName(s);
     EXPECT_LT(worstRot, ROT_TOL_RAD) << sideName(s);
-    RecordProperty(std::string(sideName(s)) + "_worst_position_mm", std::to_string(worstPos));
-    RecordProperty(std::string(sideName(s)) + "_worst_rotation_rad", std::to_string(worstRot));
+    RecordProperty(std::string(sideName(s)) + "_worst_position_mm", sci(worstPos));
+    RecordProperty(std::string(sideName(s)) + "_worst_rotation_rad", sci(worstRot));
   }
 }
 

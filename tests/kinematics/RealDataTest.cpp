@@ -13,6 +13,14 @@
 #include "BHumanLog.hpp"
 
 namespace {
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
+
+namespace {
 
 constexpr double RAD2DEG = 180.0 / 3.14159265358979323846;
 
@@ -52,8 +60,8 @@ TEST(RealData, CameraHeightWithinFiveMillimetresWhereTheRobotStands) {
     d.push_back(c.oursHeightMm - c.theirsHeightMm);
   }
   const auto dist = bhuman::distributionOfAbs(d);
-  RecordProperty("height_median_mm", std::to_string(dist.median));
-  RecordProperty("height_max_mm", std::to_string(dist.max));
+  RecordProperty("height_median_mm", sci(dist.median));
+  RecordProperty("height_max_mm", sci(dist.max));
 }
 
 // Pitch: within 1 degree wherever the head is level or raised. With the head pitched down
@@ -74,8 +82,8 @@ TEST(RealData, CameraPitchAgreesWhereTheRobotStands) {
   }
   EXPECT_GE(headUp, 6);
   const auto dist = bhuman::distributionOfAbs(d);
-  RecordProperty("pitch_median_deg", std::to_string(dist.median));
-  RecordProperty("pitch_max_deg", std::to_string(dist.max));
+  RecordProperty("pitch_median_deg", sci(dist.median));
+  RecordProperty("pitch_max_deg", sci(dist.max));
 }
 
 TEST(RealData, LoaderNamesWhatIsWrong) {

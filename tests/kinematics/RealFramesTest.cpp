@@ -2,8 +2,18 @@
 // through our chain and camera model, want the camera pitch our joint-angle chain gives.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "FrameAnalysis.hpp"
 #include "types/FieldGeometry.hpp"
+
+namespace {
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+}  // namespace
 
 namespace {
 const std::vector<bhuman::Frame>& frames() {
@@ -26,7 +36,7 @@ TEST(RealFrames, FieldLinesAgreeWithOurCameraPitch) {
     const auto p = bhuman::fitPitch(f, bhuman::YuyvFrame::load(f.png), HFOV_DEG, map);
     EXPECT_LT(std::abs(p.linesDeg - p.oursDeg), 0.5) << "frame " << i;
     EXPECT_LT(p.rmsOursMm, 15.0) << "frame " << i;  // the lines fit without any calibration
-    RecordProperty("frame" + std::to_string(i) + "_lines_minus_ours_deg", std::to_string(p.linesDeg - p.oursDeg));
+    RecordProperty("frame" + std::to_string(i) + "_lines_minus_ours_deg", sci(p.linesDeg - p.oursDeg));
   }
 }
 

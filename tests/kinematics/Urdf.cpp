@@ -20,6 +20,18 @@ Eigen::Vector3d vec(const std::string& s) {
   return v;
 }
 
+// Attributes are parsed from their text rather than with get<double>: boost's optional path
+// trips GCC's maybe-uninitialized warning under ASan (-Werror).
+double attribute(const pt::ptree& node, const std::string& path, double fallback) {
+  const auto text = node.get_optional<std::string>(path);
+  if (!text) return fallback;
+  std::istringstream in(*text);
+  double v;
+  in >> v;
+  if (!in) throw std::runtime_error("URDF: bad number '" + *text + "' at " + path);
+  return v;
+}
+
 Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy) {
   // URDF: fixed-axis roll, pitch, yaw = Rz(yaw) Ry(pitch) Rx(roll).
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
@@ -57,10 +69,10 @@ Model load(const std::string& path) {
       }
       if (auto a = node.get_child_optional("axis")) j.axis = vec(a->get<std::string>("<xmlattr>.xyz"));
       if (auto l = node.get_child_optional("limit")) {
-        j.lower = l->get<double>("<xmlattr>.lower", 0);
-        j.upper = l->get<double>("<xmlattr>.upper", 0);
-        j.velocity = l->get<double>("<xmlattr>.velocity", 0);
-        j.effort = l->get<double>("<xmlattr>.effort", 0);
+        j.lower = attribute(*l, "<xmlattr>.lower", 0);
+        j.upper = attribute(*l, "<xmlattr>.upper", 0);
+        j.velocity = attribute(*l, "<xmlattr>.velocity", 0);
+        j.effort = attribute(*l, "<xmlattr>.effort", 0);
       }
       if (auto mm = node.get_child_optional("mimic")) j.mimic = mm->get<std::string>("<xmlattr>.joint");
       m.parentJointOf[j.child] = j.name;
@@ -68,7 +80,8 @@ Model load(const std::string& path) {
     } else if (tag == "link") {
       if (auto in = node.get_child_optional("inertial")) {
         Inertial i;
-        i.mass = in->get<double>("mass.<xmlattr>.value");
+        i.mass = attribute(*in, "mass.<xmlattr>.value", -1);
+        if (i.mass < 0) throw std::runtime_error("URDF: an inertial without a mass");
         if (auto o = in->get_child_optional("origin")) i.com = vec(o->get<std::string>("<xmlattr>.xyz"));
         m.inertials[node.get<std::string>("<xmlattr>.name")] = i;
       }

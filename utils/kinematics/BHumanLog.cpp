@@ -17,11 +17,21 @@ using kinematics::SupportFoot;
 
 namespace {
 
+// Numbers are parsed from the tree's text here rather than with get_value<float>: boost's
+// optional-returning translator trips GCC's maybe-uninitialized warning under ASan (-Werror).
+float number(const pt::ptree& node, const std::string& what) {
+  const std::string& text = node.data();
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end || !std::isfinite(v)) throw std::runtime_error(what + " '" + text + "' is not a number");
+  return v;
+}
+
 std::vector<float> numbers(const pt::ptree& array, const std::string& what) {
   std::vector<float> v;
   for (const auto& [key, child] : array) {
     if (!key.empty()) throw std::runtime_error(what + " is not an array");
-    v.push_back(child.get_value<float>());
+    v.push_back(number(child, what));
   }
   return v;
 }
@@ -50,7 +60,10 @@ std::vector<Frame> loadFrames(const std::string& dir) {
       Frame f;
       f.index = index;
       f.png = dir + "/" + entry.get<std::string>("frame");
-      f.imageMs = entry.get<long long>("image_timestamp_ms");
+      const std::string ms = entry.get<std::string>("image_timestamp_ms");
+      char* end = nullptr;
+      f.imageMs = std::strtoll(ms.c_str(), &end, 10);
+      if (ms.empty() || *end) throw std::runtime_error("image_timestamp_ms '" + ms + "' is not an integer");
       const pt::ptree& joints = entry.get_child("joints_rad");
       if (!joints.empty()) {
         std::array<float, body::Joints::NUM> q{};
@@ -59,13 +72,13 @@ std::vector<Frame> loadFrames(const std::string& dir) {
         bool haveRight = false;
         for (const auto& [name, value] : joints) {
           if (name == "RHipYawPitch") {  // the same motor as LHipYawPitch (§3.2)
-            rightHipYawPitch = value.get_value<float>();
+            rightHipYawPitch = number(value, name);
             haveRight = true;
             continue;
           }
           const auto j = body::Joints::fromName(name);
           if (!j) throw std::runtime_error("unknown joint '" + name + "'");
-          q[*j] = value.get_value<float>();
+          q[*j] = number(value, name);
           seen[*j] = true;
         }
         for (std::size_t i = 0; i < body::Joints::NUM; ++i)
