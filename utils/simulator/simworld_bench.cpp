@@ -31,7 +31,8 @@ double cpuSeconds() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
-Result run(const sim::SimConfig& config, int robots, bool cameras, double seconds) {
+// cameras: 0, 1 (the top one: a V3 streams one camera at a time, Camera::select) or 2.
+Result run(const sim::SimConfig& config, int robots, int cameras, double seconds) {
   sim::SimWorld world(config, sim::kickOffSetups(robots));
   sim::FrameClock clock(config.camera.fps);
   const JointValues stand = sim::standPose(1.0f);
@@ -45,8 +46,8 @@ Result run(const sim::SimConfig& config, int robots, bool cameras, double second
     world.step10ms();
     if (cameras && clock.due(world.timeUs()))
       for (int r = 0; r < robots; ++r)
-        for (sim::Camera cam : {sim::Camera::Top, sim::Camera::Bottom}) {
-          const sim::YuvFrame f = world.render(r, cam);
+        for (int k = 0; k < cameras; ++k) {
+          const sim::YuvFrame f = world.render(r, k == 0 ? sim::Camera::Top : sim::Camera::Bottom);
           frames += f.yuyv.empty() ? 0 : 1;
         }
   }
@@ -78,12 +79,14 @@ int main(int argc, char** argv) {
     struct Case {
       const char* name;
       int robots;
-      bool cameras;
+      int cameras;
       double seconds;
       double target;
-    } cases[] = {{"1 robot, no cameras", 1, false, 20 * k, 5.0},
-                 {"1 robot, 2 cameras at 30 fps", 1, true, 5 * k, 0.5},
-                 {"6 robots, 12 cameras at 30 fps", 6, true, 2 * k, 0}};
+    } cases[] = {{"1 robot, no cameras", 1, 0, 20 * k, 5.0},
+                 {"1 robot, 2 cameras at 30 fps", 1, 2, 5 * k, 0.5},
+                 {"6 robots, no cameras", 6, 0, 5 * k, 0},
+                 {"6 robots, 12 cameras at 30 fps", 6, 2, 2 * k, 0},
+                 {"6 robots, 1 camera each at 30 fps", 6, 1, 2 * k, 0}};
     std::string load;
     std::getline(std::ifstream("/proc/loadavg"), load);
     std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle (%s), %dx%d frames; load average %s\n",
