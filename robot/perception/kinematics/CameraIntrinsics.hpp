@@ -6,7 +6,7 @@
 // degrees (`ez = 1/tan(46.4/2)`, B-Human's value too, ../shared/data/bhuman2009/README.md) and
 // Aldebaran quotes 47.8. The real B-Human frames decide: fitting the field lines of frames 0-5
 // (centre circle, halfway line, goal area) through our chain, 44.1 degrees leaves a robust RMS
-// line residual of 9-17 mm against 13-20 mm for 46.4 and 17-21 mm for 47.8
+// line residual of 9-17 mm against 13-20 mm for 46.4 and 17-22 mm for 47.8
 // (`kinematics_overlay --compare-fov 42,44.1,46.4,47.8,50 0 1 2 3 4 5`).
 // Pixel coordinates: u = column (right), v = row (down), pixel centres at integers, so the
 // centre of a 640x480 image is (319.5, 239.5).
