@@ -13,3 +13,5 @@ runswift_add_test(NAME test_vision_real_frames LABEL vision TIMEOUT 60
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 runswift_add_test(NAME test_vision_field_edge LABEL vision
   SOURCES FieldEdgeTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_saliency LABEL vision
+  SOURCES SaliencyTest.cpp LIBS rs_vision)

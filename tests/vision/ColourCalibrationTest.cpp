@@ -87,6 +87,11 @@ TEST(ColourTable, RoundTripsAndRejectsBadFiles) {
   std::string range = s;
   range[range.size() - 10] = 42;
   EXPECT_NE(errorOf(range).find("holds class 42"), std::string::npos);
+  // §4.9 Background is the body in the saliency image, never a table class (the scan's
+  // histograms count the eight classes below it).
+  std::string body = s;
+  body[body.size() - 10] = static_cast<char>(Background);
+  EXPECT_NE(errorOf(body).find("holds class background"), std::string::npos);
   std::string names = s;
   names.replace(names.find("green"), 5, "grean");
   EXPECT_NE(errorOf(names).find("colour classes"), std::string::npos);

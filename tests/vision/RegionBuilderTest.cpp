@@ -99,3 +99,25 @@ TEST(RegionBuilder, RunsEndOnTwoGreensButNotOne) {
   EXPECT_EQ(sc.r.runs[0].startY, 3);
   EXPECT_EQ(sc.r.runs[0].endY, 10);
 }
+
+// The field is skipped eight saliency pixels at a time (RegionBuilder.cpp skipGreen): a run
+// must start exactly where the green ends, at every offset within a word and next to the
+// image bottom, and a column that is green to the bottom has no run.
+TEST(RegionBuilder, RunsStartWhereTheGreenEnds) {
+  for (int start = 0; start < 30; ++start) {
+    Scene sc;
+    sc.s.cols = 12;
+    for (int x = 0; x < 12; ++x) sc.paint(x, start, x, start, White);  // a one-row line
+    RegionBuilder b;
+    b.build(sc.s, sc.edge, VisionParams{}, sc.r);
+    ASSERT_EQ(sc.r.numRuns, 12) << "line at row " << start;
+    for (int i = 0; i < sc.r.numRuns; ++i) {
+      EXPECT_EQ(sc.r.runs[static_cast<std::size_t>(i)].startY, start);
+      EXPECT_EQ(sc.r.runs[static_cast<std::size_t>(i)].endY, start);
+    }
+  }
+  Scene sc;
+  RegionBuilder b;
+  b.build(sc.s, sc.edge, VisionParams{}, sc.r);
+  EXPECT_EQ(sc.r.numRuns, 0);
+}

@@ -84,6 +84,10 @@ ColourTable ColourTable::parse(const std::string& bytes, const std::string& wher
     if (c >= NUM_COLOURS)
       bad(where, "cell " + std::to_string(i) + " holds class " + std::to_string(c) +
                      ", but there are only " + std::to_string(NUM_COLOURS));
+    // §4.9: Background marks the robot's own body in the saliency image; it is never
+    // trained, and the saliency scan counts only the classes below it.
+    if (c == Background)
+      bad(where, "cell " + std::to_string(i) + " holds class background, which is never a table class");
     t.cells_[static_cast<std::size_t>(i)] = c;
   }
   if (fnv1a(t.cells_.data(), t.cells_.size()) != sum)

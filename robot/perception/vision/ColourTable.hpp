@@ -8,7 +8,8 @@
 //   line 2  "bits 6 6 6\n"                           bits of Y, U, V per cell
 //   line 3  "colours unclassified green ... \n"      the class names in index order
 //   line 4  "fnv1a <16 hex digits>\n"                 checksum of the cell bytes
-//   then 262144 cell bytes, index (Y>>2)<<12 | (U>>2)<<6 | (V>>2), each < number of colours.
+//   then 262144 cell bytes, index (Y>>2)<<12 | (U>>2)<<6 | (V>>2), each a class below
+//   background (unclassified or trainable: the saliency scan counts eight classes, §4.9).
 // load() names the file and what is wrong with it (magic, version, bits, names, size,
 // checksum, a cell value out of range).
 #pragma once

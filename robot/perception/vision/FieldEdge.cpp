@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vision {
 
@@ -92,6 +93,7 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
 
   // §4.10 RANSAC twice: the second run on what the first line did not explain.
   std::array<bool, MAX_SAL_COLS> alive{}, inl{};
+  std::array<float, MAX_SAL_COLS + 8> ax{}, ay{};
   std::fill_n(alive.begin(), n, true);
   Rng rng{0x9e3779b9u};
   // §4.10 the field is the intersection of the half-planes below the lines: two edges of one
@@ -113,6 +115,17 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     int nAlive = 0;
     for (int i = 0; i < n; ++i) nAlive += alive[static_cast<std::size_t>(i)];
     if (nAlive < p.ransacMinInliers) break;
+    // The alive points as floats, padded to whole blocks of 8 with NaN (never within the
+    // threshold): the consensus count below runs without a branch or a conversion per point,
+    // in blocks the compiler can vectorise; it was most of this stage's instructions.
+    int na = 0;
+    for (int i = 0; i < n; ++i)
+      if (alive[static_cast<std::size_t>(i)]) {
+        ax[static_cast<std::size_t>(na)] = px[static_cast<std::size_t>(i)];
+        ay[static_cast<std::size_t>(na)] = py[static_cast<std::size_t>(i)];
+        ++na;
+      }
+    for (; na % 8; ++na) ax[static_cast<std::size_t>(na)] = ay[static_cast<std::size_t>(na)] = std::numeric_limits<float>::quiet_NaN();
     int best = 0;
     float bt1 = 0, bt2 = 0, bt3 = 0;
     for (int it = 0; it < p.ransacIterations; ++it) {
@@ -126,9 +139,15 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
       const float t1 = -dy / len, t2 = dx / len;
       const float t3 = -(t1 * px[static_cast<std::size_t>(a)] + t2 * py[static_cast<std::size_t>(a)]);
       int count = 0;
-      for (int i = 0; i < n; ++i)
-        count += alive[static_cast<std::size_t>(i)] &&
-                 std::abs(t1 * px[static_cast<std::size_t>(i)] + t2 * py[static_cast<std::size_t>(i)] + t3) <= p.ransacInlierSal;
+      const float thr = p.ransacInlierSal;
+      for (int i = 0; i < na; i += 8) {
+        int block = 0;
+        for (int k = 0; k < 8; ++k) {
+          const float d = t1 * ax[static_cast<std::size_t>(i + k)] + t2 * ay[static_cast<std::size_t>(i + k)] + t3;
+          block += (d <= thr) & (d >= -thr);
+        }
+        count += block;
+      }
       if (count <= best) continue;
       if (line == 1 && cutsOff(t1, t2, t3)) continue;
       best = count, bt1 = t1, bt2 = t2, bt3 = t3;

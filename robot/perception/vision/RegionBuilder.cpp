@@ -1,6 +1,8 @@
 #include "perception/vision/RegionBuilder.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 
 namespace vision {
 
@@ -9,6 +11,37 @@ namespace {
 constexpr std::int16_t I16(int v) { return static_cast<std::int16_t>(v); }
 
 bool startsRun(std::uint8_t c) { return c == Orange || c == White || c == Red || c == Blue; }
+
+// The first row from y on that is not green (or `rows`). Eight saliency pixels at a time:
+// a column is mostly field, and byte by byte this loop was a tenth of the pipeline's
+// instructions (callgrind). The column array holds MAX_SAL_ROWS bytes, so whole words are
+// read only below `rows`.
+int skipGreen(const std::uint8_t* col, int y, int rows) {
+  if constexpr (std::endian::native == std::endian::little) {
+    constexpr std::uint64_t GREENS = 0x0101010101010101ull * Green;
+    for (; y + 8 <= rows; y += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, col + y, 8);
+      if (const std::uint64_t d = w ^ GREENS) return y + std::countr_zero(d) / 8;
+    }
+  }
+  while (y < rows && col[y] == Green) ++y;
+  return y;
+}
+
+// Adds the nine 16-bit colour counters as two 64-bit words of four lanes and one more: the
+// loop of nine was a fifth of the region builder's instructions. A lane never carries into
+// the next: a region holds at most the 19,200 saliency pixels of a 640x480 frame.
+void addCounts(std::uint16_t* to, const std::uint16_t* from) {
+  static_assert(NUM_COLOURS == 9);
+  std::uint64_t a[2], b[2];
+  std::memcpy(a, to, 16);
+  std::memcpy(b, from, 16);
+  a[0] += b[0];
+  a[1] += b[1];
+  std::memcpy(to, a, 16);
+  to[8] = static_cast<std::uint16_t>(to[8] + from[8]);
+}
 
 // Everything the join rules need to know about a finished run.
 struct RunInfo {
@@ -49,7 +82,7 @@ void RegionBuilder::addRun(RegionResult& r, int ri, const Run& run, int robotLo,
     r.runs[static_cast<std::size_t>(g.lastRun)].next = I16(runIndex);
   }
   g.lastRun = I16(runIndex);
-  for (int c = 0; c < NUM_COLOURS; ++c) g.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(g.count[static_cast<std::size_t>(c)] + counts[c]);
+  addCounts(g.count.data(), counts);
   if (robotLo <= robotHi) {
     if (g.robotMaxX < 0) {
       g.robotMinX = g.robotMaxX = run.x;
@@ -77,7 +110,7 @@ int RegionBuilder::merge(RegionResult& r, int a, int b) {
   const int keep = aKeeps ? a : b, gone = aKeeps ? b : a;
   Region& K = r.regions[static_cast<std::size_t>(keep)];
   Region& G = r.regions[static_cast<std::size_t>(gone)];
-  for (int c = 0; c < NUM_COLOURS; ++c) K.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(K.count[static_cast<std::size_t>(c)] + G.count[static_cast<std::size_t>(c)]);
+  addCounts(K.count.data(), G.count.data());
   K.minX = std::min(K.minX, G.minX);
   K.maxX = std::max(K.maxX, G.maxX);
   K.minY = std::min(K.minY, G.minY);
@@ -172,8 +205,7 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
     RunInfo ri{};
     int y = start;
     for (; y < rows; ++y) {
-      if (!inRun)  // most of a column is field: skip it in a tight loop
-        while (y < rows && col[y] == Green) ++y;
+      if (!inRun) y = skipGreen(col, y, rows);  // most of a column is field
       if (y >= rows) break;
       const std::uint8_t c = col[y];
       if (c == Background) break;
@@ -264,7 +296,7 @@ void RegionBuilder::classify(const Saliency& s, const VisionParams& p, RegionRes
         b.robotMinY = std::min(b.robotMinY, g.robotMinY), b.robotMaxY = std::max(b.robotMaxY, g.robotMaxY);
       }
     }
-    for (int c = 0; c < NUM_COLOURS; ++c) b.count[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(b.count[static_cast<std::size_t>(c)] + g.count[static_cast<std::size_t>(c)]);
+    addCounts(b.count.data(), g.count.data());
     b.numFieldEdgeRuns = I16(b.numFieldEdgeRuns + g.numFieldEdgeRuns);
     g.type = RegionType::Robot;
     g.robot = I16(k);

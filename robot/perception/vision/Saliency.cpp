@@ -42,35 +42,63 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
   const int cols = im.width / SALIENCY_DENSITY, rows = im.height / SALIENCY_DENSITY;
   s.cols = cols;
   s.rows = rows;
-  for (auto& h : s.xHist) std::fill_n(h.data(), cols, 0);
   const std::uint8_t* lut = table.cells();
   std::uint8_t* px = s.px.data();
-  // §4.9 optimisations: one 32-bit load per sample, pointer walking, and the row histogram
-  // counted in four banks so consecutive pixels of one colour do not wait on each other's
-  // increment. The body (§4.6) is painted afterwards, only in the columns that show it.
+  // §4.9 optimisations. The histograms are counted in registers, not memory: a pixel of
+  // class c adds 1 << 8c to a 64-bit word, one byte a class. The table holds only the eight
+  // classes Unclassified..Black (Background is the body, painted below, never a table cell:
+  // ColourTable::parse checks it), so eight bytes hold them all. A row's word counts at most
+  // 160 pixels (every second one: two words alternate) and a column's at most 240 rows, so
+  // no byte overflows; they are unpacked once per row and once per frame. Incrementing
+  // counters in memory instead costs two instructions more a pixel, and consecutive pixels of
+  // one colour would wait on each other's store.
+  static constexpr std::array<std::uint64_t, NUM_COLOURS> INC = {
+      1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56, 0};
+  static_assert(Background == 8 && NUM_COLOURS == 9, "one byte a class in a 64-bit word");
+  static_assert(MAX_SAL_ROWS <= 255 && MAX_SAL_COLS <= 2 * 255, "histogram bytes must not overflow");
+  std::array<std::uint64_t, MAX_SAL_COLS> colCount{};
+  const int rowBytes = 2 * SALIENCY_DENSITY * cols;
   for (int y = 0; y < rows; ++y) {
     const std::uint8_t* p = im.row(y * SALIENCY_DENSITY);
     // The frame is fresh from the camera's DMA, never in the cache: fetch the next sampled row
     // while this one is classified (a row is 20 cache lines; waiting on each would cost more
     // than the whole classification).
-    const int rowBytes = 2 * SALIENCY_DENSITY * cols;
     if (y == 0)
       for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row(std::min(1, rows - 1) * SALIENCY_DENSITY) + k);
     if (y + 2 < rows)
       for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row((y + 2) * SALIENCY_DENSITY) + k);
-    std::uint16_t bank[4][NUM_COLOURS] = {};
     std::uint8_t* out = px + y;
-    for (int x = 0; x < cols; ++x, p += 2 * SALIENCY_DENSITY, out += MAX_SAL_ROWS) {
+    std::uint64_t even = 0, odd = 0;
+    auto classify = [&](int x) {
       std::uint32_t w;
-      std::memcpy(&w, p, 4);
+      std::memcpy(&w, p + 2 * SALIENCY_DENSITY * x, 4);  // Y0 U Y1 V of pixel 4x
       const std::uint8_t c = lut[ColourTable::indexOfWord(w)];
-      *out = c;
-      ++s.xHist[c][static_cast<std::size_t>(x)];
-      ++bank[x & 3][c];
+      out[x * MAX_SAL_ROWS] = c;
+      return INC[c];
+    };
+    int x = 0;
+    for (; x + 2 <= cols; x += 2) {
+      const std::uint64_t a = classify(x), b = classify(x + 1);
+      colCount[static_cast<std::size_t>(x)] += a;
+      colCount[static_cast<std::size_t>(x + 1)] += b;
+      even += a;
+      odd += b;
     }
-    for (int c = 0; c < NUM_COLOURS; ++c)
+    if (x < cols) {
+      const std::uint64_t a = classify(x);
+      colCount[static_cast<std::size_t>(x)] += a;
+      even += a;
+    }
+    for (int c = 0; c < Background; ++c)
       s.yHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(y)] =
-          static_cast<std::uint16_t>(bank[0][c] + bank[1][c] + bank[2][c] + bank[3][c]);
+          static_cast<std::uint16_t>((even >> (8 * c) & 0xFF) + (odd >> (8 * c) & 0xFF));
+    s.yHist[Background][static_cast<std::size_t>(y)] = 0;
+  }
+  for (int x = 0; x < cols; ++x) {
+    const std::uint64_t w = colCount[static_cast<std::size_t>(x)];
+    for (int c = 0; c < Background; ++c)
+      s.xHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(w >> (8 * c) & 0xFF);
+    s.xHist[Background][static_cast<std::size_t>(x)] = 0;
   }
   // §4.9: below each column's body row the saliency image is Background, and the later
   // scans stop there. The histograms count it as Background too.
