@@ -10,3 +10,16 @@ runswift_add_test(NAME test_sim_physics LABEL simulator TIMEOUT 300
 runswift_add_test(NAME test_sim_camera LABEL simulator TIMEOUT 300
   SOURCES CameraTest.cpp CameraEffectsTest.cpp
   LIBS sim_world)
+
+# The whole loop: the real runswift and libagent.so in the simulator (SimDcm, scenarios,
+# SimCamera); each test well under a minute on a loaded 2-core machine.
+set(_sim_loop_defs LIBAGENT_PATH="$<TARGET_FILE:agent>" RUNSWIFT_PATH="$<TARGET_FILE:runswift>"
+    SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+runswift_add_test(NAME test_sim_scenario LABEL simulator
+  SOURCES ScenarioTest.cpp SimCameraTest.cpp
+  LIBS sim_dcm rs_vision DEFINES ${_sim_loop_defs})
+add_dependencies(test_sim_scenario agent)
+runswift_add_test(NAME test_sim_loop LABEL simulator TIMEOUT 180
+  SOURCES SimLoopTest.cpp
+  LIBS sim_dcm DEFINES ${_sim_loop_defs})
+add_dependencies(test_sim_loop agent runswift)

@@ -24,3 +24,15 @@ target_link_libraries(simworld PRIVATE sim_world Boost::program_options runswift
 # The benchmark: simulated seconds per wall second, with and without cameras.
 add_executable(simworld_bench simworld_bench.cpp)
 target_link_libraries(simworld_bench PRIVATE sim_world Boost::program_options runswift_warnings)
+
+# The DCM glue and the scenario runner: libagent.so (dlopen, via utils/dcmhost) over the world,
+# the runswift processes, the cameras' shared memory (layout in SimCamera.hpp, the reader).
+add_library(sim_dcm STATIC SimDcm.cpp Scenario.cpp RunswiftProcess.cpp CameraFeed.cpp Simulation.cpp)
+target_include_directories(sim_dcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib PRIVATE runswift_warnings)
+
+add_executable(simulator simulator_main.cpp)
+target_link_libraries(simulator PRIVATE sim_dcm Boost::program_options runswift_warnings)
+target_compile_definitions(simulator PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
+                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(simulator agent runswift)

@@ -14,6 +14,7 @@ add_library(rs_vision STATIC
   Vision.cpp
   VisionConfig.cpp
   camera/CameraSettings.cpp
-  camera/NaoCamera.cpp)
+  camera/NaoCamera.cpp
+  camera/SimCamera.cpp)
 target_include_directories(rs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rs_vision PUBLIC rs_kinematics rs_types PRIVATE Boost::program_options runswift_warnings)

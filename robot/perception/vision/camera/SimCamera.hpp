@@ -1,0 +1,101 @@
+// The simulator's cameras through shared memory (architecture: "Camera = Nao (V4L2) | Sim |
+// Replay"): utils/simulator renders each robot's top and bottom cameras at 30 frames/s of
+// simulated time (§3.2 [C] CAMERA_FRAMERATE 30) as YUV422 (YUYV, like the V4L2 driver) into one
+// block per robot; SimCamera hands runswift the selected camera's newest frame, stamped with
+// the simulation's clock (the same clock libagent stamps sensor frames with in the simulator).
+//
+// The block layout is defined here, header-only, so the simulator (the writer) needs nothing
+// else of runswift's. One writer, any number of readers. Per camera kSlots frame slots; each
+// slot is a seqlock (its `sequence` is odd while being written), and `latest` is the newest
+// complete frame's number (0: none yet), which readers block on (a process-shared futex).
+#pragma once
+
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "perception/vision/camera/Camera.hpp"
+
+namespace vision {
+
+namespace simcam {
+
+inline constexpr std::uint32_t kMagic = 0x53494d43;  // "SIMC"
+inline constexpr std::uint32_t kVersion = 1;
+inline constexpr int kSlots = 3;
+inline constexpr int kMaxWidth = 640, kMaxHeight = 480;
+inline constexpr std::size_t kMaxFrameBytes = std::size_t{kMaxWidth} * kMaxHeight * 2;
+
+struct Slot {
+  std::atomic<std::uint64_t> sequence;  // frame number written here; odd while writing
+  std::atomic<std::int64_t> timestampUs;
+  std::uint8_t yuyv[kMaxFrameBytes];
+};
+
+struct CameraStream {
+  // Newest complete frame number, 0 before the first (low 32 bits: the futex word).
+  std::atomic<std::uint32_t> latest;
+  std::uint32_t pad;
+  Slot slots[kSlots];
+};
+
+struct Block {
+  std::uint32_t magic;
+  std::uint32_t version;
+  std::uint32_t width, height;  // of every frame in this block
+  std::atomic<std::int32_t> writerPid;
+  std::uint32_t pad;
+  CameraStream streams[2];  // kinematics::Camera::Top, Bottom
+};
+
+// Frame n (n = 1, 2, ...) of a stream lives in slot n % kSlots and is complete when that slot's
+// sequence reads 2 n.
+inline Slot& slotFor(CameraStream& s, std::uint32_t n) { return s.slots[n % kSlots]; }
+
+inline void futexWait(std::atomic<std::uint32_t>& word, std::uint32_t expected, std::int64_t timeoutUs) {
+  timespec ts{static_cast<time_t>(timeoutUs / 1'000'000), static_cast<long>(timeoutUs % 1'000'000) * 1000};
+  ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT, expected, &ts, nullptr, 0);
+}
+inline void futexWakeAll(std::atomic<std::uint32_t>& word) {
+  ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE, 0x7fffffff, nullptr, nullptr, 0);
+}
+static_assert(sizeof(std::atomic<std::uint32_t>) == 4 && std::atomic<std::uint32_t>::is_always_lock_free);
+
+}  // namespace simcam
+
+class SimCamera : public Camera {
+ public:
+  // Opens the simulator's block `shmName` (e.g. "/rs-sim-camera-r0"). Waits up to timeoutMs for
+  // the simulator to create it (runswift may start first), then CameraError naming the block.
+  // read() also gives up after timeoutMs without a new frame.
+  explicit SimCamera(std::string shmName, int timeoutMs = 5000);
+  ~SimCamera() override;
+  SimCamera(const SimCamera&) = delete;
+  SimCamera& operator=(const SimCamera&) = delete;
+
+  // The selected camera's next frame after the one read last (the newest, if several came).
+  CameraFrame read() override;
+  void select(kinematics::Camera which) override { selected_ = which; }
+
+  // Frames the simulator wrote that this reader never delivered (it was slower than 30 Hz).
+  std::uint64_t skipped() const { return skipped_; }
+
+ private:
+  std::string name_;
+  int timeoutMs_;
+  simcam::Block* block_ = nullptr;
+  std::size_t mapped_ = 0;
+  kinematics::Camera selected_ = kinematics::Camera::Top;
+  std::uint32_t lastRead_[2] = {0, 0};
+  std::vector<std::uint8_t> frame_;
+  std::uint64_t skipped_ = 0;
+};
+
+}  // namespace vision

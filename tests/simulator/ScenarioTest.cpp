@@ -1,0 +1,110 @@
+// Scenario files: what they say, and errors that name the file and line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "Scenario.hpp"
+
+namespace {
+
+std::string errorOf(const std::string& text) {
+  try {
+    sim::parseScenario(text, "x.scn");
+  } catch (const sim::ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, ParsesEverySection) {
+  const sim::Scenario s = sim::parseScenario(R"(# a comment
+[scenario]
+duration = 4.5   # s
+clock = realtime
+cameras = on
+seed = 7
+red_team = 3
+blue_team = 4
+[robot]
+team = blue
+player = 3
+pose = 100 -200 90
+runswift = attach
+[robot]
+runswift = none
+args = --default.body STAND
+[ball]
+position = 10 20
+velocity = -300 0
+[events]
+2.0 push 1 4 0
+1.0 press 0 chest 0.2
+3.0 kill 0
+3.0 limp 1
+)",
+                                             "x.scn");
+  EXPECT_EQ(s.duration, 4.5);
+  EXPECT_EQ(s.clock, sim::ClockMode::RealTime);
+  EXPECT_TRUE(s.cameras);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.redTeam, 3);
+  EXPECT_EQ(s.blueTeam, 4);
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].team, sim::Team::Blue);
+  EXPECT_EQ(s.robots[0].player, 3);
+  EXPECT_EQ(s.robots[0].x, 100);
+  EXPECT_EQ(s.robots[0].y, -200);
+  EXPECT_EQ(s.robots[0].headingDeg, 90);
+  EXPECT_EQ(s.robots[0].runswift, sim::RunswiftMode::Attach);
+  EXPECT_EQ(s.robots[1].team, sim::Team::Red);
+  EXPECT_EQ(s.robots[1].player, 2);
+  EXPECT_EQ(s.robots[1].runswift, sim::RunswiftMode::None);
+  EXPECT_EQ(s.robots[1].args, (std::vector<std::string>{"--default.body", "STAND"}));
+  EXPECT_EQ(s.ballX, 10);
+  EXPECT_EQ(s.ballVx, -300);
+  ASSERT_EQ(s.events.size(), 4u);  // sorted by time, file order within a time
+  EXPECT_EQ(s.events[0].kind, sim::ScenarioEvent::Kind::Press);
+  EXPECT_EQ(s.events[0].button, sim::Button::Chest);
+  EXPECT_EQ(s.events[0].seconds, 0.2);
+  EXPECT_EQ(s.events[1].kind, sim::ScenarioEvent::Kind::Push);
+  EXPECT_EQ(s.events[1].robot, 1);
+  EXPECT_EQ(s.events[1].impulse, (sim::Vec3{4, 0, 0}));
+  EXPECT_EQ(s.events[2].kind, sim::ScenarioEvent::Kind::Kill);
+  EXPECT_EQ(s.events[3].kind, sim::ScenarioEvent::Kind::Limp);
+  EXPECT_EQ(s.events[3].line, 24);
+}
+
+TEST(Scenario, ErrorsNameTheFileAndLine) {
+  EXPECT_EQ(errorOf("[scenario]\nduraton = 3\n[robot]\n"), "x.scn:2: unknown key 'duraton' in [scenario]");
+  EXPECT_EQ(errorOf("[robot]\npose = 1 2\n"), "x.scn:2: pose (x mm, y mm, heading deg) takes 3 numbers, not 2");
+  EXPECT_EQ(errorOf("[robot]\nplayer = 5\n"), "x.scn:2: player must be a whole number in 1..4, not '5'");
+  EXPECT_EQ(errorOf("[robot]\nteam = green\n"), "x.scn:2: team must be red or blue, not 'green'");
+  EXPECT_EQ(errorOf("[scenario]\nduration = -1\n"), "x.scn:2: duration must be positive (simulated seconds)");
+  EXPECT_EQ(errorOf("[scenario]\nduration = 3s\n"), "x.scn:2: bad number '3s' for duration");
+  EXPECT_EQ(errorOf("[scenario]\nclock = fast\n"), "x.scn:2: clock must be lockstep or realtime, not 'fast'");
+  EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events)");
+  EXPECT_EQ(errorOf("duration = 3\n"), "x.scn:1: 'duration = 3' before any [section]");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 jump 0\n"), "x.scn:3: unknown event 'jump' (press, push, kill, term, limp)");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 press 0 nose 1\n"),
+            "x.scn:3: unknown button 'nose' (chest, lfoot_left, lfoot_right, rfoot_left, rfoot_right)");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 push 0 4\n"), "x.scn:3: 'push' takes 2..3 value(s) after the robot, not 1");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 kill 1\n"), "x.scn:3: robot 1 does not exist (the scenario has 1)");
+  EXPECT_EQ(errorOf("[scenario]\n"), "x.scn: no [robot] section (a scenario needs 1 to 6 robots)");
+  EXPECT_EQ(errorOf("[robot]\n[robot]\n"), "x.scn:2: player 2 of this team is already robot 0");
+  EXPECT_EQ(errorOf(std::string(7, ' ') + "\n[robot]\n[robot]\nplayer=1\n[robot]\nplayer=3\n[robot]\nplayer=4\n"
+                    "[robot]\nteam=blue\n[robot]\nteam=blue\nplayer=1\n[robot]\n"),
+            "x.scn:14: at most 6 robots");
+  EXPECT_THROW(sim::loadScenario("/nonexistent/x.scn"), sim::ScenarioError);
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SOURCE_DIR) + "/config/simulator/scenarios")) {
+    if (e.path().extension() != ".scn") continue;
+    EXPECT_NO_THROW(sim::loadScenario(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
+}  // namespace

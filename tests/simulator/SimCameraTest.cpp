@@ -1,0 +1,150 @@
+// SimCamera (runswift's Camera seam over the simulator's shared memory) against CameraFeed (the
+// simulator's writer), and the simulator's cameras end to end: frames at 30 per simulated
+// second, stamped with the DCM clock.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <thread>
+
+#include "CameraFeed.hpp"
+#include "SimLoopSupport.hpp"
+#include "perception/vision/camera/SimCamera.hpp"
+
+namespace {
+
+std::string uniqueName(const std::string& tag) {
+  static int n = 0;
+  return "/rs-simcam-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(n++);
+}
+
+sim::YuvFrame frame(int w, int h, std::int64_t t, std::uint8_t fill) {
+  sim::YuvFrame f;
+  f.width = w;
+  f.height = h;
+  f.timestampUs = t;
+  f.yuyv.assign(std::size_t(w) * h * 2, fill);
+  return f;
+}
+
+TEST(SimCamera, DeliversTheSelectedCamerasNewestFrameWithItsTimestamp) {
+  const std::string name = uniqueName("newest");
+  sim::CameraFeed feed(name, 640, 480);
+  vision::SimCamera cam(name, 2000);
+  feed.publish(0, frame(640, 480, 1'000'000, 10));
+  feed.publish(1, frame(640, 480, 1'000'000, 200));
+  vision::CameraFrame f = cam.read();
+  EXPECT_EQ(f.which, kinematics::Camera::Top);
+  EXPECT_EQ(f.width, 640);
+  EXPECT_EQ(f.height, 480);
+  EXPECT_EQ(f.timestampUs, 1'000'000);
+  EXPECT_EQ(f.yuyv[0], 10);
+  EXPECT_EQ(f.yuyv[640 * 480 * 2 - 1], 10);
+
+  cam.select(kinematics::Camera::Bottom);
+  f = cam.read();
+  EXPECT_EQ(f.which, kinematics::Camera::Bottom);
+  EXPECT_EQ(f.yuyv[0], 200);
+
+  // Two new top frames while nobody read: the newest comes, the older one counts as skipped.
+  cam.select(kinematics::Camera::Top);
+  feed.publish(0, frame(640, 480, 1'033'334, 11));
+  feed.publish(0, frame(640, 480, 1'066'667, 12));
+  f = cam.read();
+  EXPECT_EQ(f.timestampUs, 1'066'667);
+  EXPECT_EQ(f.yuyv[0], 12);
+  EXPECT_EQ(cam.skipped(), 1u);
+}
+
+TEST(SimCamera, ABlockingReadWakesForTheNextFrame) {
+  const std::string name = uniqueName("wake");
+  sim::CameraFeed feed(name, 64, 48);
+  vision::SimCamera cam(name, 5000);
+  std::thread writer([&] {
+    for (int i = 1; i <= 20; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      feed.publish(0, frame(64, 48, i * 33'333, static_cast<std::uint8_t>(i)));
+    }
+  });
+  std::int64_t last = 0;
+  int got = 0;
+  while (last < 20 * 33'333) {
+    const vision::CameraFrame f = cam.read();
+    ASSERT_GT(f.timestampUs, last) << "frames come in order, never twice";
+    ASSERT_EQ(f.yuyv[0], static_cast<std::uint8_t>(f.timestampUs / 33'333)) << "pixels and stamp of one frame";
+    last = f.timestampUs;
+    ++got;
+  }
+  writer.join();
+  EXPECT_EQ(got + static_cast<int>(cam.skipped()), 20);
+}
+
+TEST(SimCamera, ErrorsNameTheBlock) {
+  const std::string name = uniqueName("missing");
+  try {
+    vision::SimCamera cam(name, 50);
+    FAIL() << "opened a block nobody created";
+  } catch (const vision::CameraError& e) {
+    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+  }
+  sim::CameraFeed feed(name, 64, 48);
+  vision::SimCamera cam(name, 50);
+  try {
+    cam.read();
+    FAIL() << "a frame from nowhere";
+  } catch (const vision::CameraError& e) {
+    EXPECT_NE(std::string(e.what()).find("no new top frame"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(feed.publish(0, frame(32, 48, 0, 0)), std::invalid_argument);
+}
+
+// The simulator's own cameras: robot 0 without a runswift (libagent alone), both cameras on; a
+// reader thread takes every top frame as runswift's Perception thread would.
+TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
+  sim::Scenario sc = simloop::scenario("cameras.scn");
+  sc.robots[0].runswift = sim::RunswiftMode::None;
+  sim::SimulationOptions o = simloop::options("cams");
+  sim::Simulation s(simloop::config(), sc, o);
+  std::vector<std::int64_t> stamps;
+  std::uint64_t skipped = 0;
+  std::atomic<bool> done{false};
+  std::thread reader([&] {
+    vision::SimCamera cam(s.cameraName(0), 3000);
+    try {
+      while (!done) {
+        stamps.push_back(cam.read().timestampUs);
+        skipped = cam.skipped();
+      }
+    } catch (const vision::CameraError&) {  // the simulator stopped
+    }
+  });
+  s.start();
+  for (int c = 0; c < 100; ++c) s.cycle();  // 1 s
+  const std::int64_t end = s.dcmNowUs();
+  done = true;
+  vision::SimCamera bottom(s.cameraName(0), 1000);
+  bottom.select(kinematics::Camera::Bottom);
+  const vision::CameraFrame b = bottom.read();
+  reader.join();
+  ASSERT_GE(stamps.size(), 29u - skipped);
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    const std::int64_t d = stamps[i] - stamps[i - 1];
+    EXPECT_GT(d, 0) << "in order, never twice";
+    if (skipped == 0) {
+      EXPECT_TRUE(d == 30'000 || d == 40'000) << "30 frames/s on 10 ms DCM cycles: " << d;
+    }
+  }
+  // Stamped with the DCM clock (from dcmStartUs), not the wall clock.
+  EXPECT_GT(stamps.front(), o.dcmStartUs);
+  EXPECT_LE(stamps.front(), o.dcmStartUs + 40'000);
+  EXPECT_LE(stamps.back(), end);
+  EXPECT_EQ(b.which, kinematics::Camera::Bottom);
+  EXPECT_GE(b.timestampUs, stamps.back());
+  EXPECT_GT(b.timestampUs, end - 40'000) << "the bottom camera's newest frame is the last frame time's";
+  const std::uint64_t frames = s.summary().robots[0].cameraFrames;  // both cameras
+  EXPECT_EQ(frames % 2, 0u);
+  EXPECT_GE(frames / 2, stamps.size() + skipped);
+  EXPECT_LE(frames / 2, stamps.size() + skipped + 1) << "the reader may stop one frame short";
+}
+
+}  // namespace

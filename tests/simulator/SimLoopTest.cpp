@@ -1,0 +1,160 @@
+// The whole loop (issue 4): the real runswift process and the real libagent.so in the simulator,
+// on the lockstep clock, so the outcome does not depend on how loaded the machine is.
+#include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "GroundTruth.hpp"
+#include "SimLoopSupport.hpp"
+
+namespace {
+
+std::string runLog(const sim::SimulationOptions& o) { return "runswift's output: " + o.runDir + "/robot0/runswift.out"; }
+
+TEST(SimLoop, RealRunswiftHoldsTheRobotStandingForTenSeconds) {
+  sim::Scenario sc = simloop::scenario("stand.scn");
+  sc.duration = 10;
+  const sim::SimulationOptions o = simloop::options("stand");
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ASSERT_EQ(r.robots.size(), 1u);
+  const sim::RobotSummary& rs = r.robots[0];
+  EXPECT_DOUBLE_EQ(r.simulatedSeconds, 10.0);
+  EXPECT_EQ(rs.status.mode, libagent::AgentMode::Runswift) << runLog(o);
+  EXPECT_FALSE(rs.everFallen) << runLog(o);
+  EXPECT_GT(rs.minTorsoHeight, 0.28) << "the torso sagged: lowest " << rs.minTorsoHeight << " m";
+  // Lockstep: runswift answered every one of the 1000 cycles (libagent counts the misses).
+  EXPECT_GE(rs.status.counters.commandsForwarded, 1000u);
+  EXPECT_EQ(rs.status.counters.missedCycles, 0u);
+  EXPECT_EQ(rs.status.counters.safetySits, 0u);
+  EXPECT_EQ(rs.runswift, "exit code 0") << "runswift ended badly when stopped; " << runLog(o);
+}
+
+TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
+  const sim::Scenario sc = simloop::scenario("kill.scn");  // SIGKILL at 3 s, 8 s in all
+  sim::SimulationOptions o = simloop::options("kill");
+  o.truthPath = o.runDir + "/truth.csv";
+  auto sp = std::make_unique<sim::Simulation>(simloop::config(), sc, o);
+  sim::Simulation& s = *sp;
+  s.start();
+  double standingTorso = 0, crouchedTorso = 0, lowestWhileSitting = 1;
+  std::int64_t sitFrom = 0, relaxFrom = 0, limpFrom = 0;
+  const float sitStiffness = o.agent.sitStiffness;
+  while (s.world().timeUs() < 8'000'000) {
+    s.cycle();
+    const std::int64_t t = s.world().timeUs();
+    const libagent::AgentStatus st = s.agentStatus(0);
+    const float knee = s.world().sensors(0).jointStiffnesses[body::Joints::LKneePitch];
+    if (t == 2'990'000) {
+      standingTorso = s.world().torsoHeight(0);
+      ASSERT_EQ(st.mode, libagent::AgentMode::Runswift) << runLog(o);
+    }
+    if (st.mode == libagent::AgentMode::SafetySit && !sitFrom) sitFrom = t;
+    // The sit proper: the crouch is approached and held at agent.sit_stiffness; then the
+    // stiffness ramps down (relax) and the robot ends limp.
+    if (sitFrom && !relaxFrom && knee < sitStiffness - 1e-3f) {
+      relaxFrom = t;
+      crouchedTorso = s.world().torsoHeight(0);
+    }
+    if (relaxFrom && !limpFrom && knee == 0.0f) limpFrom = t;
+    if (sitFrom && !relaxFrom) {
+      lowestWhileSitting = std::min(lowestWhileSitting, s.world().torsoHeight(0));
+      ASSERT_FALSE(s.world().fallen(0)) << "fell while libagent sat it down, at " << t << " us";
+    }
+  }
+  s.stop();
+  const sim::SimulationSummary r = s.summary();
+  const sim::RobotSummary& rs = r.robots[0];
+  EXPECT_EQ(rs.runswift, "killed by Killed");
+  EXPECT_EQ(rs.status.counters.safetySits, 1u);
+  // agent.max_skips (50) cycles after the kill, libagent took over (§3.1.1).
+  EXPECT_GE(sitFrom, 3'500'000);
+  EXPECT_LE(sitFrom, 3'530'000);
+  ASSERT_GE(relaxFrom, sitFrom + 2'000'000) << "the sit takes at least agent.sit_min_seconds";
+  ASSERT_GT(limpFrom, relaxFrom);
+  // Sat down, relaxed: libagent is back to waiting for a runswift, the robot limp.
+  EXPECT_EQ(rs.status.mode, libagent::AgentMode::NoContact);
+  // It really went down into the crouch, and the torso stayed well off the carpet.
+  EXPECT_LT(crouchedTorso, standingTorso - 0.05) << "standing " << standingTorso << " m";
+  EXPECT_GT(lowestWhileSitting, 0.19) << "lowest torso while sitting " << lowestWhileSitting << " m";
+  // The ground truth file agrees: upright every cycle until the relaxation began.
+  sp.reset();  // closes the file
+  const auto truth = sim::readGroundTruth(o.truthPath);
+  ASSERT_GE(truth.size(), 790u);
+  for (const auto& f : truth) {
+    const sim::ObjectTruth* robot = f.find("robot0");
+    ASSERT_NE(robot, nullptr);
+    if (f.timeUs < relaxFrom) {
+      ASSERT_FALSE(robot->fallen) << "fallen at " << f.timeUs << " us";
+    }
+  }
+  // Not asserted (a finding for libagent's crouch and the simulated joints' friction): once
+  // fully limp the simulated robot folds forward out of the crouch within ~0.3 s.
+  std::printf("  [kill] standing torso %.3f m, crouched %.3f m (sit %lld..%lld us, limp from %lld us); "
+              "at the end: torso %.3f m, %s\n",
+              standingTorso, crouchedTorso, static_cast<long long>(sitFrom), static_cast<long long>(relaxFrom),
+              static_cast<long long>(limpFrom), rs.finalTorsoHeight, rs.fallen ? "fallen" : "not fallen");
+}
+
+// Two lockstep runs of the same scenario: the same trajectory, bit for bit (MuJoCo's whole state,
+// every cycle), and the same ground-truth file.
+TEST(SimLoop, ALockstepRunRepeatedGivesTheSameTrajectory) {
+  sim::Scenario sc = simloop::scenario("stand.scn");
+  sc.duration = 3;
+  sc.events.push_back({});  // a push at 1.5 s, so there is motion to compare
+  sc.events.back().at = 1.5;
+  sc.events.back().kind = sim::ScenarioEvent::Kind::Push;
+  sc.events.back().impulse = {0.8, 0.3, 0};
+  std::vector<std::vector<double>> states[2];
+  std::vector<sim::GroundTruthFrame> truths[2];
+  for (int k = 0; k < 2; ++k) {
+    sim::SimulationOptions o = simloop::options("repeat");
+    o.truthPath = o.runDir + "/truth.csv";
+    auto sp = std::make_unique<sim::Simulation>(simloop::config(), sc, o);
+    sim::Simulation& s = *sp;
+    s.start();
+    const mjModel* m = s.world().model();
+    for (int c = 0; c < 300; ++c) {
+      s.cycle();
+      const mjData* d = s.world().data();
+      std::vector<double> x(d->qpos, d->qpos + m->nq);
+      x.insert(x.end(), d->qvel, d->qvel + m->nv);
+      states[k].push_back(std::move(x));
+    }
+    s.stop();
+    ASSERT_EQ(s.summary().robots[0].status.counters.missedCycles, 0u) << "a lockstep wait timed out; " << runLog(o);
+    ASSERT_EQ(s.summary().robots[0].status.mode, libagent::AgentMode::Runswift);
+    sp.reset();  // closes the ground-truth file
+    truths[k] = sim::readGroundTruth(o.truthPath);
+  }
+  ASSERT_EQ(states[0].size(), states[1].size());
+  double moved = 0;
+  for (std::size_t c = 0; c < states[0].size(); ++c) {
+    ASSERT_EQ(states[0][c].size(), states[1][c].size());
+    for (std::size_t i = 0; i < states[0][c].size(); ++i)
+      ASSERT_EQ(states[0][c][i], states[1][c][i]) << "state " << i << " differs at cycle " << c;
+  }
+  ASSERT_EQ(truths[0].size(), truths[1].size());
+  ASSERT_GE(truths[0].size(), 299u);
+  for (std::size_t i = 0; i < truths[0].size(); ++i) {
+    const auto& a = truths[0][i];
+    const auto& b = truths[1][i];
+    ASSERT_EQ(a.timeUs, b.timeUs);
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    for (std::size_t j = 0; j < a.objects.size(); ++j) {
+      const auto& p = a.objects[j];
+      const auto& q = b.objects[j];
+      ASSERT_EQ(p.object, q.object);
+      for (auto [u, v] : {std::pair{p.x, q.x}, {p.y, q.y}, {p.z, q.z}, {p.heading, q.heading}, {p.vx, q.vx}, {p.vy, q.vy}})
+        ASSERT_EQ(u, v) << p.object << " at " << a.timeUs << " us";
+      if (p.object == "robot0") moved = std::max(moved, std::hypot(p.vx, p.vy));
+    }
+  }
+  EXPECT_GT(moved, 5.0) << "the push should have moved the robot (mm/s)";
+}
+
+}  // namespace

@@ -1,0 +1,247 @@
+#include "Scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace sim {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& path) : path_(path) {}
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ScenarioError(path_ + ":" + std::to_string(line_) + ": " + what);
+  }
+  void setLine(int l) { line_ = l; }
+  int line() const { return line_; }
+
+  double number(const std::string& s, const std::string& what) const {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || !std::isfinite(v)) fail("bad number '" + s + "' for " + what);
+    return v;
+  }
+  int integer(const std::string& s, const std::string& what, int lo, int hi) const {
+    const double v = number(s, what);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(what + " must be a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not '" + s + "'");
+    return static_cast<int>(v);
+  }
+  std::vector<double> numbers(const std::string& value, const std::string& what, std::size_t lo, std::size_t hi) const {
+    const auto w = words(value);
+    if (w.size() < lo || w.size() > hi)
+      fail(what + " takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " or " + std::to_string(hi)) +
+           " numbers, not " + std::to_string(w.size()));
+    std::vector<double> v;
+    for (const auto& x : w) v.push_back(number(x, what));
+    return v;
+  }
+  bool boolean(const std::string& s, const std::string& what) const {
+    if (s == "on" || s == "true" || s == "yes" || s == "1") return true;
+    if (s == "off" || s == "false" || s == "no" || s == "0") return false;
+    fail("bad value '" + s + "' for " + what + " (on or off)");
+  }
+
+ private:
+  std::string path_;
+  int line_ = 0;
+};
+
+Button buttonNamed(const Parser& p, const std::string& s) {
+  if (s == "chest") return Button::Chest;
+  if (s == "lfoot_left") return Button::LeftFootLeft;
+  if (s == "lfoot_right") return Button::LeftFootRight;
+  if (s == "rfoot_left") return Button::RightFootLeft;
+  if (s == "rfoot_right") return Button::RightFootRight;
+  p.fail("unknown button '" + s + "' (chest, lfoot_left, lfoot_right, rfoot_left, rfoot_right)");
+}
+
+}  // namespace
+
+const char* name(ClockMode c) { return c == ClockMode::Lockstep ? "lockstep" : "realtime"; }
+const char* name(RunswiftMode m) {
+  switch (m) {
+    case RunswiftMode::Start: return "start";
+    case RunswiftMode::Attach: return "attach";
+    case RunswiftMode::None: return "none";
+  }
+  return "?";
+}
+
+Scenario parseScenario(const std::string& text, const std::string& path) {
+  Scenario sc;
+  sc.path = path;
+  Parser p(path);
+  std::istringstream in(text);
+  std::string section;
+  bool sawBall = false, sawScenario = false;
+  int n = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    p.setLine(++n);
+    const std::string line = trim(raw.substr(0, raw.find('#')));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') p.fail("section header without ']': '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      if (section == "robot") {
+        if (sc.robots.size() == 6) p.fail("at most 6 robots");
+        sc.robots.emplace_back();
+        sc.robots.back().line = n;
+      } else if (section == "ball") {
+        if (sawBall) p.fail("a second [ball] section");
+        sawBall = true;
+      } else if (section == "scenario") {
+        if (sawScenario) p.fail("a second [scenario] section");
+        sawScenario = true;
+      } else if (section != "events") {
+        p.fail("unknown section [" + section + "] (scenario, robot, ball, events)");
+      }
+      continue;
+    }
+    if (section.empty()) p.fail("'" + line + "' before any [section]");
+
+    if (section == "events") {
+      const auto w = words(line);
+      if (w.size() < 3) p.fail("an event is: TIME WHAT ROBOT ... (e.g. '3.0 push 0 4 0'), not '" + line + "'");
+      ScenarioEvent e;
+      e.line = n;
+      e.at = p.number(w[0], "the event time");
+      if (e.at < 0) p.fail("the event time must not be negative");
+      e.robot = p.integer(w[2], "the event's robot index", 0, 5);
+      const std::string& what = w[1];
+      auto args = [&](std::size_t lo, std::size_t hi) {
+        if (w.size() - 3 < lo || w.size() - 3 > hi)
+          p.fail("'" + what + "' takes " + std::to_string(lo) + (lo == hi ? "" : ".." + std::to_string(hi)) +
+                 " value(s) after the robot, not " + std::to_string(w.size() - 3));
+      };
+      if (what == "press") {
+        args(2, 2);
+        e.kind = ScenarioEvent::Kind::Press;
+        e.button = buttonNamed(p, w[3]);
+        e.seconds = p.number(w[4], "the press duration");
+        if (e.seconds <= 0) p.fail("the press duration must be positive");
+      } else if (what == "push") {
+        args(2, 3);
+        e.kind = ScenarioEvent::Kind::Push;
+        for (std::size_t i = 3; i < w.size(); ++i) e.impulse[i - 3] = p.number(w[i], "the push impulse");
+      } else if (what == "kill" || what == "term" || what == "limp") {
+        args(0, 0);
+        e.kind = what == "kill" ? ScenarioEvent::Kind::Kill
+                 : what == "term" ? ScenarioEvent::Kind::Term
+                                  : ScenarioEvent::Kind::Limp;
+      } else {
+        p.fail("unknown event '" + what + "' (press, push, kill, term, limp)");
+      }
+      sc.events.push_back(e);
+      continue;
+    }
+
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) p.fail("expected 'key = value', not '" + line + "'");
+    const std::string key = trim(line.substr(0, eq));
+    const std::string value = trim(line.substr(eq + 1));
+    if (value.empty() && key != "args") p.fail("no value for '" + key + "'");
+    auto unknown = [&] { p.fail("unknown key '" + key + "' in [" + section + "]"); };
+
+    if (section == "scenario") {
+      if (key == "duration") {
+        sc.duration = p.number(value, "duration");
+        if (sc.duration <= 0) p.fail("duration must be positive (simulated seconds)");
+      } else if (key == "clock") {
+        if (value == "lockstep") sc.clock = ClockMode::Lockstep;
+        else if (value == "realtime") sc.clock = ClockMode::RealTime;
+        else p.fail("clock must be lockstep or realtime, not '" + value + "'");
+      } else if (key == "cameras") {
+        sc.cameras = p.boolean(value, "cameras");
+      } else if (key == "seed") {
+        sc.seed = static_cast<unsigned>(p.integer(value, "seed", 0, 1 << 30));
+      } else if (key == "red_team") {
+        sc.redTeam = p.integer(value, "red_team", 0, 255);
+      } else if (key == "blue_team") {
+        sc.blueTeam = p.integer(value, "blue_team", 0, 255);
+      } else {
+        unknown();
+      }
+    } else if (section == "robot") {
+      ScenarioRobot& r = sc.robots.back();
+      if (key == "team") {
+        if (value == "red") r.team = Team::Red;
+        else if (value == "blue") r.team = Team::Blue;
+        else p.fail("team must be red or blue, not '" + value + "'");
+      } else if (key == "player") {
+        r.player = p.integer(value, "player", 1, 4);
+      } else if (key == "pose") {
+        const auto v = p.numbers(value, "pose (x mm, y mm, heading deg)", 3, 3);
+        r.x = v[0];
+        r.y = v[1];
+        r.headingDeg = v[2];
+      } else if (key == "runswift") {
+        if (value == "start") r.runswift = RunswiftMode::Start;
+        else if (value == "attach") r.runswift = RunswiftMode::Attach;
+        else if (value == "none") r.runswift = RunswiftMode::None;
+        else p.fail("runswift must be start, attach or none, not '" + value + "'");
+      } else if (key == "args") {
+        r.args = words(value);
+      } else {
+        unknown();
+      }
+    } else if (section == "ball") {
+      if (key == "position") {
+        const auto v = p.numbers(value, "ball position (x y mm)", 2, 2);
+        sc.ballX = v[0];
+        sc.ballY = v[1];
+      } else if (key == "velocity") {
+        const auto v = p.numbers(value, "ball velocity (vx vy mm/s)", 2, 2);
+        sc.ballVx = v[0];
+        sc.ballVy = v[1];
+      } else {
+        unknown();
+      }
+    }
+  }
+  if (sc.robots.empty()) throw ScenarioError(path + ": no [robot] section (a scenario needs 1 to 6 robots)");
+  for (const ScenarioEvent& e : sc.events)
+    if (e.robot >= static_cast<int>(sc.robots.size()))
+      throw ScenarioError(path + ":" + std::to_string(e.line) + ": robot " + std::to_string(e.robot) +
+                          " does not exist (the scenario has " + std::to_string(sc.robots.size()) + ")");
+  for (std::size_t i = 0; i < sc.robots.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (sc.robots[i].team == sc.robots[j].team && sc.robots[i].player == sc.robots[j].player)
+        throw ScenarioError(path + ":" + std::to_string(sc.robots[i].line) + ": player " +
+                            std::to_string(sc.robots[i].player) + " of this team is already robot " + std::to_string(j));
+  std::stable_sort(sc.events.begin(), sc.events.end(),
+                   [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.at < b.at; });
+  return sc;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot read the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseScenario(ss.str(), path);
+}
+
+}  // namespace sim

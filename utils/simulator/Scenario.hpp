@@ -1,0 +1,93 @@
+// Scenario files (issue 4, "Running it"): which robots, their teams, player numbers and start
+// poses, where the ball is, what happens when (button presses, pushes, a runswift killed), how
+// long it runs and on which clock. Files live under config/simulator/scenarios/.
+//
+//   # comments start with '#' (also after a value)
+//   [scenario]
+//   duration = 10          # simulated seconds (> 0)
+//   clock = lockstep       # lockstep | realtime
+//   cameras = off          # on: render both cameras of every robot at camera.fps into SimCamera
+//   seed = 1               # sensor and camera noise
+//   red_team = 19          # team numbers given to runswift (player.team)
+//   blue_team = 20
+//
+//   [robot]                # one section per robot, indices 0, 1, ... in file order
+//   team = red             # red | blue
+//   player = 2             # 1..4 (§3.5: player.number)
+//   pose = -1500 0 0       # x mm, y mm, heading degrees (field frame, +x to the yellow goal)
+//   runswift = start       # start: the simulator runs build/robot/runswift; attach: one started
+//                          # by hand (see `simulator --help`); none: libagent alone, limp
+//   args = --default.body STAND    # extra runswift arguments (start only), split at spaces
+//
+//   [ball]
+//   position = 0 0         # mm
+//   velocity = 0 0         # mm/s
+//
+//   [events]               # one per line: TIME(s) WHAT ROBOT ...
+//   2.0 press 0 chest 0.1  # hold a button (chest, lfoot_left, lfoot_right, rfoot_left, rfoot_right) for s
+//   3.0 push 0 4 0         # impulse IX IY [IZ] in N s, world frame
+//   5.0 kill 0             # SIGKILL robot 0's runswift (libagent's safety sit takes over)
+//   5.0 term 0             # SIGTERM it (runswift shuts down cleanly)
+//   6.0 limp 0             # every joint of the robot to stiffness 0 from now on (as if hardware failed)
+//
+// Every error names the file and line: "stand.scn:7: unknown key 'duraton' in [scenario]".
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "Pose.hpp"
+#include "RobotXml.hpp"
+#include "SimWorld.hpp"
+
+namespace sim {
+
+enum class ClockMode { Lockstep, RealTime };
+enum class RunswiftMode { Start, Attach, None };
+
+struct ScenarioRobot {
+  Team team = Team::Red;
+  int player = 2;
+  double x = 0, y = 0, headingDeg = 0;
+  RunswiftMode runswift = RunswiftMode::Start;
+  std::vector<std::string> args;
+  int line = 0;
+};
+
+struct ScenarioEvent {
+  enum class Kind { Press, Push, Kill, Term, Limp };
+  double at = 0;  // s of simulated time
+  Kind kind = Kind::Press;
+  int robot = 0;
+  Button button = Button::Chest;
+  double seconds = 0;  // press
+  Vec3 impulse{};      // push
+  int line = 0;
+};
+
+struct Scenario {
+  std::string path;
+  double duration = 10;
+  ClockMode clock = ClockMode::Lockstep;
+  bool cameras = false;
+  unsigned seed = 1;
+  int redTeam = 19, blueTeam = 20;
+  std::vector<ScenarioRobot> robots;
+  double ballX = 0, ballY = 0, ballVx = 0, ballVy = 0;
+  std::vector<ScenarioEvent> events;  // sorted by time (stable: file order within a time)
+};
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws ScenarioError "<path>:<line>: what" (or "<path>: what" for the whole file).
+Scenario loadScenario(const std::string& path);
+Scenario parseScenario(const std::string& text, const std::string& path);
+
+const char* name(ClockMode c);
+const char* name(RunswiftMode m);
+
+}  // namespace sim

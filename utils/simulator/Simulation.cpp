@@ -1,0 +1,368 @@
+#include "Simulation.hpp"
+
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "DcmHost.hpp"
+
+namespace sim {
+
+namespace {
+constexpr rstime::Microseconds kCycleUs = 10'000;  // §3.1.1: the DCM's 10 ms cycle
+// Before a runswift has control, a lockstep cycle waits only this long for it: it may not be
+// running yet, and libagent needs the cycles to see it attach.
+constexpr rstime::Microseconds kStartupWaitUs = 20'000;
+
+std::string lastLines(const std::string& path, int n) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string out;
+  for (std::size_t i = lines.size() > static_cast<std::size_t>(n) ? lines.size() - n : 0; i < lines.size(); ++i)
+    out += "    " + lines[i] + "\n";
+  return out;
+}
+}  // namespace
+
+struct Simulation::Robot {
+  Robot(SimWorld& w, int i) : dcm(w, i) {}
+  ScenarioRobot setup;
+  SimDcm dcm;
+  dcmhost::RecordingRunner runner;
+  libagent::Speaker speaker;
+  libagent::Logger logger;
+  dcmhost::AgentLibrary::AgentPtr agent;
+  agentblock::BlockNames names;
+  std::unique_ptr<RunswiftProcess> process;
+  std::unique_ptr<CameraFeed> camera;
+  bool everFallen = false;
+  double minTorso = 1e9;
+  // Start-up: this robot's runswift has control and its first command is through; its Agent
+  // is not cycled (so its runswift waits, its state frozen) until every robot is this far, so
+  // that each runswift begins the scenario in the same state whatever the others' start-up.
+  bool parked = false;
+};
+
+Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOptions options)
+    : config_(config), scenario_(std::move(scenario)), options_(std::move(options)) {
+  config_.sensors.seed = scenario_.seed;
+  config_.camera.seed = scenario_.seed;
+  if (options_.tag.empty()) options_.tag = std::to_string(::getpid());
+  std::vector<RobotSetup> setups;
+  for (const ScenarioRobot& r : scenario_.robots) {
+    RobotSetup s;
+    s.team = r.team;
+    s.x = r.x;
+    s.y = r.y;
+    s.theta = r.headingDeg * M_PI / 180.0;
+    setups.push_back(s);
+  }
+  world_ = std::make_unique<SimWorld>(config_, setups);
+  world_->placeBall(scenario_.ballX, scenario_.ballY, scenario_.ballVx, scenario_.ballVy);
+  library_ = std::make_unique<dcmhost::AgentLibrary>(options_.agentLibrary);
+  dcmNowUs_ = options_.dcmStartUs;
+  if (scenario_.cameras) frameClock_.emplace(config_.camera.fps);
+  for (int i = 0; i < static_cast<int>(scenario_.robots.size()); ++i) {
+    auto r = std::make_unique<Robot>(*world_, i);
+    r->setup = scenario_.robots[static_cast<std::size_t>(i)];
+    r->names = names(i);
+    r->dcm.setNowUs(dcmNowUs_);
+    r->dcm.setFrozen(true);
+    const std::string who = "robot" + std::to_string(i);
+    const bool verbose = options_.verbose;
+    r->speaker = [who, verbose](std::string_view text) {
+      if (verbose) std::printf("  %s says \"%.*s\"\n", who.c_str(), static_cast<int>(text.size()), text.data());
+    };
+    const bool echo = options_.echoAgentLog;
+    r->logger = [who, echo](libagent::LogLevel level, std::string_view line) {
+      if (echo || level == libagent::LogLevel::Error)
+        std::fprintf(stderr, "  %s %.*s\n", who.c_str(), static_cast<int>(line.size()), line.data());
+    };
+    libagent::AgentConfig ac = options_.agent;
+    ac.names = r->names;
+    r->agent = library_->create(r->dcm, r->runner, r->speaker, r->logger, ac);
+    if (scenario_.cameras)
+      r->camera = std::make_unique<CameraFeed>(cameraName(i), config_.camera.width, config_.camera.height);
+    robots_.push_back(std::move(r));
+  }
+}
+
+Simulation::~Simulation() {
+  try {
+    stop();
+  } catch (...) {
+  }
+}
+
+agentblock::BlockNames Simulation::names(int robot) const {
+  const std::string base = "/rs-sim-" + options_.tag + "-r" + std::to_string(robot);
+  return {base + "-memory", base + "-semaphore"};
+}
+
+std::string Simulation::cameraName(int robot) const {
+  return "/rs-sim-" + options_.tag + "-r" + std::to_string(robot) + "-camera";
+}
+
+std::vector<std::string> Simulation::runswiftCommand(int robot) const {
+  const ScenarioRobot& r = scenario_.robots.at(static_cast<std::size_t>(robot));
+  const agentblock::BlockNames n = names(robot);
+  const std::string dir = options_.runDir + "/robot" + std::to_string(robot);
+  std::vector<std::string> a = {options_.runswift,
+                                "--config-dir", options_.sourceDir + "/config",
+                                "--touch", "Agent", "--effector", "Agent",
+                                "--agent.shm_name", n.shm, "--agent.sem_name", n.sem,
+                                // a lockstep simulator may be slower than real time (cameras)
+                                "--agent.timeout_ms", "30000",
+                                "--player.number", std::to_string(r.player),
+                                "--player.team", std::to_string(r.team == Team::Red ? scenario_.redTeam : scenario_.blueTeam),
+                                "--motion.path", options_.sourceDir + "/config/pos",
+                                "--debug.logpath", dir + "/log",
+                                "--speech.output", "log"};
+  if (scenario_.cameras) {
+    for (const char* s : {"--camera", "sim", "--vision.sim_shm_name"}) a.emplace_back(s);
+    a.push_back(cameraName(robot));
+    a.emplace_back("--vision.colour_table");
+    a.push_back(options_.sourceDir + "/config/vision/bhuman2009.ctable");
+  } else {
+    a.emplace_back("--camera");
+    a.emplace_back("none");
+  }
+  a.insert(a.end(), r.args.begin(), r.args.end());
+  a.insert(a.end(), options_.runswiftArgs.begin(), options_.runswiftArgs.end());
+  return a;
+}
+
+libagent::AgentStatus Simulation::agentStatus(int robot) const {
+  return robots_.at(static_cast<std::size_t>(robot))->agent->status();
+}
+
+pid_t Simulation::runswiftPid(int robot) const {
+  const Robot& r = *robots_[static_cast<std::size_t>(robot)];
+  if (r.process) return r.process->pid();
+  return r.agent->status().runswiftPid;
+}
+
+void Simulation::killRunswift(int robot, int sig) {
+  Robot& r = *robots_.at(static_cast<std::size_t>(robot));
+  if (r.process) {
+    r.process->signal(sig);
+    if (sig == SIGKILL) r.process->waitFor(1000);  // reaped: lockstep stops waiting for it
+  } else if (const pid_t pid = r.agent->status().runswiftPid; pid > 0) {
+    ::kill(pid, sig);
+  }
+}
+
+void Simulation::start() {
+  if (started_) return;
+  std::filesystem::create_directories(options_.runDir);
+  wallStartUs_ = rstime::nowUs();
+  for (int i = 0; i < robotCount(); ++i) {
+    Robot& r = *robots_[static_cast<std::size_t>(i)];
+    std::filesystem::create_directories(options_.runDir + "/robot" + std::to_string(i));
+    if (r.setup.runswift == RunswiftMode::Start) {
+      r.process = std::make_unique<RunswiftProcess>(runswiftCommand(i),
+                                                    options_.runDir + "/robot" + std::to_string(i) + "/runswift.out");
+      if (options_.verbose)
+        std::printf("  robot%d: started runswift pid %d (output in %s)\n", i, r.process->pid(),
+                    r.process->logPath().c_str());
+    } else if (r.setup.runswift == RunswiftMode::Attach) {
+      std::printf("  robot%d: waiting for a runswift started by hand, e.g.\n   ", i);
+      for (const std::string& s : runswiftCommand(i)) std::printf(" %s", s.c_str());
+      std::printf("\n");
+    }
+  }
+  std::fflush(stdout);
+  bool attach = false;
+  for (const auto& r : robots_) attach |= r->setup.runswift == RunswiftMode::Attach;
+  while (true) {
+    bool ready = true;
+    for (int i = 0; i < robotCount(); ++i) {
+      Robot& r = *robots_[static_cast<std::size_t>(i)];
+      if (r.setup.runswift == RunswiftMode::None) continue;
+      if (r.process && !r.process->running())
+        throw std::runtime_error("robot" + std::to_string(i) + ": runswift ended during start-up (" +
+                                 r.process->describeStatus() + "); the end of " + r.process->logPath() + ":\n" +
+                                 lastLines(r.process->logPath(), 15));
+      if (r.agent->status().counters.commandsForwarded == 0) ready = false;
+      else r.parked = true;
+    }
+    if (ready) break;
+    if (options_.interrupted && *options_.interrupted) throw std::runtime_error("interrupted during start-up");
+    if (!attach && (rstime::nowUs() - wallStartUs_) / 1e6 > options_.startupTimeoutS) {
+      std::string who;
+      for (int i = 0; i < robotCount(); ++i)
+        if (robots_[static_cast<std::size_t>(i)]->agent->status().counters.commandsForwarded == 0 &&
+            robots_[static_cast<std::size_t>(i)]->setup.runswift != RunswiftMode::None)
+          who += " robot" + std::to_string(i);
+      throw std::runtime_error("start-up: no command from the runswift of" + who + " after " +
+                               std::to_string(options_.startupTimeoutS) + " s (see the logs in " + options_.runDir + ")");
+    }
+    dcmCycle(false);
+  }
+  startupCycles_ = dcmCycles_;
+  for (auto& r : robots_) {
+    r->dcm.setFrozen(false);
+    r->parked = false;
+  }
+  if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath);
+  wallScenarioUs_ = rstime::nowUs();
+  started_ = true;
+  if (options_.verbose)
+    std::printf("  every runswift has control after %llu start-up cycles (%.2f s wall): t = 0\n",
+                static_cast<unsigned long long>(startupCycles_), (wallScenarioUs_ - wallStartUs_) / 1e6);
+}
+
+void Simulation::dcmCycle(bool stepWorld) {
+  if (scenario_.clock == ClockMode::RealTime) {
+    rstime::sleepUntilUs(wallStartUs_ + static_cast<rstime::Microseconds>(dcmCycles_) * kCycleUs);
+  } else if (dcmCycles_ > 0) {
+    for (int i = 0; i < robotCount(); ++i) {
+      Robot& r = *robots_[static_cast<std::size_t>(i)];
+      if (r.setup.runswift == RunswiftMode::None || r.parked) continue;
+      if (r.process && !r.process->running()) continue;  // nobody to wait for
+      const libagent::AgentStatus s = r.agent->status();
+      const bool inControl = s.mode == libagent::AgentMode::Runswift && s.runswiftPid > 0 &&
+                             (r.process || ::kill(s.runswiftPid, 0) == 0);
+      r.agent->waitForCommands(inControl && !stopped_ ? options_.lockstepTimeoutUs : kStartupWaitUs);
+    }
+  }
+  for (auto& r : robots_) {
+    if (r->parked) continue;
+    r->dcm.setNowUs(dcmNowUs_);
+    r->agent->preCycle();
+  }
+  if (stepWorld) {
+    applyEvents();
+    world_->step10ms();
+    for (int i = 0; i < robotCount(); ++i) {
+      Robot& r = *robots_[static_cast<std::size_t>(i)];
+      r.everFallen |= world_->fallen(i);
+      r.minTorso = std::min(r.minTorso, world_->torsoHeight(i));
+    }
+  }
+  dcmNowUs_ += kCycleUs;
+  ++dcmCycles_;
+  for (auto& r : robots_) {
+    if (r->parked) continue;
+    r->dcm.setNowUs(dcmNowUs_);
+    r->agent->postCycle();
+  }
+  renderCameras();
+}
+
+void Simulation::cycle() {
+  if (!started_) throw std::logic_error("Simulation::cycle before start()");
+  dcmCycle(true);
+}
+
+void Simulation::applyEvents() {
+  const auto& ev = scenario_.events;
+  while (nextEvent_ < ev.size() && std::llround(ev[nextEvent_].at * 1e6) <= world_->timeUs()) {
+    const ScenarioEvent& e = ev[nextEvent_++];
+    Robot& r = *robots_[static_cast<std::size_t>(e.robot)];
+    switch (e.kind) {
+      case ScenarioEvent::Kind::Press: world_->pressButton(e.robot, e.button, e.seconds); break;
+      case ScenarioEvent::Kind::Push: world_->push(e.robot, e.impulse); break;
+      case ScenarioEvent::Kind::Kill: killRunswift(e.robot, SIGKILL); break;
+      case ScenarioEvent::Kind::Term: killRunswift(e.robot, SIGTERM); break;
+      case ScenarioEvent::Kind::Limp: {
+        r.dcm.setLimp(true);
+        JointValues limp;
+        limp.angles = world_->sensors(e.robot).jointAngles;
+        limp.stiffnesses.fill(0.0f);
+        world_->command(e.robot, limp);
+        break;
+      }
+    }
+    if (options_.verbose)
+      std::printf("  t = %.2f s: event at line %d for robot%d\n", world_->timeUs() / 1e6, e.line, e.robot);
+  }
+}
+
+void Simulation::renderCameras() {
+  if (!frameClock_ || !frameClock_->due(dcmNowUs_)) return;
+  for (int i = 0; i < robotCount(); ++i) {
+    Robot& r = *robots_[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 2; ++k) {
+      YuvFrame f = world_->render(i, k == 0 ? Camera::Top : Camera::Bottom);
+      f.timestampUs = dcmNowUs_;  // the DCM clock runswift's sensor frames carry
+      r.camera->publish(k, f);
+    }
+  }
+}
+
+SimulationSummary Simulation::run() {
+  start();
+  const auto cycles = static_cast<std::int64_t>(std::llround(scenario_.duration * 100));
+  for (std::int64_t c = 0; c < cycles; ++c) {
+    if (options_.interrupted && *options_.interrupted) {
+      if (options_.verbose) std::printf("  interrupted at t = %.2f s\n", world_->timeUs() / 1e6);
+      break;
+    }
+    cycle();
+  }
+  wallEndUs_ = rstime::nowUs();
+  stop();
+  return summary();
+}
+
+void Simulation::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  if (!wallEndUs_) wallEndUs_ = rstime::nowUs();
+  for (const auto& r : robots_) endStatus_.push_back(r->agent->status());
+  bool any = false;
+  for (auto& r : robots_)
+    if (r->process && r->process->running()) {
+      r->process->signal(SIGTERM);
+      any = true;
+    }
+  // Keep the DCM cycling (world frozen) so the runswifts' Motion threads see frames and end.
+  const rstime::Microseconds until = rstime::nowUs() + static_cast<rstime::Microseconds>(options_.stopTimeoutS * 1e6);
+  for (auto& r : robots_) r->dcm.setFrozen(true);
+  while (any && rstime::nowUs() < until) {
+    any = false;
+    for (auto& r : robots_) any |= r->process && r->process->running();
+    if (any) dcmCycle(false);
+  }
+  for (auto& r : robots_)
+    if (r->process && r->process->running()) {
+      std::fprintf(stderr, "simulator: runswift pid %d did not end within %.0f s of SIGTERM: SIGKILL\n",
+                   r->process->pid(), options_.stopTimeoutS);
+      r->process->signal(SIGKILL);
+      r->process->waitFor(2000);
+    }
+}
+
+SimulationSummary Simulation::summary() const {
+  SimulationSummary s;
+  s.simulatedSeconds = world_->timeUs() / 1e6;
+  const rstime::Microseconds end = wallEndUs_ ? wallEndUs_ : rstime::nowUs();
+  s.wallSeconds = started_ ? (end - wallScenarioUs_) / 1e6 : 0;
+  s.startupWallSeconds = started_ ? (wallScenarioUs_ - wallStartUs_) / 1e6 : 0;
+  s.startupCycles = startupCycles_;
+  for (int i = 0; i < robotCount(); ++i) {
+    const Robot& r = *robots_[static_cast<std::size_t>(i)];
+    RobotSummary rs;
+    rs.status = endStatus_.empty() ? r.agent->status() : endStatus_[static_cast<std::size_t>(i)];
+    rs.fallen = world_->fallen(i);
+    rs.everFallen = r.everFallen;
+    rs.minTorsoHeight = r.minTorso > 1e8 ? world_->torsoHeight(i) : r.minTorso;
+    rs.finalTorsoHeight = world_->torsoHeight(i);
+    rs.cameraFrames = r.camera ? r.camera->published() : 0;
+    if (r.process) rs.runswift = r.process->describeStatus();
+    else if (r.setup.runswift == RunswiftMode::Attach) rs.runswift = "attached";
+    else rs.runswift = "none";
+    s.robots.push_back(rs);
+  }
+  return s;
+}
+
+}  // namespace sim

@@ -1,0 +1,137 @@
+// simulator: Naos on a 2010 SPL field with the real binaries in the loop (issue 4). Loads
+// libagent.so as NaoQi would, one Agent per robot; starts the runswift processes the scenario
+// needs (or waits for ones started by hand: --attach, e.g. one under gdb); runs the scenario
+// on the lockstep or the real-time clock; stops every runswift; prints what happened.
+//
+//   simulator --scenario config/simulator/scenarios/stand.scn [--truth truth.csv] [--attach]
+#include <signal.h>
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "Simulation.hpp"
+#include "WorldSetup.hpp"
+#include "core/AgentConfig.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+volatile int g_interrupted = 0;
+void onSignal(int) { g_interrupted = 1; }
+
+void printSummary(const sim::Simulation& s, const sim::SimulationSummary& r) {
+  std::printf("simulator: %s, %d robot(s), %s clock%s\n", s.scenario().path.c_str(), s.robotCount(),
+              sim::name(s.scenario().clock), s.scenario().cameras ? ", cameras on" : "");
+  std::printf("  %.2f s simulated in %.2f s wall (%.2fx real time); start-up %.2f s wall (%llu cycles)\n",
+              r.simulatedSeconds, r.wallSeconds, r.wallSeconds > 0 ? r.simulatedSeconds / r.wallSeconds : 0.0,
+              r.startupWallSeconds, static_cast<unsigned long long>(r.startupCycles));
+  for (int i = 0; i < s.robotCount(); ++i) {
+    const sim::RobotSummary& rs = r.robots[static_cast<std::size_t>(i)];
+    const auto& c = rs.status.counters;
+    std::printf("  robot%d: %s (torso %.0f mm, lowest %.0f mm)%s; libagent %s, %llu commands forwarded, %llu missed "
+                "cycles, %llu safety sit(s); runswift %s",
+                i, rs.fallen ? "FALLEN" : "standing", rs.finalTorsoHeight * 1000, rs.minTorsoHeight * 1000,
+                rs.everFallen && !rs.fallen ? " (fell on the way)" : "", std::string(libagent::name(rs.status.mode)).c_str(),
+                static_cast<unsigned long long>(c.commandsForwarded), static_cast<unsigned long long>(c.missedCycles),
+                static_cast<unsigned long long>(c.safetySits), rs.runswift.c_str());
+    if (rs.cameraFrames) std::printf("; %llu camera frames", static_cast<unsigned long long>(rs.cameraFrames));
+    std::printf("\n");
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description desc("simulator options");
+  desc.add_options()("help,h", "print the options and exit")(
+      "scenario", po::value<std::string>(), "scenario file (config/simulator/scenarios/*.scn)")(
+      "config", po::value<std::string>()->default_value(sim::defaultConfigPath()),
+      "simulator settings file (INI), applied under the command line")(
+      "agent", po::value<std::string>()->default_value(SIM_DEFAULT_AGENT), "libagent.so to load")(
+      "runswift", po::value<std::string>()->default_value(SIM_DEFAULT_RUNSWIFT), "runswift binary to start")(
+      "source-dir", po::value<std::string>()->default_value(SIM_SOURCE_DIR), "tree holding config/ (for runswift)")(
+      "run-dir", po::value<std::string>(), "runswift logs go here (default /tmp/runswift-sim.<pid>)")(
+      "truth", po::value<std::string>(), "write the ground truth (CSV, GroundTruth.hpp) to this file")(
+      "clock", po::value<std::string>(), "lockstep | realtime (overrides the scenario)")(
+      "duration", po::value<double>(), "simulated seconds (overrides the scenario)")(
+      "cameras", po::value<std::string>(), "on | off (overrides the scenario)")(
+      "attach", po::bool_switch(), "do not start runswift: wait for ones started by hand (the command is printed)")(
+      "tag", po::value<std::string>(), "IPC names /rs-sim-<tag>-r<i>-... (default: the process id)")(
+      "lockstep-timeout-ms", po::value<int>()->default_value(2000), "lockstep: longest wait for a runswift's command")(
+      "startup-timeout", po::value<double>()->default_value(60), "s of wall time for every runswift to take control")(
+      "runswift-arg", po::value<std::vector<std::string>>()->composing(),
+      "one more argument for every started runswift (repeat)")(
+      "verbose,v", "print libagent's log lines");
+  libagent::addAgentOptions(desc);
+  sim::addSimulatorOptions(desc);
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "simulator: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  if (!vm.count("scenario")) {
+    std::cerr << "simulator: --scenario FILE is required (see config/simulator/scenarios/)\n";
+    return 2;
+  }
+  try {
+    const sim::SimConfig config =
+        sim::simulatorConfig(vm, sim::loadSimulatorConfig(vm["config"].as<std::string>()));
+    sim::Scenario scenario = sim::loadScenario(vm["scenario"].as<std::string>());
+    if (vm.count("clock")) {
+      const std::string c = vm["clock"].as<std::string>();
+      if (c == "lockstep") scenario.clock = sim::ClockMode::Lockstep;
+      else if (c == "realtime") scenario.clock = sim::ClockMode::RealTime;
+      else throw std::invalid_argument("--clock must be lockstep or realtime, not '" + c + "'");
+    }
+    if (vm.count("duration")) {
+      scenario.duration = vm["duration"].as<double>();
+      if (!(scenario.duration > 0)) throw std::invalid_argument("--duration must be positive");
+    }
+    if (vm.count("cameras")) {
+      const std::string c = vm["cameras"].as<std::string>();
+      if (c != "on" && c != "off") throw std::invalid_argument("--cameras must be on or off, not '" + c + "'");
+      scenario.cameras = c == "on";
+    }
+    if (vm["attach"].as<bool>())
+      for (auto& r : scenario.robots)
+        if (r.runswift == sim::RunswiftMode::Start) r.runswift = sim::RunswiftMode::Attach;
+
+    sim::SimulationOptions o;
+    o.agentLibrary = vm["agent"].as<std::string>();
+    o.runswift = vm["runswift"].as<std::string>();
+    o.sourceDir = vm["source-dir"].as<std::string>();
+    o.runDir = vm.count("run-dir") ? vm["run-dir"].as<std::string>() : "/tmp/runswift-sim." + std::to_string(::getpid());
+    if (vm.count("tag")) o.tag = vm["tag"].as<std::string>();
+    if (vm.count("truth")) o.truthPath = vm["truth"].as<std::string>();
+    if (vm.count("runswift-arg")) o.runswiftArgs = vm["runswift-arg"].as<std::vector<std::string>>();
+    o.agent = libagent::agentConfig(vm);
+    const int timeoutMs = vm["lockstep-timeout-ms"].as<int>();
+    if (timeoutMs <= 0) throw std::invalid_argument("--lockstep-timeout-ms must be positive");
+    o.lockstepTimeoutUs = rstime::Microseconds{timeoutMs} * 1000;
+    o.startupTimeoutS = vm["startup-timeout"].as<double>();
+    o.echoAgentLog = vm.count("verbose") > 0;
+    o.interrupted = &g_interrupted;
+
+    ::signal(SIGINT, onSignal);
+    ::signal(SIGTERM, onSignal);
+    ::signal(SIGPIPE, SIG_IGN);
+    sim::Simulation simulation(config, scenario, o);
+    std::printf("simulator: %s: %d robot(s), %.1f s, %s clock; runswift logs in %s\n", scenario.path.c_str(),
+                simulation.robotCount(), scenario.duration, sim::name(scenario.clock), o.runDir.c_str());
+    std::fflush(stdout);
+    const sim::SimulationSummary r = simulation.run();
+    printSummary(simulation, r);
+    if (!o.truthPath.empty()) std::printf("  ground truth: %s\n", o.truthPath.c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "simulator: " << e.what() << '\n';
+    return 1;
+  }
+  return g_interrupted ? 130 : 0;
+}
