@@ -40,6 +40,11 @@ void addVisionOptions(po::options_description& desc) {
       ("vision.colour_table", po::value<std::string>()->default_value(d.colourTable), "colour table file (.ctable, §4.8)")
       ("vision.camera_controls", po::value<std::string>()->default_value(""),
        "more V4L2 controls, \"cid:value,...\" with cid counted from V4L2_CID_BASE");
+  desc.add_options()
+      ("vision.sim_shm_name", po::value<std::string>()->default_value(d.simShmName),
+       "camera=sim: the simulator's camera block of this robot (shared memory)")
+      ("vision.sim_timeout_ms", po::value<int>()->default_value(d.simTimeoutMs),
+       "camera=sim: no block or no new frame for this long is a camera error (ms)");
   const CameraSettings s;
   for (const auto& k : INT_KEYS) desc.add_options()(k.key, po::value<int>()->default_value(s.*k.field), k.help);
 }
@@ -61,6 +66,12 @@ VisionConfig visionConfig(const po::variables_map& vm) {
     c.settings.*k.field = v;
   }
   c.settings.extra = parseCameraControls(vm["vision.camera_controls"].as<std::string>());
+  c.simShmName = vm["vision.sim_shm_name"].as<std::string>();
+  if (c.simShmName.size() < 2 || c.simShmName[0] != '/' || c.simShmName.find('/', 1) != std::string::npos)
+    throw std::invalid_argument("vision.sim_shm_name: \"" + c.simShmName + "\" is not a shared-memory name (/name)");
+  c.simTimeoutMs = vm["vision.sim_timeout_ms"].as<int>();
+  if (c.simTimeoutMs <= 0)
+    throw std::invalid_argument("vision.sim_timeout_ms: " + std::to_string(c.simTimeoutMs) + " must be positive");
   return c;
 }
 

@@ -7,6 +7,7 @@
 //   colour_table=config/vision/bhuman2009.ctable
 //   exposure=-1  ...           -1: leave the driver's value
 //   camera_controls=           extra "cid:value,..." (cid from V4L2_CID_BASE), as in 2010
+//   sim_shm_name=/rs-sim-camera   camera=sim: the simulator's block for this robot
 #pragma once
 
 #include <string>
@@ -26,6 +27,10 @@ struct VisionConfig {
   std::string bottomDevice = "/dev/video1";
   std::string colourTable = "config/vision/bhuman2009.ctable";
   CameraSettings settings;
+  // camera=sim (utils/simulator's cameras, SimCamera.hpp): this robot's block, and how long
+  // to wait for it or for a frame.
+  std::string simShmName = "/rs-sim-camera";
+  int simTimeoutMs = 5000;
 };
 
 void addVisionOptions(boost::program_options::options_description& desc);
