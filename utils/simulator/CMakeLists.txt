@@ -36,3 +36,10 @@ target_link_libraries(simulator PRIVATE sim_dcm Boost::program_options runswift_
 target_compile_definitions(simulator PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
                            SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(simulator agent runswift)
+
+# The whole-loop benchmark: simulated seconds per wall second with libagent.so and runswift.
+add_executable(simulator_loop_bench simulator_loop_bench.cpp)
+target_link_libraries(simulator_loop_bench PRIVATE sim_dcm Boost::program_options runswift_warnings)
+target_compile_definitions(simulator_loop_bench PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
+                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(simulator_loop_bench agent runswift)
