@@ -32,3 +32,7 @@ target_link_libraries(vision_eval PRIVATE rs_vision_tools runswift_warnings)
 
 add_executable(vision_bench bench.cpp)
 target_link_libraries(vision_bench PRIVATE rs_vision_tools runswift_warnings)
+
+# Simulated frames with ground-truth labels (SimWorld from utils/simulator, linked, not edited).
+add_executable(vision_sim sim.cpp SimTruth.cpp)
+target_link_libraries(vision_sim PRIVATE rs_vision_tools sim_world runswift_warnings)

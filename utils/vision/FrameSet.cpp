@@ -81,8 +81,12 @@ std::vector<RecordedFrame> loadFrameSet(const std::string& dir, const FrameSetOp
           kinematics::CameraIntrinsics intr;
           intr.width = f.width;
           intr.height = opts.cameraHeight;
+          // The B-Human frames are all from the bottom camera; simulated frame sets
+          // (vision_sim) name theirs.
+          const std::string cam = e.contains("camera") ? e["camera"].get<std::string>() : "bottom";
+          if (cam != "top" && cam != "bottom") throw std::runtime_error(where + ": camera \"" + cam + "\" is neither top nor bottom");
           kinematics::CameraGeometry g;
-          kinematics::setCameraPose(g, kinematics::Camera::Bottom, intr, pose);
+          kinematics::setCameraPose(g, cam == "top" ? kinematics::Camera::Top : kinematics::Camera::Bottom, intr, pose);
           f.geometry = g;
         }
         if (e.contains("joints_rad") && e["joints_rad"].is_object()) {
@@ -94,7 +98,7 @@ std::vector<RecordedFrame> loadFrameSet(const std::string& dir, const FrameSetOp
           if (opts.bodyFromJoints && f.geometry) {
             kinematics::RobotGeometry rg;
             kin.update(q, kinematics::SupportFoot::Left, rg);
-            f.geometry->bodyRow = rg.cameraOf(kinematics::Camera::Bottom).bodyRow;
+            f.geometry->bodyRow = rg.cameraOf(f.geometry->camera).bodyRow;
           }
         }
         out.push_back(std::move(f));

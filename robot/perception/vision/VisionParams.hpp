@@ -62,7 +62,10 @@ struct VisionParams {
   int minTotalGoalHeight = 90;     // [C] MINIMUM_TOTAL_GOAL_HEIGHT: top and base seen
   float minGoalRatio = 1.5f;       // [C] MINIMUM_GOAL_RATIO height / width
   float minGoalPartialRatio = 0.7f;  // [C] MINIMUM_GOAL_PARTIAL_RATIO
-  int histGoalEndThresh = 1;       // [C] HIST_GOAL_END_THRESH
+  int histGoalEndThresh = 0;       // [T] ([C] HIST_GOAL_END_THRESH 1): a column with more goal
+                                   // pixels continues the goal. The 50 mm crossbar is one
+                                   // saliency row tall from ~2.5 m on; at 1 a lone post's
+                                   // crossbar was lost and its side undecided (simulated frames)
   int histGoalSepThresh = 7;       // [C] HIST_GOAL_SEP_THRESH
   int histSkipAllowance = 3;       // [C] HIST_SKIP_ALLOWANCE
   float goalPostDiameterMm = 100;  // digest §3.1 GOAL_POST_DIAMETER

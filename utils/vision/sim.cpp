@@ -1,0 +1,520 @@
+// vision_sim: vision measured on simulated frames. Places robots and the ball in the
+// simulator's world (SimWorld), renders the observer's two cameras for each placement, labels
+// every frame from the ground truth projected through that camera's geometry (§4.3-4.6), and,
+// given a colour table, runs the pipeline and prints precision, recall and error per object
+// type (ball, posts, robots) and the ball's distance error by range.
+//
+//   vision_sim --out DIR [--placements N] [--seed S] [--config SIM.cfg] [--table T.ctable] [--overlays 1]
+//              [--geometry truth|kinematics]
+//
+// DIR gets the layout of ../shared/data/bhuman2009 (frames/NNN.png holding the YUYV bytes,
+// meta.json with each frame's camera pose, camera and joint angles), so `vision`,
+// `vision_train` and `vision_eval` read it too, plus
+//   sim.labels   the evaluator's labels (tests/vision/bhuman2009.labels format), from truth;
+//   sim.samples  colour samples from truth for vision_train (§4.8): discs well inside the
+//                ball, posts, team bands and chests, on carpet away from every line, on the
+//                lines' centres, and on the dark floor beyond the carpet;
+//   truth/NNNN.png (--overlays 1) each frame with its labels and samples drawn, to check them.
+// The labels always come from the true camera pose. The geometry given to vision is the true
+// one too by default (the figures then measure vision alone); `--geometry kinematics` gives it
+// runswift's own, from the joint angles through the kinematic chain (§4.3), as on the robot.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Evaluation.hpp"
+#include "FrameSet.hpp"
+#include "Overlay.hpp"
+#include "SimTruth.hpp"
+#include "RobotXml.hpp"
+#include "SimWorld.hpp"
+#include "WorldSetup.hpp"
+#include "perception/kinematics/Kinematics.hpp"
+#include "perception/vision/Vision.hpp"
+#include "types/body.hpp"
+
+namespace fs = std::filesystem;
+using kinematics::CameraGeometry;
+using kinematics::Point3;
+
+namespace {
+
+constexpr int NUM_OTHERS = 3;            // robots besides the observer
+constexpr float ROBOT_RADIUS = 150;      // mm: a standing Nao as an occluding cylinder
+constexpr float ROBOT_HEIGHT = 580;      // mm: its head's top
+constexpr float POST_HEIGHT = 800;       // mm (FieldGeometry::goalPostHeight)
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: vision_sim --out DIR [--placements N] [--seed S] [--config SIM.cfg] [--table T.ctable] [--overlays 1]\n"
+               "                  [--geometry truth|kinematics]\n");
+  return 2;
+}
+
+struct Cylinder {
+  float x, y, r, h;
+  int robot;  // -1: a post
+};
+
+// True if the segment from the camera `c` to `p` (world, mm) passes through a cylinder other
+// than robot `except`, before reaching p.
+bool blocked(const Point3& c, const Point3& p, const std::vector<Cylinder>& cyl, int except, float pad) {
+  const float dx = p.x - c.x, dy = p.y - c.y, len2 = dx * dx + dy * dy;
+  for (const Cylinder& k : cyl) {
+    if (k.robot >= 0 && k.robot == except) continue;
+    float t = len2 > 0 ? ((k.x - c.x) * dx + (k.y - c.y) * dy) / len2 : 0;
+    t = std::clamp(t, 0.0f, 1.0f);
+    if (t > 0.97f) continue;  // at or beyond the target: not in front of it
+    const float qx = c.x + t * dx - k.x, qy = c.y + t * dy - k.y;
+    const float z = c.z + t * (p.z - c.z);
+    if (qx * qx + qy * qy < (k.r + pad) * (k.r + pad) && z >= 0 && z <= k.h) return true;
+  }
+  return false;
+}
+
+// The 2010 field's line centres (FieldGeometry: outer edge to outer edge, so a line's centre
+// lies half a line width inside each dimension), as straight segments and the centre circle.
+struct Segment {
+  float x0, y0, x1, y1;
+};
+struct FieldLines {
+  std::vector<Segment> segs;
+  float circleR = 0, cross = 0, crossSize = 0;
+  float distance(float x, float y) const {
+    float d = std::abs(std::hypot(x, y) - circleR);
+    for (const Segment& s : segs) {
+      const float dx = s.x1 - s.x0, dy = s.y1 - s.y0, l2 = dx * dx + dy * dy;
+      const float t = std::clamp(((x - s.x0) * dx + (y - s.y0) * dy) / l2, 0.0f, 1.0f);
+      d = std::min(d, std::hypot(x - s.x0 - t * dx, y - s.y0 - t * dy));
+    }
+    for (float sx : {-cross, cross}) d = std::min(d, std::hypot(x - sx, y) - crossSize);
+    return d;
+  }
+};
+
+FieldLines fieldLines(const sim::FieldGeometry& f) {
+  FieldLines l;
+  const float h = f.lineWidth / 2, X = f.length / 2 - h, Y = f.width / 2 - h;
+  l.segs = {{-X, -Y, X, -Y}, {-X, Y, X, Y}, {-X, -Y, -X, Y}, {X, -Y, X, Y}, {0, -Y, 0, Y}};
+  const float bx = f.length / 2 - f.goalBoxLength + h, by = f.goalBoxWidth / 2 - h;
+  for (float s : {-1.0f, 1.0f}) {
+    l.segs.push_back({s * bx, -by, s * bx, by});
+    l.segs.push_back({s * bx, -by, s * X, -by});
+    l.segs.push_back({s * bx, by, s * X, by});
+  }
+  l.circleR = f.centreCircleDiameter / 2 - h;
+  l.cross = f.penaltyCrossX;
+  l.crossSize = f.penaltyCrossSize;
+  return l;
+}
+
+// The camera's pose robot-relative (Appendix A.2) from MuJoCo's: its rotation's columns are
+// the camera's right, up and backward axes in the world; vision's are forward (optical
+// axis), left and up.
+CameraGeometry geometryOf(const sim::CameraPose& cp, const AbsCoord& me, kinematics::Camera cam) {
+  const float c = std::cos(me.theta), s = std::sin(me.theta);
+  auto toRobot = [&](double x, double y, double z) -> Point3 {
+    return {static_cast<float>(c * x + s * y), static_cast<float>(-s * x + c * y), static_cast<float>(z)};
+  };
+  const auto& R = cp.rotation;
+  const Point3 fwd = toRobot(-R[2], -R[5], -R[8]), left = toRobot(-R[0], -R[3], -R[6]), up = toRobot(R[1], R[4], R[7]);
+  kinematics::RigidTransform T;
+  const Point3 axes[3] = {fwd, left, up};
+  for (int k = 0; k < 3; ++k) {
+    T.R[0][static_cast<std::size_t>(k)] = axes[k].x;
+    T.R[1][static_cast<std::size_t>(k)] = axes[k].y;
+    T.R[2][static_cast<std::size_t>(k)] = axes[k].z;
+  }
+  T.t = kinematics::fieldToRobot(me, {static_cast<float>(cp.position[0] * 1000), static_cast<float>(cp.position[1] * 1000),
+                                      static_cast<float>(cp.position[2] * 1000)});
+  kinematics::CameraIntrinsics intr;
+  intr.width = cp.width;
+  intr.height = cp.height;
+  intr.horizontalFovRad = static_cast<float>(2 * std::atan(0.5 * cp.width / cp.focalPx));
+  CameraGeometry g;
+  kinematics::setCameraPose(g, cam, intr, T);
+  return g;
+}
+
+struct Writer {
+  std::ostringstream labels, samples;
+  struct Disc {
+    float u, v, r;
+  };
+  std::vector<Disc> frameDiscs;  // this frame's, for the overlay
+  void disc(const std::string& frame, const char* colour, float u, float v, float r) {
+    samples << frame << ' ' << colour << " circle " << std::lround(u) << ' ' << std::lround(v) << ' '
+            << std::max(1L, std::lround(r)) << '\n';
+    frameDiscs.push_back({u, v, std::max(1.0f, std::round(r))});
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> a;
+  for (int i = 1; i < argc; i += 2) {
+    if (i + 1 >= argc || std::string(argv[i]).rfind("--", 0) != 0) return usage();
+    a[argv[i]] = argv[i + 1];
+  }
+  for (const auto& [k, v] : a)
+    if (k != "--out" && k != "--placements" && k != "--seed" && k != "--config" && k != "--table" && k != "--overlays" &&
+        k != "--geometry") {
+      std::fprintf(stderr, "vision_sim: unknown option %s\n", k.c_str());
+      return usage();
+    }
+  if (!a.count("--out")) return usage();
+  try {
+    const int placements = a.count("--placements") ? std::stoi(a["--placements"]) : 100;
+    const unsigned seed = a.count("--seed") ? static_cast<unsigned>(std::stoul(a["--seed"])) : 1u;
+    if (placements < 1 || placements > 5000) throw std::runtime_error("--placements must be 1..5000");
+    const std::string out = a["--out"];
+    const bool overlays = a.count("--overlays") && a["--overlays"] != "0";
+    const std::string geometryFrom = a.count("--geometry") ? a["--geometry"] : "truth";
+    if (geometryFrom != "truth" && geometryFrom != "kinematics")
+      throw std::runtime_error("--geometry must be truth or kinematics, not \"" + geometryFrom + "\"");
+    fs::create_directories(fs::path(out) / "frames");
+    const sim::SimConfig config =
+        sim::loadSimulatorConfig(a.count("--config") ? a["--config"] : sim::defaultConfigPath());
+    const sim::FieldGeometry& F = config.field;
+    const FieldLines lines = fieldLines(F);
+    sim::SimWorld world(config, sim::kickOffSetups(1 + NUM_OTHERS));
+    const int W = config.camera.width, H = config.camera.height;
+    const float ballR = config.ball.radius;
+
+    // The four posts: colour and side as seen from the field facing that goal (§4.15.4).
+    struct Post {
+      float x, y;
+      vision::Colour colour;
+      vision::PostSide side;
+    };
+    std::vector<Post> posts;
+    for (float sx : {-1.0f, 1.0f}) {
+      const bool yellow = (sx > 0) == F.yellowGoalAtPositiveX;
+      for (float sy : {-1.0f, 1.0f}) {
+        // Facing +x the left post is at +y; facing -x it is at -y.
+        const bool left = (sy > 0) == (sx > 0);
+        posts.push_back({sx * F.goalPostX(), sy * F.goalWidth / 2, yellow ? vision::Yellow : vision::Blue,
+                         left ? vision::PostSide::Left : vision::PostSide::Right});
+      }
+    }
+
+    std::mt19937 rng(seed);
+    auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const double fieldX = F.length / 2, fieldY = F.width / 2;
+    kinematics::Kinematics kin;
+    Writer wr;
+    nlohmann::json meta = nlohmann::json::array();
+    std::vector<vision::tools::SimFrameTruth> truths;
+    wr.labels << "# Labels from the simulator's ground truth (vision_sim --placements " << placements << " --seed "
+              << seed << "), camera pixels.\n";
+    wr.samples << "# Colour samples from the simulator's ground truth (vision_sim --placements " << placements
+               << " --seed " << seed << ").\n";
+    int frameNo = 0;
+    for (int pi = 0; pi < placements; ++pi) {
+      // The observer: on the field, facing a goal (posts in view) or anywhere.
+      const double ox = U(-fieldX + 300, fieldX - 300), oy = U(-fieldY + 300, fieldY - 300);
+      const double gx = (pi % 2 ? 1 : -1) * fieldX;
+      const double theta = pi % 3 == 2 ? U(-M_PI, M_PI) : std::atan2(-oy, gx - ox) + U(-0.6, 0.6);
+      JointValues pose = sim::standPose(1.0f);
+      const double yaw = U(-0.6, 0.6), pitch = U(-0.25, 0.35);
+      pose.angles[body::Joints::HeadYaw] = static_cast<float>(yaw);
+      pose.angles[body::Joints::HeadPitch] = static_cast<float>(pitch);
+      // The ball in front of one camera: near for the bottom one, out to 3.5 m for the top.
+      const bool forBottom = pi % 2 == 0;
+      const double bd = forBottom ? U(150, 1100) : U(400, 3500);
+      const double bb = theta + yaw + U(-0.4, 0.4);
+      const double bx = std::clamp(ox + bd * std::cos(bb), -fieldX - 300, fieldX + 300);
+      const double by = std::clamp(oy + bd * std::sin(bb), -fieldY - 300, fieldY + 300);
+      world.placeBall(bx, by);
+      world.placeRobot(0, ox, oy, theta, pose);
+      for (int j = 1; j <= NUM_OTHERS; ++j) {
+        double x = 0, y = 0;
+        for (int tries = 0; tries < 50; ++tries) {
+          x = U(-fieldX, fieldX), y = U(-fieldY, fieldY);
+          if (std::hypot(x - ox, y - oy) > 500 && std::hypot(x - bx, y - by) > 350) break;
+        }
+        world.placeRobot(j, x, y, U(-M_PI, M_PI), sim::standPose(1.0f));
+      }
+      const sim::GroundTruthFrame gt = world.groundTruth();
+      const sim::ObjectTruth& o0 = *gt.find("robot0");
+      const AbsCoord me{static_cast<float>(o0.x), static_cast<float>(o0.y), static_cast<float>(o0.heading), {}};
+      const sim::ObjectTruth& ball = *gt.find("ball");
+      std::vector<Cylinder> cyl;
+      for (int j = 1; j <= NUM_OTHERS; ++j) {
+        const sim::ObjectTruth& r = *gt.find("robot" + std::to_string(j));
+        cyl.push_back({static_cast<float>(r.x), static_cast<float>(r.y), ROBOT_RADIUS, ROBOT_HEIGHT, j});
+      }
+      for (const Post& p : posts) cyl.push_back({p.x, p.y, F.goalPostDiameter / 2, POST_HEIGHT, -1});
+      std::array<float, body::Joints::NUM> q{};
+      const SensorValues& sv = world.sensors(0);
+      for (std::size_t k = 0; k < q.size(); ++k) q[k] = sv.jointAngles[k];
+      kinematics::RobotGeometry rg;
+      kin.update(q, kinematics::SupportFoot::Left, rg);
+
+      for (sim::Camera scam : {sim::Camera::Top, sim::Camera::Bottom}) {
+        const kinematics::Camera cam = scam == sim::Camera::Top ? kinematics::Camera::Top : kinematics::Camera::Bottom;
+        const sim::CameraPose cp = world.cameraPose(0, scam);
+        CameraGeometry g = geometryOf(cp, me, cam);
+        g.bodyRow = rg.cameraOf(cam).bodyRow;
+        const Point3 camW{static_cast<float>(cp.position[0] * 1000), static_cast<float>(cp.position[1] * 1000),
+                          static_cast<float>(cp.position[2] * 1000)};
+        char nameBuf[16];
+        std::snprintf(nameBuf, sizeof nameBuf, "%04d", frameNo++);
+        const std::string name = nameBuf;
+        auto project = [&](float x, float y, float z) { return g.robotToPixel(kinematics::fieldToRobot(me, {x, y, z})); };
+        auto inImage = [&](const kinematics::Pixel& p, float m) {
+          return p.u >= m && p.v >= m && p.u <= static_cast<float>(W - 1) - m && p.v <= static_cast<float>(H - 1) - m;
+        };
+        auto onBody = [&](float u, float v) {
+          const int ui = std::clamp(static_cast<int>(std::lround(u)), 0, W - 1);
+          return v >= static_cast<float>(g.bodyRow[static_cast<std::size_t>(ui)]) - 2;
+        };
+        auto camDist = [&](float x, float y, float z) { return std::sqrt((x - camW.x) * (x - camW.x) + (y - camW.y) * (y - camW.y) + (z - camW.z) * (z - camW.z)); };
+
+        wr.frameDiscs.clear();
+        vision::tools::SimFrameTruth t;
+        t.name = name;
+        t.camera = cam;
+        // The ball: a whole one wholly inside the image, not behind a robot or a post and not
+        // on the robot's own body; `partial` cut by the border; `none` out of view.
+        {
+          const Point3 bw{static_cast<float>(ball.x), static_cast<float>(ball.y), static_cast<float>(ball.z)};
+          const auto bp = project(bw.x, bw.y, bw.z);
+          const Point3 brr = kinematics::fieldToRobot(me, bw);
+          t.ballDistanceMm = std::hypot(brr.x, brr.y);
+          const float D = camDist(bw.x, bw.y, bw.z);
+          using B = vision::tools::FrameLabels::Ball;
+          B kind = B::None;
+          float r = 0;
+          if (bp) {
+            r = g.focalPx * ballR / std::sqrt(std::max(D * D - ballR * ballR, 1.0f));
+            const bool touches = bp->u + r >= 0 && bp->u - r <= static_cast<float>(W - 1) && bp->v + r >= 0 &&
+                                 bp->v - r <= static_cast<float>(H - 1);
+            const bool whole = bp->u - r >= 1 && bp->u + r <= static_cast<float>(W - 2) && bp->v - r >= 1 &&
+                               bp->v + r <= static_cast<float>(H - 2);
+            bool hidden = blocked(camW, bw, cyl, -2, ballR) || blocked(camW, {bw.x, bw.y, bw.z + ballR}, cyl, -2, 0);
+            for (float du = -r; du <= r && !hidden; du += std::max(1.0f, r / 4)) hidden = onBody(bp->u + du, bp->v + r);
+            if (touches) kind = hidden ? B::Ignore : whole ? B::Whole : B::Partial;
+            // Behind something but out of the image anyway stays `none`.
+            if (kind == B::Whole && r < 1.5f) kind = B::Ignore;  // a dot: no detector's business
+          }
+          t.labels.ball = kind;
+          if (kind == B::Whole) {
+            t.labels.ballU = bp->u, t.labels.ballV = bp->v, t.labels.ballR = r;
+            wr.labels << name << " ball " << bp->u << ' ' << bp->v << ' ' << r << '\n';
+            if (r >= 3) wr.disc(name, "orange", bp->u, bp->v, 0.6f * r);
+          } else {
+            wr.labels << name << " ball " << (kind == B::Partial ? "partial" : kind == B::Ignore ? "ignore" : "none") << '\n';
+          }
+        }
+        // Posts: judged when every post in view shows its base inside the image, unhidden.
+        {
+          bool judged = true;
+          std::vector<vision::tools::FrameLabels::Post> seen;
+          for (const Post& p : posts) {
+            const float ddx = camW.x - p.x, ddy = camW.y - p.y, dl = std::hypot(ddx, ddy);
+            const float fx = p.x + F.goalPostDiameter / 2 * ddx / dl, fy = p.y + F.goalPostDiameter / 2 * ddy / dl;
+            const auto base = project(fx, fy, 0), top = project(p.x, p.y, POST_HEIGHT), mid = project(p.x, p.y, POST_HEIGHT / 2);
+            const float halfW = g.focalPx * F.goalPostDiameter / 2 / std::max(dl, 1.0f);
+            bool inView = false;
+            if (base && top) {
+              inView = std::max(base->u, top->u) + halfW >= 0 && std::min(base->u, top->u) - halfW <= static_cast<float>(W - 1) &&
+                       std::max(base->v, top->v) >= 0 && std::min(base->v, top->v) <= static_cast<float>(H - 1);
+            } else if (base || top || mid) {
+              judged = false;  // a post running out of the camera's front: not judged
+            }
+            if (!inView) continue;
+            const bool hidden = blocked(camW, {fx, fy, 10}, cyl, -2, 0) || blocked(camW, {p.x, p.y, POST_HEIGHT / 2}, cyl, -2, 0);
+            if (hidden || !inImage(*base, 4) || onBody(base->u, base->v)) {
+              judged = false;
+              continue;
+            }
+            seen.push_back({p.colour, p.side, base->u, base->v});
+          }
+          // Goal colour samples: each post low, middle and high, and along the crossbar
+          // (its shading differs from the posts', and a lone post's side is read from it).
+          for (const Post& p : posts) {
+            const char* gc = p.colour == vision::Blue ? "blue" : "yellow";
+            for (float z : {150.0f, 400.0f, 650.0f}) {
+              const auto c = project(p.x, p.y, z);
+              const float hw = g.focalPx * F.goalPostDiameter / 2 / std::max(camDist(p.x, p.y, z), 1.0f);
+              if (c && inImage(*c, hw + 1) && hw >= 2 && !onBody(c->u, c->v) && !blocked(camW, {p.x, p.y, z}, cyl, -2, 0))
+                wr.disc(name, gc, c->u, c->v, 0.4f * hw);
+            }
+            if (p.y > 0) continue;  // one crossbar a goal
+            const float zb = F.goalPostHeight - F.goalBarDiameter / 2;
+            for (float y = -F.goalWidth / 2 + 150; y < F.goalWidth / 2 - 100; y += 200) {
+              const auto c = project(p.x, y, zb);
+              const float hw = g.focalPx * F.goalBarDiameter / 2 / std::max(camDist(p.x, y, zb), 1.0f);
+              if (c && inImage(*c, hw + 1) && hw >= 2.5f && !onBody(c->u, c->v) && !blocked(camW, {p.x, y, zb}, cyl, -2, 0))
+                wr.disc(name, gc, c->u, c->v, 0.4f * hw);
+            }
+          }
+          if (judged) {
+            t.labels.postsJudged = true;
+            t.labels.posts = seen;
+            if (seen.empty()) wr.labels << name << " posts none\n";
+            for (const auto& p : seen)
+              wr.labels << name << " post " << (p.colour == vision::Blue ? "blue" : "yellow") << ' '
+                        << (p.side == vision::PostSide::Left ? "left" : "right") << ' ' << p.u << ' ' << p.v << '\n';
+          }
+        }
+        // Robots: feet and head top in the image; judged if nothing stands in front.
+        for (int j = 1; j <= NUM_OTHERS; ++j) {
+          const sim::ObjectTruth& r = *gt.find("robot" + std::to_string(j));
+          const auto feet = project(static_cast<float>(r.x), static_cast<float>(r.y), 0);
+          const auto top = project(static_cast<float>(r.x), static_cast<float>(r.y), ROBOT_HEIGHT);
+          if (!feet || !top) continue;
+          if (feet->u < -40 || feet->u > static_cast<float>(W + 40) || top->v > static_cast<float>(H - 1) || feet->v < 0) continue;
+          vision::tools::TruthRobot tr;
+          tr.team = j % 2 ? vision::Blue : vision::Red;  // kickOffSetups: red at even indices
+          tr.u = feet->u, tr.vFeet = feet->v, tr.vTop = top->v;
+          const Point3 rr = kinematics::fieldToRobot(me, {static_cast<float>(r.x), static_cast<float>(r.y), 0});
+          tr.distanceMm = std::hypot(rr.x, rr.y);
+          tr.judged = inImage(*feet, 2) && top->v >= 0 && feet->u > 30 && feet->u < static_cast<float>(W - 31) &&
+                      !blocked(camW, {static_cast<float>(r.x), static_cast<float>(r.y), 300}, cyl, j, 0) &&
+                      !onBody(feet->u, feet->v);
+          t.robots.push_back(tr);
+          // Colour samples on its band and chest, the faces towards the camera.
+          const mjModel* m = world.model();
+          const mjData* d = world.data();
+          for (const char* part : {"band", "chest"}) {
+            const int id = mj_name2id(m, mjOBJ_GEOM, (sim::robotPrefix(j) + part).c_str());
+            if (id < 0) continue;
+            const double* gp = d->geom_xpos + 3 * id;
+            const double* gm = d->geom_xmat + 9 * id;
+            const double* sz = m->geom_size + 3 * id;
+            // The box face whose normal points most towards the camera, and its centre.
+            double best = -2;
+            Point3 face{};
+            float faceHalf = 0;
+            for (int ax = 0; ax < 2; ++ax)
+              for (double sgn : {-1.0, 1.0}) {
+                const double nx = sgn * gm[ax], ny = sgn * gm[3 + ax], nz = sgn * gm[6 + ax];
+                const double cx = gp[0] + nx * sz[ax], cy = gp[1] + ny * sz[ax], cz = gp[2] + nz * sz[ax];
+                const double vx = camW.x / 1000 - cx, vy = camW.y / 1000 - cy, vz = camW.z / 1000 - cz;
+                const double cosang = (nx * vx + ny * vy + nz * vz) / std::sqrt(vx * vx + vy * vy + vz * vz);
+                if (cosang > best) {
+                  best = cosang;
+                  face = {static_cast<float>(cx * 1000), static_cast<float>(cy * 1000), static_cast<float>(cz * 1000)};
+                  faceHalf = static_cast<float>(std::min(sz[2], sz[1 - ax]) * 1000);
+                }
+              }
+            if (best < 0.5) continue;
+            const auto fp = project(face.x, face.y, face.z);
+            const float pr = g.focalPx * faceHalf / std::max(camDist(face.x, face.y, face.z), 1.0f);
+            if (!fp || !inImage(*fp, pr + 2) || pr < 4 || onBody(fp->u, fp->v) || blocked(camW, face, cyl, j, 0)) continue;
+            wr.disc(name, std::string(part) == "chest" ? "white" : tr.team == vision::Red ? "red" : "blue", fp->u, fp->v, 0.4f * pr);
+          }
+        }
+        // Carpet away from every line, robot, post and the ball; line centres; the floor.
+        for (int k = 0; k < 40; ++k) {
+          const float x = static_cast<float>(me.x + U(-4000, 4000)), y = static_cast<float>(me.y + U(-4000, 4000));
+          const bool carpet = std::abs(x) < fieldX + F.borderLength - 150 && std::abs(y) < fieldY + F.borderWidth - 150;
+          const bool floor = std::abs(x) > fieldX + F.borderLength + 200 || std::abs(y) > fieldY + F.borderWidth + 200;
+          if (!carpet && !floor) continue;
+          if (carpet && lines.distance(x, y) < F.lineWidth / 2 + 120) continue;
+          if (std::hypot(x - ball.x, y - ball.y) < 120) continue;
+          bool nearThing = false;
+          for (const Cylinder& c : cyl) nearThing |= std::hypot(x - c.x, y - c.y) < c.r + (c.robot >= 0 ? 250 : 450);
+          if (nearThing || blocked(camW, {x, y, 0}, cyl, -2, 20)) continue;
+          const auto p = project(x, y, 0);
+          if (!p) continue;
+          const float r = std::clamp(g.focalPx * 40 / camDist(x, y, 0), 1.0f, 8.0f);
+          if (!inImage(*p, r + 1) || onBody(p->u, p->v + r)) continue;
+          wr.disc(name, carpet ? "green" : "black", p->u, p->v, r);
+        }
+        for (const auto& s : lines.segs) {
+          const float len = std::hypot(s.x1 - s.x0, s.y1 - s.y0), nx = -(s.y1 - s.y0) / len, ny = (s.x1 - s.x0) / len;
+          for (float d = 150; d < len - 150; d += 350) {
+            const float x = s.x0 + (s.x1 - s.x0) * d / len, y = s.y0 + (s.y1 - s.y0) * d / len;
+            const float hw = F.lineWidth / 2;
+            const auto p = project(x, y, 0), pa = project(x + nx * hw, y + ny * hw, 0), pb = project(x - nx * hw, y - ny * hw, 0);
+            if (!p || !pa || !pb) continue;
+            const float sep = std::hypot(pa->u - pb->u, pa->v - pb->v);
+            if (sep < 6 || !inImage(*p, sep) || onBody(p->u, p->v + sep)) continue;
+            if (blocked(camW, {x, y, 0}, cyl, -2, 20) || std::hypot(x - ball.x, y - ball.y) < 150) continue;
+            wr.disc(name, "white", p->u, p->v, sep / 4);
+          }
+        }
+
+        // The frame, as the real frames are stored: an 8-bit grey PNG of the YUYV bytes.
+        const sim::YuvFrame f = world.render(0, scam);
+        if (f.width != W || f.height != H) throw std::runtime_error("render gave " + std::to_string(f.width) + "x" + std::to_string(f.height));
+        cv::Mat raw(f.height, 2 * f.width, CV_8UC1, const_cast<std::uint8_t*>(f.yuyv.data()));
+        const std::string rel = "frames/" + name + ".png";
+        if (!cv::imwrite((fs::path(out) / rel).string(), raw)) throw std::runtime_error(out + "/" + rel + ": cannot write");
+        if (overlays) {
+          vision::YuvImage im;
+          im.data = f.yuyv.data();
+          im.width = f.width;
+          im.height = f.height;
+          im.strideBytes = 2 * f.width;
+          cv::Mat bgr = vision::tools::toBgr(im);
+          for (const auto& dc : wr.frameDiscs) cv::circle(bgr, {static_cast<int>(dc.u), static_cast<int>(dc.v)}, static_cast<int>(dc.r), {255, 0, 255}, 1);
+          if (t.labels.ball == vision::tools::FrameLabels::Ball::Whole)
+            cv::circle(bgr, {static_cast<int>(t.labels.ballU), static_cast<int>(t.labels.ballV)}, static_cast<int>(t.labels.ballR), {0, 255, 255}, 1);
+          for (const auto& p : t.labels.posts) cv::drawMarker(bgr, {static_cast<int>(p.u), static_cast<int>(p.v)}, {0, 0, 255}, cv::MARKER_CROSS, 12, 2);
+          for (const auto& r : t.robots)
+            cv::line(bgr, {static_cast<int>(r.u), static_cast<int>(r.vFeet)}, {static_cast<int>(r.u), static_cast<int>(r.vTop)},
+                     r.judged ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 128), 2);
+          fs::create_directories(fs::path(out) / "truth");
+          cv::imwrite((fs::path(out) / "truth" / (name + ".png")).string(), bgr);
+        }
+        nlohmann::json e;
+        e["frame"] = rel;
+        e["image_timestamp_ms"] = frameNo * 33;
+        e["joint_timestamp_ms"] = frameNo * 33;
+        e["camera"] = cam == kinematics::Camera::Top ? "top" : "bottom";
+        const kinematics::RigidTransform& camPose =
+            geometryFrom == "truth" ? g.cameraToRobot : rg.cameraOf(cam).cameraToRobot;
+        nlohmann::json rot = nlohmann::json::array();
+        for (int i = 0; i < 3; ++i)
+          rot.push_back({camPose.R[static_cast<std::size_t>(i)][0], camPose.R[static_cast<std::size_t>(i)][1],
+                         camPose.R[static_cast<std::size_t>(i)][2]});
+        e["camera_rotation"] = rot;
+        e["camera_translation_mm"] = {camPose.t.x, camPose.t.y, camPose.t.z};
+        nlohmann::json joints;
+        for (std::size_t k = 0; k < body::Joints::NUM; ++k) joints[std::string(body::Joints::names[k])] = q[k];
+        e["joints_rad"] = joints;
+        meta.push_back(e);
+        truths.push_back(std::move(t));
+      }
+    }
+    std::ofstream(fs::path(out) / "meta.json") << meta.dump(1) << '\n';
+    std::ofstream(fs::path(out) / "sim.labels") << wr.labels.str();
+    std::ofstream(fs::path(out) / "sim.samples") << wr.samples.str();
+    std::printf("vision_sim: %d placements, %d frames (top and bottom camera) in %s\n", placements, frameNo, out.c_str());
+
+    if (a.count("--table")) {
+      auto table = std::make_shared<const vision::ColourTable>(vision::ColourTable::load(a["--table"]));
+      const auto frames = vision::tools::loadFrameSet(out);
+      vision::Vision vis(table);
+      std::map<std::string, vision::VisionFrame> dets;
+      for (const auto& fr : frames) vis.process(fr.image(), *fr.geometry, dets[fr.name]);
+      std::map<std::string, vision::tools::FrameLabels> labels;
+      for (const auto& t : truths) labels[t.name] = t.labels;
+      std::printf("%s%s", vision::tools::evaluate(labels, dets).report().c_str(),
+                  vision::tools::simReport(truths, dets).c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vision_sim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
