@@ -15,3 +15,6 @@ runswift_add_test(NAME test_vision_field_edge LABEL vision
   SOURCES FieldEdgeTest.cpp LIBS rs_vision)
 runswift_add_test(NAME test_vision_saliency LABEL vision
   SOURCES SaliencyTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_sim_frames LABEL vision TIMEOUT 60
+  SOURCES SimFramesTest.cpp LIBS rs_vision_sim
+  DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

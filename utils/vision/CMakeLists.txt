@@ -34,5 +34,7 @@ add_executable(vision_bench bench.cpp)
 target_link_libraries(vision_bench PRIVATE rs_vision_tools runswift_warnings)
 
 # Simulated frames with ground-truth labels (SimWorld from utils/simulator, linked, not edited).
-add_executable(vision_sim sim.cpp SimTruth.cpp)
-target_link_libraries(vision_sim PRIVATE rs_vision_tools sim_world runswift_warnings)
+add_library(rs_vision_sim STATIC SimTruth.cpp)
+target_link_libraries(rs_vision_sim PUBLIC rs_vision_tools sim_world PRIVATE runswift_warnings)
+add_executable(vision_sim sim.cpp)
+target_link_libraries(vision_sim PRIVATE rs_vision_sim runswift_warnings)

@@ -21,6 +21,35 @@ double pct(int a, int b) { return b ? 100.0 * a / b : 0.0; }
 
 }  // namespace
 
+// The camera's pose robot-relative (Appendix A.2) from MuJoCo's: its rotation's columns are
+// the camera's right, up and backward axes in the world; vision's are forward (optical
+// axis), left and up.
+kinematics::CameraGeometry cameraGeometryFromSim(const sim::CameraPose& cp, const AbsCoord& me, kinematics::Camera cam) {
+  const float c = std::cos(me.theta), s = std::sin(me.theta);
+  using kinematics::Point3;
+  auto toRobot = [&](double x, double y, double z) -> Point3 {
+    return {static_cast<float>(c * x + s * y), static_cast<float>(-s * x + c * y), static_cast<float>(z)};
+  };
+  const auto& R = cp.rotation;
+  const Point3 fwd = toRobot(-R[2], -R[5], -R[8]), left = toRobot(-R[0], -R[3], -R[6]), up = toRobot(R[1], R[4], R[7]);
+  kinematics::RigidTransform T;
+  const Point3 axes[3] = {fwd, left, up};
+  for (int k = 0; k < 3; ++k) {
+    T.R[0][static_cast<std::size_t>(k)] = axes[k].x;
+    T.R[1][static_cast<std::size_t>(k)] = axes[k].y;
+    T.R[2][static_cast<std::size_t>(k)] = axes[k].z;
+  }
+  T.t = kinematics::fieldToRobot(me, {static_cast<float>(cp.position[0] * 1000), static_cast<float>(cp.position[1] * 1000),
+                                      static_cast<float>(cp.position[2] * 1000)});
+  kinematics::CameraIntrinsics intr;
+  intr.width = cp.width;
+  intr.height = cp.height;
+  intr.horizontalFovRad = static_cast<float>(2 * std::atan(0.5 * cp.width / cp.focalPx));
+  kinematics::CameraGeometry g;
+  kinematics::setCameraPose(g, cam, intr, T);
+  return g;
+}
+
 std::string simReport(const std::vector<SimFrameTruth>& truth, const std::map<std::string, VisionFrame>& dets) {
   std::string s;
   char buf[512];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Evaluation.hpp"
+#include "SimWorld.hpp"
 #include "perception/kinematics/CameraGeometry.hpp"
 #include "perception/vision/VisionTypes.hpp"
 
@@ -28,6 +29,11 @@ struct SimFrameTruth {
   float ballDistanceMm = 0;  // robot-relative ground distance of the ball's centre
   std::vector<TruthRobot> robots;
 };
+
+// A simulated camera's geometry as vision takes it (Appendix A.2, robot-relative): from the
+// pose MuJoCo renders with and the robot's ground-truth pose on the field (mm, rad).
+kinematics::CameraGeometry cameraGeometryFromSim(const sim::CameraPose& cp, const AbsCoord& robot,
+                                                 kinematics::Camera camera);
 
 // Per object type on simulated frames: the evaluator's report plus the ball distance error
 // by range (issue 6: under 10% out to 3 m) and the robots (§4.13).

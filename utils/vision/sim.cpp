@@ -122,34 +122,6 @@ FieldLines fieldLines(const sim::FieldGeometry& f) {
   return l;
 }
 
-// The camera's pose robot-relative (Appendix A.2) from MuJoCo's: its rotation's columns are
-// the camera's right, up and backward axes in the world; vision's are forward (optical
-// axis), left and up.
-CameraGeometry geometryOf(const sim::CameraPose& cp, const AbsCoord& me, kinematics::Camera cam) {
-  const float c = std::cos(me.theta), s = std::sin(me.theta);
-  auto toRobot = [&](double x, double y, double z) -> Point3 {
-    return {static_cast<float>(c * x + s * y), static_cast<float>(-s * x + c * y), static_cast<float>(z)};
-  };
-  const auto& R = cp.rotation;
-  const Point3 fwd = toRobot(-R[2], -R[5], -R[8]), left = toRobot(-R[0], -R[3], -R[6]), up = toRobot(R[1], R[4], R[7]);
-  kinematics::RigidTransform T;
-  const Point3 axes[3] = {fwd, left, up};
-  for (int k = 0; k < 3; ++k) {
-    T.R[0][static_cast<std::size_t>(k)] = axes[k].x;
-    T.R[1][static_cast<std::size_t>(k)] = axes[k].y;
-    T.R[2][static_cast<std::size_t>(k)] = axes[k].z;
-  }
-  T.t = kinematics::fieldToRobot(me, {static_cast<float>(cp.position[0] * 1000), static_cast<float>(cp.position[1] * 1000),
-                                      static_cast<float>(cp.position[2] * 1000)});
-  kinematics::CameraIntrinsics intr;
-  intr.width = cp.width;
-  intr.height = cp.height;
-  intr.horizontalFovRad = static_cast<float>(2 * std::atan(0.5 * cp.width / cp.focalPx));
-  CameraGeometry g;
-  kinematics::setCameraPose(g, cam, intr, T);
-  return g;
-}
-
 struct Writer {
   std::ostringstream labels, samples;
   struct Disc {
@@ -269,7 +241,7 @@ int main(int argc, char** argv) {
       for (sim::Camera scam : {sim::Camera::Top, sim::Camera::Bottom}) {
         const kinematics::Camera cam = scam == sim::Camera::Top ? kinematics::Camera::Top : kinematics::Camera::Bottom;
         const sim::CameraPose cp = world.cameraPose(0, scam);
-        CameraGeometry g = geometryOf(cp, me, cam);
+        CameraGeometry g = vision::tools::cameraGeometryFromSim(cp, me, cam);
         g.bodyRow = rg.cameraOf(cam).bodyRow;
         const Point3 camW{static_cast<float>(cp.position[0] * 1000), static_cast<float>(cp.position[1] * 1000),
                           static_cast<float>(cp.position[2] * 1000)};
