@@ -55,3 +55,11 @@ TEST(MotorModel, BatteryDrainsWithCurrent) {
   c.step(0, 60);
   EXPECT_NEAR(c.charge(), 1 - 1.0 / 60 / 2.1, 1e-9);
 }
+
+TEST(MotorModel, HotMotorsAreCurrentLimitedFrom75Degrees) {
+  sim::MotorConfig m;
+  EXPECT_EQ(sim::thermalTorqueLimit(27, m), 1);
+  EXPECT_EQ(sim::thermalTorqueLimit(75, m), 1);  // §3.1.1: limited from 75 °C
+  EXPECT_NEAR(sim::thermalTorqueLimit(85, m), 0.5, 1e-9);
+  EXPECT_EQ(sim::thermalTorqueLimit(120, m), 0);
+}

@@ -121,3 +121,15 @@ TEST(Sensors, LoadedJointsDrawCurrentHeatUpAndDrainTheBattery) {
   EXPECT_LT(s.sensors[S::BatteryCharge], 1.0f);
   EXPECT_LT(s.sensors[S::BatteryCurrent], -1.0f);  // idle draw plus the motors
 }
+
+TEST(Sensors, OverheatedKneesCannotHoldTheRobotUp) {
+  // §3.1.1: the current is limited from 75 °C; at the cut-off the knees give way.
+  sim::SimWorld w(simtest::config(), {simtest::standingAt(0, 0, 0)});
+  simtest::hold(w, 0, sim::standPose(1.0f), 0.5);
+  const double height = w.torsoHeight(0);
+  w.setJointTemperature(0, J::LKneePitch, 94.5);
+  w.setJointTemperature(0, J::RKneePitch, 94.5);
+  EXPECT_NEAR(w.sensors(0).jointTemperatures[J::LKneePitch], 94.5, 1e-3);
+  simtest::hold(w, 0, sim::standPose(1.0f), 2.0);
+  EXPECT_LT(w.torsoHeight(0), height - 0.05);  // sagged or fallen
+}

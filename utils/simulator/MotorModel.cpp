@@ -15,6 +15,11 @@ double slew(double setpoint, double target, double maxVelocity, double dt) {
   return setpoint + std::clamp(target - setpoint, -step, step);
 }
 
+double thermalTorqueLimit(double temperature, const MotorConfig& m) {
+  return std::clamp((m.currentCutoffTemperature - temperature) / (m.currentCutoffTemperature - m.currentLimitTemperature),
+                    0.0, 1.0);
+}
+
 double motorCurrent(double torque, double effort, const MotorConfig& m) {
   return effort > 0 ? std::fabs(torque) / effort * m.stallCurrent : 0;
 }

@@ -23,6 +23,10 @@ ServoGains scaledGains(double kp, double kd, double effort, double stiffness);
 // target faster than its no-load speed (URDF velocity limit).
 double slew(double setpoint, double target, double maxVelocity, double dt);
 
+// The fraction of its torque a motor at this temperature may still produce: 1 up to
+// currentLimitTemperature, falling linearly to 0 at currentCutoffTemperature (§3.1.1).
+double thermalTorqueLimit(double temperature, const MotorConfig& m);
+
 // Current (A) a motor with this stall torque draws to produce `torque`.
 double motorCurrent(double torque, double effort, const MotorConfig& m);
 

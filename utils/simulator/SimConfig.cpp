@@ -77,6 +77,10 @@ std::vector<Setting> settings(SimConfig& c) {
       {"motor.thermal_resistance", &c.motor.thermalResistance, "K/W winding to ambient"},
       {"motor.thermal_capacity", &c.motor.thermalCapacity, "J/K"},
       {"motor.ambient_temperature", &c.motor.ambientTemperature, "deg C"},
+      {"motor.current_limit_temperature", &c.motor.currentLimitTemperature,
+       "deg C from which a hot motor's current (torque) is limited"},
+      {"motor.current_cutoff_temperature", &c.motor.currentCutoffTemperature,
+       "deg C at which a hot motor's current limit reaches zero"},
       {"power.capacity", &c.power.capacity, "A h"},
       {"power.idle_current", &c.power.idleCurrent, "A drawn besides the motors"},
       {"power.initial_charge", &c.power.initialCharge, "0..1"},
@@ -254,6 +258,8 @@ void validate(const SimConfig& c, const std::string& where) {
   positive(c.motor.windingResistance, "motor.winding_resistance");
   positive(c.motor.thermalResistance, "motor.thermal_resistance");
   positive(c.motor.thermalCapacity, "motor.thermal_capacity");
+  if (!(c.motor.currentCutoffTemperature > c.motor.currentLimitTemperature))
+    fail("motor.current_cutoff_temperature must be above motor.current_limit_temperature");
   positive(c.power.capacity, "power.capacity");
   if (c.power.idleCurrent < 0) fail("power.idle_current must be >= 0");
   if (c.power.initialCharge < 0 || c.power.initialCharge > 1) fail("power.initial_charge must be 0..1");

@@ -91,6 +91,10 @@ struct MotorConfig {
   float thermalResistance = 6.0f; // K/W, winding to ambient
   float thermalCapacity = 50.0f;  // J/K: time constant R C = 300 s
   float ambientTemperature = 27.0f;  // deg C
+  // §3.1.1: "the current flowing to the joint starts to be limited from 75 °C". The limit falls
+  // linearly to nothing at the cut-off (an assumption: the report gives only the onset).
+  float currentLimitTemperature = 75.0f;   // deg C
+  float currentCutoffTemperature = 95.0f;  // deg C
 };
 
 struct PowerConfig {

@@ -207,8 +207,10 @@ void SimWorld::applyStiffness(int robot, int j) {
   m_->actuator_gainprm[a * mjNGAIN] = g.kp;
   m_->actuator_biasprm[a * mjNBIAS + 1] = -g.kp;
   m_->actuator_biasprm[a * mjNBIAS + 2] = -g.kd;
-  m_->actuator_forcerange[2 * a] = -g.maxTorque;
-  m_->actuator_forcerange[2 * a + 1] = g.maxTorque;
+  // A hot motor's current is limited (§3.1.1), whatever the stiffness asks.
+  const double limit = g.maxTorque * thermalTorqueLimit(r.thermal[j].temperature(), config_.motor);
+  m_->actuator_forcerange[2 * a] = -limit;
+  m_->actuator_forcerange[2 * a + 1] = limit;
 }
 
 void SimWorld::command(int robot, const JointValues& joints) {
@@ -263,6 +265,7 @@ void SimWorld::step10ms() {
       r.current[j] = motorCurrent(r.torqueSum[j] / n, r.effort[j], config_.motor);
       r.thermal[j].step(r.current[j], cycleS);
       total += r.current[j];
+      applyStiffness(r.index, static_cast<int>(j));  // the torque limit follows the temperature
     }
     r.battery.step(total, cycleS);
   }
@@ -421,6 +424,13 @@ void SimWorld::setSonarFailed(int robot, bool failed) {
   robots_.at(robot)->sonarFailed = failed;
   sampleSonar(robot);
   robots_[robot]->sensors.sonar = robots_[robot]->sonar;
+}
+
+void SimWorld::setJointTemperature(int robot, int joint, double celsius) {
+  Robot& r = *robots_.at(robot);
+  r.thermal.at(static_cast<std::size_t>(joint)).setTemperature(celsius);
+  applyStiffness(robot, joint);
+  r.sensors.jointTemperatures[joint] = static_cast<float>(celsius);
 }
 
 void SimWorld::placeRobot(int robot, double x, double y, double theta, const JointValues& pose) {

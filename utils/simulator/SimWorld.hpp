@@ -93,6 +93,8 @@ class SimWorld {
   void setButton(int robot, Button button, bool pressed);
   void pressButton(int robot, Button button, double seconds);  // released again after `seconds`
   void setSonarFailed(int robot, bool failed);  // §6.15: the sonar sticks at 0.02 m
+  // Sets a joint's winding temperature (deg C), e.g. to start a scenario with hot knees.
+  void setJointTemperature(int robot, int joint, double celsius);
 
   // Teleports a robot (mm, rad) standing on its soles in `pose`, at rest.
   void placeRobot(int robot, double x, double y, double theta, const JointValues& pose);
