@@ -49,11 +49,6 @@ void addCoreOptions(po::options_description& all) {
       ("default.turn", po::value<float>()->default_value(0.0f), "default walk turn, rad/step")
       ("default.power", po::value<float>()->default_value(1.0f), "default kick power, 0..1");
 
-  po::options_description vision("Vision");
-  vision.add_options()
-      ("vision.camera", po::value<std::string>()->default_value(d.camera),
-       "camera: Nao (V4L2), Sim (the simulator's shared memory) or None");
-
   po::options_description speech("Speech");
   speech.add_options()
       ("speech.output", po::value<std::string>()->default_value("speaker"),
@@ -61,7 +56,7 @@ void addCoreOptions(po::options_description& all) {
       ("speech.wavdir", po::value<std::string>()->default_value("speech"),
        "directory for speech.output=wav, one WAV per utterance");
 
-  all.add(player).add(debug).add(motion).add(vision).add(speech);
+  all.add(player).add(debug).add(motion).add(speech);
 }
 
 namespace {
@@ -108,7 +103,6 @@ CoreConfig coreConfig(const options::Loaded& l) {
 
   c.touch = oneOf(l, "motion.touch", {"Agent", "Null"});
   c.effector = oneOf(l, "motion.effector", {"Agent", "Null"});
-  c.camera = oneOf(l, "vision.camera", {"Nao", "Sim", "None"});
   c.motionPriority = l.get<int>("motion.priority");
   c.posPath = l.get<std::string>("motion.path");
   require(l, "motion.priority", [&] { return c.motionPriority >= 0 && c.motionPriority <= 99; },

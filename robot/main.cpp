@@ -10,6 +10,8 @@
 
 #include "CoreOptions.hpp"
 #include "blackboard/Blackboard.hpp"
+#include "gamecontroller/GameControllerConfig.hpp"
+#include "gamecontroller/GameControllerReceiver.hpp"
 #include "motion/MotionAdapter.hpp"
 #include "motion/effector/AgentEffector.hpp"
 #include "motion/effector/NullEffector.hpp"
@@ -19,7 +21,15 @@
 #include "motion/touch/FilteredTouch.hpp"
 #include "motion/touch/NullTouch.hpp"
 #include "perception/PerceptionAdapter.hpp"
+#include "perception/kinematics/KinematicsConfig.hpp"
+#include "perception/vision/ColourTable.hpp"
+#include "perception/vision/VisionConfig.hpp"
+#include "perception/vision/camera/NaoCamera.hpp"
+#include "perception/vision/camera/SimCamera.hpp"
+#include "receiver/TeamReceiver.hpp"
 #include "thread/ThreadWatcher.hpp"
+#include "transmitter/TeamCommConfig.hpp"
+#include "transmitter/TeamTransmitter.hpp"
 #include "utils/llog.hpp"
 #include "utils/speech.hpp"
 #include "utils/time.hpp"
@@ -81,8 +91,16 @@ int main(int argc, char** argv) {
   options::addGeneralOptions(desc);
   addCoreOptions(desc);
   addAgentConnectionOptions(desc);
+  kinematics::addKinematicsOptions(desc);
+  vision::addVisionOptions(desc);
+  gc::addGameControllerOptions(desc);
+  teamcomm::addTeamCommOptions(desc);
 
   CoreConfig config;
+  kinematics::KinematicsConfig kinematicsConfig;
+  vision::VisionConfig visionConfig;
+  gc::GameControllerConfig gameControllerConfig;
+  teamcomm::TeamCommConfig teamCommConfig;
   options::Loaded loaded;
   try {
     options::LoadSettings settings;
@@ -97,6 +115,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     config = coreConfig(loaded);
+    kinematicsConfig = kinematics::kinematicsConfig(loaded.values);
+    visionConfig = vision::visionConfig(loaded.values);
+    gameControllerConfig = gc::gameControllerConfig(loaded.values);
+    teamCommConfig = teamcomm::teamCommConfig(loaded.values);
+  } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
+    std::cerr << "runswift: " << e.what() << '\n';
+    return 2;
   } catch (const options::Error& e) {
     std::cerr << "runswift: " << e.what() << '\n';
     return 2;
@@ -109,7 +134,9 @@ int main(int argc, char** argv) {
   for (const std::string& f : loaded.filesRead) llog(INFO) << "config file: " << f;
 
   Blackboard blackboard;
-  std::unique_ptr<Seams> seams;  // outlives the watcher's threads
+  std::unique_ptr<Seams> seams;  // these outlive the watcher's threads
+  std::shared_ptr<vision::Camera> camera;
+  std::shared_ptr<const vision::ColourTable> colourTable;
   const rstime::Microseconds started = rstime::nowUs();
   int exitCode = 0;
   {
@@ -132,12 +159,28 @@ int main(int argc, char** argv) {
                        config.logMotion ? rslog::Level::DEBUG3 : rslog::Level::ERROR});
       }
       if (config.perception) {
-        if (config.camera != "None")
-          llog(WARNING) << "vision.camera=" << config.camera
-                        << ": no camera seam in this build yet; Perception runs at 30 Hz without frames";
+        if (visionConfig.camera == "replay")
+          throw options::Error("vision.camera=" + visionConfig.camera +
+                               ": not in this build yet (use nao, sim or none)");
+        if (visionConfig.camera == "sim") {  // utils/simulator's rendered frames
+          colourTable = std::make_shared<const vision::ColourTable>(
+              vision::ColourTable::load(visionConfig.colourTable));
+          camera = std::make_shared<vision::SimCamera>(visionConfig.simShmName, visionConfig.simTimeoutMs);
+        }
+        if (visionConfig.camera == "nao") {
+          colourTable = std::make_shared<const vision::ColourTable>(
+              vision::ColourTable::load(visionConfig.colourTable));
+          camera = std::make_shared<vision::NaoCamera>(visionConfig.topDevice,
+                                                       visionConfig.bottomDevice,
+                                                       visionConfig.settings);
+        }
+        // With a camera its frames clock the thread; without, a 30 Hz period does.
         watcher.start({"perception",
-                       [&] { return std::make_unique<PerceptionAdapter>(blackboard, config.defaultBody); },
-                       33'333, 33'333, 0});
+                       [&] {
+                         return std::make_unique<PerceptionAdapter>(
+                             blackboard, config.defaultBody, kinematicsConfig, camera, colourTable);
+                       },
+                       camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0});
       }
     } catch (const std::runtime_error& e) {  // options::Error, PosFileError
       std::cerr << "runswift: " << e.what() << '\n';
@@ -146,8 +189,27 @@ int main(int argc, char** argv) {
       rslog::shutdown();
       return 2;
     }
-    for (const char* t : {"gamecontroller", "naotransmitter", "naoreceiver", "offnaotransmitter"})
-      llog(INFO) << t << ": not part of this build yet";
+    // The network threads (§3.4) block in their sockets for at most ~100 ms a tick. A port
+    // that cannot be bound is an exception in the factory: logged, and retried with back-off.
+    if (config.gameController)
+      watcher.start({"gamecontroller",
+                     [&] {
+                       return std::make_unique<gc::GameControllerReceiver>(
+                           gameControllerConfig, blackboard.game, &blackboard.buttons, &blackboard.own);
+                     },
+                     0, 250'000, 0});
+    if (config.naoTransmitter)
+      watcher.start({"naotransmitter",
+                     [&] {
+                       return std::make_unique<teamcomm::TeamTransmitter>(teamCommConfig, blackboard.own,
+                                                                          &blackboard.game);
+                     },
+                     0, 250'000, 0});
+    if (config.naoReceiver)
+      watcher.start({"naoreceiver",
+                     [&] { return std::make_unique<teamcomm::TeamReceiver>(teamCommConfig, blackboard.team); },
+                     0, 250'000, 0});
+    if (config.offnaoTransmitter) llog(INFO) << "offnaotransmitter: not part of this build yet";
     SAY("runswift started");
 
     // Wait for a shutdown signal or the configured run time.
@@ -176,6 +238,11 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(m.ticks),
                 static_cast<unsigned long long>(m.missedFrames),
                 static_cast<unsigned long long>(b.cycles));
+    const gc::GameInfo g = blackboard.game.read();
+    const teamcomm::TeamData t = blackboard.team.read();
+    std::printf("  game: %s (%s, %llu GameController packets accepted); team: %llu packets accepted\n",
+                std::string(gc::name(g.state)).c_str(), std::string(gc::name(g.source)).c_str(),
+                static_cast<unsigned long long>(g.accepted), static_cast<unsigned long long>(t.accepted));
   }
   speech::shutdown();
   rslog::shutdown();

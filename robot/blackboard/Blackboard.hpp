@@ -6,6 +6,11 @@
 #include <cstdint>
 
 #include "blackboard/Section.hpp"
+#include "gamecontroller/GameInfo.hpp"
+#include "perception/kinematics/Kinematics.hpp"
+#include "perception/vision/VisionTypes.hpp"
+#include "receiver/TeamData.hpp"
+#include "transmitter/OwnState.hpp"
 #include "types/ActionCommand.hpp"
 #include "types/ButtonPresses.hpp"
 #include "types/Odometry.hpp"
@@ -15,12 +20,20 @@
 // Written by Motion, every DCM cycle.
 struct MotionBlackboard {
   SensorValues sensors{};
-  ButtonPresses buttons{};  // clicks libagent passed on this cycle
   rstime::Microseconds sensorTimestamp = 0;
   std::uint64_t ticks = 0;
   std::uint64_t missedFrames = 0;  // DCM cycles Motion did not see, in total
   ActionCommand::Body::ActionType activeAction = ActionCommand::Body::NONE;
   Odometry odometry{};  // accumulated since start
+};
+
+// Written by Perception, every perception cycle: where the body and cameras are (§4.3) and
+// what vision saw in the newest frame (§4.8-4.15), robot-relative.
+struct PerceptionBlackboard {
+  kinematics::RobotGeometry geometry{};
+  vision::VisionFrame vision{};
+  std::uint64_t cycles = 0;
+  std::uint64_t frames = 0;  // camera frames processed
 };
 
 // Written by Perception (behaviour's output), every perception cycle.
@@ -31,5 +44,10 @@ struct BehaviourBlackboard {
 
 struct Blackboard {
   Section<MotionBlackboard> motion{"motion"};
+  Section<ButtonPresses> buttons{"buttons"};  // Motion, on each chest gesture libagent passes on
+  Section<PerceptionBlackboard> perception{"perception"};
   Section<BehaviourBlackboard> behaviour{"behaviour"};
+  Section<OwnState> own{"own"};                  // Perception: what we tell the team (§3.4.2)
+  Section<gc::GameInfo> game{"game"};            // GameController thread (§3.4.1)
+  Section<teamcomm::TeamData> team{"team"};      // Nao Receiver thread (§3.4.2)
 };

@@ -14,5 +14,5 @@ add_library(rs_gamecontroller STATIC
   GameControllerReceiver.cpp)
 target_include_directories(rs_gamecontroller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_gamecontroller
-  PUBLIC rs_gamecontroller_codec rs_udp rs_types rs_utils rs_blackboard Boost::program_options
+  PUBLIC rs_gamecontroller_codec rs_udp rs_types rs_utils rs_section Boost::program_options
   PRIVATE runswift_warnings)

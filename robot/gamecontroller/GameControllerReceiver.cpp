@@ -6,8 +6,8 @@
 
 namespace gc {
 namespace {
-// The receive wait is cut into slices so the chest button is looked at every 10 ms (a click is
-// only visible in ButtonPresses while Motion reports it) and tick() still ends within 100 ms.
+// The receive wait is cut into slices so a chest gesture is answered within 10 ms and tick()
+// still ends within 100 ms.
 constexpr rstime::Microseconds kSliceUs = 10'000;
 constexpr rstime::Microseconds kTickUs = 100'000;
 }  // namespace
@@ -28,7 +28,7 @@ GameControllerReceiver::GameControllerReceiver(const GameControllerConfig& confi
   } else {
     llog(INFO) << "gamecontroller.connect=false: playing the fallback game";
   }
-  if (buttons_) lastClicks_ = buttons_->read().chestClicks;
+  if (buttons_) lastGestures_ = buttons_->read().gestures;  // gestures from before are not ours
 }
 
 GameControllerReceiver::~GameControllerReceiver() = default;
@@ -59,12 +59,12 @@ void GameControllerReceiver::tick() {
 
 void GameControllerReceiver::pollButtons(rstime::Microseconds now) {
   if (!buttons_) return;
-  const std::uint8_t clicks = buttons_->read().chestClicks;
-  // A gesture is the rising edge of a non-zero click count.
-  if (clicks != lastClicks_ && clicks == config_.penaliseClicks) {
+  const ButtonPresses b = buttons_->read();
+  // Each gesture once, however slowly we poll (Motion counts them).
+  if (b.gestures != lastGestures_ && b.chestClicks == config_.penaliseClicks) {
     if (auto o = core_.onChestClick(now)) send(*o);
   }
-  lastClicks_ = clicks;
+  lastGestures_ = b.gestures;
 }
 
 void GameControllerReceiver::send(const Outgoing& o) {

@@ -43,7 +43,7 @@ class GameControllerReceiver : public Module {
   const Section<OwnState>* own_;
   GameControllerCore core_;
   std::unique_ptr<net::UdpSocket> socket_;  // null when gamecontroller.connect=false
-  std::uint8_t lastClicks_ = 0;
+  std::uint32_t lastGestures_ = 0;
 };
 
 }  // namespace gc

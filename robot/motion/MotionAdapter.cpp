@@ -5,6 +5,7 @@ MotionAdapter::MotionAdapter(Blackboard& bb, std::unique_ptr<Touch> touch,
     : bb_(bb), touch_(std::move(touch)), generator_(std::move(generator)), effector_(std::move(effector)) {
   // A rebuilt module (after a crash) continues the counts the blackboard already holds.
   state_ = bb_.motion.read();
+  buttons_ = bb_.buttons.read();
 }
 
 void MotionAdapter::tick() {
@@ -17,11 +18,15 @@ void MotionAdapter::tick() {
   effector_->actuate(joints, request.leds);
 
   state_.sensors = frame.sensors;
-  state_.buttons = frame.buttons;
   state_.sensorTimestamp = frame.timestamp;
   state_.missedFrames += frame.missedFrames;
   ++state_.ticks;
   state_.activeAction = request.body.actionType;
   state_.odometry += delta;
   bb_.motion.write(state_);
+  if (frame.buttons.chestClicks) {  // a gesture libagent passed on (§6.13), e.g. penalise
+    buttons_.chestClicks = frame.buttons.chestClicks;
+    ++buttons_.gestures;
+    bb_.buttons.write(buttons_);
+  }
 }

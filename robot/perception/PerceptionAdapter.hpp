@@ -1,22 +1,42 @@
 // The Perception thread's module (§3.1.2): camera -> kinematics -> vision -> localisation ->
-// behaviour, once per camera frame. The stages are added by their own issues; until then a
-// cycle takes Motion's latest sensors and publishes the configured default ActionCommand
-// (default.* options: "what Motion does while behaviour is not running", §3.5), so the two
-// threads exchange data through the blackboard exactly as they will with the full pipeline.
+// behaviour, once per camera frame.
+//  - With a camera, read() blocks until the next frame, so the camera clocks the thread (30 Hz
+//    per camera). Without one (offline, vision.camera=none) the watcher's 30 Hz period does.
+//  - Kinematics runs every cycle from Motion's newest joint angles and foot sensors (§4.3).
+//  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15).
+//  - Localisation and the Python behaviour come with their own issues; until then a cycle
+//    publishes the configured default ActionCommand (default.* options: "what Motion does
+//    while behaviour is not running", §3.5).
+// Reads: the motion section. Writes: perception (geometry, detections), own (what the team
+// transmitter sends) and behaviour.
 #pragma once
 
+#include <memory>
+
 #include "blackboard/Blackboard.hpp"
+#include "perception/kinematics/Kinematics.hpp"
+#include "perception/vision/Vision.hpp"
+#include "perception/vision/camera/Camera.hpp"
 #include "thread/Module.hpp"
 #include "types/ActionCommand.hpp"
 
 class PerceptionAdapter : public Module {
  public:
-  PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody);
+  // `camera` and `vision` may be null (no camera); `camera` outlives rebuilt modules.
+  PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody,
+                    const kinematics::KinematicsConfig& kinematicsConfig,
+                    std::shared_ptr<vision::Camera> camera,
+                    std::shared_ptr<const vision::ColourTable> colourTable);
   void tick() override;
 
  private:
   Blackboard& bb_;
   ActionCommand::Body defaultBody_;
+  kinematics::Kinematics kinematics_;
+  std::shared_ptr<vision::Camera> camera_;
+  std::unique_ptr<vision::Vision> vision_;
+  PerceptionBlackboard perception_{};
+  OwnState own_{};
   BehaviourBlackboard out_{};
   std::uint64_t lastMotionTicks_ = 0;
 };

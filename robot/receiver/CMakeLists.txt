@@ -1,7 +1,7 @@
 # Team communication, receiving side (§3.4.2).
 add_library(rs_receiver STATIC TeammateTracker.cpp TeamReceiver.cpp)
 target_include_directories(rs_receiver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rs_receiver PUBLIC rs_transmitter rs_udp rs_blackboard rs_utils
+target_link_libraries(rs_receiver PUBLIC rs_transmitter rs_udp rs_section rs_utils
                       PRIVATE runswift_warnings)
 
 # Both halves under one name, for main.

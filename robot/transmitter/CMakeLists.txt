@@ -3,6 +3,12 @@
 add_library(rs_udp STATIC UdpSocket.cpp)
 target_include_directories(rs_udp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_udp PUBLIC rs_utils Boost::boost Threads::Threads PRIVATE runswift_warnings)
+# asio's fences are invisible to TSan and GCC warns about them (-Wtsan); asio stays behind
+# UdpSocket's pimpl, so this is the only file that needs the warning off. Each io_context is
+# used by one thread only.
+if(RUNSWIFT_SANITIZE STREQUAL "thread")
+  target_compile_options(rs_udp PRIVATE -Wno-tsan)
+endif()
 
 add_library(rs_teampacket STATIC TeamPacket.cpp)
 target_include_directories(rs_teampacket PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -11,5 +17,5 @@ target_link_libraries(rs_teampacket PUBLIC rs_types PRIVATE runswift_warnings)
 add_library(rs_transmitter STATIC TeamCommConfig.cpp TeamTransmitter.cpp)
 target_include_directories(rs_transmitter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_transmitter
-  PUBLIC rs_teampacket rs_udp rs_types rs_utils rs_blackboard Boost::program_options
+  PUBLIC rs_teampacket rs_udp rs_types rs_utils rs_section Boost::program_options
   PRIVATE runswift_warnings)

@@ -3,7 +3,7 @@ runswift_add_test(NAME core_options_test LABEL core SOURCES options_test.cpp LIB
 runswift_add_test(NAME core_llog_test LABEL core SOURCES llog_test.cpp LIBS rs_utils)
 runswift_add_test(NAME core_speech_test LABEL core SOURCES speech_test.cpp LIBS rs_utils)
 runswift_add_test(NAME core_blackboard_test LABEL core SOURCES blackboard_test.cpp
-                  LIBS rs_blackboard rs_utils)
+                  LIBS rs_section rs_utils)
 runswift_add_test(NAME core_watcher_test LABEL core SOURCES watcher_test.cpp LIBS rs_thread)
 runswift_add_test(NAME core_touch_test LABEL core SOURCES null_touch_test.cpp LIBS rs_motion)
 runswift_add_test(NAME core_runswift_test LABEL core SOURCES runswift_process_test.cpp LIBS rs_utils
@@ -15,7 +15,7 @@ if(VALGRIND AND NOT RUNSWIFT_SANITIZE)
   add_test(NAME core_runswift_valgrind
            COMMAND ${VALGRIND} --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite
                    $<TARGET_FILE:runswift> --config-dir ${CMAKE_CURRENT_SOURCE_DIR}/no-config
-                   --touch Null --effector Null --camera None --debug.shutdowntime 2
+                   --touch Null --effector Null --camera none --debug.shutdowntime 2
                    --debug.logpath - --speech.output log)
   set_tests_properties(core_runswift_valgrind PROPERTIES LABELS core TIMEOUT 120)
 endif()

@@ -92,7 +92,7 @@ class RunswiftProcess : public ::testing::Test {
 }  // namespace
 
 TEST_F(RunswiftProcess, RunsOfflineUntilSigintAndExitsZero) {
-  const Result r = run({"--touch", "Null", "--effector", "Null", "--camera", "None"}, 1'500'000);
+  const Result r = run({"--touch", "Null", "--effector", "Null", "--camera", "none"}, 1'500'000);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("motion"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("perception"), std::string::npos) << r.out;
@@ -102,7 +102,7 @@ TEST_F(RunswiftProcess, RunsOfflineUntilSigintAndExitsZero) {
 }
 
 TEST_F(RunswiftProcess, ShutdownTimeStopsIt) {
-  const Result r = run({"--touch", "Null", "--effector", "Null", "--camera", "None",
+  const Result r = run({"--touch", "Null", "--effector", "Null", "--camera", "none",
                         "--debug.shutdowntime", "0.5"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("runswift ran for"), std::string::npos);

@@ -96,12 +96,12 @@ struct Rig {
       return std::make_unique<gc::GameControllerReceiver>(c, game, &buttons, &own);
     });
   }
-  // A chest click as Motion reports it: the count for a few cycles, then nothing.
+  // A chest click as Motion publishes it: the newest gesture and the gesture count.
   void click() {
-    buttons.write(ButtonPresses{1});
+    buttons.write(ButtonPresses{1, ++gestures});
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    buttons.write(ButtonPresses{0});
   }
+  std::uint32_t gestures = 0;
 };
 
 const char* kPlaying = "teams 19 1\nplayers 3\nstate PLAYING\nat 60 end\n";
@@ -123,7 +123,7 @@ TEST(GcLoopback, FollowsTheGameController) {
 
 TEST(GcLoopback, V7PenaliseUnpenaliseRoundTrip) {
   Rig rig(7);
-  rig.buttons.write(ButtonPresses{0});
+  rig.buttons.write(ButtonPresses{});
   auto robot = rig.startRobot();
   SenderThread gc(rig.senderOptions(), kPlaying);
   ASSERT_TRUE(waitFor([&] { return rig.game.read().state == gc::GameState::Playing; }, 5000));

@@ -34,7 +34,7 @@ const IntKey INT_KEYS[] = {
 void addVisionOptions(po::options_description& desc) {
   const VisionConfig d;
   desc.add_options()
-      ("vision.camera", po::value<std::string>()->default_value(d.camera), "camera seam: nao (V4L2), sim or replay")
+      ("vision.camera", po::value<std::string>()->default_value(d.camera), "camera seam: nao (V4L2), sim, replay or none (no frames)")
       ("vision.top_device", po::value<std::string>()->default_value(d.topDevice), "V4L2 device of the top camera")
       ("vision.bottom_device", po::value<std::string>()->default_value(d.bottomDevice), "V4L2 device of the bottom camera")
       ("vision.colour_table", po::value<std::string>()->default_value(d.colourTable), "colour table file (.ctable, §4.8)")
@@ -52,8 +52,8 @@ void addVisionOptions(po::options_description& desc) {
 VisionConfig visionConfig(const po::variables_map& vm) {
   VisionConfig c;
   c.camera = vm["vision.camera"].as<std::string>();
-  if (c.camera != "nao" && c.camera != "sim" && c.camera != "replay")
-    throw std::invalid_argument("vision.camera: \"" + c.camera + "\" is not nao, sim or replay");
+  if (c.camera != "nao" && c.camera != "sim" && c.camera != "replay" && c.camera != "none")
+    throw std::invalid_argument("vision.camera: \"" + c.camera + "\" is not nao, sim, replay or none");
   c.topDevice = vm["vision.top_device"].as<std::string>();
   c.bottomDevice = vm["vision.bottom_device"].as<std::string>();
   c.colourTable = vm["vision.colour_table"].as<std::string>();
