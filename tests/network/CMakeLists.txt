@@ -24,3 +24,9 @@ runswift_add_test(NAME test_gc_tools LABEL network
 target_compile_definitions(test_gc_tools PRIVATE GC_LISTENER="$<TARGET_FILE:gc_listener>"
                                                  GC_SENDER="$<TARGET_FILE:gc_sender>")
 add_dependencies(test_gc_tools gc_listener gc_sender)
+# Two runswift processes and gc_sender on loopback: the network threads as main runs them.
+runswift_add_test(NAME test_runswift_team LABEL network
+  SOURCES test_runswift_team.cpp
+  LIBS rs_udp rs_utils
+  DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"" "GC_SENDER=\"$<TARGET_FILE:gc_sender>\"")
+add_dependencies(test_runswift_team runswift gc_sender)

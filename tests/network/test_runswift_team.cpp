@@ -1,0 +1,119 @@
+// Two real runswift processes (offline seams) and the project's GameController sender on
+// loopback: both follow the GameController's states and score, and each hears its team-mate
+// at the transmitter's 5 Hz (§3.4.1, §3.4.2), all through the threads main starts.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "NetTestUtil.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A child process with stdout+stderr in a file.
+class Child {
+ public:
+  Child(std::vector<std::string> argv, const fs::path& out) : out_(out) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    const int rc = posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) pid_ = -1;
+  }
+  ~Child() {
+    if (pid_ > 0 && status_ < 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  // Exit code after waiting at most timeoutMs (-1: still running, then killed).
+  int wait(int timeoutMs) {
+    nettest::waitFor([&] {
+      int st = 0;
+      if (waitpid(pid_, &st, WNOHANG) == pid_) status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      return status_ >= 0;
+    }, timeoutMs);
+    return status_;
+  }
+  std::string output() const {
+    std::ifstream in(out_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  bool started() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = -1;
+  fs::path out_;
+};
+
+}  // namespace
+
+TEST(RunswiftTeam, TwoRobotsFollowTheGameControllerAndHearEachOther) {
+  const fs::path dir = fs::temp_directory_path() / ("rs-team-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "config");
+  const std::uint16_t teamPort = nettest::freeUdpPort(), gcPort = nettest::freeUdpPort();
+  {
+    std::ofstream script(dir / "game.gcs");
+    script << "teams 19 1\nplayers 3\nstate READY\nat 0.6 state SET\nat 1.2 state PLAYING\n"
+              "at 1.4 goal 19\nat 30 end\n";
+  }
+  std::vector<std::unique_ptr<Child>> robots;
+  for (int player : {2, 3}) {
+    const std::string p = std::to_string(player);
+    robots.push_back(std::make_unique<Child>(
+        std::vector<std::string>{RUNSWIFT_BIN, "--config-dir", (dir / "config").string(),
+                                 "--robot", "testbot" + p, "--touch", "Null", "--effector", "Null",
+                                 "--camera", "none", "--player.number", p,
+                                 "--transmitter.address", "127.255.255.255",
+                                 "--transmitter.port", std::to_string(teamPort),
+                                 "--gamecontroller.port", std::to_string(gcPort),
+                                 "--debug.logpath", (dir / ("log" + p)).string(),
+                                 "--speech.output", "log", "--debug.shutdowntime", "3.5"},
+        dir / ("robot" + p + ".out")));
+    ASSERT_TRUE(robots.back()->started());
+  }
+  Child sender({GC_SENDER, "--script", (dir / "game.gcs").string(), "--address", "127.255.255.255",
+                "--port", std::to_string(gcPort), "--return-port", std::to_string(nettest::freeUdpPort())},
+               dir / "sender.out");
+  ASSERT_TRUE(sender.started());
+
+  for (auto& r : robots) {
+    ASSERT_EQ(r->wait(20'000), 0) << r->output();
+    const std::string out = r->output();
+    // The summary line: "game: PLAYING (GAMECONTROLLER, N GameController packets accepted);
+    // team: M packets accepted".
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(game: (\w+) \((\w+), (\d+) GameController packets accepted\); team: (\d+) packets accepted)")))
+        << out;
+    EXPECT_EQ(m[1], "PLAYING") << out;
+    EXPECT_EQ(m[2], "GAMECONTROLLER") << out;
+    EXPECT_GE(std::stoi(m[3]), 3) << out;  // 2 Hz for ~3 s
+    // The team-mate's 5 Hz for ~3 s (their start-up overlaps; its own packets are not counted).
+    EXPECT_GE(std::stoi(m[4]), 8) << out;
+    EXPECT_LE(std::stoi(m[4]), 25) << out;
+    for (const char* thread : {"gamecontroller", "naotransmitter", "naoreceiver"})
+      EXPECT_NE(out.find(thread), std::string::npos) << out;
+  }
+  fs::remove_all(dir);
+}
