@@ -3,9 +3,15 @@
 // predictors would learn it). Prints median and p99 per stage and for the whole frame.
 // Under `valgrind --tool=callgrind` run it with --callgrind: fewer passes, and the instruction
 // count per frame comes from callgrind's total divided by the frames printed.
-//   vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind]
+// On a shared machine other processes preempt some frames (the p99); the last line also gives
+// each frame's best pass, whose median is what the pipeline costs when left alone. --cpu pins
+// the benchmark to one core ("on one core": no migrations between passes).
+//   vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind] [--cpu K]
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -26,11 +32,18 @@ int main(int argc, char** argv) {
     if (i + 1 < argc) a[k] = argv[++i];
   }
   if (!a.count("--frames") || !a.count("--table")) {
-    std::fprintf(stderr, "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind]\n");
+    std::fprintf(stderr, "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind] [--cpu K]\n");
     return 2;
   }
   try {
     const int passes = a.count("--passes") ? std::stoi(a["--passes"]) : (callgrind ? 1 : 20);
+    if (passes < 1) throw std::runtime_error("--passes must be at least 1");
+    if (a.count("--cpu")) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(std::stoi(a["--cpu"]), &set);
+      if (sched_setaffinity(0, sizeof set, &set) != 0) throw std::runtime_error("--cpu " + a["--cpu"] + ": cannot pin to that core");
+    }
     auto table = std::make_shared<const ColourTable>(ColourTable::load(a["--table"]));
     const auto frames = tools::loadFrameSet(a["--frames"]);
     struct Full {
@@ -86,6 +99,12 @@ int main(int argc, char** argv) {
       std::printf("%-16s %10.2f %10.2f\n", s < NUM_STAGES ? stageNames[static_cast<std::size_t>(s)] : "total",
                   static_cast<double>(v[v.size() / 2]) / 1000.0, static_cast<double>(v[v.size() * 99 / 100]) / 1000.0);
     }
+    // Each frame's best pass over the passes, then the median and p99 over the frames.
+    std::vector<std::int64_t> best(full.size(), INT64_MAX);
+    for (std::size_t i = 0; i < t.size(); ++i) best[i % full.size()] = std::min(best[i % full.size()], t[i][NUM_STAGES]);
+    std::sort(best.begin(), best.end());
+    std::printf("%-16s %10.2f %10.2f   (each frame's best of %d passes)\n", "total best", static_cast<double>(best[best.size() / 2]) / 1000.0,
+                static_cast<double>(best[best.size() * 99 / 100]) / 1000.0, passes);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_bench: %s\n", e.what());
     return 1;

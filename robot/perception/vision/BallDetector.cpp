@@ -17,6 +17,9 @@ struct Rng {
     s ^= s << 5;
     return s;
   }
+  // Uniform in 0..n-1 by a multiply and a shift: `next() % n` is an integer division, tens of
+  // cycles, and a RANSAC draws hundreds a frame.
+  int below(int n) { return static_cast<int>(static_cast<std::uint64_t>(next()) * static_cast<std::uint32_t>(n) >> 32); }
 };
 
 bool stopColour(Colour c) { return c == Green || c == White; }
@@ -183,9 +186,9 @@ bool BallDetector::fitCircle(float& cu, float& cv, float& r) {
   int m = 0;
   // §4.14.2: 40 circles through three random unique points (perpendicular bisectors).
   for (int t = 0; t < 40 * 4 && m < static_cast<int>(cx_.size()) && m < 40; ++t) {
-    const int i = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
-    const int j = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
-    const int k = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
+    const int i = rng.below(n);
+    const int j = rng.below(n);
+    const int k = rng.below(n);
     if (i == j || j == k || i == k) continue;
     const float x1 = dbg_.u[static_cast<std::size_t>(i)], y1 = dbg_.v[static_cast<std::size_t>(i)];
     const float x2 = dbg_.u[static_cast<std::size_t>(j)], y2 = dbg_.v[static_cast<std::size_t>(j)];

@@ -17,6 +17,9 @@ struct Rng {
     s ^= s << 5;
     return s;
   }
+  // Uniform in 0..n-1 by a multiply and a shift: `next() % n` is an integer division, tens of
+  // cycles, and a RANSAC draws hundreds a frame.
+  int below(int n) { return static_cast<int>(static_cast<std::uint64_t>(next()) * static_cast<std::uint32_t>(n) >> 32); }
 };
 
 // Total least squares through the points flagged in `use`: the line through their centroid
@@ -129,8 +132,8 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     int best = 0;
     float bt1 = 0, bt2 = 0, bt3 = 0;
     for (int it = 0; it < p.ransacIterations; ++it) {
-      const int a = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
-      const int b = static_cast<int>(rng.next() % static_cast<std::uint32_t>(n));
+      const int a = rng.below(n);
+      const int b = rng.below(n);
       if (a == b || !alive[static_cast<std::size_t>(a)] || !alive[static_cast<std::size_t>(b)]) continue;
       const float dx = static_cast<float>(px[static_cast<std::size_t>(b)] - px[static_cast<std::size_t>(a)]);
       const float dy = static_cast<float>(py[static_cast<std::size_t>(b)] - py[static_cast<std::size_t>(a)]);
