@@ -213,6 +213,7 @@ void Simulation::start() {
   }
   if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath);
   wallScenarioUs_ = rstime::nowUs();
+  paceCycles_ = 0;  // real time: the scenario is paced from its own start
   started_ = true;
   if (options_.verbose)
     std::printf("  every runswift has control after %llu start-up cycles (%.2f s wall): t = 0\n",
@@ -221,7 +222,17 @@ void Simulation::start() {
 
 void Simulation::dcmCycle(bool stepWorld) {
   if (scenario_.clock == ClockMode::RealTime) {
-    rstime::sleepUntilUs(wallStartUs_ + static_cast<rstime::Microseconds>(dcmCycles_) * kCycleUs);
+    // Paced from the last (re)start; a simulator that fell more than 100 ms behind (rendering,
+    // a slow start-up) starts afresh rather than sprinting to catch up.
+    if (paceCycles_ == 0) paceBaseUs_ = rstime::nowUs();
+    const rstime::Microseconds due = paceBaseUs_ + static_cast<rstime::Microseconds>(paceCycles_) * kCycleUs;
+    if (rstime::nowUs() > due + 100'000) {
+      paceBaseUs_ = rstime::nowUs();
+      paceCycles_ = 0;
+    } else {
+      rstime::sleepUntilUs(due);
+    }
+    ++paceCycles_;
   } else if (dcmCycles_ > 0) {
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
@@ -319,19 +330,40 @@ void Simulation::stop() {
   if (!wallEndUs_) wallEndUs_ = rstime::nowUs();
   for (const auto& r : robots_) endStatus_.push_back(r->agent->status());
   bool any = false;
-  for (auto& r : robots_)
-    if (r->process && r->process->running()) {
-      r->process->signal(SIGTERM);
+  std::vector<pid_t> attached(robots_.size(), 0);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = *robots_[i];
+    if (r.process && r.process->running()) {
+      r.process->signal(SIGTERM);
       any = true;
+    } else if (r.setup.runswift == RunswiftMode::Attach) {
+      // Started by hand, but ours to stop too (issue 4: "stops them all when it ends").
+      const pid_t pid = r.agent->status().runswiftPid;
+      if (pid > 0 && ::kill(pid, SIGTERM) == 0) {
+        attached[i] = pid;
+        any = true;
+      }
     }
+  }
+  auto anyLeft = [&] {
+    bool left = false;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      left |= robots_[i]->process && robots_[i]->process->running();
+      left |= attached[i] > 0 && ::kill(attached[i], 0) == 0;
+    }
+    return left;
+  };
   // Keep the DCM cycling (world frozen) so the runswifts' Motion threads see frames and end.
   const rstime::Microseconds until = rstime::nowUs() + static_cast<rstime::Microseconds>(options_.stopTimeoutS * 1e6);
   for (auto& r : robots_) r->dcm.setFrozen(true);
   while (any && rstime::nowUs() < until) {
-    any = false;
-    for (auto& r : robots_) any |= r->process && r->process->running();
+    any = anyLeft();
     if (any) dcmCycle(false);
   }
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    if (attached[i] > 0 && ::kill(attached[i], 0) == 0)
+      std::fprintf(stderr, "simulator: the attached runswift pid %d did not end within %.0f s of SIGTERM\n",
+                   attached[i], options_.stopTimeoutS);
   for (auto& r : robots_)
     if (r->process && r->process->running()) {
       std::fprintf(stderr, "simulator: runswift pid %d did not end within %.0f s of SIGTERM: SIGKILL\n",

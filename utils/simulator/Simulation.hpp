@@ -128,6 +128,8 @@ class Simulation {
   std::uint64_t dcmCycles_ = 0, startupCycles_ = 0;
   bool started_ = false, stopped_ = false;
   rstime::Microseconds wallStartUs_ = 0, wallScenarioUs_ = 0, wallEndUs_ = 0;
+  rstime::Microseconds paceBaseUs_ = 0;  // real time
+  std::uint64_t paceCycles_ = 0;
 };
 
 }  // namespace sim
