@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "GroundTruth.hpp"
@@ -155,6 +157,38 @@ TEST(SimLoop, ALockstepRunRepeatedGivesTheSameTrajectory) {
     }
   }
   EXPECT_GT(moved, 5.0) << "the push should have moved the robot (mm/s)";
+}
+
+// runswift with --camera sim: its Perception thread is clocked by the simulator's frames (one
+// tick per frame of the selected camera), and the robot still stands.
+TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
+  sim::Scenario sc = simloop::scenario("cameras.scn");
+  sc.duration = 3;
+  const sim::SimulationOptions o = simloop::options("cams");
+  std::uint64_t frames = 0;
+  {
+    sim::Simulation s(simloop::config(), sc, o);
+    const sim::SimulationSummary r = s.run();
+    const sim::RobotSummary& rs = r.robots[0];
+    ASSERT_EQ(rs.runswift, "exit code 0") << runLog(o);
+    EXPECT_EQ(rs.status.mode, libagent::AgentMode::Runswift);
+    EXPECT_FALSE(rs.everFallen);
+    frames = rs.cameraFrames / 2;  // per camera
+    EXPECT_GE(frames, 90u);
+  }
+  // runswift's own summary (printed when it ends): the perception thread's ticks and restarts.
+  std::ifstream out(o.runDir + "/robot0/runswift.out");
+  long ticks = -1, restarts = -1;
+  for (std::string line; std::getline(out, line);) {
+    std::istringstream in(line);
+    std::string name;
+    double rate = 0, mean = 0, max = 0, overruns = 0;
+    if (in >> name && name == "perception") in >> ticks >> rate >> mean >> max >> overruns >> restarts;
+  }
+  ASSERT_GE(ticks, 0) << "no perception line in " << runLog(o);
+  EXPECT_EQ(restarts, 0) << "SimCamera errors restart the perception thread; " << runLog(o);
+  EXPECT_GE(ticks, static_cast<long>(frames * 8 / 10)) << "one tick per top-camera frame";
+  EXPECT_LE(ticks, static_cast<long>(frames + 3));
 }
 
 }  // namespace
