@@ -17,6 +17,9 @@ namespace sim {
 RunswiftProcess::RunswiftProcess(const std::vector<std::string>& argv, const std::string& logPath)
     : logPath_(logPath) {
   if (argv.empty()) throw std::invalid_argument("runswift: empty command line");
+  if (::access(argv[0].c_str(), X_OK) != 0)
+    throw std::runtime_error("cannot run runswift '" + argv[0] + "': " + std::strerror(errno) +
+                             " (build it, or pass --runswift PATH)");
   const int log = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot write runswift's log '" + logPath + "': " + std::strerror(errno));
   std::vector<std::string> copy = argv;
