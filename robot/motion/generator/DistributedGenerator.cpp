@@ -5,6 +5,7 @@
 #include "motion/generator/ActionGenerator.hpp"
 #include "motion/generator/ClippedGenerator.hpp"
 #include "motion/generator/DeadGenerator.hpp"
+#include "motion/generator/FallGuardGenerator.hpp"
 #include "motion/generator/StandGenerator.hpp"
 #include "utils/llog.hpp"
 
@@ -83,5 +84,6 @@ std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirector
     d->set(action, std::make_shared<ActionGenerator>(file, loadPosFile(p.string())),
            action != Body::GOALIE_SIT);
   }
-  return std::make_unique<ClippedGenerator>(std::move(d));
+  // §7.4: a fall goes limp and the robot gets up by itself, whatever behaviour asks.
+  return std::make_unique<ClippedGenerator>(std::make_unique<FallGuardGenerator>(std::move(d)));
 }

@@ -43,5 +43,6 @@ class DistributedGenerator : public Generator {
 
 // The generator tree the Motion thread runs in this build: DEAD, STAND, INITIAL,
 // REF_PICKUP, and the .pos actions found in `posDirectory` (getupFront.pos, getupBack.pos,
-// goalieSit.pos), wrapped in a ClippedGenerator.
+// goalieSit.pos), behind the FallGuardGenerator (falls go limp and trigger the get-ups, §7.4),
+// wrapped in a ClippedGenerator.
 std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory);

@@ -3,6 +3,7 @@
 add_library(rs_walk STATIC
   LegStance.cpp
   FastWalkGenerator.cpp
+  KickGenerator.cpp
   WalkGenerators.cpp
   WalkConfig.cpp)
 target_include_directories(rs_walk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "motion/walk/FastWalkConfig.hpp"
+#include "motion/walk/KickConfig.hpp"
 
 namespace boost::program_options {
 class options_description;
@@ -17,6 +18,7 @@ namespace walk {
 struct WalkConfig {
   std::string walk = "Fast";  // motion.walk: what WALK means (Fast or Slow; [C] default Fast)
   FastWalkConfig fast;
+  KickConfig kick;
 };
 
 void addWalkOptions(boost::program_options::options_description& desc);

@@ -2,6 +2,7 @@
 
 #include "motion/walk/FastWalkGenerator.hpp"
 #include "motion/walk/FallbackGenerator.hpp"
+#include "motion/walk/KickGenerator.hpp"
 
 namespace walk {
 
@@ -18,6 +19,8 @@ std::vector<WalkSlot> makeWalkGenerators(const WalkConfig& c) {
                      fast, "motion: AL walk requested but there is no ALMotion in this build; "
                            "walking with FastWalk instead"),
                  false});
+  // §6.10 kicks: forward and sideways, from the ball position and power in the request.
+  out.push_back({Body::KICK, std::make_shared<KickGenerator>(c.kick), false});
   return out;
 }
 

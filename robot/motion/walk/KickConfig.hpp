@@ -1,0 +1,29 @@
+// The kicks' parameters (§6.10), defaults in one place; KickGenerator.hpp says what they do.
+#pragma once
+
+namespace walk {
+
+struct KickConfig {
+  float legBendDeg = 30;      // §6.6.1 legBend, as the walks
+  float rockMm = 58;          // torso over the support foot: the feet shift this far sideways
+  float rockS = 0.9f;         // time to rock over, and back
+  float liftMm = 30;          // kicking foot's lift
+  float liftS = 0.35f;
+  float drawS = 0.14f;        // §6.10.1 draw back and replace: 0.14 s each
+  // Forward swing: the text's "from 60mm behind to 140mm forward" (§6.10.1); Eq 6.12's
+  // amplitude of 140 would end at 80 mm and roll the ball half as far in the simulator.
+  float forwardFromMm = -60;
+  float forwardSwingMm = 200;
+  float sideFromMm = -10;     // sideways kick: from beside the support foot ...
+  float sideSwingMm = 90;     // ... this far out
+  // kickPeriod = periodBase - periodPerPower * power. §6.10.1 has 0.9 - 0.5 power, tuned on
+  // the 2010 robots; in the simulator 0.7 per power (0.2 s at full power) kicks furthest
+  // (motion_scenarios kick: 0.5 -> 0.55 m, 0.65 -> 2.1 m, 0.7 -> 2.2 m, 0.75 -> 1.5 m, where the
+  // leg's joint speed limit makes the foot lag the swing).
+  float periodBase = 0.9f;
+  float periodPerPower = 0.7f;
+  float torsoLeanDeg = 0;
+  float armCounter = 0.006f;  // rad of shoulder pitch per mm of the kicking foot's forward
+};
+
+}  // namespace walk
