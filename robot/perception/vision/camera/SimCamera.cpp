@@ -58,6 +58,7 @@ SimCamera::SimCamera(std::string shmName, int timeoutMs) : name_(std::move(shmNa
     rstime::sleepUntilUs(rstime::nowUs() + 10'000);
   }
   frame_.resize(std::size_t{block_->width} * block_->height * 2);
+  for (int k = 0; k < 2; ++k) opened_[k] = block_->streams[k].latest.load(std::memory_order_acquire);
 }
 
 SimCamera::~SimCamera() {
@@ -78,7 +79,9 @@ CameraFrame SimCamera::read() {
         std::memcpy(frame_.data(), slot.yuyv, frame_.size());
         std::atomic_thread_fence(std::memory_order_acquire);
         if (slot.sequence.load(std::memory_order_relaxed) == want) {  // not overwritten meanwhile
-          if (lastRead_[k] != 0 && n > lastRead_[k] + 1) skipped_ += n - lastRead_[k] - 1;
+          // Frames published since the previous read (or since this reader opened) that it never got.
+          const std::uint32_t prev = lastRead_[k] ? lastRead_[k] : opened_[k];
+          if (n > prev + 1) skipped_ += n - prev - 1;
           lastRead_[k] = n;
           CameraFrame f;
           f.yuyv = frame_.data();

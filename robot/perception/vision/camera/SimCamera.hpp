@@ -84,7 +84,8 @@ class SimCamera : public Camera {
   CameraFrame read() override;
   void select(kinematics::Camera which) override { selected_ = which; }
 
-  // Frames the simulator wrote that this reader never delivered (it was slower than 30 Hz).
+  // Frames the simulator wrote after this reader opened that it never delivered (it was slower
+  // than 30 Hz, or read the other camera meanwhile).
   std::uint64_t skipped() const { return skipped_; }
 
  private:
@@ -94,6 +95,7 @@ class SimCamera : public Camera {
   std::size_t mapped_ = 0;
   kinematics::Camera selected_ = kinematics::Camera::Top;
   std::uint32_t lastRead_[2] = {0, 0};
+  std::uint32_t opened_[2] = {0, 0};  // each stream's newest frame when this reader opened
   std::vector<std::uint8_t> frame_;
   std::uint64_t skipped_ = 0;
 };
