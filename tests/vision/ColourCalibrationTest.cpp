@@ -67,6 +67,32 @@ TEST(ColourTable, WordIndexMatchesChannels) {
       }
 }
 
+// The lookup order is (Y, V, U) in memory (one multiply gathers V and U, ColourTable.hpp) but
+// (Y, U, V) in files: every channel value, and every other byte of the word ignored.
+TEST(ColourTable, WordIndexMatchesChannelsEverywhere) {
+  for (std::uint32_t u = 0; u < 256; ++u)
+    for (std::uint32_t v = 0; v < 256; ++v) {
+      const std::uint32_t y = (u * 7 + v * 13) & 0xFF, junk = (u ^ v) & 0xFF;
+      const std::uint32_t w = y | u << 8 | junk << 16 | v << 24;
+      ASSERT_EQ(ColourTable::indexOfWord(w), static_cast<std::uint32_t>(ColourTable::index(static_cast<int>(y), static_cast<int>(u), static_cast<int>(v))))
+          << y << " " << u << " " << v;
+    }
+  // The file's cell of (y, u, v) is (y>>2)<<12 | (u>>2)<<6 | v>>2.
+  EXPECT_EQ(ColourTable::fileIndexToCell(5 << 12 | 17 << 6 | 40), ColourTable::index(5 << 2, 17 << 2, 40 << 2));
+  for (int j = 0; j < ColourTable::SIZE; j += 97) EXPECT_EQ(ColourTable::fileIndexToCell(ColourTable::fileIndexToCell(j)), j);
+}
+
+// A cell written through the file's (Y, U, V) order comes back as the same colour.
+TEST(ColourTable, FileKeepsTheYuvOrder) {
+  ColourTable t;
+  t.cells()[ColourTable::index(200, 16, 240)] = Orange;
+  const std::string s = t.serialise();
+  const std::size_t cellsAt = s.size() - static_cast<std::size_t>(ColourTable::SIZE);
+  EXPECT_EQ(s[cellsAt + static_cast<std::size_t>(50 << 12 | 4 << 6 | 60)], static_cast<char>(Orange));
+  EXPECT_EQ(ColourTable::parse(s, "t").classify(200, 16, 240), Orange);
+  EXPECT_EQ(ColourTable::parse(s, "t").classify(200, 240, 16), Unclassified);
+}
+
 TEST(ColourTable, RoundTripsAndRejectsBadFiles) {
   ColourKernel k;
   k.addSample(140, 80, 190, Orange);

@@ -53,7 +53,7 @@ void ColourKernel::addSample(int y, int u, int v, Colour c, float count) {
         if (ny < 0 || nu < 0 || nv < 0 || ny >= CELLS_PER_AXIS || nu >= CELLS_PER_AXIS ||
             nv >= CELLS_PER_AXIS)
           continue;
-        const int cell = ny << (2 * ColourTable::BITS) | nu << ColourTable::BITS | nv;
+        const int cell = ColourTable::index(ny << 2, nu << 2, nv << 2);  // the table's cell order
         w_[slot(cell, c)] += count * std::pow(falloff_, d);
       }
 }
@@ -81,11 +81,13 @@ std::string ColourKernel::serialise() const {
   std::size_t n = 0;
   for (float w : w_) n += w > 0;
   o << "cells " << n << "\n";
-  for (int cell = 0; cell < ColourTable::SIZE; ++cell)
+  // The file numbers cells as the colour table's file does: (Y, U, V) order.
+  for (int fileCell = 0; fileCell < ColourTable::SIZE; ++fileCell)
     for (int k = 0; k < NUM_TRAINABLE; ++k) {
+      const int cell = ColourTable::fileIndexToCell(fileCell);
       const float w = w_[static_cast<std::size_t>(cell) * NUM_TRAINABLE + static_cast<std::size_t>(k)];
       if (w <= 0) continue;
-      std::snprintf(buf, sizeof buf, "%d %s %.7g\n", cell,
+      std::snprintf(buf, sizeof buf, "%d %s %.7g\n", fileCell,
                     std::string(colourNames[static_cast<std::size_t>(Green + k)]).c_str(), w);
       o << buf;
     }
@@ -147,7 +149,7 @@ ColourKernel ColourKernel::parse(const std::string& text, const std::string& whe
     const auto c = colourFromName(name);
     if (!c || !trainable(*c)) fail(std::string("\"") + name + "\" is not a trainable colour");
     if (!(w > 0) || !std::isfinite(w)) fail("weight must be a positive number");
-    k.w_[slot(cell, *c)] = w;
+    k.w_[slot(ColourTable::fileIndexToCell(cell), *c)] = w;
   }
   return k;
 }

@@ -41,12 +41,14 @@ std::uint64_t fnv1a(const std::uint8_t* data, std::size_t n) {
 ColourTable::ColourTable() : cells_(SIZE, Unclassified) {}
 
 std::string ColourTable::serialise() const {
+  std::vector<std::uint8_t> file(cells_.size());  // the file's (Y, U, V) order
+  for (int j = 0; j < SIZE; ++j) file[static_cast<std::size_t>(j)] = cells_[static_cast<std::size_t>(fileIndexToCell(j))];
   char sum[64];
   std::snprintf(sum, sizeof sum, "fnv1a %016llx\n",
-                static_cast<unsigned long long>(fnv1a(cells_.data(), cells_.size())));
+                static_cast<unsigned long long>(fnv1a(file.data(), file.size())));
   std::string out = "RSCOLOURTABLE " + std::to_string(FORMAT_VERSION) + "\nbits 6 6 6\n" +
                     colourNameLine() + "\n" + sum;
-  out.append(reinterpret_cast<const char*>(cells_.data()), cells_.size());
+  out.append(reinterpret_cast<const char*>(file.data()), file.size());
   return out;
 }
 
@@ -88,9 +90,9 @@ ColourTable ColourTable::parse(const std::string& bytes, const std::string& wher
     // trained, and the saliency scan counts only the classes below it.
     if (c == Background)
       bad(where, "cell " + std::to_string(i) + " holds class background, which is never a table class");
-    t.cells_[static_cast<std::size_t>(i)] = c;
+    t.cells_[static_cast<std::size_t>(fileIndexToCell(i))] = c;
   }
-  if (fnv1a(t.cells_.data(), t.cells_.size()) != sum)
+  if (fnv1a(reinterpret_cast<const std::uint8_t*>(bytes.data() + pos), static_cast<std::size_t>(SIZE)) != sum)
     bad(where, "checksum mismatch: the cells are corrupt");
   return t;
 }

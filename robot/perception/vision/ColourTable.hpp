@@ -30,16 +30,34 @@ class ColourTable {
 
   ColourTable();  // every cell Unclassified
 
+  // In memory the cells are in (Y, V, U) order, not the file's (Y, U, V): from a YUYV word
+  // (Y in bits 0-7, U in 8-15, V in 24-31) one multiply gathers V>>2 and U>>2 side by side,
+  // (w & 0xFC00FC00) * 0x401 puts U's copy in bits 20-25 under V's 26-31 with no carries,
+  // so indexOfWord takes 6 operations where the (Y, U, V) order took 9, on each of the 19,200
+  // saliency pixels of a frame (§4.9; callgrind: the scan went from 20 to 17 instructions a
+  // pixel). The file order is kept; load and save permute.
   static int index(int y, int u, int v) {
-    return (y >> 2) << (2 * BITS) | (u >> 2) << BITS | (v >> 2);
+    return (y >> 2) << (2 * BITS) | (v >> 2) << BITS | (u >> 2);
   }
   // The cell index from a word with Y in bits 0-7, U in 8-15 and V in 24-31 (YuvImage::yuyvWord
   // and the saliency scan's 32-bit loads).
   static std::uint32_t indexOfWord(std::uint32_t w) {
-    return (w & 0xFCu) << 10 | (w >> 4 & 0xFC0u) | w >> 26;
+    std::uint32_t gather = 0x401u;
+#if defined(__GNUC__)
+    // Hide the constant: GCC would split the multiply into a copy, a shift and an add.
+    __asm__("" : "+r"(gather));
+#endif
+    return (w & 0xFCu) << 10 | ((w & 0xFC00FC00u) * gather) >> 20;
+  }
+  // The in-memory cell of the file's cell j (and, the permutation being its own inverse, the
+  // file's cell of an in-memory one): U and V swapped.
+  static int fileIndexToCell(int j) {
+    constexpr int M = (1 << BITS) - 1;
+    return (j & (M << (2 * BITS))) | (j & M) << BITS | (j >> BITS & M);
   }
   Colour classify(int y, int u, int v) const { return static_cast<Colour>(cells_[index(y, u, v)]); }
   Colour classifyWord(std::uint32_t w) const { return static_cast<Colour>(cells_[indexOfWord(w)]); }
+  // In memory (lookup) order: cell index(y, u, v) classifies (y, u, v).
   const std::uint8_t* cells() const { return cells_.data(); }
   std::uint8_t* cells() { return cells_.data(); }
 

@@ -77,17 +77,19 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
       return INC[c];
     };
     int x = 0;
-    for (; x + 2 <= cols; x += 2) {
-      const std::uint64_t a = classify(x), b = classify(x + 1);
+    for (; x + 4 <= cols; x += 4) {  // four at a time: the loop's own counting a quarter as often
+      const std::uint64_t a = classify(x), b = classify(x + 1), c = classify(x + 2), d = classify(x + 3);
       colCount[static_cast<std::size_t>(x)] += a;
       colCount[static_cast<std::size_t>(x + 1)] += b;
-      even += a;
-      odd += b;
+      colCount[static_cast<std::size_t>(x + 2)] += c;
+      colCount[static_cast<std::size_t>(x + 3)] += d;
+      even += a + c;
+      odd += b + d;
     }
-    if (x < cols) {
+    for (; x < cols; ++x) {
       const std::uint64_t a = classify(x);
       colCount[static_cast<std::size_t>(x)] += a;
-      even += a;
+      (x & 1 ? odd : even) += a;
     }
     for (int c = 0; c < Background; ++c)
       s.yHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(y)] =
