@@ -247,6 +247,18 @@ void BallDetector::detect(const FullRes& img, const Saliency& s, const SaliencyG
   dbg_.numPoints = 0;
   dbg_.rejected = nullptr;
   if (!chooseRegion(s, geo, rr, robots, p)) return;
+  {
+    // §4.14.1 scans the full-resolution frame around the region, rows the saliency scan never
+    // read: each step down a column is a cache miss, and one after another they cost more than
+    // the scans' arithmetic. Ask for the region's rows (a margin round it) all at once.
+    const Region& rg = rr.regions[static_cast<std::size_t>(dbg_.region)];
+    const int mu = 8, mv = 8;  // camera px: the scans stop at the ball's edge, just outside it
+    const int u0 = std::max(0, rg.minX * D - mu), u1 = std::min(img.im.width - 1, rg.maxX * D + D - 1 + mu);
+    const int v0 = std::max(0, rg.minY * D - mv), v1 = std::min(img.im.height - 1, rg.maxY * D + D - 1 + mv);
+    int budget = 512;  // cache lines: a ball filling the image needs no more to start with
+    for (int v = v0; v <= v1 && budget > 0; v += img.im.rowStep)
+      for (int b = 2 * u0; b <= 2 * u1 + 63 && budget > 0; b += 64, --budget) __builtin_prefetch(img.im.row(v) + std::min(b, 2 * u1));
+  }
   findEdges(img, rr, p);
   float cu = 0, cv = 0, r = 0;
   auto reject = [&](const char* why) { dbg_.rejected = why; };
