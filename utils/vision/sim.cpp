@@ -14,6 +14,7 @@
 //   sim.samples  colour samples from truth for vision_train (§4.8): discs well inside the
 //                ball, posts, team bands and chests, on carpet away from every line, on the
 //                lines' centres, and on the dark floor beyond the carpet;
+//   robots.txt   the other robots in each frame (team, feet and head pixels, distance);
 //   truth/NNNN.png (--overlays 1) each frame with its labels and samples drawn, to check them.
 // The labels always come from the true camera pose. The geometry given to vision is the true
 // one too by default (the figures then measure vision alone); `--geometry kinematics` gives it
@@ -123,7 +124,7 @@ FieldLines fieldLines(const sim::FieldGeometry& f) {
 }
 
 struct Writer {
-  std::ostringstream labels, samples;
+  std::ostringstream labels, samples, robots;
   struct Disc {
     float u, v, r;
   };
@@ -362,6 +363,8 @@ int main(int argc, char** argv) {
                       !blocked(camW, {static_cast<float>(r.x), static_cast<float>(r.y), 300}, cyl, j, 0) &&
                       !onBody(feet->u, feet->v);
           t.robots.push_back(tr);
+          wr.robots << name << ' ' << (tr.team == vision::Red ? "red" : "blue") << ' ' << tr.u << ' ' << tr.vFeet << ' '
+                    << tr.vTop << ' ' << tr.distanceMm << ' ' << (tr.judged ? "judged" : "not-judged") << '\n';
           // Colour samples on its band and chest, the faces towards the camera.
           const mjModel* m = world.model();
           const mjData* d = world.data();
@@ -471,6 +474,8 @@ int main(int argc, char** argv) {
     std::ofstream(fs::path(out) / "meta.json") << meta.dump(1) << '\n';
     std::ofstream(fs::path(out) / "sim.labels") << wr.labels.str();
     std::ofstream(fs::path(out) / "sim.samples") << wr.samples.str();
+    std::ofstream(fs::path(out) / "robots.txt") << "# <frame> <team> <feet u> <feet v> <head top v> <distance mm> judged|not-judged\n"
+                                                << wr.robots.str();
     std::printf("vision_sim: %d placements, %d frames (top and bottom camera) in %s\n", placements, frameNo, out.c_str());
 
     if (a.count("--table")) {
