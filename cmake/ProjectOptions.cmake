@@ -25,7 +25,10 @@ if(RUNSWIFT_SANITIZE STREQUAL "address")
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 elseif(RUNSWIFT_SANITIZE STREQUAL "thread")
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # GCC warns (-Wtsan) wherever a fence is used: TSan does not model fences. Ours order data
+  # shared between processes (the libagent block, SimCamera's frames), which TSan cannot see
+  # anyway, and asio's; the threads of one process meet through Sections (mutexes) only.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 elseif(NOT RUNSWIFT_SANITIZE STREQUAL "")
   message(FATAL_ERROR "RUNSWIFT_SANITIZE must be empty, 'address' or 'thread', not '${RUNSWIFT_SANITIZE}'")

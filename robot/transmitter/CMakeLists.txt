@@ -3,12 +3,6 @@
 add_library(rs_udp STATIC UdpSocket.cpp)
 target_include_directories(rs_udp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rs_udp PUBLIC rs_utils Boost::boost Threads::Threads PRIVATE runswift_warnings)
-# asio's fences are invisible to TSan and GCC warns about them (-Wtsan); asio stays behind
-# UdpSocket's pimpl, so this is the only file that needs the warning off. Each io_context is
-# used by one thread only.
-if(RUNSWIFT_SANITIZE STREQUAL "thread")
-  target_compile_options(rs_udp PRIVATE -Wno-tsan)
-endif()
 
 add_library(rs_teampacket STATIC TeamPacket.cpp)
 target_include_directories(rs_teampacket PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
