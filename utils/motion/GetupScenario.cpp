@@ -55,7 +55,7 @@ int getupScenario(const boost::program_options::variables_map& vm, RigOptions o)
     r.pose.angles = poses::stand();
     r.pose.stiffnesses.fill(1.0f);
     sim::SimWorld w(config, {r});
-    w.placeBall(o.ballX, o.ballY);
+    w.placeBall(3500, 2500);  // a corner of the carpet, out of the way
     auto tree = makeStandardGenerators(o.posDir.empty() ? defaultPosDir() : o.posDir);
     ActionCommand::All stand;
     stand.body.actionType = Body::STAND;
