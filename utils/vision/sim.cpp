@@ -260,6 +260,27 @@ int main(int argc, char** argv) {
         auto camDist = [&](float x, float y, float z) { return std::sqrt((x - camW.x) * (x - camW.x) + (y - camW.y) * (y - camW.y) + (z - camW.z) * (z - camW.z)); };
 
         wr.frameDiscs.clear();
+        // A sample disc is kept only if MuJoCo's ray through its centre and its rim's four
+        // extreme pixels first meets a geom of the expected object (ground truth: a robot's
+        // arm in front of its band, the ball before a line, is not sampled as band or line).
+        const mjModel* mm = world.model();
+        const mjData* md = world.data();
+        auto sample = [&](const char* colour, float u, float v, float r, auto expected, int expectedGeom = -1) {
+          const float cs = std::cos(me.theta), sn = std::sin(me.theta);
+          const mjtNum from[3] = {cp.position[0], cp.position[1], cp.position[2]};
+          for (int k = 0; k < 5; ++k) {
+            const float pu = u + (k == 1 ? r : k == 2 ? -r : 0), pv = v + (k == 3 ? r : k == 4 ? -r : 0);
+            const Point3 d = g.pixelToRay(pu, pv);
+            const mjtNum dir[3] = {cs * d.x - sn * d.y, sn * d.x + cs * d.y, d.z};
+            int geom = -1;
+            if (mj_ray(mm, md, from, dir, nullptr, 1, -1, &geom) < 0 || geom < 0) return;
+            if (expectedGeom >= 0 && geom != expectedGeom) return;
+            const char* gname = mj_id2name(mm, mjOBJ_GEOM, geom);
+            if (!gname || !expected(std::string(gname))) return;
+          }
+          wr.disc(name, colour, u, v, r);
+        };
+        auto startsWith = [](const std::string& str, const std::string& prefix) { return str.rfind(prefix, 0) == 0; };
         vision::tools::SimFrameTruth t;
         t.name = name;
         t.camera = cam;
@@ -290,7 +311,7 @@ int main(int argc, char** argv) {
           if (kind == B::Whole) {
             t.labels.ballU = bp->u, t.labels.ballV = bp->v, t.labels.ballR = r;
             wr.labels << name << " ball " << bp->u << ' ' << bp->v << ' ' << r << '\n';
-            if (r >= 3) wr.disc(name, "orange", bp->u, bp->v, 0.6f * r);
+            if (r >= 3) sample("orange", bp->u, bp->v, 0.6f * r, [](const std::string& n) { return n == "ball"; });
           } else {
             wr.labels << name << " ball " << (kind == B::Partial ? "partial" : kind == B::Ignore ? "ignore" : "none") << '\n';
           }
@@ -323,11 +344,16 @@ int main(int argc, char** argv) {
           // (its shading differs from the posts', and a lone post's side is read from it).
           for (const Post& p : posts) {
             const char* gc = p.colour == vision::Blue ? "blue" : "yellow";
+            const std::string goalGeom = std::string("goal_") + gc + "_";
+            auto isGoal = [&](const std::string& n) {
+              return startsWith(n, goalGeom) && n.find("_ground") == std::string::npos &&
+                     n.find("_strut") == std::string::npos && n.find("_back") == std::string::npos;
+            };
             for (float z : {150.0f, 400.0f, 650.0f}) {
               const auto c = project(p.x, p.y, z);
               const float hw = g.focalPx * F.goalPostDiameter / 2 / std::max(camDist(p.x, p.y, z), 1.0f);
               if (c && inImage(*c, hw + 1) && hw >= 2 && !onBody(c->u, c->v) && !blocked(camW, {p.x, p.y, z}, cyl, -2, 0))
-                wr.disc(name, gc, c->u, c->v, 0.4f * hw);
+                sample(gc, c->u, c->v, 0.4f * hw, isGoal);
             }
             if (p.y > 0) continue;  // one crossbar a goal
             const float zb = F.goalPostHeight - F.goalBarDiameter / 2;
@@ -335,7 +361,7 @@ int main(int argc, char** argv) {
               const auto c = project(p.x, y, zb);
               const float hw = g.focalPx * F.goalBarDiameter / 2 / std::max(camDist(p.x, y, zb), 1.0f);
               if (c && inImage(*c, hw + 1) && hw >= 2.5f && !onBody(c->u, c->v) && !blocked(camW, {p.x, y, zb}, cyl, -2, 0))
-                wr.disc(name, gc, c->u, c->v, 0.4f * hw);
+                sample(gc, c->u, c->v, 0.4f * hw, isGoal);
             }
           }
           if (judged) {
@@ -368,7 +394,29 @@ int main(int argc, char** argv) {
           // Colour samples on its band and chest, the faces towards the camera.
           const mjModel* m = world.model();
           const mjData* d = world.data();
+          // White: every geom of its shell (material robot_body: head, chest, limbs, feet),
+          // each at its centre, in the shading the camera sees it with.
+          {
+            const int firstBody = mj_name2id(m, mjOBJ_BODY, (sim::robotPrefix(j) + "torso").c_str());
+            for (int gid = 0; gid < m->ngeom && firstBody >= 0; ++gid) {
+              const char* bodyName = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[gid]);
+              const int mat = m->geom_matid[gid];
+              const char* matName = mat >= 0 ? mj_id2name(m, mjOBJ_MATERIAL, mat) : nullptr;
+              if (!bodyName || !matName || std::string(matName) != "robot_body" ||
+                  std::string(bodyName).rfind(sim::robotPrefix(j), 0) != 0)
+                continue;
+              const Point3 c{static_cast<float>(d->geom_xpos[3 * gid] * 1000), static_cast<float>(d->geom_xpos[3 * gid + 1] * 1000),
+                             static_cast<float>(d->geom_xpos[3 * gid + 2] * 1000)};
+              const double* sz = m->geom_size + 3 * gid;
+              const float half = static_cast<float>((m->geom_type[gid] == mjGEOM_BOX ? std::min({sz[0], sz[1], sz[2]}) : sz[0]) * 1000);
+              const auto cpx = project(c.x, c.y, c.z);
+              const float pr = g.focalPx * half / std::max(camDist(c.x, c.y, c.z), 1.0f);
+              if (!cpx || pr < 3 || !inImage(*cpx, pr + 2) || onBody(cpx->u, cpx->v)) continue;
+              sample("white", cpx->u, cpx->v, 0.4f * pr, [&](const std::string&) { return true; }, gid);
+            }
+          }
           for (const char* part : {"band", "chest"}) {
+            if (std::string(part) == "chest") continue;  // sampled with the shell above
             const int id = mj_name2id(m, mjOBJ_GEOM, (sim::robotPrefix(j) + part).c_str());
             if (id < 0) continue;
             const double* gp = d->geom_xpos + 3 * id;
@@ -393,8 +441,10 @@ int main(int argc, char** argv) {
             if (best < 0.5) continue;
             const auto fp = project(face.x, face.y, face.z);
             const float pr = g.focalPx * faceHalf / std::max(camDist(face.x, face.y, face.z), 1.0f);
-            if (!fp || !inImage(*fp, pr + 2) || pr < 4 || onBody(fp->u, fp->v) || blocked(camW, face, cyl, j, 0)) continue;
-            wr.disc(name, std::string(part) == "chest" ? "white" : tr.team == vision::Red ? "red" : "blue", fp->u, fp->v, 0.4f * pr);
+            if (!fp || !inImage(*fp, pr + 2) || pr < 2.5f || onBody(fp->u, fp->v) || blocked(camW, face, cyl, j, 0)) continue;
+            const std::string geomName = sim::robotPrefix(j) + part;
+            sample(std::string(part) == "chest" ? "white" : tr.team == vision::Red ? "red" : "blue", fp->u, fp->v, 0.4f * pr,
+                   [&](const std::string& n) { return n == geomName; });
           }
         }
         // Carpet away from every line, robot, post and the ball; line centres; the floor.
@@ -412,7 +462,8 @@ int main(int argc, char** argv) {
           if (!p) continue;
           const float r = std::clamp(g.focalPx * 40 / camDist(x, y, 0), 1.0f, 8.0f);
           if (!inImage(*p, r + 1) || onBody(p->u, p->v + r)) continue;
-          wr.disc(name, carpet ? "green" : "black", p->u, p->v, r);
+          const std::string ground = carpet ? "carpet" : "floor";
+          sample(carpet ? "green" : "black", p->u, p->v, r, [&](const std::string& n) { return n == ground; });
         }
         for (const auto& s : lines.segs) {
           const float len = std::hypot(s.x1 - s.x0, s.y1 - s.y0), nx = -(s.y1 - s.y0) / len, ny = (s.x1 - s.x0) / len;
@@ -424,7 +475,8 @@ int main(int argc, char** argv) {
             const float sep = std::hypot(pa->u - pb->u, pa->v - pb->v);
             if (sep < 6 || !inImage(*p, sep) || onBody(p->u, p->v + sep)) continue;
             if (blocked(camW, {x, y, 0}, cyl, -2, 20) || std::hypot(x - ball.x, y - ball.y) < 150) continue;
-            wr.disc(name, "white", p->u, p->v, sep / 4);
+            sample("white", p->u, p->v, sep / 4,
+                   [&](const std::string& n) { return startsWith(n, "line_") || startsWith(n, "circle_"); });
           }
         }
 
