@@ -22,6 +22,7 @@ inline sim::SimulationOptions options(const std::string& tag) {
   o.tag = "t" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   o.runDir = (std::filesystem::temp_directory_path() / ("rs-simtest-" + o.tag)).string();
   o.verbose = false;
+  o.startupTimeoutS = o.attachTimeoutS = 30;  // a test never waits for ever
   // Tests run side by side: keep each runswift off the network (GameController and team
   // packets from another test's robots must not reach it).
   o.runswiftArgs = {"--debug.gamecontroller", "false", "--debug.naotransmitter", "false",

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <memory>
+#include <atomic>
+#include <thread>
 
 #include "GroundTruth.hpp"
 #include "SimLoopSupport.hpp"
@@ -157,6 +159,63 @@ TEST(SimLoop, ALockstepRunRepeatedGivesTheSameTrajectory) {
     }
   }
   EXPECT_GT(moved, 5.0) << "the push should have moved the robot (mm/s)";
+}
+
+// Two robots, two runswifts: each may get control at a different start-up cycle, yet the runs
+// repeat bit for bit (a robot whose runswift is ready waits for the other, not cycled).
+TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
+  sim::Scenario sc = simloop::scenario("push.scn");  // red pushed at 3 s; blue stands
+  sc.duration = 1.5;
+  sc.events[0].at = 0.5;
+  // Robot 1's runswift is "started by hand" (attach) 0.1 s and 0.6 s after the simulator: robot
+  // 0's runswift gets control many more start-up cycles before it in the second run.
+  sc.robots[1].runswift = sim::RunswiftMode::Attach;
+  const int delayMs[2] = {100, 600};
+  std::uint64_t startupCycles[2] = {0, 0};
+  std::vector<std::vector<double>> states[2];
+  for (int k = 0; k < 2; ++k) {
+    const sim::SimulationOptions o = simloop::options("two");
+    sim::Simulation s(simloop::config(), sc, o);
+    // The "hand" is a thread that lives until the run is over (the child dies with the thread
+    // that forked it, RunswiftProcess.hpp).
+    std::unique_ptr<sim::RunswiftProcess> byHand;
+    std::atomic<bool> started{false}, over{false};
+    std::thread hand([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(delayMs[k]));
+      byHand = std::make_unique<sim::RunswiftProcess>(s.runswiftCommand(1), o.runDir + "/robot1.out");
+      started = true;
+      while (!over) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    });
+    struct Join {
+      std::atomic<bool>& over;
+      std::thread& t;
+      ~Join() {
+        over = true;
+        t.join();
+      }
+    } join{over, hand};
+    ::testing::internal::CaptureStdout();  // the attach hint
+    s.start();
+    ::testing::internal::GetCapturedStdout();
+    ASSERT_TRUE(started);
+    startupCycles[k] = s.summary().startupCycles;
+    const mjModel* m = s.world().model();
+    for (int c = 0; c < 150; ++c) {
+      s.cycle();
+      const mjData* d = s.world().data();
+      states[k].emplace_back(d->qpos, d->qpos + m->nq);
+    }
+    s.stop();
+    for (const auto& rs : s.summary().robots) {
+      ASSERT_EQ(rs.status.counters.missedCycles, 0u) << runLog(o);
+      ASSERT_EQ(rs.status.mode, libagent::AgentMode::Runswift);
+    }
+    ASSERT_TRUE(byHand->waitFor(5000)) << "the attached runswift is stopped with the others";
+  }
+  EXPECT_GT(startupCycles[1], startupCycles[0] + 10) << "the second run's start-up should be longer";
+  for (std::size_t c = 0; c < states[0].size(); ++c)
+    for (std::size_t i = 0; i < states[0][c].size(); ++i)
+      ASSERT_EQ(states[0][c][i], states[1][c][i]) << "qpos " << i << " differs at cycle " << c;
 }
 
 // runswift with --camera sim: its Perception thread is clocked by the simulator's frames (one

@@ -34,7 +34,9 @@ RunswiftProcess::RunswiftProcess(const std::vector<std::string>& argv, const std
   }
   if (pid_ == 0) {
     // The child: only async-signal-safe calls until exec.
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    // SIGKILL, not SIGTERM: a runswift whose libagent is gone would wait agent.timeout_ms for
+    // frames before it could end. Note: the "parent" is the thread that forked.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(126);  // the simulator died before prctl
     ::dup2(log, 1);
     ::dup2(log, 2);

@@ -1,5 +1,7 @@
 // A runswift process the simulator started (fork/exec), its output in a log file. It dies with
-// the simulator (PR_SET_PDEATHSIG), so a crashed or killed simulator leaves no runswift behind.
+// the simulator (PR_SET_PDEATHSIG: SIGKILL), so a crashed or killed simulator leaves no runswift
+// behind. Linux sends that signal when the *thread* that forked ends: create it from a thread
+// that outlives it (the simulator's main thread).
 #pragma once
 
 #include <sys/types.h>

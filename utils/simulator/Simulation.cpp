@@ -20,6 +20,17 @@ constexpr rstime::Microseconds kCycleUs = 10'000;  // §3.1.1: the DCM's 10 ms c
 // running yet, and libagent needs the cycles to see it attach.
 constexpr rstime::Microseconds kStartupWaitUs = 20'000;
 
+// A process that is still running: not gone and not a zombie (a runswift started by hand from a
+// test or a shell stays a zombie until its parent reaps it).
+bool alive(pid_t pid) {
+  if (pid <= 0 || ::kill(pid, 0) != 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(stat, text);
+  const auto close = text.rfind(')');
+  return close == std::string::npos || close + 2 >= text.size() || text[close + 2] != 'Z';
+}
+
 std::string lastLines(const std::string& path, int n) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -195,14 +206,15 @@ void Simulation::start() {
     }
     if (ready) break;
     if (options_.interrupted && *options_.interrupted) throw std::runtime_error("interrupted during start-up");
-    if (!attach && (rstime::nowUs() - wallStartUs_) / 1e6 > options_.startupTimeoutS) {
+    const double limit = attach ? options_.attachTimeoutS : options_.startupTimeoutS;
+    if (limit > 0 && (rstime::nowUs() - wallStartUs_) / 1e6 > limit) {
       std::string who;
       for (int i = 0; i < robotCount(); ++i)
         if (robots_[static_cast<std::size_t>(i)]->agent->status().counters.commandsForwarded == 0 &&
             robots_[static_cast<std::size_t>(i)]->setup.runswift != RunswiftMode::None)
           who += " robot" + std::to_string(i);
       throw std::runtime_error("start-up: no command from the runswift of" + who + " after " +
-                               std::to_string(options_.startupTimeoutS) + " s (see the logs in " + options_.runDir + ")");
+                               std::to_string(limit) + " s (see the logs in " + options_.runDir + ")");
     }
     dcmCycle(false);
   }
@@ -240,7 +252,7 @@ void Simulation::dcmCycle(bool stepWorld) {
       if (r.process && !r.process->running()) continue;  // nobody to wait for
       const libagent::AgentStatus s = r.agent->status();
       const bool inControl = s.mode == libagent::AgentMode::Runswift && s.runswiftPid > 0 &&
-                             (r.process || ::kill(s.runswiftPid, 0) == 0);
+                             (r.process || alive(s.runswiftPid));
       r.agent->waitForCommands(inControl && !stopped_ ? options_.lockstepTimeoutUs : kStartupWaitUs);
     }
   }
@@ -339,7 +351,7 @@ void Simulation::stop() {
     } else if (r.setup.runswift == RunswiftMode::Attach) {
       // Started by hand, but ours to stop too (issue 4: "stops them all when it ends").
       const pid_t pid = r.agent->status().runswiftPid;
-      if (pid > 0 && ::kill(pid, SIGTERM) == 0) {
+      if (alive(pid) && ::kill(pid, SIGTERM) == 0) {
         attached[i] = pid;
         any = true;
       }
@@ -349,7 +361,7 @@ void Simulation::stop() {
     bool left = false;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       left |= robots_[i]->process && robots_[i]->process->running();
-      left |= attached[i] > 0 && ::kill(attached[i], 0) == 0;
+      left |= alive(attached[i]);
     }
     return left;
   };
@@ -361,7 +373,7 @@ void Simulation::stop() {
     if (any) dcmCycle(false);
   }
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    if (attached[i] > 0 && ::kill(attached[i], 0) == 0)
+    if (alive(attached[i]))
       std::fprintf(stderr, "simulator: the attached runswift pid %d did not end within %.0f s of SIGTERM\n",
                    attached[i], options_.stopTimeoutS);
   for (auto& r : robots_)

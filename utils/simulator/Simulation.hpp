@@ -49,6 +49,7 @@ struct SimulationOptions {
   libagent::AgentConfig agent;            // names are set per robot
   rstime::Microseconds lockstepTimeoutUs = 2'000'000;  // generous: a loaded 2-core box
   double startupTimeoutS = 60;   // wall seconds for every runswift to take control
+  double attachTimeoutS = 0;     // the same with a runswift started by hand (0: wait for ever)
   double stopTimeoutS = 5;       // wall seconds for runswift to end after SIGTERM, then SIGKILL
   rstime::Microseconds dcmStartUs = 1'000'000;
   bool echoAgentLog = false;
