@@ -18,3 +18,5 @@ runswift_add_test(NAME test_vision_saliency LABEL vision
 runswift_add_test(NAME test_vision_sim_frames LABEL vision TIMEOUT 60
   SOURCES SimFramesTest.cpp LIBS rs_vision_sim
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+runswift_add_test(NAME test_vision_robots LABEL vision
+  SOURCES RobotDetectorTest.cpp LIBS rs_vision)

@@ -59,12 +59,20 @@ void detectRobotsStage1(const Saliency& s, const FieldEdgeResult& edge, const Re
           if (isRobotColour(s.at(x, y))) found = x;
         if (found < 0) continue;
         const Colour first = s.at(found, y);
-        int more = 0;
-        for (int yy = y - 1; yy >= std::max(0, y - 2); --yy)
-          for (int x = b.minX; x <= b.maxX; ++x) more += s.at(x, yy) == first;
+        int more = 0, lo = found, hi = found;
+        for (int yy = y; yy >= std::max(0, y - 2); --yy)
+          for (int x = b.minX; x <= b.maxX; ++x)
+            if (s.at(x, yy) == first) {
+              more += yy != y;
+              lo = std::min(lo, x), hi = std::max(hi, x);
+            }
         if (more >= p.robotColoursRequiredAbove) {
           c.team = first;
-          c.robotColours = {found, std::max(0, y - 2), found, y};
+          // The band's whole width in those rows: stage 2 drops robots whose colours sit
+          // only in the left or right fifth (a post beside them), and the first column
+          // found alone is always the left-most, which dropped every robot whose band was
+          // found this way (simulated frames: 2 robots of 3 at 3-4 m).
+          c.robotColours = {lo, std::max(0, y - 2), hi, y};
         }
         break;
       }
