@@ -15,7 +15,7 @@ struct KickConfig {
   float forwardFromMm = -60;
   float forwardSwingMm = 200;
   float sideFromMm = -10;     // sideways kick: from beside the support foot ...
-  float sideSwingMm = 90;     // ... this far out
+  float sideSwingMm = 110;    // ... this far out (90: 0.8 m, 110: 1.0 m, 130: 0.9 m in the simulator)
   // kickPeriod = periodBase - periodPerPower * power. §6.10.1 has 0.9 - 0.5 power, tuned on
   // the 2010 robots; in the simulator 0.7 per power (0.2 s at full power) kicks furthest
   // (motion_scenarios kick: 0.5 -> 0.55 m, 0.65 -> 2.1 m, 0.7 -> 2.2 m, 0.75 -> 1.5 m, where the
