@@ -373,6 +373,36 @@ int main(int argc, char** argv) {
                         << (p.side == vision::PostSide::Left ? "left" : "right") << ' ' << p.u << ' ' << p.v << '\n';
           }
         }
+        // The field edge (§4.10): the carpet's edge against the floor. Labelled when exactly
+        // one of its four sides is in view and crosses the whole image (a corner in view
+        // would need two lines; the evaluator's label is one).
+        {
+          const float CX = fieldX + F.borderLength, CY = fieldY + F.borderWidth;
+          const float corners[5][2] = {{-CX, -CY}, {CX, -CY}, {CX, CY}, {-CX, CY}, {-CX, -CY}};
+          int sidesInView = 0;
+          kinematics::Pixel first{}, last{};
+          bool spans = false;
+          for (int k = 0; k < 4; ++k) {
+            std::vector<kinematics::Pixel> in;
+            for (int i = 0; i <= 400; ++i) {
+              const float along = static_cast<float>(i) / 400;
+              const auto px = project(corners[k][0] + along * (corners[k + 1][0] - corners[k][0]),
+                                      corners[k][1] + along * (corners[k + 1][1] - corners[k][1]), 0);
+              if (px && inImage(*px, 0)) in.push_back(*px);
+            }
+            if (in.empty()) continue;
+            ++sidesInView;
+            auto byU = [](const kinematics::Pixel& l, const kinematics::Pixel& r) { return l.u < r.u; };
+            const auto lo = std::min_element(in.begin(), in.end(), byU);
+            const auto hi = std::max_element(in.begin(), in.end(), byU);
+            first = *lo, last = *hi;
+            spans = lo->u < 8 && hi->u > static_cast<float>(W - 9);
+          }
+          if (sidesInView == 1 && spans) {
+            t.labels.edge = std::array<float, 4>{first.u, first.v, last.u, last.v};
+            wr.labels << name << " edge " << first.u << ' ' << first.v << ' ' << last.u << ' ' << last.v << '\n';
+          }
+        }
         // Robots: feet and head top in the image; judged if nothing stands in front.
         for (int j = 1; j <= NUM_OTHERS; ++j) {
           const sim::ObjectTruth& r = *gt.find("robot" + std::to_string(j));
@@ -496,6 +526,10 @@ int main(int argc, char** argv) {
           for (const auto& dc : wr.frameDiscs) cv::circle(bgr, {static_cast<int>(dc.u), static_cast<int>(dc.v)}, static_cast<int>(dc.r), {255, 0, 255}, 1);
           if (t.labels.ball == vision::tools::FrameLabels::Ball::Whole)
             cv::circle(bgr, {static_cast<int>(t.labels.ballU), static_cast<int>(t.labels.ballV)}, static_cast<int>(t.labels.ballR), {0, 255, 255}, 1);
+          if (t.labels.edge) {
+            const auto& e = *t.labels.edge;
+            cv::line(bgr, {static_cast<int>(e[0]), static_cast<int>(e[1])}, {static_cast<int>(e[2]), static_cast<int>(e[3])}, {255, 128, 0}, 1);
+          }
           for (const auto& p : t.labels.posts) cv::drawMarker(bgr, {static_cast<int>(p.u), static_cast<int>(p.v)}, {0, 0, 255}, cv::MARKER_CROSS, 12, 2);
           for (const auto& r : t.robots)
             cv::line(bgr, {static_cast<int>(r.u), static_cast<int>(r.vFeet)}, {static_cast<int>(r.u), static_cast<int>(r.vTop)},
