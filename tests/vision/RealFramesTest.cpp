@@ -3,6 +3,7 @@
 // accuracy measured when they were made (config/vision/README.md); vision_eval prints it all.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -37,6 +38,14 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
   ASSERT_FALSE(c.empty());
   EXPECT_LT(c[c.size() / 2], 1.0f);
   EXPECT_LT(c[c.size() * 95 / 100], 2.0f);
+  // Frame 050: a 57 px ball on a white line. The scan down its shaded rim stopped at the
+  // first white pixel, 2.5 px short of the edge; it now takes the V-gradient peak there.
+  {
+    const auto& l = labels.at("050");
+    const VisionFrame& d = dets.at("050");
+    ASSERT_TRUE(d.ballSeen);
+    EXPECT_LT(std::hypot(d.ball.centreU - l.ballU, d.ball.centreV - l.ballV), 2.0f);
+  }
   EXPECT_EQ(e.postsMatched, e.postsReported) << "a post where the labels have none";
   EXPECT_EQ(e.edgeFound, e.edgeFrames);
 }

@@ -54,7 +54,17 @@ int BallDetector::scanVertical(const FullRes& img, int u, int v0, int dir, const
   const int s = img.im.rowStep * dir;
   if (!img.inside(u, v0) || stopColour(img.colour(u, v0))) return -1;
   for (int v = v0 + s; img.inside(u, v + s) && img.inside(u, v - s); v += s) {
-    if (stopColour(img.colour(u, v))) return v - s / 2;
+    if (stopColour(img.colour(u, v))) {
+      // The colour changed: the edge is where V changes most, within a step either side
+      // (JPEG blur and the ball's shaded rim classify a pixel or two early, §4.17).
+      int best = v - s / 2, bestG = -1;
+      for (int k = v - s; k <= v + s; k += s) {
+        if (!img.inside(u, k - s) || !img.inside(u, k + s)) continue;
+        const int g = std::abs(img.V(u, k + s) - img.V(u, k - s));
+        if (g > bestG) bestG = g, best = k;
+      }
+      return best;
+    }
     int g = std::abs(img.V(u, v + s) - img.V(u, v - s));
     if (g > p.ballEdgeV) {
       while (img.inside(u, v + 2 * s)) {
