@@ -20,6 +20,7 @@
 #include "motion/touch/AgentTouch.hpp"
 #include "motion/touch/FilteredTouch.hpp"
 #include "motion/touch/NullTouch.hpp"
+#include "motion/walk/WalkConfig.hpp"
 #include "perception/PerceptionAdapter.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
 #include "perception/vision/ColourTable.hpp"
@@ -92,12 +93,14 @@ int main(int argc, char** argv) {
   addCoreOptions(desc);
   addAgentConnectionOptions(desc);
   kinematics::addKinematicsOptions(desc);
+  walk::addWalkOptions(desc);
   vision::addVisionOptions(desc);
   gc::addGameControllerOptions(desc);
   teamcomm::addTeamCommOptions(desc);
 
   CoreConfig config;
   kinematics::KinematicsConfig kinematicsConfig;
+  walk::WalkConfig walkConfig;
   vision::VisionConfig visionConfig;
   gc::GameControllerConfig gameControllerConfig;
   teamcomm::TeamCommConfig teamCommConfig;
@@ -116,6 +119,7 @@ int main(int argc, char** argv) {
     }
     config = coreConfig(loaded);
     kinematicsConfig = kinematics::kinematicsConfig(loaded.values);
+    walkConfig = walk::walkConfig(loaded.values);
     visionConfig = vision::visionConfig(loaded.values);
     gameControllerConfig = gc::gameControllerConfig(loaded.values);
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
@@ -146,13 +150,13 @@ int main(int argc, char** argv) {
         // Connect and load once up front, so a missing libagent or a bad script fails at
         // start with a clear message, not inside a thread.
         seams = std::make_unique<Seams>(config, loaded);
-        makeStandardGenerators(config.posPath);
+        makeStandardGenerators(config.posPath, walkConfig);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
         watcher.start({"motion",
                        [&] {
                          return std::make_unique<MotionAdapter>(blackboard, seams->touch(),
-                                                                makeStandardGenerators(config.posPath),
+                                                                makeStandardGenerators(config.posPath, walkConfig),
                                                                 seams->effector());
                        },
                        0, 20'000, config.motionPriority,

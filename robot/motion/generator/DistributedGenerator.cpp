@@ -6,6 +6,7 @@
 #include "motion/generator/ClippedGenerator.hpp"
 #include "motion/generator/DeadGenerator.hpp"
 #include "motion/generator/FallGuardGenerator.hpp"
+#include "motion/walk/WalkGenerators.hpp"
 #include "motion/generator/StandGenerator.hpp"
 #include "utils/llog.hpp"
 
@@ -64,7 +65,8 @@ void DistributedGenerator::reset() {
   head_.reset();
 }
 
-std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory) {
+std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory,
+                                                  const walk::WalkConfig& walks) {
   auto d = std::make_unique<DistributedGenerator>();
   d->set(Body::STAND, std::make_shared<StandGenerator>(500.0f, 0.5f, 1.0f));
   d->set(Body::INITIAL, std::make_shared<StandGenerator>(1500.0f, 0.15f, 1.0f));
@@ -84,6 +86,7 @@ std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirector
     d->set(action, std::make_shared<ActionGenerator>(file, loadPosFile(p.string())),
            action != Body::GOALIE_SIT);
   }
+  walk::addWalkGenerators(*d, walks);
   // §7.4: a fall goes limp and the robot gets up by itself, whatever behaviour asks.
   return std::make_unique<ClippedGenerator>(std::make_unique<FallGuardGenerator>(std::move(d)));
 }

@@ -6,6 +6,8 @@
 // The HeadGenerator overrides the head unless the body generator uses the head.
 #pragma once
 
+#include "motion/walk/WalkConfig.hpp"
+
 #include <array>
 #include <memory>
 
@@ -44,5 +46,6 @@ class DistributedGenerator : public Generator {
 // The generator tree the Motion thread runs in this build: DEAD, STAND, INITIAL,
 // REF_PICKUP, and the .pos actions found in `posDirectory` (getupFront.pos, getupBack.pos,
 // goalieSit.pos), behind the FallGuardGenerator (falls go limp and trigger the get-ups, §7.4),
-// wrapped in a ClippedGenerator.
-std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory);
+// wrapped in a ClippedGenerator; and the walks and kicks of `walks` (walk/WalkGenerators.hpp).
+std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory,
+                                                  const walk::WalkConfig& walks = {});
