@@ -17,7 +17,8 @@ void Recorder::write(SimRig& rig) {
        << (t.fallen ? 1 : 0) << ',' << s.forward << ',' << s.left << ',' << s.turn << ','
        << (s.leftPhase ? 1 : 0) << ',' << s.t << ',' << s.copX << ',' << s.copY << ','
        << s.filCopY << ',' << s.accX << ',' << s.feedback << ',' << s.liftL << ',' << s.liftR
-       << ',' << s.lastStepS << ',' << o.x << ',' << o.y << ',' << o.theta << '\n';
+       << ',' << s.lastStepS << ',' << o.x << ',' << o.y << ',' << o.theta << ',' << s.tiltPitch << ','
+       << s.tiltRoll << '\n';
 }
 
 }  // namespace motiontools

@@ -66,7 +66,7 @@ SimRig::SimRig(const RigOptions& o) {
   r.pose.angles = poses::stand();
   r.pose.stiffnesses.fill(1.0f);
   world_ = std::make_unique<sim::SimWorld>(config, std::vector<sim::RobotSetup>{r});
-  world_->placeBall(o.x, o.y + 1500);  // out of the way unless a scenario moves it
+  world_->placeBall(o.ballX, o.ballY);
   tree_ = makeTree(o.posDir.empty() ? defaultPosDir() : o.posDir, o.walk, fast_);
 }
 

@@ -24,6 +24,7 @@ struct RigOptions {
   bool sensorNoise = true;  // §6.14 accuracies: accelerometer 1%, gyro 5%, FSR 20%
   double x = -2600, y = 0, theta = 0;  // mm, rad: where the robot starts (own half, facing +x:
                                        // 5 m of carpet ahead before the goal)
+  double ballX = 3500, ballY = 2500;  // mm: a corner of the carpet, out of the way
   walk::WalkConfig walk;
 };
 

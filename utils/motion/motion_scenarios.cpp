@@ -6,6 +6,7 @@
 //   motion_scenarios forward [--forward 60] [--distance 5000] [--record walk.csv]
 //   motion_scenarios --help        (every scenario and option)
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -16,6 +17,7 @@
 
 #include "Recorder.hpp"
 #include "SimRig.hpp"
+#include "motion/generator/Poses.hpp"
 #include "utils/llog.hpp"
 
 namespace po = boost::program_options;
@@ -60,7 +62,7 @@ struct Context {
 void settle(SimRig& rig) { rig.run(standRequest(), 1.0); }
 
 int forward(Context& c) {
-  const double f = c.vm["forward"].as<double>();
+  const double f = c.vm.count("forward") ? c.vm["forward"].as<double>() : c.rig.walk.fast.maxForwardMm;
   const double distance = c.vm["distance"].as<double>();
   auto rig = c.makeRig();
   settle(*rig);
@@ -94,6 +96,268 @@ int forward(Context& c) {
   return fell ? 1 : 0;
 }
 
+// Walks with a constant (forward, left, turn) for --seconds and prints the velocity the ground
+// truth shows over the second half (after the walk has reached its step sizes).
+int constantWalk(Context& c, double f, double l, double t, const char* what) {
+  const double seconds = c.vm["seconds"].as<double>();
+  // Room ahead for a forward walk, behind for a backward one (the goals are at +-3025 mm).
+  c.rig.x = f > 0 ? -2600 : f < 0 ? 2600 : 0;
+  auto rig = c.makeRig();
+  settle(*rig);
+  bool fell = false;
+  sim::ObjectTruth mid{};
+  double tMid = -1;
+  const double tStart = rig->seconds();
+  double headingTravelled = 0, lastHeading = rig->truth().heading;
+  rig->run(walkRequest(f, l, t), seconds, [&] {
+    const sim::ObjectTruth now = rig->truth();
+    headingTravelled += std::remainder(now.heading - lastHeading, 2 * M_PI);
+    lastHeading = now.heading;
+    if (tMid < 0 && rig->seconds() - tStart >= seconds / 2) tMid = rig->seconds(), mid = now, headingTravelled = 0;
+    fell = now.fallen;
+    return fell;
+  });
+  const sim::ObjectTruth end = rig->truth();
+  const double dt = rig->seconds() - tMid;
+  // Velocity in the robot's own frame at the middle heading.
+  const double dx = end.x - mid.x, dy = end.y - mid.y, h = mid.heading + headingTravelled / 2;
+  const double vf = (dx * std::cos(h) + dy * std::sin(h)) / dt, vl = (-dx * std::sin(h) + dy * std::cos(h)) / dt;
+  std::printf("%s (forward %.0f mm/step, left %.0f mm/step, turn %.3f rad/step) for %.0f s: %s\n", what, f, l, t,
+              seconds, fell ? "FELL" : "upright");
+  if (!fell && tMid > 0)
+    std::printf("  over the last %.0f s: forward %.1f cm/s, left %.1f cm/s, turn %.1f deg/s\n", dt, vf / 10, vl / 10,
+                headingTravelled / dt * 180 / M_PI);
+  return fell ? 1 : 0;
+}
+
+// 5 minutes (--seconds) of random omni-directional commands, each held for 1-3 s; one in ten
+// asks to stand still. Far from the centre the command turns the robot back towards it, so it
+// stays on the carpet. A fall is counted and the robot put back on its feet.
+int randomWalk(Context& c) {
+  const double seconds = c.vm["seconds"].as<double>();
+  c.rig.x = 0;
+  auto rig = c.makeRig();
+  settle(*rig);
+  std::mt19937 rng(c.rig.seed);
+  std::uniform_real_distribution<double> u(-1, 1), hold(1, 3), p(0, 1);
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  int falls = 0, commands = 0;
+  double walked = 0;
+  sim::ObjectTruth last = rig->truth();
+  const double end = rig->seconds() + seconds;
+  while (rig->seconds() < end) {
+    const sim::ObjectTruth now = rig->truth();
+    double f, l, t;
+    const double r = std::hypot(now.x, now.y);
+    if (r > 1800) {
+      // Home: turn towards the centre, walking forward once roughly facing it.
+      const double err = std::remainder(std::atan2(-now.y, -now.x) - now.heading, 2 * M_PI);
+      t = std::clamp(err, -1.0, 1.0) * w.maxTurnRad;
+      f = std::abs(err) < 0.6 ? w.maxForwardMm : 0;
+      l = 0;
+    } else if (p(rng) < 0.1) {
+      f = l = t = 0;
+    } else {
+      f = u(rng) > 0 ? u(rng) * u(rng) > 0 ? std::abs(u(rng)) * w.maxForwardMm : -std::abs(u(rng)) * w.maxBackwardMm
+                     : std::abs(u(rng)) * w.maxForwardMm;
+      l = u(rng) * w.maxLeftMm;
+      t = u(rng) * w.maxTurnRad;
+    }
+    ++commands;
+    const double h = r > 1800 ? 1.0 : hold(rng);
+    bool fell = false;
+    rig->run(walkRequest(f, l, t), h, [&] {
+      const sim::ObjectTruth n = rig->truth();
+      walked += std::hypot(n.x - last.x, n.y - last.y);
+      last = n;
+      fell = n.fallen;
+      return fell;
+    });
+    if (fell) {
+      ++falls;
+      std::printf("  FELL at %.1f s (command forward %.0f left %.0f turn %.2f)\n", rig->seconds(), f, l, t);
+      const sim::ObjectTruth n = rig->truth();
+      JointValues stand;
+      stand.angles = poses::stand();
+      stand.stiffnesses.fill(1);
+      rig->world().placeRobot(0, n.x, n.y, n.heading, stand);
+      rig->tree().reset();
+      settle(*rig);
+      last = rig->truth();
+    }
+  }
+  std::printf("random walk: %.0f s, %d commands, %.1f m walked, %d fall(s)\n", seconds, commands, walked / 1000, falls);
+  return falls ? 1 : 0;
+}
+
+// Stop and start (§6.8.5): full speed for 3 s, then STAND (the walk is asked to stop and must
+// finish its step), stand 1 s, and again, --tries times. Prints how long and how far the
+// robot took to stop.
+int stopStart(Context& c) {
+  const int tries = c.vm["tries"].as<int>();
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  auto rig = c.makeRig();
+  settle(*rig);
+  int falls = 0;
+  double sumStop = 0, maxStop = 0, sumDist = 0;
+  for (int i = 0; i < tries && !rig->fallen(); ++i) {
+    rig->run(walkRequest(w.maxForwardMm, 0, 0), 3.0, [&] { return rig->fallen(); });
+    const sim::ObjectTruth a = rig->truth();
+    const double t0 = rig->seconds();
+    double stopped = -1;
+    rig->run(standRequest(), 4.0, [&] {
+      if (stopped < 0 && !rig->fastWalk().isActive()) stopped = rig->seconds() - t0;
+      return rig->fallen() || (stopped >= 0 && rig->seconds() - t0 > stopped + 1.0);
+    });
+    const sim::ObjectTruth b = rig->truth();
+    if (rig->fallen()) ++falls;
+    std::printf("  try %d: stopped after %.2f s, %.0f mm%s\n", i + 1, stopped, b.x - a.x, rig->fallen() ? " FELL" : "");
+    sumStop += stopped;
+    maxStop = std::max(maxStop, stopped);
+    sumDist += b.x - a.x;
+    // Back to the start, standing, so that ten runs fit on the field.
+    JointValues stand;
+    stand.angles = poses::stand();
+    stand.stiffnesses.fill(1);
+    if (!rig->fallen()) rig->world().placeRobot(0, c.rig.x, c.rig.y, 0, stand);
+    rig->run(standRequest(), 0.5);
+  }
+  std::printf("stop/start x%d from %.0f mm/step: %s; the walk took %.2f s on average (max %.2f s) and %.0f mm to "
+              "stop\n",
+              tries, w.maxForwardMm, falls ? "FELL" : "no fall", sumStop / tries, maxStop, sumDist / tries);
+  return falls ? 1 : 0;
+}
+
+// Turn at speed (§6.8.5, Fig 6.20/6.21): full speed forward, then a sharp turn while still
+// asking for full speed (FastWalk slows before it turns), then straight on; left and right,
+// --tries times each.
+int turnAtSpeed(Context& c) {
+  const int tries = c.vm["tries"].as<int>();
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  c.rig.x = -1500;
+  auto rig = c.makeRig();
+  settle(*rig);
+  int falls = 0;
+  double minForward = 1e9;
+  for (int i = 0; i < 2 * tries && !rig->fallen(); ++i) {
+    const double dir = i % 2 == 0 ? 1 : -1;
+    rig->run(walkRequest(w.maxForwardMm, 0, 0), 3.0, [&] { return rig->fallen(); });
+    rig->run(walkRequest(w.maxForwardMm, 0, dir * w.maxTurnRad), 1.8, [&] {
+      minForward = std::min(minForward, rig->fastWalk().state().forward);
+      return rig->fallen();
+    });
+    if (rig->fallen()) ++falls;
+  }
+  std::printf("turn at speed x%d (forward %.0f mm/step, then turn %.2f rad/step each way): %s; forward dropped to "
+              "%.0f mm/step during the turns\n",
+              2 * tries, w.maxForwardMm, w.maxTurnRad, falls ? "FELL" : "no fall", minForward);
+  return falls ? 1 : 0;
+}
+
+// Odometry against the ground truth (§6.8.1 step 12): several legs — forward, backward,
+// sideways both ways, turning on the spot, arcs and an omni-directional mix — each from
+// standing; per leg, the error of the odometry's end point relative to the true one, per metre
+// walked, and the heading error per radian turned. Also the slip each component really had
+// (true / commanded-by-the-walk travel), which is what walk.fast.slip* should be.
+int odometryScenario(Context& c) {
+  struct Leg {
+    const char* name;
+    double f, l, t, seconds;
+  };
+  const Leg legs[] = {{"forward", 60, 0, 0, 8},      {"backward", -40, 0, 0, 6},
+                      {"left", 0, 30, 0, 6},         {"right", 0, -30, 0, 6},
+                      {"turn left", 0, 0, 0.35, 5},  {"turn right", 0, 0, -0.35, 5},
+                      {"arc", 40, 0, 0.15, 8},       {"omni", 30, 15, -0.1, 8}};
+  double sumErr = 0, sumDist = 0, sumHeadErr = 0, sumTurn = 0;
+  double rawF = 0, trueF = 0, rawL = 0, trueL = 0, rawT = 0, trueT = 0;
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  c.rig.x = -1500;
+  for (const Leg& leg : legs) {
+    auto rig = c.makeRig();
+    settle(*rig);
+    rig->resetOdometry();
+    const sim::ObjectTruth a = rig->truth();
+    double trueTurn = 0, last = a.heading;
+    bool fell = false;
+    rig->run(walkRequest(leg.f, leg.l, leg.t), leg.seconds, [&] {
+      const double h = rig->truth().heading;
+      trueTurn += std::remainder(h - last, 2 * M_PI);
+      last = h;
+      return fell = rig->fallen();
+    });
+    rig->run(walkRequest(0, 0, 0), 1.5, [&] {  // let it stop and settle
+      const double h = rig->truth().heading;
+      trueTurn += std::remainder(h - last, 2 * M_PI);
+      last = h;
+      return fell = rig->fallen();
+    });
+    const sim::ObjectTruth b = rig->truth();
+    // The true displacement in the start's robot frame.
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double tx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
+    const double ty = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
+    const OdometryTrack& o = rig->track();
+    const double dist = std::hypot(tx, ty), err = std::hypot(o.x - tx, o.y - ty);
+    std::printf("  %-10s true (%6.0f, %6.0f) mm %6.1f deg; odometry (%6.0f, %6.0f) mm %6.1f deg: %5.0f mm off "
+                "(%4.1f%% of %4.0f mm), heading %5.1f deg off%s\n",
+                leg.name, tx, ty, trueTurn * 180 / M_PI, o.x, o.y, o.theta * 180 / M_PI, err,
+                dist > 1 ? 100 * err / dist : 0.0, dist, (o.theta - trueTurn) * 180 / M_PI, fell ? " FELL" : "");
+    sumErr += err;
+    sumDist += dist;
+    sumHeadErr += std::abs(o.theta - trueTurn);
+    sumTurn += std::abs(trueTurn);
+    // Raw walk travel (before the slip factor) per component, for the calibration.
+    const Odometry& sum = rig->odometry();
+    if (leg.l == 0 && leg.t == 0) rawF += std::abs(sum.forward / w.slipForward), trueF += std::abs(tx);
+    if (leg.f == 0 && leg.t == 0) rawL += std::abs(sum.left / w.slipLeft), trueL += std::abs(ty);
+    if (leg.f == 0 && leg.l == 0) rawT += std::abs(sum.turn / w.slipTurn), trueT += std::abs(trueTurn);
+  }
+  std::printf("odometry: %.1f mm of position error per metre walked (%.0f mm over %.1f m); %.1f deg of heading "
+              "error per 100 deg turned\n",
+              1000 * sumErr / sumDist, sumErr, sumDist / 1000, 100 * sumHeadErr / sumTurn);
+  std::printf("  measured slip (true / walked): forward %.3f, left %.3f, turn %.3f (configured %.2f, %.2f, %.2f)\n",
+              trueF / rawF, trueL / rawL, trueT / rawT, w.slipForward, w.slipLeft, w.slipTurn);
+  return 0;
+}
+
+// Joint temperatures after --seconds (5 minutes) of walking at full speed, back and forth
+// across the field, from the simulator's thermal model (27 C ambient).
+int temperatures(Context& c) {
+  const double seconds = c.vm["seconds"].as<double>();
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  c.rig.x = -2000;
+  auto rig = c.makeRig();
+  settle(*rig);
+  const double end = rig->seconds() + seconds;
+  int falls = 0;
+  bool outward = true;
+  while (rig->seconds() < end) {
+    // Straight across, then turn round on the spot and walk back.
+    rig->run(walkRequest(w.maxForwardMm, 0, 0), std::min(12.0, end - rig->seconds()), [&] {
+      const double x = rig->truth().x;
+      return rig->fallen() || (outward ? x > 2000 : x < -2000);
+    });
+    if (rig->fallen()) break;
+    const double h0 = rig->truth().heading;
+    rig->run(walkRequest(0, 0, w.maxTurnRad), std::min(6.0, std::max(0.0, end - rig->seconds())), [&] {
+      return rig->fallen() || std::abs(std::remainder(rig->truth().heading - h0, 2 * M_PI)) > 3.0;
+    });
+    outward = !outward;
+  }
+  if (rig->fallen()) ++falls;
+  const SensorValues& s = rig->sensors();
+  std::printf("joint temperatures after %.0f s of walking at %.0f mm/step%s (deg C, ambient 27):\n", seconds,
+              w.maxForwardMm, falls ? " (FELL)" : "");
+  float hottest = 0;
+  std::size_t hot = 0;
+  for (std::size_t j = 0; j < body::Joints::NUM; ++j) {
+    std::printf("  %-15s %5.1f\n", std::string(body::Joints::names[j]).c_str(), s.jointTemperatures[j]);
+    if (s.jointTemperatures[j] > hottest) hottest = s.jointTemperatures[j], hot = j;
+  }
+  std::printf("hottest: %s at %.1f C\n", std::string(body::Joints::names[hot]).c_str(), hottest);
+  return falls ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,8 +367,12 @@ int main(int argc, char** argv) {
       "seed", po::value<unsigned>()->default_value(1), "random seed (sensor noise, random commands)")(
       "no-noise", po::bool_switch(), "ideal sensors instead of the §6.14 accuracies")(
       "record", po::value<std::string>(), "write a walk recording (CSV) for motion_plot")(
-      "forward", po::value<double>()->default_value(60), "forward, mm/step")(
+      "forward", po::value<double>(), "forward, mm/step (default: the walk's limit; walk: 0)")(
       "distance", po::value<double>()->default_value(5000), "distance to walk, mm")(
+      "left", po::value<double>()->default_value(30), "left, mm/step")(
+      "turn", po::value<double>()->default_value(0.35), "turn, rad/step")(
+      "seconds", po::value<double>()->default_value(10), "how long to walk, s")(
+      "tries", po::value<int>()->default_value(10), "repetitions")(
       "timeout", po::value<double>()->default_value(60), "give up after this many simulated seconds");
   walk::addWalkOptions(desc);
   po::positional_options_description pos;
@@ -123,6 +391,17 @@ int main(int argc, char** argv) {
     if (c.vm.count("record")) c.recorder = std::make_unique<Recorder>(c.vm["record"].as<std::string>());
     const std::string s = c.vm["scenario"].as<std::string>();
     if (s == "forward") return forward(c);
+    if (s == "walk")
+      return constantWalk(c, c.vm.count("forward") ? c.vm["forward"].as<double>() : 0, c.vm["left"].as<double>(),
+                          c.vm["turn"].as<double>(),
+                          "walk");
+    if (s == "random") return randomWalk(c);
+    if (s == "odometry") return odometryScenario(c);
+    if (s == "temperature") return temperatures(c);
+    if (s == "stopstart") return stopStart(c);
+    if (s == "turnatspeed") return turnAtSpeed(c);
+    if (s == "sideways") return constantWalk(c, 0, c.vm["left"].as<double>(), 0, "sideways");
+    if (s == "turn") return constantWalk(c, 0, 0, c.vm["turn"].as<double>(), "turn on the spot");
     std::cerr << "motion_scenarios: unknown scenario '" << s << "' (see --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -13,14 +13,15 @@ struct FastWalkConfig {
   float liftFrac = 0.5f;  // fraction of T spent lifting each foot (100% of its half)
   float movFrac = 0.4f;   // fraction of T spent placing it (80% of its half, centred)
   float liftMm = 14.0f;   // swing foot's lift at mid-step
-  float rockMm = 6.0f;    // lateral sway of the torso over the stance foot, mm at mid-step
+  float rockMm = 0.0f;    // lateral sway of the torso over the stance foot, mm at mid-step
+                          // (0: the foot lift alone rocks the robot, §6.8.3)
   float legBendDeg = 30;  // §6.6.1 legBend (walk.b): the crouch, equal to the STAND pose's
   float torsoLeanDeg = 0.0f;  // a constant forward lean
   float leanPerForward = 0.0f;  // rad of extra lean per mm/step of forward
   // §6.8.1 step 3/4/9 limits, per step ([C] limForwardPatter 60, limLeftPatter 30,
   // limTurnPatter 0.35).
-  float maxForwardMm = 60;
-  float maxBackwardMm = 40;
+  float maxForwardMm = 70;
+  float maxBackwardMm = 25;
   float maxLeftMm = 30;
   float maxTurnRad = 0.35f;
   // §6.8.1 step 5: how fast the walk's current forward/left/turn follow the target, per second.
@@ -47,7 +48,13 @@ struct FastWalkConfig {
   float accGain = 0.0228f;        // rad per m/s^2: DEG2RAD(0.2) * 64 / 9.81
   float copTargetMm = 0.0f;       // sagittal CoP the feedback steers to (robot frame)
   float maxFeedbackRad = 0.15f;   // clamp of the summed sagittal correction
-  float headPitchGain = 1.0f / 30;  // [C] headPitchAdj = HeadPitch / 30: the head's 476 g
+  float headPitchGain = 1.0f / 30;
+  // Swing foot placement on the real ground: the fraction of the measured torso tilt (IMU
+  // angles, relative to the commanded lean) by which the swing foot's target is turned, so a
+  // torso swaying back does not put the foot down ahead of where the step meant it.
+  float placementGain = 0.35f;     // sagittal (pitch)
+  float placementRollGain = 0.0f;  // coronal (roll)
+  float tiltAlpha = 0.5f;  // filter of the measured torso angles  // [C] headPitchAdj = HeadPitch / 30: the head's 476 g
   // §6.8.1 step 12: odometry slip ("generally a 0.9 slip for each of forward, left and turn").
   float slipForward = 0.9f;
   float slipLeft = 0.9f;

@@ -19,8 +19,10 @@ bool nonZero(double f, double l, double t) {
   return std::abs(f) > 0.5 || std::abs(l) > 0.5 || std::abs(t) > 0.005;
 }
 
+// Close enough to the standing stance to put the foot down for good: what is left fades out
+// while both feet carry the robot (a re-timed step may end a few millimetres short).
 bool atRest(const FootPose& p) {
-  return std::abs(p.x) < 1 && std::abs(p.y) < 1 && std::abs(p.yaw) < 0.01 && std::abs(p.z) < 0.5;
+  return std::abs(p.x) < 6 && std::abs(p.y) < 6 && std::abs(p.yaw) < 0.06 && std::abs(p.z) < 2;
 }
 
 }  // namespace
@@ -117,6 +119,15 @@ void FastWalkGenerator::stance(double tau) {
   sw.yaw = sw0.yaw + (swYaw - sw0.yaw) * pMov;
   st.yaw = st0.yaw + (stYaw - st0.yaw) * pMov;
 
+  // The swing foot goes down on the ground as the IMU sees it; once it carries the robot its
+  // tilt fades back to the walk's own frame, which rights the torso gently.
+  const double in = moveSin(0, 1, tau, 0.05), out = 1 - in;
+  sw.groundPitch = sw0.groundPitch * out + c_.placementGain * s_.tiltPitch * in;
+  sw.groundRoll = sw0.groundRoll * out + c_.placementRollGain * s_.tiltRoll * in;
+  const double fadeOut = 1 - moveSin(0, 1, tau, 0.1);
+  st.groundPitch = st0.groundPitch * fadeOut;
+  st.groundRoll = st0.groundRoll * fadeOut;
+
   // Lift: the swing foot rises and lands gently; a foot still in the air when the step was
   // re-timed (it is carrying weight already) comes down within 40 ms.
   const double liftStart = (1 - 2 * c_.liftFrac) / 4 * T, liftDur = c_.liftFrac * T;
@@ -145,6 +156,11 @@ void FastWalkGenerator::feedback(const SensorValues& sensors,
                            -static_cast<double>(c_.maxFeedbackRad),
                            static_cast<double>(c_.maxFeedbackRad));
   s_.accX = acc;
+  // The torso's measured tilt relative to what the walk commands (for foot placement).
+  const double pitch = sensors.sensors[body::Sensors::InertialAngleY] - s_.stance.torsoPitch;
+  const double roll = sensors.sensors[body::Sensors::InertialAngleX];
+  s_.tiltPitch += c_.tiltAlpha * (pitch - s_.tiltPitch);
+  s_.tiltRoll += c_.tiltAlpha * (roll - s_.tiltRoll);
 }
 
 void FastWalkGenerator::odometry(Odometry& odo, const FootPose& before,
@@ -211,7 +227,7 @@ JointValues FastWalkGenerator::makeJoints(const ActionCommand::All& request,
   s_.filCopY = (1 - c_.copCoronalAlpha) * s_.filCopY + c_.copCoronalAlpha * copY;
   feedback(sensors, cop);
 
-  const FootPose stanceBefore = s_.leftPhase ? s_.stance.right : s_.stance.left;
+  const FootPose leftBefore = s_.stance.left, rightBefore = s_.stance.right;
 
   if (mode_ == Mode::Standing && !stopping_ && nonZero(tf, tl, tt)) {
     // Start walking: the first step is taken by the foot that leads sideways or in the turn.
@@ -262,6 +278,7 @@ JointValues FastWalkGenerator::makeJoints(const ActionCommand::All& request,
     auto fade = [k](const FootPose& p) {
       FootPose q;
       q.x = p.x * k, q.y = p.y * k, q.yaw = p.yaw * k, q.z = p.z * k;
+      q.groundPitch = p.groundPitch * k, q.groundRoll = p.groundRoll * k;
       return q;
     };
     s_.stance.left = fade(restStart_.left);
@@ -275,8 +292,9 @@ JointValues FastWalkGenerator::makeJoints(const ActionCommand::All& request,
   s_.liftR = s_.stance.right.z;
 
   if (mode_ == Mode::Walking || mode_ == Mode::Standing) {
-    const FootPose stanceAfter = s_.leftPhase ? s_.stance.right : s_.stance.left;
-    odometry(odo, stanceBefore, stanceAfter);
+    // The foot that carries the robot now (after a switch, the one that just landed).
+    if (s_.leftPhase) odometry(odo, rightBefore, s_.stance.right);
+    else odometry(odo, leftBefore, s_.stance.left);
   }
   return output(sensors);
 }

@@ -40,6 +40,7 @@ struct FastWalkState {
   double filCopY = 0;            // mm, filtered coronal CoP (the synchronisation signal)
   double accX = 0;               // m/s^2
   double feedback = 0;           // rad added to both hip pitches
+  double tiltPitch = 0, tiltRoll = 0;  // rad, measured torso tilt less the commanded lean
   double liftL = 0, liftR = 0;   // mm
   double lastStepS = 0;          // duration of the last completed step
   std::uint64_t steps = 0;       // steps completed

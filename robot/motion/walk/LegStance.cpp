@@ -44,7 +44,7 @@ Eigen::Isometry3d LegStance::soleTarget(Side s, const FootPose& f, double torsoP
   g.translation() = n.translation() + Eigen::Vector3d(f.x, f.y, f.z);
   g.linear() = kinematics::rotZ(f.yaw);
   Eigen::Isometry3d lean = Eigen::Isometry3d::Identity();
-  lean.linear() = kinematics::rotY(-torsoPitch);
+  lean.linear() = kinematics::rotY(-(torsoPitch + f.groundPitch)) * kinematics::rotX(-f.groundRoll);
   return lean * g;
 }
 
@@ -55,7 +55,8 @@ bool LegStance::solve(const Stance& st, kinematics::JointAngles& joints) {
   const bool noTurn = st.left.yaw == 0 && st.right.yaw == 0;
   kinematics::LegIKResult lr, rr;
   if (noTurn) {
-    // Flat, unrotated feet need no hip yaw-pitch: each leg alone, in closed form.
+    // Unrotated feet need no hip yaw-pitch: each leg alone, in closed form (a tilted ground
+    // changes the sole's plane, which five joints still meet exactly).
     lr = kinematics::solveLegWithHipYawPitch(Side::Left, l, 0.0);
     rr = kinematics::solveLegWithHipYawPitch(Side::Right, r, 0.0);
   } else {

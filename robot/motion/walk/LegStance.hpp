@@ -19,6 +19,9 @@ struct FootPose {
   double y = 0;    // mm left
   double z = 0;    // mm up (the lift)
   double yaw = 0;  // rad anticlockwise (a turning step opens the feet)
+  // The ground this foot is placed on, tilted relative to the walk's ground frame (rad): the
+  // swing foot is put down on the real ground while the torso sways (FastWalk measures it).
+  double groundPitch = 0, groundRoll = 0;
 };
 
 struct Stance {
