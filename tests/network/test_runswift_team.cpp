@@ -10,7 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -103,15 +103,22 @@ TEST(RunswiftTeam, TwoRobotsFollowTheGameControllerAndHearEachOther) {
     const std::string out = r->output();
     // The summary line: "game: PLAYING (GAMECONTROLLER, N GameController packets accepted);
     // team: M packets accepted".
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(game: (\w+) \((\w+), (\d+) GameController packets accepted\); team: (\d+) packets accepted)")))
+    // (std::regex is avoided: GCC 12 warns inside it under ASan, and warnings are errors.)
+    const std::size_t at = out.find("game: ");
+    ASSERT_NE(at, std::string::npos) << out;
+    char state[32] = {}, source[32] = {};
+    unsigned long long gcPackets = 0, teamPackets = 0;
+    ASSERT_EQ(std::sscanf(out.c_str() + at,
+                          "game: %31s (%31[^,], %llu GameController packets accepted); team: %llu packets accepted",
+                          state, source, &gcPackets, &teamPackets),
+              4)
         << out;
-    EXPECT_EQ(m[1], "PLAYING") << out;
-    EXPECT_EQ(m[2], "GAMECONTROLLER") << out;
-    EXPECT_GE(std::stoi(m[3]), 3) << out;  // 2 Hz for ~3 s
+    EXPECT_STREQ(state, "PLAYING") << out;
+    EXPECT_STREQ(source, "GAMECONTROLLER") << out;
+    EXPECT_GE(gcPackets, 3u) << out;  // 2 Hz for ~3 s
     // The team-mate's 5 Hz for ~3 s (their start-up overlaps; its own packets are not counted).
-    EXPECT_GE(std::stoi(m[4]), 8) << out;
-    EXPECT_LE(std::stoi(m[4]), 25) << out;
+    EXPECT_GE(teamPackets, 8u) << out;
+    EXPECT_LE(teamPackets, 25u) << out;
     for (const char* thread : {"gamecontroller", "naotransmitter", "naoreceiver"})
       EXPECT_NE(out.find(thread), std::string::npos) << out;
   }
