@@ -6,17 +6,17 @@
 
 namespace libagent {
 
-JointArray crouchPose() {
+JointArray crouchPose(float lean) {
   using namespace body::Joints;
   const auto& L = limits;
   JointArray p{};  // every joint not set below is 0
   const float knee = std::min(L[LKneePitch].max, L[RKneePitch].max) - kLimitMargin;
   const float ankle = std::max(L[LAnklePitch].min, L[RAnklePitch].min) + kLimitMargin;
-  const float hip = -(knee + ankle) - kTorsoLean;
+  const float hip = -(knee + ankle) - lean;
   p[LKneePitch] = p[RKneePitch] = knee;
   p[LAnklePitch] = p[RAnklePitch] = ankle;
   p[LHipPitch] = p[RHipPitch] = hip;
-  p[LShoulderPitch] = p[RShoulderPitch] = std::numbers::pi_v<float> / 2 - kTorsoLean;
+  p[LShoulderPitch] = p[RShoulderPitch] = std::numbers::pi_v<float> / 2 - lean;
   p[LShoulderRoll] = L[LShoulderRoll].min + kArmLimitMargin;
   p[RShoulderRoll] = L[RShoulderRoll].max - kArmLimitMargin;
   p[LElbowRoll] = L[LElbowRoll].max - kArmLimitMargin;
@@ -25,9 +25,28 @@ JointArray crouchPose() {
   return p;
 }
 
+bool heldAfterSit(std::size_t joint) {
+  using namespace body::Joints;
+  switch (joint) {
+    case LHipYawPitch:
+    case LHipRoll:
+    case RHipRoll:
+    case LHipPitch:
+    case RHipPitch:
+    case LAnkleRoll:
+    case RAnkleRoll:
+      return true;
+    default:
+      return false;
+  }
+}
+
 void SafetySit::start(const JointArray& from, const SitConfig& config) {
   config_ = config;
-  to_ = crouchPose();
+  const bool holding = config.holdStiffness > 0.0f;
+  to_ = crouchPose(holding ? kHoldTorsoLean : kTorsoLean);
+  for (std::size_t j = 0; j < body::Joints::NUM; ++j)
+    end_[j] = holding && heldAfterSit(j) ? std::min(config.holdStiffness, config.stiffness) : 0.0f;
   from_ = from;
   // smoothstep peaks at 1.5 x distance / duration.
   float seconds = config.minSeconds;
@@ -59,8 +78,13 @@ void SafetySit::step(JointArray& angles, JointArray& stiffnesses) {
                          : 0.0f;
   for (std::size_t j = 0; j < body::Joints::NUM; ++j) {
     angles[j] = to_[j];
-    stiffnesses[j] = config_.stiffness * left;
+    stiffnesses[j] = end_[j] + (config_.stiffness - end_[j]) * left;
   }
+}
+
+void SafetySit::hold(JointArray& angles, JointArray& stiffnesses) const {
+  angles = to_;
+  stiffnesses = end_;
 }
 
 }  // namespace libagent

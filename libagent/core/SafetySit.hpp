@@ -26,6 +26,21 @@
 // crouch, over max(agent.sit_min_seconds, the time at which the fastest-moving joint peaks at
 // agent.sit_velocity_fraction of its velocity limit). Then, holding the crouch, the stiffness
 // ramps linearly from agent.sit_stiffness to 0 over agent.relax_seconds: the robot ends limp.
+//
+// What the simulator found (issue 4, utils/simulator kill.scn; libagent/README.md has the
+// figures): no limp crouch stays up there. Limp, the hips fold onto their stops (-1.536 rad), the
+// upper body's CoM (~140 mm above the hips) then lies ahead of the knees, the knees unfold and
+// the robot dives forward; upright (lean 0) it tips backwards over its heels. §3.1.1's support
+// by the arms needs self-contact (forearms on thighs), which the simulator does not model. So,
+// opt-in (SitConfig::holdStiffness > 0, the Agent has to ask for it and keep writing hold()):
+// the crouch leans only kHoldTorsoLean, so the upper body stays nearly over the hips and the
+// hip torque is small; the knees and ankles go limp and rest on their end stops (gravity pushes
+// them into the stops, so they need no current), and only the joints that have no stop to rest
+// on -- hip pitches, HipYawPitch, hip and ankle rolls -- keep holdStiffness. At 0.3 that drew
+// 0.86 A in all (HipYawPitch 0.33 A, hip pitches 0.23-0.25 A) for 600 simulated seconds, the
+// hottest joint 28.6 deg C from 27 (steady state ~29: 3 ohm x 0.33^2 A x 6 K/W), well under
+// §3.1.1's 70 deg C warning. Holding only the hip pitches and HipYawPitch
+// it fell after 38 s; leaning 0.3 it fell within 7 s.
 #pragma once
 
 #include <array>
@@ -37,9 +52,13 @@ namespace libagent {
 inline constexpr float kLimitMargin = 0.1f;      // rad, legs
 inline constexpr float kArmLimitMargin = 0.05f;  // rad, arm joints that end near straight
 inline constexpr float kTorsoLean = 0.5f;        // rad, forward
+inline constexpr float kHoldTorsoLean = 0.1f;    // rad, forward, when the end holds (above)
 
-// The crouch above, in body::Joints order.
-JointArray crouchPose();
+// The crouch above, in body::Joints order, the torso leaning `lean` forward.
+JointArray crouchPose(float lean = kTorsoLean);
+
+// The joints that keep SitConfig::holdStiffness at the end: those with no end stop to rest on.
+bool heldAfterSit(std::size_t joint);
 
 struct SitConfig {
   float cycleSeconds = 0.01f;
@@ -47,6 +66,7 @@ struct SitConfig {
   float velocityFraction = 0.25f;
   float stiffness = 0.6f;
   float relaxSeconds = 1.0f;
+  float holdStiffness = 0.0f;  // 0: end limp; > 0: heldAfterSit joints end at this, lean kHoldTorsoLean
 };
 
 class SafetySit {
@@ -55,6 +75,9 @@ class SafetySit {
   void start(const JointArray& from, const SitConfig& config);
   // Advances one cycle and writes this cycle's command.
   void step(JointArray& angles, JointArray& stiffnesses);
+  // The end state, for every cycle after done(): the crouch at the held stiffnesses (all 0
+  // unless SitConfig::holdStiffness > 0).
+  void hold(JointArray& angles, JointArray& stiffnesses) const;
 
   bool relaxing() const { return cycle_ >= sitCycles_; }
   bool done() const { return cycle_ >= sitCycles_ + relaxCycles_; }
@@ -62,7 +85,7 @@ class SafetySit {
   int relaxCycles() const { return relaxCycles_; }
 
  private:
-  JointArray from_{}, to_{};
+  JointArray from_{}, to_{}, end_{};
   SitConfig config_{};
   int sitCycles_ = 0, relaxCycles_ = 0, cycle_ = 0;
 };

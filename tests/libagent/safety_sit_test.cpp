@@ -1,4 +1,4 @@
-// The safety sit's crouch and trajectory (§3.1.1): inside the limits, slow, ends limp.
+// The safety sit's crouch and trajectory (§3.1.1): inside the limits, slow, ends limp (or, opt-in, holding).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,4 +74,47 @@ TEST(SafetySit, StiffnessRampsDownOnlyAfterThePoseIsReached) {
     EXPECT_LT(s[0], last);
     last = s[0];
   }
+}
+
+// Opt-in end state (SafetySit.hpp: the simulator's limp robot folds out of any crouch): the
+// crouch leans only kHoldTorsoLean, the joints with no end stop to rest on keep holdStiffness,
+// the rest end limp (knees and ankles then rest on their stops).
+TEST(SafetySit, HoldingEndsWithOnlyTheJointsWithoutAStopToRestOnStiff) {
+  using namespace body::Joints;
+  SitConfig c;
+  c.holdStiffness = 0.3f;
+  SafetySit sit;
+  sit.start(crouchPose(), c);
+  JointArray a{}, s{};
+  while (!sit.done()) {
+    sit.step(a, s);
+    for (std::size_t j = 0; j < NUM; ++j) {
+      EXPECT_GE(s[j], heldAfterSit(j) ? c.holdStiffness : 0.0f) << names[j];
+      EXPECT_LE(s[j], c.stiffness) << names[j];
+    }
+  }
+  const JointArray crouch = crouchPose(kHoldTorsoLean);
+  EXPECT_NEAR(crouch[LHipPitch] + crouch[LKneePitch] + crouch[LAnklePitch], -kHoldTorsoLean, 1e-5);
+  int held = 0;
+  for (std::size_t j = 0; j < NUM; ++j) {
+    EXPECT_FLOAT_EQ(a[j], crouch[j]) << names[j];
+    EXPECT_FLOAT_EQ(s[j], heldAfterSit(j) ? c.holdStiffness : 0.0f) << names[j];
+    held += heldAfterSit(j);
+  }
+  EXPECT_EQ(held, 7);  // hip pitches, LHipYawPitch, hip and ankle rolls
+  EXPECT_FALSE(heldAfterSit(LKneePitch));
+  EXPECT_FALSE(heldAfterSit(LAnklePitch));
+  JointArray ha{}, hs{};
+  sit.hold(ha, hs);
+  EXPECT_EQ(ha, a);
+  EXPECT_EQ(hs, s);
+}
+
+TEST(SafetySit, WithoutHoldingTheEndStateIsLimp) {
+  SafetySit sit;
+  sit.start(crouchPose(), SitConfig{});
+  JointArray a{}, s{};
+  sit.hold(a, s);
+  EXPECT_EQ(a, crouchPose());
+  for (float x : s) EXPECT_EQ(x, 0.0f);
 }
