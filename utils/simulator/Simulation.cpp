@@ -55,6 +55,7 @@ struct Simulation::Robot {
   std::unique_ptr<CameraFeed> camera;
   bool everFallen = false;
   double minTorso = 1e9;
+  ObjectTruth start;  // the true pose at t = 0
   // Start-up: this robot's runswift has control and its first command is through; its Agent
   // is not cycled (so its runswift waits, its state frozen) until every robot is this far, so
   // that each runswift begins the scenario in the same state whatever the others' start-up.
@@ -224,6 +225,10 @@ void Simulation::start() {
     r->parked = false;
   }
   if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath);
+  {
+    const GroundTruthFrame f = world_->groundTruth();
+    for (int i = 0; i < robotCount(); ++i) robots_[static_cast<std::size_t>(i)]->start = f.objects.at(static_cast<std::size_t>(i));
+  }
   wallScenarioUs_ = rstime::nowUs();
   paceCycles_ = 0;  // real time: the scenario is paced from its own start
   started_ = true;
@@ -400,6 +405,8 @@ SimulationSummary Simulation::summary() const {
     rs.everFallen = r.everFallen;
     rs.minTorsoHeight = r.minTorso > 1e8 ? world_->torsoHeight(i) : r.minTorso;
     rs.finalTorsoHeight = world_->torsoHeight(i);
+    rs.start = r.start;
+    rs.end = world_->groundTruth().objects.at(static_cast<std::size_t>(i));
     rs.cameraFrames = r.camera ? r.camera->published() : 0;
     if (r.process) rs.runswift = r.process->describeStatus();
     else if (r.setup.runswift == RunswiftMode::Attach) rs.runswift = "attached";

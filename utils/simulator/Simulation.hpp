@@ -63,6 +63,7 @@ struct RobotSummary {
   bool everFallen = false;
   double minTorsoHeight = 0;  // m, since t = 0
   double finalTorsoHeight = 0;
+  ObjectTruth start, end;     // true poses at t = 0 and at the end (mm, rad)
   std::string runswift;       // "exit code 0", "killed by Killed", "attached (pid 123)", "none"
   std::uint64_t cameraFrames = 0;
 };

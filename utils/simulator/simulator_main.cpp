@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -36,7 +37,10 @@ void printSummary(const sim::Simulation& s, const sim::SimulationSummary& r) {
                 static_cast<unsigned long long>(c.commandsForwarded), static_cast<unsigned long long>(c.missedCycles),
                 static_cast<unsigned long long>(c.safetySits), rs.runswift.c_str());
     if (rs.cameraFrames) std::printf("; %llu camera frames", static_cast<unsigned long long>(rs.cameraFrames));
-    std::printf("\n");
+    std::printf("\n           moved from (%.0f, %.0f, %.0f deg) to (%.0f, %.0f, %.0f deg) mm: %.0f mm, %.1f cm/s\n",
+                rs.start.x, rs.start.y, rs.start.heading * 180 / M_PI, rs.end.x, rs.end.y, rs.end.heading * 180 / M_PI,
+                std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y),
+                r.simulatedSeconds > 0 ? std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y) / r.simulatedSeconds / 10 : 0.0);
   }
 }
 }  // namespace

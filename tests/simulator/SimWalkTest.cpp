@@ -1,0 +1,28 @@
+// The real runswift walks the simulated robot (issue 7 through issue 4's loop): libagent.so hands
+// it control, Motion stands up (INITIAL, §6.3.2) and runs FastWalk (§6.8) for the default.*
+// walk request, and the robot, by ground truth, goes forward without falling. Only robust facts
+// are asserted; the speeds are measured by utils/motion's scenarios.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "SimLoopSupport.hpp"
+
+TEST(SimWalk, RealRunswiftWalksForwardWithoutFalling) {
+  sim::Scenario sc = simloop::scenario("walk.scn");
+  sc.duration = 8;
+  const sim::SimulationOptions o = simloop::options("walk");
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ASSERT_EQ(r.robots.size(), 1u);
+  const sim::RobotSummary& rs = r.robots[0];
+  const std::string log = "runswift's output: " + o.runDir + "/robot0/runswift.out";
+  EXPECT_EQ(rs.status.mode, libagent::AgentMode::Runswift) << log;
+  EXPECT_FALSE(rs.everFallen) << log;
+  EXPECT_EQ(rs.status.counters.missedCycles, 0u) << log;
+  const double forward = rs.end.x - rs.start.x, sideways = rs.end.y - rs.start.y;
+  // Standing up takes ~1.5 s; then even a slow walk covers a metre in the remaining 6 s.
+  EXPECT_GT(forward, 1000) << "moved " << forward << " mm forward; " << log;
+  EXPECT_LT(std::abs(sideways), 0.3 * forward) << "drifted " << sideways << " mm sideways";
+  EXPECT_LT(std::abs(std::remainder(rs.end.heading - rs.start.heading, 2 * M_PI)), 0.35);
+}
