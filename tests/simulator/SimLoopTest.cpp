@@ -96,8 +96,14 @@ TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
       ASSERT_FALSE(robot->fallen) << "fallen at " << f.timeUs << " us";
     }
   }
-  // Not asserted (a finding for libagent's crouch and the simulated joints' friction): once
-  // fully limp the simulated robot folds forward out of the crouch within ~0.3 s.
+  // Not asserted, because it does not hold yet: once fully limp the simulated robot folds
+  // forward out of the crouch within ~0.3 s (fallen from ~6.5 s). The hips fold onto their stops,
+  // the upper body's CoM then sits ahead of the knees and they unfold; no limp crouch tried
+  // (leans -0.05..0.5, HipYawPitch 0..-0.6, arms hanging or back, friction up to 1 N m) stays up.
+  // One that does (SitConfig::holdStiffness 0.3: lean 0.1 rad, hips and rolls held, the rest
+  // limp; libagent/README.md) needs the Agent to keep writing SafetySit::hold() after the sit,
+  // which it does not yet (so changed, in a copy of the tree, kill.scn at 300 s ends standing at
+  // 227 mm); then this loop can assert !fallen to 8 s.
   std::printf("  [kill] standing torso %.3f m, crouched %.3f m (sit %lld..%lld us, limp from %lld us); "
               "at the end: torso %.3f m, %s\n",
               standingTorso, crouchedTorso, static_cast<long long>(sitFrom), static_cast<long long>(relaxFrom),
