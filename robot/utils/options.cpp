@@ -1,5 +1,7 @@
 #include "utils/options.hpp"
 
+#include "utils/text.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,12 +18,7 @@ namespace options {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+using text::trim;
 
 // Stores one value into `vm` with boost's own validation of its type; a failure names where.
 void storeOne(po::variables_map& vm, const po::options_description& desc, const std::string& key,

@@ -1,5 +1,7 @@
 #include "Scenario.hpp"
 
+#include "utils/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,12 +11,7 @@ namespace sim {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+using text::trim;
 
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
