@@ -24,6 +24,9 @@ struct FastWalkConfig {
   float maxBackwardMm = 25;
   float maxLeftMm = 30;
   float maxTurnRad = 0.35f;
+  // A sideways step turns the robot (in the simulator 1.1 deg per 30 mm step, towards the
+  // side it steps to): the walk turns back by this much per mm/step of left.
+  float turnPerLeft = -0.00062f;  // rad/step per mm/step
   // §6.8.1 step 5: how fast the walk's current forward/left/turn follow the target, per second.
   float forwardAccel = 60;   // mm/step per s speeding up
   float forwardDecel = 45;   // mm/step per s slowing down (§6.8.5: slower deceleration)
@@ -55,9 +58,13 @@ struct FastWalkConfig {
   float placementGain = 0.35f;     // sagittal (pitch)
   float placementRollGain = 0.0f;  // coronal (roll)
   float tiltAlpha = 0.5f;  // filter of the measured torso angles  // [C] headPitchAdj = HeadPitch / 30: the head's 476 g
-  // §6.8.1 step 12: odometry slip ("generally a 0.9 slip for each of forward, left and turn").
-  float slipForward = 0.9f;
-  float slipLeft = 0.9f;
+  // §6.8.1 step 12: odometry slip ("generally a 0.9 slip for each of forward, left and turn"),
+  // forward and left calibrated against the simulator's ground truth (motion_scenarios
+  // odometry prints the true / walked ratios: 0.944, 0.920). Turning on the spot slips more
+  // (0.850) than turning on an arc (~0.96), so turn keeps the report's 0.9, which gives the
+  // smaller error over the scenario's mix (84 against 105 mm per metre).
+  float slipForward = 0.94f;
+  float slipLeft = 0.92f;
   float slipTurn = 0.9f;
   // Arms and stiffness.
   float armSwing = 0.004f;       // rad of shoulder pitch per mm of the opposite foot's x

@@ -60,6 +60,7 @@ void FastWalkGenerator::targets(const ActionCommand::Body& b, double& f, double&
   // Step 3: power caps |forward| (a behaviour's speed knob).
   const double power = std::clamp(std::isfinite(b.power) ? b.power : 1.0f, 0.0f, 1.0f);
   l = std::clamp(l, -static_cast<double>(c_.maxLeftMm), static_cast<double>(c_.maxLeftMm));
+  t += c_.turnPerLeft * l;  // cancel the turn a sideways step makes
   t = std::clamp(t, -static_cast<double>(c_.maxTurnRad), static_cast<double>(c_.maxTurnRad));
   // Step 4: the turn has precedence. [C] the safe forward while turning falls linearly with
   // |turn|, power/3 (3.8 - 8 |turn|): here as a fraction of the forward limit, 1 at no turn.
@@ -168,7 +169,10 @@ void FastWalkGenerator::odometry(Odometry& odo, const FootPose& before,
   // Step 12: the body moves as the stance foot moves back under it, less the slip.
   odo.forward += static_cast<float>(-(after.x - before.x) * c_.slipForward);
   odo.left += static_cast<float>(-(after.y - before.y) * c_.slipLeft);
-  odo.turn += static_cast<float>(-(after.yaw - before.yaw) * c_.slipTurn);
+  // The turn that cancels a sideways step's own turn (turnPerLeft) moves the feet but not the
+  // robot: it is not odometry.
+  odo.turn += static_cast<float>(-(after.yaw - before.yaw) * c_.slipTurn +
+                                 c_.turnPerLeft * (after.y - before.y));
 }
 
 JointValues FastWalkGenerator::makeJoints(const ActionCommand::All& request,

@@ -33,6 +33,8 @@ constexpr FastKey FAST_KEYS[] = {
     {"walk.fast.maxbackward", &FastWalkConfig::maxBackwardMm, 0, 100, "backward limit, mm/step"},
     {"walk.fast.maxleft", &FastWalkConfig::maxLeftMm, 0, 60, "sideways limit, mm/step ([C] limLeftPatter 30)"},
     {"walk.fast.maxturn", &FastWalkConfig::maxTurnRad, 0, 0.8f, "turn limit, rad/step ([C] limTurnPatter 0.35)"},
+    {"walk.fast.turnperleft", &FastWalkConfig::turnPerLeft, -0.01f, 0.01f,
+     "turn added per mm/step of left, rad/step (cancels the turn of sideways steps)"},
     {"walk.fast.forwardaccel", &FastWalkConfig::forwardAccel, 1, 500, "forward speed-up, mm/step per s"},
     {"walk.fast.forwarddecel", &FastWalkConfig::forwardDecel, 1, 500, "forward slow-down, mm/step per s"},
     {"walk.fast.leftaccel", &FastWalkConfig::leftAccel, 1, 500, "sideways change, mm/step per s"},
@@ -63,6 +65,30 @@ constexpr FastKey FAST_KEYS[] = {
     {"walk.fast.blend", &FastWalkConfig::blendS, 0.05f, 3, "time to blend into the walk's stance, s"},
 };
 
+struct KickKey {
+  const char* name;
+  float KickConfig::*field;
+  float min, max;
+  const char* help;
+};
+
+// The kicks' parameters (§6.10) as kick.*.
+constexpr KickKey KICK_KEYS[] = {
+    {"kick.rock", &KickConfig::rockMm, 0, 80, "sideways shift of the torso over the support foot, mm"},
+    {"kick.rocktime", &KickConfig::rockS, 0.2f, 3, "time to rock over (and back), s"},
+    {"kick.lift", &KickConfig::liftMm, 5, 60, "kicking foot's lift, mm"},
+    {"kick.lifttime", &KickConfig::liftS, 0.1f, 2, "time to lift (and lower) the foot, s"},
+    {"kick.drawtime", &KickConfig::drawS, 0.05f, 1, "draw back and replace, s each (§6.10.1: 0.14)"},
+    {"kick.forwardfrom", &KickConfig::forwardFromMm, -120, 0, "forward kick: swing start, mm (§6.10.1: -60)"},
+    {"kick.forwardswing", &KickConfig::forwardSwingMm, 20, 250, "forward kick: swing length, mm"},
+    {"kick.sidefrom", &KickConfig::sideFromMm, -40, 20, "sideways kick: swing start, mm outwards"},
+    {"kick.sideswing", &KickConfig::sideSwingMm, 20, 160, "sideways kick: swing length, mm"},
+    {"kick.periodbase", &KickConfig::periodBase, 0.1f, 2, "kickPeriod at power 0, s (§6.10.1: 0.9)"},
+    {"kick.periodperpower", &KickConfig::periodPerPower, 0, 1.5f, "kickPeriod shortening per power, s (§6.10.1: 0.5)"},
+    {"kick.lean", &KickConfig::torsoLeanDeg, -15, 15, "forward lean of the torso while kicking, deg"},
+    {"kick.armcounter", &KickConfig::armCounter, -0.02f, 0.02f, "shoulder pitch per mm of the kicking foot, rad"},
+};
+
 }  // namespace
 
 void addWalkOptions(po::options_description& desc) {
@@ -72,6 +98,8 @@ void addWalkOptions(po::options_description& desc) {
       "the walk WALK runs: Fast or Slow ([C] default Fast)");
   for (const FastKey& k : FAST_KEYS)
     add(k.name, po::value<float>()->default_value(d.fast.*(k.field)), k.help);
+  for (const KickKey& k : KICK_KEYS)
+    add(k.name, po::value<float>()->default_value(d.kick.*(k.field)), k.help);
 }
 
 WalkConfig walkConfig(const po::variables_map& vm) {
@@ -89,6 +117,19 @@ WalkConfig walkConfig(const po::variables_map& vm) {
                                   std::to_string(k.min) + " .. " + std::to_string(k.max));
     c.fast.*(k.field) = v;
   }
+  for (const KickKey& k : KICK_KEYS) {
+    if (!vm.count(k.name)) continue;
+    const float v = vm[k.name].as<float>();
+    if (!std::isfinite(v) || v < k.min || v > k.max)
+      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
+                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
+    c.kick.*(k.field) = v;
+  }
+  c.kick.legBendDeg = c.fast.legBendDeg;  // walk.b is every walk's and kick's leg bend (§6.6.1)
+  if (c.kick.periodBase - c.kick.periodPerPower < 0.05f)
+    throw std::invalid_argument("kick.periodbase - kick.periodperpower = " +
+                                std::to_string(c.kick.periodBase - c.kick.periodPerPower) +
+                                ": the kick at full power must last at least 0.05 s");
   // Cross-checks: the placement window must fit in a step.
   if (c.fast.movFrac > c.fast.liftFrac + 1e-6f)
     throw std::invalid_argument("walk.fast.movfrac = " + std::to_string(c.fast.movFrac) +
