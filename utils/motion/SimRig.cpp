@@ -8,6 +8,7 @@
 #include "motion/generator/ActionGenerator.hpp"
 #include "motion/generator/ClippedGenerator.hpp"
 #include "motion/generator/DistributedGenerator.hpp"
+#include "motion/generator/FallGuardGenerator.hpp"
 #include "motion/generator/Poses.hpp"
 #include "motion/generator/StandGenerator.hpp"
 #include "motion/walk/WalkGenerators.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 // The tree the Motion thread runs (DistributedGenerator::makeStandardGenerators) plus the
 // walks, built the way the lead's wiring will: STAND, INITIAL, REF_PICKUP, the .pos actions,
-// the walks and kicks, all wrapped in the ClippedGenerator.
+// the walks and kicks, behind the fall guard, all wrapped in the ClippedGenerator.
 std::unique_ptr<Generator> makeTree(const std::string& posDir, const walk::WalkConfig& wc,
                                     walk::FastWalkGenerator*& fast) {
   auto d = std::make_unique<DistributedGenerator>();
@@ -46,7 +47,8 @@ std::unique_ptr<Generator> makeTree(const std::string& posDir, const walk::WalkC
     if (s.action == Body::FAST) fast = dynamic_cast<walk::FastWalkGenerator*>(s.generator.get());
     d->set(s.action, std::move(s.generator), s.usesHead);
   }
-  return std::make_unique<ClippedGenerator>(std::move(d));
+  // §7.4: falls go limp and trigger the get-ups, as in makeStandardGenerators.
+  return std::make_unique<ClippedGenerator>(std::make_unique<FallGuardGenerator>(std::move(d)));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "Recorder.hpp"
+#include "Scenarios.hpp"
 #include "SimRig.hpp"
 #include "motion/generator/Poses.hpp"
 #include "utils/llog.hpp"
@@ -278,17 +279,24 @@ int odometryScenario(Context& c) {
     rig->resetOdometry();
     const sim::ObjectTruth a = rig->truth();
     double trueTurn = 0, last = a.heading;
+    // The path the robot walked, sampled every 0.5 s so that the sway of the steps does not
+    // count: the error is per metre of it (a turning leg ends near where it began).
+    double path = 0;
+    sim::ObjectTruth prev = a;
+    int ticks = 0;
     bool fell = false;
     rig->run(walkRequest(leg.f, leg.l, leg.t), leg.seconds, [&] {
-      const double h = rig->truth().heading;
-      trueTurn += std::remainder(h - last, 2 * M_PI);
-      last = h;
+      const sim::ObjectTruth n = rig->truth();
+      trueTurn += std::remainder(n.heading - last, 2 * M_PI);
+      last = n.heading;
+      if (++ticks % 50 == 0) path += std::hypot(n.x - prev.x, n.y - prev.y), prev = n;
       return fell = rig->fallen();
     });
     rig->run(walkRequest(0, 0, 0), 1.5, [&] {  // let it stop and settle
-      const double h = rig->truth().heading;
-      trueTurn += std::remainder(h - last, 2 * M_PI);
-      last = h;
+      const sim::ObjectTruth n = rig->truth();
+      trueTurn += std::remainder(n.heading - last, 2 * M_PI);
+      last = n.heading;
+      if (++ticks % 50 == 0) path += std::hypot(n.x - prev.x, n.y - prev.y), prev = n;
       return fell = rig->fallen();
     });
     const sim::ObjectTruth b = rig->truth();
@@ -297,9 +305,10 @@ int odometryScenario(Context& c) {
     const double tx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
     const double ty = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
     const OdometryTrack& o = rig->track();
-    const double dist = std::hypot(tx, ty), err = std::hypot(o.x - tx, o.y - ty);
+    path += std::hypot(b.x - prev.x, b.y - prev.y);
+    const double dist = path, err = std::hypot(o.x - tx, o.y - ty);
     std::printf("  %-10s true (%6.0f, %6.0f) mm %6.1f deg; odometry (%6.0f, %6.0f) mm %6.1f deg: %5.0f mm off "
-                "(%4.1f%% of %4.0f mm), heading %5.1f deg off%s\n",
+                "(%4.1f%% of a %4.0f mm path), heading %5.1f deg off%s\n",
                 leg.name, tx, ty, trueTurn * 180 / M_PI, o.x, o.y, o.theta * 180 / M_PI, err,
                 dist > 1 ? 100 * err / dist : 0.0, dist, (o.theta - trueTurn) * 180 / M_PI, fell ? " FELL" : "");
     sumErr += err;
@@ -320,8 +329,10 @@ int odometryScenario(Context& c) {
   return 0;
 }
 
-// Joint temperatures after --seconds (5 minutes) of walking at full speed, back and forth
-// across the field, from the simulator's thermal model (27 C ambient).
+// Joint temperatures after --seconds (5 minutes) of walking at full speed from the simulator's
+// thermal model (27 C ambient): back and forth between (-2000, 0) and (2000, 0), steering
+// towards the far end (the heading error turns the walk; a large one stops it to turn on the
+// spot), so the robot stays on the carpet and clear of the goals.
 int temperatures(Context& c) {
   const double seconds = c.vm["seconds"].as<double>();
   const walk::FastWalkConfig& w = c.rig.walk.fast;
@@ -329,25 +340,24 @@ int temperatures(Context& c) {
   auto rig = c.makeRig();
   settle(*rig);
   const double end = rig->seconds() + seconds;
-  int falls = 0;
-  bool outward = true;
-  while (rig->seconds() < end) {
-    // Straight across, then turn round on the spot and walk back.
-    rig->run(walkRequest(w.maxForwardMm, 0, 0), std::min(12.0, end - rig->seconds()), [&] {
-      const double x = rig->truth().x;
-      return rig->fallen() || (outward ? x > 2000 : x < -2000);
-    });
-    if (rig->fallen()) break;
-    const double h0 = rig->truth().heading;
-    rig->run(walkRequest(0, 0, w.maxTurnRad), std::min(6.0, std::max(0.0, end - rig->seconds())), [&] {
-      return rig->fallen() || std::abs(std::remainder(rig->truth().heading - h0, 2 * M_PI)) > 3.0;
-    });
-    outward = !outward;
+  double goalX = 2000, walked = 0;
+  sim::ObjectTruth last = rig->truth();
+  int legs = 0;
+  while (rig->seconds() < end && !rig->fallen()) {
+    const sim::ObjectTruth t = rig->truth();
+    walked += std::hypot(t.x - last.x, t.y - last.y);
+    last = t;
+    if (std::abs(t.x - goalX) < 150) goalX = -goalX, ++legs;
+    const double err = std::remainder(std::atan2(-t.y, goalX - t.x) - t.heading, 2 * M_PI);
+    const double turn = std::clamp(err, -1.0, 1.0) * w.maxTurnRad;
+    const double forward = std::abs(err) < 0.5 ? w.maxForwardMm : 0;
+    rig->tick(walkRequest(forward, 0, turn));
   }
-  if (rig->fallen()) ++falls;
+  const bool fell = rig->fallen();
   const SensorValues& s = rig->sensors();
-  std::printf("joint temperatures after %.0f s of walking at %.0f mm/step%s (deg C, ambient 27):\n", seconds,
-              w.maxForwardMm, falls ? " (FELL)" : "");
+  std::printf("joint temperatures after %.0f s of walking at up to %.0f mm/step, %.0f m in %d lengths%s (deg C, "
+              "ambient 27):\n",
+              seconds, w.maxForwardMm, walked / 1000, legs, fell ? " (FELL)" : "");
   float hottest = 0;
   std::size_t hot = 0;
   for (std::size_t j = 0; j < body::Joints::NUM; ++j) {
@@ -355,13 +365,13 @@ int temperatures(Context& c) {
     if (s.jointTemperatures[j] > hottest) hottest = s.jointTemperatures[j], hot = j;
   }
   std::printf("hottest: %s at %.1f C\n", std::string(body::Joints::names[hot]).c_str(), hottest);
-  return falls ? 1 : 0;
+  return fell ? 1 : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  po::options_description desc("motion_scenarios <scenario> [options]\nscenarios: forward");
+  po::options_description desc("motion_scenarios <scenario> [options]\nscenarios: forward walk sideways turn random stopstart turnatspeed odometry temperature kick getup");
   desc.add_options()("help,h", "print the options and exit")(
       "scenario", po::value<std::string>(), "the scenario to run")(
       "seed", po::value<unsigned>()->default_value(1), "random seed (sensor noise, random commands)")(
@@ -373,7 +383,12 @@ int main(int argc, char** argv) {
       "turn", po::value<double>()->default_value(0.35), "turn, rad/step")(
       "seconds", po::value<double>()->default_value(10), "how long to walk, s")(
       "tries", po::value<int>()->default_value(10), "repetitions")(
-      "timeout", po::value<double>()->default_value(60), "give up after this many simulated seconds");
+      "timeout", po::value<double>()->default_value(60), "give up after this many simulated seconds")(
+      "kick", po::value<std::string>()->default_value("forward"), "kick: forward or side")(
+      "foot", po::value<std::string>()->default_value("right"), "kick: the kicking foot, left or right")(
+      "power", po::value<double>()->default_value(1.0), "kick: power 0..1 (§6.10.1)")(
+      "ball-error", po::value<double>()->default_value(15), "kick: the ball within +- this of its spot, mm")(
+      "side", po::value<std::string>()->default_value("front"), "getup: fall onto the front or back");
   walk::addWalkOptions(desc);
   po::positional_options_description pos;
   pos.add("scenario", 1);
@@ -402,6 +417,8 @@ int main(int argc, char** argv) {
     if (s == "turnatspeed") return turnAtSpeed(c);
     if (s == "sideways") return constantWalk(c, 0, c.vm["left"].as<double>(), 0, "sideways");
     if (s == "turn") return constantWalk(c, 0, 0, c.vm["turn"].as<double>(), "turn on the spot");
+    if (s == "kick") return kickScenario(c.vm, c.rig);
+    if (s == "getup") return getupScenario(c.vm, c.rig);
     std::cerr << "motion_scenarios: unknown scenario '" << s << "' (see --help)\n";
     return 2;
   } catch (const std::exception& e) {
