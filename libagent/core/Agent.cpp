@@ -229,6 +229,7 @@ void Agent::startSafetyStop() {
   sc.velocityFraction = config_.sitVelocityFraction;
   sc.stiffness = config_.sitStiffness;
   sc.relaxSeconds = config_.relaxSeconds;
+  sc.holdStiffness = config_.sitHoldStiffness;
   sit_.start(from, sc);
   mode_ = AgentMode::SafetySit;
 }
@@ -312,8 +313,12 @@ void Agent::pre() {
       }
       break;
     case AgentMode::SafetySit:
-      sit_.step(angles, stiffnesses);
-      sitFinished = sit_.done();
+      if (sit_.done()) {
+        sit_.hold(angles, stiffnesses);  // sat: hips and ankle rolls held (SafetySit.hpp)
+      } else {
+        sit_.step(angles, stiffnesses);
+        sitFinished = sit_.done();
+      }
       break;
     case AgentMode::NoContact:
     case AgentMode::Limp:
@@ -344,8 +349,12 @@ void Agent::pre() {
   haveOutput_ = true;
   if (forwarded) ++status_.counters.commandsForwarded;
   if (sitFinished) {
-    mode_ = AgentMode::NoContact;
-    log(LogLevel::Info, "libagent: safety sit done, limp");
+    if (config_.sitHoldStiffness > 0) {
+      log(LogLevel::Info, "libagent: safety sit done, holding the crouch (2 clicks: limp)");
+    } else {
+      mode_ = AgentMode::NoContact;
+      log(LogLevel::Info, "libagent: safety sit done, limp");
+    }
   }
 }
 

@@ -24,7 +24,11 @@ struct AgentConfig {
   float sitMinSeconds = 2.0f;        // the sit takes at least this long ...
   float sitVelocityFraction = 0.25f; // ... and no joint moves faster than this x its limit
   float sitStiffness = 0.6f;         // held while sitting
-  float relaxSeconds = 1.0f;         // then stiffness ramps to 0 over this time
+  float relaxSeconds = 1.0f;         // then stiffness ramps down over this time ...
+  // ... to this on the joints with no end stop to rest on (hips, ankle rolls; SafetySit.hpp),
+  // held until runswift is back or 2 clicks make the robot limp: no limp crouch stays up (the
+  // simulator, issue 4). 0: end limp everywhere.
+  float sitHoldStiffness = 0.3f;
 
   // Chest button (§6.13: clicks end after 180 ms of release; [C] 300 cycles hold = 3 s).
   int clickIntervalCycles = 18;

@@ -23,6 +23,7 @@ void validate(const AgentConfig& c) {
        "must be in (0, 1]");
   need(c.sitStiffness > 0 && c.sitStiffness <= 1, "agent.sit_stiffness", "must be in (0, 1]");
   need(c.relaxSeconds >= 0, "agent.relax_seconds", "must not be negative");
+  need(c.sitHoldStiffness >= 0 && c.sitHoldStiffness <= 1, "agent.sit_hold_stiffness", "must be in [0, 1]");
   need(c.clickIntervalCycles >= 1, "agent.click_interval_cycles", "must be at least 1");
   need(c.holdCycles > c.clickIntervalCycles, "agent.hold_cycles",
        "must be longer than agent.click_interval_cycles");
@@ -50,7 +51,9 @@ void addAgentOptions(po::options_description& desc) {
       ("agent.sit_stiffness", po::value<float>()->default_value(d.sitStiffness),
        "stiffness held during the safety sit")
       ("agent.relax_seconds", po::value<float>()->default_value(d.relaxSeconds),
-       "time to ramp stiffness to 0 after the safety sit (s)")
+       "time to ramp stiffness down after the safety sit (s)")
+      ("agent.sit_hold_stiffness", po::value<float>()->default_value(d.sitHoldStiffness),
+       "stiffness the hips and ankle rolls keep after the safety sit (0: end limp)")
       ("agent.click_interval_cycles", po::value<int>()->default_value(d.clickIntervalCycles),
        "chest-button release that ends a multi-click, in cycles (report: 180 ms)")
       ("agent.hold_cycles", po::value<int>()->default_value(d.holdCycles),
@@ -78,6 +81,7 @@ AgentConfig agentConfig(const po::variables_map& vm) {
   get("agent.sit_velocity_fraction", c.sitVelocityFraction);
   get("agent.sit_stiffness", c.sitStiffness);
   get("agent.relax_seconds", c.relaxSeconds);
+  get("agent.sit_hold_stiffness", c.sitHoldStiffness);
   get("agent.click_interval_cycles", c.clickIntervalCycles);
   get("agent.hold_cycles", c.holdCycles);
   get("agent.hot_joint_c", c.hotJointC);

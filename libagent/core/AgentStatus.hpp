@@ -12,7 +12,8 @@ enum class AgentMode : std::uint8_t {
   NoContact,  // no runswift in control (boot, or after the safety sit): limp, chest red
   Runswift,   // runswift's commands are forwarded (after checks): chest as runswift sets it
   Limp,       // made limp by the user (2 clicks): chest blinks green
-  SafetySit,  // runswift missed agent.max_skips cycles: sitting down, then relaxing; chest blinks red
+  SafetySit,  // runswift missed agent.max_skips cycles: sitting down, relaxing, then holding the
+              // crouch (agent.sit_hold_stiffness) until runswift is back or 2 clicks; chest blinks red
 };
 std::string_view name(AgentMode m);
 

@@ -25,14 +25,14 @@
 // The transition: every joint follows a smoothstep (3s^2 - 2s^3) from where it is to the
 // crouch, over max(agent.sit_min_seconds, the time at which the fastest-moving joint peaks at
 // agent.sit_velocity_fraction of its velocity limit). Then, holding the crouch, the stiffness
-// ramps linearly from agent.sit_stiffness to 0 over agent.relax_seconds: the robot ends limp.
+// ramps linearly from agent.sit_stiffness to 0 over agent.relax_seconds (the held joints to agent.sit_hold_stiffness).
 //
 // What the simulator found (issue 4, utils/simulator kill.scn; libagent/README.md has the
 // figures): no limp crouch stays up there. Limp, the hips fold onto their stops (-1.536 rad), the
 // upper body's CoM (~140 mm above the hips) then lies ahead of the knees, the knees unfold and
 // the robot dives forward; upright (lean 0) it tips backwards over its heels. §3.1.1's support
 // by the arms needs self-contact (forearms on thighs), which the simulator does not model. So,
-// opt-in (SitConfig::holdStiffness > 0, the Agent has to ask for it and keep writing hold()):
+// the Agent holds by default (agent.sit_hold_stiffness 0.3; it keeps writing hold()):
 // the crouch leans only kHoldTorsoLean, so the upper body stays nearly over the hips and the
 // hip torque is small; the knees and ankles go limp and rest on their end stops (gravity pushes
 // them into the stops, so they need no current), and only the joints that have no stop to rest

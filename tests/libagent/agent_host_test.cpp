@@ -168,8 +168,35 @@ TEST(AgentHost, LowBatteryIsAnnouncedOncePerCrossing) {
   EXPECT_EQ(f->leds[body::LEDs::LeftEar0], 0.0f);  // 0.0 left
 }
 
+TEST(AgentHost, AfterTheSafetySitTheHipsAndAnkleRollsHoldTheCrouch) {
+  DcmHostConfig cfg = hostConfig("sithold");
+  DcmHost host(cfg);
+  {
+    InProcessRunswift rs(cfg.agent.names);
+    rs.takeControl(host, holdPose(host));
+    for (int i = 0; i < 20; ++i) {
+      rs.step(holdPose(host));
+      host.cycle();
+    }
+  }  // runswift gone
+  host.run(static_cast<std::uint64_t>(cfg.agent.maxSkips) + 600);  // the sit, the relaxing, then holding
+  EXPECT_EQ(host.status().mode, AgentMode::SafetySit);
+  const auto crouch = libagent::crouchPose(libagent::kHoldTorsoLean);
+  for (int k = 0; k < 2; ++k) {  // the same hold on consecutive cycles
+    const auto* f = host.dcm().last();
+    for (std::size_t j = 0; j < body::Joints::NUM; ++j) {
+      EXPECT_NEAR(f->angles[j], crouch[j], 1e-4) << body::Joints::names[j];
+      EXPECT_FLOAT_EQ(f->stiffnesses[j], libagent::heldAfterSit(j) ? cfg.agent.sitHoldStiffness : 0.0f)
+          << body::Joints::names[j];
+    }
+    host.cycle();
+  }
+  EXPECT_EQ(host.status().counters.safetySits, 1u);
+}
+
 TEST(AgentHost, ARunswiftThatStopsWritingIsSatDownSmoothlyThenLimp) {
   DcmHostConfig cfg = hostConfig("stop");
+  cfg.agent.sitHoldStiffness = 0;  // the limp ending (the default holds: next test)
   DcmHost host(cfg);
   InProcessRunswift rs(cfg.agent.names);
   rs.takeControl(host, holdPose(host));

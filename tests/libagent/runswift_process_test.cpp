@@ -43,6 +43,7 @@ int count(const std::vector<std::string>& v, const std::string& s) {
 
 TEST(RunswiftProcess, KilledMidMotionTheRobotSitsDownSmoothlyEndsLimpAndARestartGetsControlBack) {
   DcmHostConfig cfg = lockstep("kill");
+  cfg.agent.sitHoldStiffness = 0;  // the limp ending (agent_host_test checks the default hold)
   DcmHost host(cfg);
   const std::uint64_t N = static_cast<std::uint64_t>(cfg.agent.maxSkips);
 

@@ -39,7 +39,7 @@ TEST(SimLoop, RealRunswiftHoldsTheRobotStandingForTenSeconds) {
 }
 
 TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
-  const sim::Scenario sc = simloop::scenario("kill.scn");  // SIGKILL at 3 s, 8 s in all
+  const sim::Scenario sc = simloop::scenario("kill.scn");  // SIGKILL at 3 s, 12 s in all
   sim::SimulationOptions o = simloop::options("kill");
   o.truthPath = o.runDir + "/truth.csv";
   auto sp = std::make_unique<sim::Simulation>(simloop::config(), sc, o);
@@ -48,7 +48,7 @@ TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
   double standingTorso = 0, crouchedTorso = 0, lowestWhileSitting = 1;
   std::int64_t sitFrom = 0, relaxFrom = 0, limpFrom = 0;
   const float sitStiffness = o.agent.sitStiffness;
-  while (s.world().timeUs() < 8'000'000) {
+  while (s.world().timeUs() < 12'000'000) {
     s.cycle();
     const std::int64_t t = s.world().timeUs();
     const libagent::AgentStatus st = s.agentStatus(0);
@@ -59,15 +59,16 @@ TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
     }
     if (st.mode == libagent::AgentMode::SafetySit && !sitFrom) sitFrom = t;
     // The sit proper: the crouch is approached and held at agent.sit_stiffness; then the
-    // stiffness ramps down (relax) and the robot ends limp.
+    // stiffness ramps down (relax): the knees (and all but the hips and ankle rolls, which keep
+    // agent.sit_hold_stiffness) end limp, resting on their end stops.
     if (sitFrom && !relaxFrom && knee < sitStiffness - 1e-3f) {
       relaxFrom = t;
       crouchedTorso = s.world().torsoHeight(0);
     }
     if (relaxFrom && !limpFrom && knee == 0.0f) limpFrom = t;
-    if (sitFrom && !relaxFrom) {
+    if (sitFrom) {
       lowestWhileSitting = std::min(lowestWhileSitting, s.world().torsoHeight(0));
-      ASSERT_FALSE(s.world().fallen(0)) << "fell while libagent sat it down, at " << t << " us";
+      ASSERT_FALSE(s.world().fallen(0)) << "fell after libagent took over, at " << t << " us";
     }
   }
   s.stop();
@@ -80,30 +81,21 @@ TEST(SimLoop, KillingRunswiftMakesLibagentSitTheRobotDownWithoutFalling) {
   EXPECT_LE(sitFrom, 3'530'000);
   ASSERT_GE(relaxFrom, sitFrom + 2'000'000) << "the sit takes at least agent.sit_min_seconds";
   ASSERT_GT(limpFrom, relaxFrom);
-  // Sat down, relaxed: libagent is back to waiting for a runswift, the robot limp.
-  EXPECT_EQ(rs.status.mode, libagent::AgentMode::NoContact);
+  // Sat down, relaxed, holding the crouch until a runswift is back (or 2 clicks).
+  EXPECT_EQ(rs.status.mode, libagent::AgentMode::SafetySit);
+  EXPECT_GT(s.world().sensors(0).jointStiffnesses[body::Joints::LHipPitch], 0.0f);
   // It really went down into the crouch, and the torso stayed well off the carpet.
   EXPECT_LT(crouchedTorso, standingTorso - 0.05) << "standing " << standingTorso << " m";
   EXPECT_GT(lowestWhileSitting, 0.19) << "lowest torso while sitting " << lowestWhileSitting << " m";
-  // The ground truth file agrees: upright every cycle until the relaxation began.
+  // The ground truth file agrees: upright every cycle, to the end (5 s after it went limp).
   sp.reset();  // closes the file
   const auto truth = sim::readGroundTruth(o.truthPath);
-  ASSERT_GE(truth.size(), 790u);
+  ASSERT_GE(truth.size(), 1190u);
   for (const auto& f : truth) {
     const sim::ObjectTruth* robot = f.find("robot0");
     ASSERT_NE(robot, nullptr);
-    if (f.timeUs < relaxFrom) {
-      ASSERT_FALSE(robot->fallen) << "fallen at " << f.timeUs << " us";
-    }
+    ASSERT_FALSE(robot->fallen) << "fallen at " << f.timeUs << " us";
   }
-  // Not asserted, because it does not hold yet: once fully limp the simulated robot folds
-  // forward out of the crouch within ~0.3 s (fallen from ~6.5 s). The hips fold onto their stops,
-  // the upper body's CoM then sits ahead of the knees and they unfold; no limp crouch tried
-  // (leans -0.05..0.5, HipYawPitch 0..-0.6, arms hanging or back, friction up to 1 N m) stays up.
-  // One that does (SitConfig::holdStiffness 0.3: lean 0.1 rad, hips and rolls held, the rest
-  // limp; libagent/README.md) needs the Agent to keep writing SafetySit::hold() after the sit,
-  // which it does not yet (so changed, in a copy of the tree, kill.scn at 300 s ends standing at
-  // 227 mm); then this loop can assert !fallen to 8 s.
   std::printf("  [kill] standing torso %.3f m, crouched %.3f m (sit %lld..%lld us, limp from %lld us); "
               "at the end: torso %.3f m, %s\n",
               standingTorso, crouchedTorso, static_cast<long long>(sitFrom), static_cast<long long>(relaxFrom),
