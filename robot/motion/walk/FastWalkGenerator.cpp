@@ -40,7 +40,7 @@ void FastWalkGenerator::reset() {
   lastFilCopY_ = 0;
   filLow_ = filHigh_ = filAcc_ = 0;
   blendT_ = -1;  // blendFrom_ is taken from the first sensor reading
-  haveLastLegs_ = false;
+  legs_.forgetLast();
   detector_.reset();
   s_ = {};
 }
@@ -310,12 +310,7 @@ JointValues FastWalkGenerator::output(const SensorValues& sensors) {
   ik.left.y += rock_;
   ik.right.y += rock_;
   std::array<float, J::NUM> a = sensors.jointAngles;
-  if (legs_.solve(ik, a)) {
-    lastLegs_ = a;
-    haveLastLegs_ = true;
-  } else if (haveLastLegs_) {
-    a = lastLegs_;  // out of reach: hold the last reachable stance
-  }
+  legs_.solveOrHoldLast(ik, a);  // out of reach: hold the last reachable stance
   a[J::LHipPitch] += static_cast<float>(s_.feedback);
   a[J::RHipPitch] += static_cast<float>(s_.feedback);
   // Arms hang a little out from the hips and swing against the opposite leg.

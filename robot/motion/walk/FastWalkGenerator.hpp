@@ -90,8 +90,7 @@ class FastWalkGenerator : public Generator {
   double rampIn_ = 1;  // 0..1: lift and sway grow over the first step
   Stance restStart_;   // where the feet were when the walk stopped
   double restRock_ = 0, restT_ = 0;
-  std::array<float, body::Joints::NUM> blendFrom_{}, lastLegs_{};
-  bool haveLastLegs_ = false;
+  std::array<float, body::Joints::NUM> blendFrom_{};
   FastWalkState s_;
 };
 

@@ -24,7 +24,7 @@ void KickGenerator::reset() {
   blend_ = 0;
   stance_ = {};
   rock_ = 0;
-  haveLast_ = false;
+  legs_.forgetLast();
 }
 
 std::array<double, 2> KickGenerator::ballSpot(Kind k) {
@@ -107,12 +107,7 @@ JointValues KickGenerator::makeJoints(const ActionCommand::All& request, const S
   ik.left.y += rock_;
   ik.right.y += rock_;
   std::array<float, J::NUM> a = sensors.jointAngles;
-  if (legs_.solve(ik, a)) {
-    last_ = a;
-    haveLast_ = true;
-  } else if (haveLast_) {
-    a = last_;
-  }
+  legs_.solveOrHoldLast(ik, a);
   const bool leftKicks = kind_ == Kind::ForwardLeft || kind_ == Kind::SideLeft;
   const FootPose& kick = leftKicks ? stance_.left : stance_.right;
   // Arms: the one opposite the kicking leg swings forward with it, the other back (§6.10.1).

@@ -53,8 +53,7 @@ class KickGenerator : public Generator {
   double t_ = 0, period_ = 0.65, blend_ = 0;
   Stance stance_;
   double rock_ = 0;  // mm the feet shift sideways (the torso over the support foot)
-  std::array<float, body::Joints::NUM> from_{}, last_{};
-  bool haveLast_ = false;
+  std::array<float, body::Joints::NUM> from_{};
   std::uint64_t kicks_ = 0;
 };
 

@@ -48,6 +48,15 @@ Eigen::Isometry3d LegStance::soleTarget(Side s, const FootPose& f, double torsoP
   return lean * g;
 }
 
+void LegStance::solveOrHoldLast(const Stance& stance, kinematics::JointAngles& joints) {
+  if (solve(stance, joints)) {
+    last_ = joints;
+    haveLast_ = true;
+  } else if (haveLast_) {
+    joints = last_;
+  }
+}
+
 bool LegStance::solve(const Stance& st, kinematics::JointAngles& joints) {
   const Eigen::Isometry3d l = soleTarget(Side::Left, st.left, st.torsoPitch);
   const Eigen::Isometry3d r = soleTarget(Side::Right, st.right, st.torsoPitch);

@@ -38,6 +38,11 @@ class LegStance {
   // `joints`. Returns false, leaving them untouched, when the stance is out of reach; a
   // solution that only breaks a joint limit is clamped into the limits and counted.
   bool solve(const Stance& stance, kinematics::JointAngles& joints);
+  // solve(); when the stance is out of reach, `joints` becomes the last reachable solution (the
+  // whole array as it was then), so a generator holds its last stance. Untouched if there was
+  // none since forgetLast().
+  void solveOrHoldLast(const Stance& stance, kinematics::JointAngles& joints);
+  void forgetLast() { haveLast_ = false; }
 
   // The standing pose's sole in the torso frame, mm.
   const Eigen::Isometry3d& nominalSole(kinematics::Side s) const {
@@ -56,6 +61,8 @@ class LegStance {
   double legBend_;
   Eigen::Isometry3d nominal_[2];
   std::uint64_t unreachable_ = 0, clamped_ = 0;
+  kinematics::JointAngles last_{};
+  bool haveLast_ = false;
 };
 
 }  // namespace walk
