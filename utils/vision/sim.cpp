@@ -47,6 +47,7 @@
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/vision/Vision.hpp"
 #include "types/body.hpp"
+#include "ToolArgs.hpp"
 
 namespace fs = std::filesystem;
 using kinematics::CameraGeometry;
@@ -139,17 +140,15 @@ struct Writer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> a;
-  for (int i = 1; i < argc; i += 2) {
-    if (i + 1 >= argc || std::string(argv[i]).rfind("--", 0) != 0) return usage();
-    a[argv[i]] = argv[i + 1];
+  vision::tools::ToolArgs args;
+  std::string why;
+  if (!vision::tools::parseToolArgs(
+          argc, argv, {"--out", "--placements", "--seed", "--config", "--table", "--overlays", "--geometry"}, {}, args,
+          why)) {
+    std::fprintf(stderr, "vision_sim: %s\n", why.c_str());
+    return usage();
   }
-  for (const auto& [k, v] : a)
-    if (k != "--out" && k != "--placements" && k != "--seed" && k != "--config" && k != "--table" && k != "--overlays" &&
-        k != "--geometry") {
-      std::fprintf(stderr, "vision_sim: unknown option %s\n", k.c_str());
-      return usage();
-    }
+  auto& a = args.values;
   if (!a.count("--out")) return usage();
   try {
     const int placements = a.count("--placements") ? std::stoi(a["--placements"]) : 100;

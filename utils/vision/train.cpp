@@ -10,6 +10,7 @@
 #include "FrameSet.hpp"
 #include "Samples.hpp"
 #include "perception/vision/ColourKernel.hpp"
+#include "ToolArgs.hpp"
 
 namespace {
 
@@ -34,17 +35,16 @@ float number(const std::string& opt, const std::string& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> a;
-  for (int i = 1; i < argc; i += 2) {
-    if (i + 1 >= argc || std::string(argv[i]).rfind("--", 0) != 0) return usage();
-    a[argv[i]] = argv[i + 1];
+  vision::tools::ToolArgs args;
+  std::string why;
+  if (!vision::tools::parseToolArgs(argc, argv,
+                                    {"--frames", "--samples", "--table", "--kernel", "--kernel-in", "--radius",
+                                     "--falloff", "--min-weight"},
+                                    {}, args, why)) {
+    std::fprintf(stderr, "vision_train: %s\n", why.c_str());
+    return usage();
   }
-  for (const auto& [k, v] : a)
-    if (k != "--frames" && k != "--samples" && k != "--table" && k != "--kernel" && k != "--kernel-in" &&
-        k != "--radius" && k != "--falloff" && k != "--min-weight") {
-      std::fprintf(stderr, "vision_train: unknown option %s\n", k.c_str());
-      return usage();
-    }
+  auto& a = args.values;
   if (!a.count("--frames") || !a.count("--samples") || !a.count("--table")) return usage();
   try {
     const float radius = a.count("--radius") ? number("--radius", a["--radius"]) : 2.5f;

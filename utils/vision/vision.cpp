@@ -14,6 +14,7 @@
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
 #include "perception/vision/Vision.hpp"
+#include "ToolArgs.hpp"
 
 using namespace vision;
 
@@ -109,14 +110,14 @@ cv::Mat overlay(const tools::RecordedFrame& f, const Vision& vis, const VisionFr
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> a;
-  bool overlays = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--no-overlays") { overlays = false; continue; }
-    if (i + 1 >= argc || (k != "--frames" && k != "--table" && k != "--out" && k != "--only")) return usage();
-    a[k] = argv[++i];
+  tools::ToolArgs args;
+  std::string why;
+  if (!tools::parseToolArgs(argc, argv, {"--frames", "--table", "--out", "--only"}, {"--no-overlays"}, args, why)) {
+    std::fprintf(stderr, "vision: %s\n", why.c_str());
+    return usage();
   }
+  auto& a = args.values;
+  const bool overlays = !args.flag("--no-overlays");
   if (!a.count("--frames") || !a.count("--table") || !a.count("--out")) return usage();
   try {
     auto table = std::make_shared<const ColourTable>(ColourTable::load(a["--table"]));
