@@ -1,4 +1,4 @@
-// The real runswift walks the simulated robot (issue 7 through issue 4's loop): libagent.so hands
+// The real runswift walks (and kicks in) the simulated robot (issue 7 through issue 4's loop): libagent.so hands
 // it control, Motion stands up (INITIAL, §6.3.2) and runs FastWalk (§6.8) for the default.*
 // walk request, and the robot, by ground truth, goes forward without falling. Only robust facts
 // are asserted; the speeds are measured by utils/motion's scenarios.
@@ -25,4 +25,20 @@ TEST(SimWalk, RealRunswiftWalksForwardWithoutFalling) {
   EXPECT_GT(forward, 1000) << "moved " << forward << " mm forward; " << log;
   EXPECT_LT(std::abs(sideways), 0.3 * forward) << "drifted " << sideways << " mm sideways";
   EXPECT_LT(std::abs(std::remainder(rs.end.heading - rs.start.heading, 2 * M_PI)), 0.35);
+}
+
+// kick.scn: the real runswift's forward kick at full power sends the ball well down the field.
+TEST(SimWalk, RealRunswiftKicksTheBallForward) {
+  sim::Scenario sc = simloop::scenario("kick.scn");
+  const sim::SimulationOptions o = simloop::options("kick");
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ASSERT_EQ(r.robots.size(), 1u);
+  const sim::RobotSummary& rs = r.robots[0];
+  const std::string log = "runswift's output: " + o.runDir + "/robot0/runswift.out";
+  EXPECT_FALSE(rs.everFallen) << log;
+  const double forward = r.ballEnd.x - r.ballStart.x, sideways = r.ballEnd.y - r.ballStart.y;
+  // The in-process rig measures 2.2 m +- 0.17 (utils/motion/README.md); a metre is a wide margin.
+  EXPECT_GT(forward, 1000) << "ball moved " << forward << " mm forward; " << log;
+  EXPECT_LT(std::abs(sideways), 0.3 * forward) << "ball went " << sideways << " mm sideways";
 }

@@ -228,6 +228,7 @@ void Simulation::start() {
   {
     const GroundTruthFrame f = world_->groundTruth();
     for (int i = 0; i < robotCount(); ++i) robots_[static_cast<std::size_t>(i)]->start = f.objects.at(static_cast<std::size_t>(i));
+    if (const ObjectTruth* ball = f.find("ball")) ballStart_ = *ball;
   }
   wallScenarioUs_ = rstime::nowUs();
   paceCycles_ = 0;  // real time: the scenario is paced from its own start
@@ -413,6 +414,8 @@ SimulationSummary Simulation::summary() const {
     else rs.runswift = "none";
     s.robots.push_back(rs);
   }
+  s.ballStart = ballStart_;
+  if (const ObjectTruth* ball = world_->groundTruth().find("ball")) s.ballEnd = *ball;
   return s;
 }
 

@@ -74,6 +74,7 @@ struct SimulationSummary {
   double startupWallSeconds = 0;
   std::uint64_t startupCycles = 0;
   std::vector<RobotSummary> robots;
+  ObjectTruth ballStart, ballEnd;  // the ball's true state at t = 0 and at the end (mm)
 };
 
 class Simulation {
@@ -130,6 +131,7 @@ class Simulation {
   std::uint64_t dcmCycles_ = 0, startupCycles_ = 0;
   bool started_ = false, stopped_ = false;
   rstime::Microseconds wallStartUs_ = 0, wallScenarioUs_ = 0, wallEndUs_ = 0;
+  ObjectTruth ballStart_;
   rstime::Microseconds paceBaseUs_ = 0;  // real time
   std::uint64_t paceCycles_ = 0;
 };

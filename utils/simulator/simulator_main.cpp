@@ -42,6 +42,9 @@ void printSummary(const sim::Simulation& s, const sim::SimulationSummary& r) {
                 std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y),
                 r.simulatedSeconds > 0 ? std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y) / r.simulatedSeconds / 10 : 0.0);
   }
+  // Where the ball went: a kick scenario's result (§6.9, §6.10).
+  std::printf("  ball: from (%.0f, %.0f) to (%.0f, %.0f) mm: moved %.0f mm\n", r.ballStart.x, r.ballStart.y, r.ballEnd.x,
+              r.ballEnd.y, std::hypot(r.ballEnd.x - r.ballStart.x, r.ballEnd.y - r.ballStart.y));
 }
 }  // namespace
 
