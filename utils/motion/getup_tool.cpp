@@ -1,0 +1,264 @@
+// getup_tool: designs and checks the get-up scripts (§6.11) in the simulator.
+//
+//   getup_tool pose --pos config/pos/getupFront.pos --line 7
+//       the pose of one keyframe set down statically with the left sole flat on the carpet:
+//       centre of mass over the support polygon of the two soles, torso height and pitch
+//   getup_tool play --side front [--pos FILE] [--tries 4] [--seed 1]
+//       the fall guard's tree plays the script after a push, as `motion_scenarios getup` does;
+//       at each keyframe's end: torso height, pitch and roll, what touches the carpet, the
+//       centre of mass against the convex hull of the contacts, and the joints at their
+//       torque limit
+//   getup_tool search --side front --pos FILE --out FILE [--from 5] [--iters 300] [--tries 4]
+//       a random coordinate search over the keyframes from --from on (angles mirrored left to
+//       right, durations), each candidate scored over --tries pushes in the physics; the best
+//       script so far is written to --out
+//
+// The trials are those of motion_scenarios getup (GetupScenario.cpp): stand 1 s under the tree,
+// a 3-5 N s push at the chest, the tree's fall guard picks the get-up; success is standing (not
+// fallen, torso above 25 cm) for 2 s and still standing 3 s later.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "GetupTrial.hpp"
+#include "SimRig.hpp"
+#include "WorldSetup.hpp"
+#include "motion/generator/PosFile.hpp"
+#include "motion/generator/Poses.hpp"
+#include "types/Coords.hpp"
+#include "utils/llog.hpp"
+
+namespace po = boost::program_options;
+using namespace motiontools;
+namespace J = body::Joints;
+
+namespace {
+
+std::string scriptText(const std::vector<Keyframe>& s) {
+  std::ostringstream o;
+  o << "# HY HP LSP LSR LEY LER LHYP LHR LHP LKP LAP LAR RHR RHP RKP RAP RAR RSP RSR REY RER DUR(ms) [STIFFNESS]\n";
+  for (const Keyframe& k : s) {
+    for (std::size_t j = 0; j < J::NUM; ++j) {
+      char b[16];
+      std::snprintf(b, sizeof b, "%.0f ", units::rad2deg(k.angles[j]) + 0.0);
+      o << b;
+    }
+    o << std::lround(k.durationMs);
+    if (k.stiffness != 1.0f) o << ' ' << k.stiffness;
+    o << '\n';
+  }
+  return o.str();
+}
+
+// ---- pose: one keyframe set down statically ----
+
+int pose(const po::variables_map& vm) {
+  const std::vector<Keyframe> s = loadPosFile(vm["pos"].as<std::string>());
+  const int line = vm["line"].as<int>();
+  if (line < 1 || line > static_cast<int>(s.size())) {
+    std::fprintf(stderr, "getup_tool: --line %d: the script has %zu keyframes\n", line, s.size());
+    return 2;
+  }
+  sim::SimConfig config = sim::loadSimulatorConfig(sim::defaultConfigPath());
+  sim::RobotSetup r;
+  sim::SimWorld w(config, {r});
+  const mjModel* m = w.model();
+  mjData* d = mj_makeData(m);
+  const StaticPose p = staticPose(m, d, s[static_cast<std::size_t>(line - 1)].angles);
+  mj_deleteData(d);
+  std::printf("keyframe %d set down on its left sole: torso %.0f mm high, pitch %.0f deg, roll %.0f deg\n", line,
+              p.torsoZ * 1000, p.pitchDeg, p.rollDeg);
+  std::printf("  right sole %.0f mm above the left, tilted %.0f deg; centre of mass %.0f mm high\n", p.rightSoleDz * 1000,
+              p.rightSoleTiltDeg, p.comZ * 1000);
+  std::printf("  centre of mass %+.0f mm inside the soles' hull (negative: outside), %.0f mm ahead of the hull's "
+              "centre\n", p.comMargin * 1000, p.comAheadOfCentre * 1000);
+  return 0;
+}
+
+// ---- play: per-keyframe diagnostics ----
+
+int play(const po::variables_map& vm) {
+  const bool front = vm["side"].as<std::string>() == "front";
+  const std::string posDir = defaultPosDir();
+  GetupScripts scripts;
+  scripts.front = loadPosFile(vm.count("pos") && front ? vm["pos"].as<std::string>() : posDir + "/getupFront.pos");
+  scripts.back = loadPosFile(vm.count("pos") && !front ? vm["pos"].as<std::string>() : posDir + "/getupBack.pos");
+  const std::vector<TrialCondition> conditions = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
+  int ok = 0;
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    std::printf("try %zu: push (%.2f, %.2f) N s\n", i + 1, conditions[i].pushX, conditions[i].pushY);
+    TrialOptions o;
+    o.timeout = vm["timeout"].as<double>();
+    o.verbose = true;
+    const TrialResult r = runGetupTrial(scripts, conditions[i], o);
+    std::printf("  => %s (landed %s, %d get-ups started, score %.2f)\n",
+                r.stood ? ("stood at " + std::to_string(r.tUp).substr(0, 4) + " s").c_str() : "did not stand",
+                r.landed == 1 ? "front" : r.landed == -1 ? "back" : "side", r.getups, r.score);
+    ok += r.stood;
+  }
+  std::printf("%d/%zu stood\n", ok, conditions.size());
+  return 0;
+}
+
+// ---- search: random coordinate search ----
+
+// The parameters of one keyframe the search varies: the head pitch, the left side (the right
+// mirrors it) and the duration.
+constexpr std::size_t kLeft[] = {J::HeadPitch, J::LShoulderPitch, J::LShoulderRoll, J::LElbowYaw, J::LElbowRoll,
+                                 J::LHipYawPitch, J::LHipRoll, J::LHipPitch, J::LKneePitch, J::LAnklePitch,
+                                 J::LAnkleRoll};
+
+void mirror(Keyframe& k) {
+  k.angles[J::RShoulderPitch] = k.angles[J::LShoulderPitch];
+  k.angles[J::RShoulderRoll] = -k.angles[J::LShoulderRoll];
+  k.angles[J::RElbowYaw] = -k.angles[J::LElbowYaw];
+  k.angles[J::RElbowRoll] = -k.angles[J::LElbowRoll];
+  k.angles[J::RHipRoll] = -k.angles[J::LHipRoll];
+  k.angles[J::RHipPitch] = k.angles[J::LHipPitch];
+  k.angles[J::RKneePitch] = k.angles[J::LKneePitch];
+  k.angles[J::RAnklePitch] = k.angles[J::LAnklePitch];
+  k.angles[J::RAnkleRoll] = -k.angles[J::LAnkleRoll];
+}
+
+void clampToLimits(Keyframe& k) {
+  for (std::size_t j = 0; j < J::NUM; ++j)
+    k.angles[j] = std::clamp(k.angles[j], J::limits[j].min, J::limits[j].max);
+  k.durationMs = std::clamp(std::round(k.durationMs / 10) * 10, 50.0f, 3000.0f);
+}
+
+double evaluate(const GetupScripts& s, const std::vector<TrialCondition>& cs, bool front, double timeout,
+                int* stoodOut) {
+  double score = 0;
+  int stood = 0;
+  for (const TrialCondition& c : cs) {
+    TrialOptions o;
+    o.timeout = timeout;
+    o.onlySide = front ? 1 : -1;
+    const TrialResult r = runGetupTrial(s, c, o);
+    score += r.score;
+    stood += r.stood;
+  }
+  if (stoodOut) *stoodOut = stood;
+  return score / static_cast<double>(cs.size());
+}
+
+int search(const po::variables_map& vm) {
+  const bool front = vm["side"].as<std::string>() == "front";
+  const std::string posDir = defaultPosDir();
+  GetupScripts best;
+  best.front = loadPosFile(front ? vm["pos"].as<std::string>() : posDir + "/getupFront.pos");
+  best.back = loadPosFile(!front ? vm["pos"].as<std::string>() : posDir + "/getupBack.pos");
+  std::vector<Keyframe>& script = front ? best.front : best.back;
+  const std::size_t from = static_cast<std::size_t>(std::max(1, vm["from"].as<int>()) - 1);
+  const std::size_t to = std::min(script.size(), static_cast<std::size_t>(vm["to"].as<int>()));
+  const std::string out = vm["out"].as<std::string>();
+  const double sigma = units::deg2rad(vm["sigma"].as<double>());
+  const double timeout = vm["timeout"].as<double>();
+  const std::vector<TrialCondition> cs = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
+  std::mt19937 rng(vm["search-seed"].as<unsigned>());
+  std::normal_distribution<float> n(0, 1);
+  int bestStood = 0;
+  double bestScore = evaluate(best, cs, front, timeout, &bestStood);
+  std::printf("start: score %.3f, %d/%zu stood\n", bestScore, bestStood, cs.size());
+  std::fflush(stdout);
+  const int iters = vm["iters"].as<int>();
+  for (int it = 0; it < iters; ++it) {
+    GetupScripts cand = best;
+    std::vector<Keyframe>& cs_ = front ? cand.front : cand.back;
+    // Change a few coordinates: one keyframe, 1-3 of its parameters.
+    std::uniform_int_distribution<std::size_t> pickFrame(from, to - 1);
+    const int changes = 1 + static_cast<int>(rng() % 3);
+    const std::size_t f = pickFrame(rng);
+    for (int c = 0; c < changes; ++c) {
+      const std::size_t p = rng() % (std::size(kLeft) + 1);
+      if (p == std::size(kLeft)) {
+        cs_[f].durationMs *= std::exp(0.3f * n(rng));
+      } else {
+        cs_[f].angles[kLeft[p]] += static_cast<float>(sigma) * n(rng);
+      }
+    }
+    mirror(cs_[f]);
+    clampToLimits(cs_[f]);
+    int stood = 0;
+    const double score = evaluate(cand, cs, front, timeout, &stood);
+    if (score > bestScore) {
+      bestScore = score;
+      bestStood = stood;
+      best = cand;
+      std::ofstream(out) << scriptText(script);
+      std::printf("iter %d: keyframe %zu -> score %.3f, %d/%zu stood (written to %s)\n", it + 1, f + 1, score, stood,
+                  cs.size(), out.c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf("best: score %.3f, %d/%zu stood\n", bestScore, bestStood, cs.size());
+  std::ofstream(out) << scriptText(script);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description opts("getup_tool pose|play|search [options]");
+  opts.add_options()("help,h", "this help")("command", po::value<std::string>(), "pose, play or search")(
+      "side", po::value<std::string>()->default_value("front"), "front or back")(
+      "pos", po::value<std::string>(), ".pos script to use for --side (default: config/pos's)")(
+      "line", po::value<int>()->default_value(1), "pose: the keyframe (1-based)")(
+      "tries", po::value<int>()->default_value(4), "pushes per evaluation")(
+      "seed", po::value<unsigned>()->default_value(1), "the scenario's seed (motion_scenarios --seed)")(
+      "timeout", po::value<double>()->default_value(20), "s after the push")(
+      "out", po::value<std::string>()->default_value("/tmp/getup_best.pos"), "search: best script")(
+      "from", po::value<int>()->default_value(1), "search: first keyframe varied (1-based)")(
+      "to", po::value<int>()->default_value(1000), "search: last keyframe varied (1-based)")(
+      "iters", po::value<int>()->default_value(300), "search: candidates")(
+      "sigma", po::value<double>()->default_value(8), "search: deg, size of a change")(
+      "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed");
+  po::positional_options_description pos;
+  pos.add("command", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "getup_tool: %s\n", e.what());
+    return 2;
+  }
+  if (vm.count("help") || !vm.count("command")) {
+    std::cout << opts << '\n';
+    return vm.count("help") ? 0 : 2;
+  }
+  const std::string side = vm["side"].as<std::string>();
+  if (side != "front" && side != "back") {
+    std::fprintf(stderr, "getup_tool: --side '%s': must be front or back\n", side.c_str());
+    return 2;
+  }
+  rslog::setLevel(rslog::Level::ERROR);
+  try {
+    const std::string c = vm["command"].as<std::string>();
+    if (c == "pose") return pose(vm);
+    if (c == "play") return play(vm);
+    if (c == "search") {
+      if (!vm.count("pos")) {
+        std::fprintf(stderr, "getup_tool search: --pos FILE is required\n");
+        return 2;
+      }
+      return search(vm);
+    }
+    std::fprintf(stderr, "getup_tool: unknown command '%s' (pose, play or search)\n", c.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "getup_tool: %s\n", e.what());
+    return 1;
+  }
+}
