@@ -37,6 +37,12 @@ void computeSaliencyGeometry(const kinematics::CameraGeometry& g, int cols, int 
   }
 }
 
+void prefetchSaliencyStart(const YuvImage& im) {
+  const int rows = im.height / SALIENCY_DENSITY, rowBytes = 2 * im.width;
+  for (int y = 0; y < PREFETCH_ROWS && y < rows; ++y)
+    for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row(y * SALIENCY_DENSITY) + k);
+}
+
 void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyGeometry& geo,
                    Saliency& s) {
   const int cols = im.width / SALIENCY_DENSITY, rows = im.height / SALIENCY_DENSITY;
@@ -57,16 +63,19 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
   static_assert(Background == 8 && NUM_COLOURS == 9, "one byte a class in a 64-bit word");
   static_assert(MAX_SAL_ROWS <= 255 && MAX_SAL_COLS <= 2 * 255, "histogram bytes must not overflow");
   std::array<std::uint64_t, MAX_SAL_COLS> colCount{};
-  const int rowBytes = 2 * SALIENCY_DENSITY * cols;
+  // The frame is fresh from the camera's DMA, never in the cache: row y + PREFETCH_ROWS is
+  // fetched while row y is classified (a sampled row is 20 cache lines). One prefetch per
+  // cache line consumed, interleaved with the classification, not the row's 20 prefetches in
+  // a burst: a burst fills the core's miss buffers and the prefetches wait for them, and
+  // nothing else retires meanwhile (a sampling profile put half the scan's time on the
+  // instruction after the burst's prefetch). Interleaved, the fetches overlap the work: the
+  // stage went from 37-40 to 29-32 us median (vision_bench, same machine, alternating runs).
+  // The first rows are requested before the geometry is computed (prefetchSaliencyStart).
+  prefetchSaliencyStart(im);
   for (int y = 0; y < rows; ++y) {
     const std::uint8_t* p = im.row(y * SALIENCY_DENSITY);
-    // The frame is fresh from the camera's DMA, never in the cache: fetch the next sampled row
-    // while this one is classified (a row is 20 cache lines; waiting on each would cost more
-    // than the whole classification).
-    if (y == 0)
-      for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row(std::min(1, rows - 1) * SALIENCY_DENSITY) + k);
-    if (y + 2 < rows)
-      for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row((y + 2) * SALIENCY_DENSITY) + k);
+    // Past the last row the prefetches go to the row being read (already cached): no branch.
+    const std::uint8_t* ahead = y + PREFETCH_ROWS < rows ? im.row((y + PREFETCH_ROWS) * SALIENCY_DENSITY) : p;
     std::uint8_t* out = px + y;
     std::uint64_t even = 0, odd = 0;
     auto classify = [&](int x) {
@@ -76,8 +85,7 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
       out[x * MAX_SAL_ROWS] = c;
       return INC[c];
     };
-    int x = 0;
-    for (; x + 4 <= cols; x += 4) {  // four at a time: the loop's own counting a quarter as often
+    auto four = [&](int x) {  // four at a time: the loop's own counting a quarter as often
       const std::uint64_t a = classify(x), b = classify(x + 1), c = classify(x + 2), d = classify(x + 3);
       colCount[static_cast<std::size_t>(x)] += a;
       colCount[static_cast<std::size_t>(x + 1)] += b;
@@ -85,7 +93,17 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
       colCount[static_cast<std::size_t>(x + 3)] += d;
       even += a + c;
       odd += b + d;
+    };
+    int x = 0;
+    // Eight sampled pixels are one 64-byte cache line of the row: one prefetch each.
+    static_assert(2 * SALIENCY_DENSITY * 8 == 64, "eight sampled pixels a cache line");
+    for (; x + 8 <= cols; x += 8) {
+      __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
+      four(x);
+      four(x + 4);
     }
+    if (x < cols) __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
+    for (; x + 4 <= cols; x += 4) four(x);
     for (; x < cols; ++x) {
       const std::uint64_t a = classify(x);
       colCount[static_cast<std::size_t>(x)] += a;

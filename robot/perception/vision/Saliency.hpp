@@ -39,6 +39,12 @@ struct Saliency {
   Colour at(int x, int y) const { return static_cast<Colour>(px[static_cast<std::size_t>(x * MAX_SAL_ROWS + y)]); }
 };
 
+// The scan fetches the frame PREFETCH_ROWS sampled rows ahead of the row it classifies.
+inline constexpr int PREFETCH_ROWS = 2;
+// Requests the first PREFETCH_ROWS sampled rows from memory (the scan does too): Vision calls
+// it before computing the saliency geometry so that those rows arrive meanwhile.
+void prefetchSaliencyStart(const YuvImage& im);
+
 // The scan. `im` must be valid() with width and height multiples of 4 and at most
 // 4 * MAX_SAL_COLS x 4 * MAX_SAL_ROWS.
 void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyGeometry& geo,

@@ -68,6 +68,7 @@ void Vision::process(const YuvImage& im, const kinematics::CameraGeometry& g, Vi
   out.camera = im.camera;
   out.timestampUs = im.timestampUs;
   const int cols = im.width / SALIENCY_DENSITY, rows = im.height / SALIENCY_DENSITY;
+  prefetchSaliencyStart(im);  // the frame is not in the cache; the geometry needs no pixels
   computeSaliencyGeometry(g, cols, rows, geo_);
   buildSaliency(im, *table_, geo_, *saliency_);
   lap(SaliencyStage);
