@@ -15,6 +15,11 @@ runswift_add_test(NAME test_vision_field_edge LABEL vision
   SOURCES FieldEdgeTest.cpp LIBS rs_vision)
 runswift_add_test(NAME test_vision_saliency LABEL vision
   SOURCES SaliencyTest.cpp LIBS rs_vision)
+# The same checks on the scan's portable path (no SSE2, as on the Nao's Geode): Saliency.cpp
+# compiled into the test with the SIMD path switched off (its symbols take the library's place).
+runswift_add_test(NAME test_vision_saliency_portable LABEL vision
+  SOURCES SaliencyTest.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../robot/perception/vision/Saliency.cpp
+  LIBS rs_vision DEFINES RUNSWIFT_VISION_NO_SIMD)
 runswift_add_test(NAME test_vision_sim_frames LABEL vision TIMEOUT 60
   SOURCES SimFramesTest.cpp LIBS rs_vision_sim
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

@@ -1,6 +1,7 @@
 // §4.9 the saliency scan's histograms: counted in packed registers (Saliency.cpp), they must
 // equal a plain count of the classified image, at every frame size up to the largest (where
 // a row has 320 samples and a column 240), with odd column counts, and with the body painted.
+// Built twice: with the scan's SSE2 path and (test_vision_saliency_portable) without it.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -72,12 +73,18 @@ void check(const Case& k) {
 
 }  // namespace
 
-TEST(Saliency, HistogramsCountTheClassifiedImage) { check({640, 480, false, 480}); }
-TEST(Saliency, HistogramsWithAnOddNumberOfColumns) { check({644, 120, false, 120}); }
-TEST(Saliency, HistogramsOfTheLargestFrameInOneColour) {
+#if defined(RUNSWIFT_VISION_NO_SIMD)
+#define SALIENCY_SUITE SaliencyPortable
+#else
+#define SALIENCY_SUITE Saliency
+#endif
+
+TEST(SALIENCY_SUITE, HistogramsCountTheClassifiedImage) { check({640, 480, false, 480}); }
+TEST(SALIENCY_SUITE, HistogramsWithAnOddNumberOfColumns) { check({644, 120, false, 120}); }
+TEST(SALIENCY_SUITE, HistogramsOfTheLargestFrameInOneColour) {
   check({SALIENCY_DENSITY * MAX_SAL_COLS, SALIENCY_DENSITY * MAX_SAL_ROWS, true, SALIENCY_DENSITY * MAX_SAL_ROWS});
 }
-TEST(Saliency, HistogramsCountTheBodyAsBackground) { check({640, 480, false, 301}); }
-TEST(Saliency, HistogramsOfTheLargestFrameWithTheBody) {
+TEST(SALIENCY_SUITE, HistogramsCountTheBodyAsBackground) { check({640, 480, false, 301}); }
+TEST(SALIENCY_SUITE, HistogramsOfTheLargestFrameWithTheBody) {
   check({SALIENCY_DENSITY * MAX_SAL_COLS, SALIENCY_DENSITY * MAX_SAL_ROWS, true, 100});
 }

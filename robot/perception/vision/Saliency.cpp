@@ -4,6 +4,13 @@
 #include <cmath>
 #include <cstring>
 
+// SSE2 is the most the scan uses unguarded (§1.3.2: the Nao's Geode has no SSE2 at all, so the
+// portable path must stay); RUNSWIFT_VISION_NO_SIMD forces the portable path (its own test).
+#if defined(__SSE2__) && !defined(RUNSWIFT_VISION_NO_SIMD)
+#define RS_SALIENCY_SSE2 1
+#include <emmintrin.h>
+#endif
+
 namespace vision {
 
 void computeSaliencyGeometry(const kinematics::CameraGeometry& g, int cols, int rows,
@@ -36,6 +43,39 @@ void computeSaliencyGeometry(const kinematics::CameraGeometry& g, int cols, int 
         static_cast<std::int16_t>(std::clamp((br + SALIENCY_DENSITY - 1) / SALIENCY_DENSITY, 0, rows));
   }
 }
+
+namespace {
+
+// The colour table cells of the eight sampled pixels starting at `p` (one 64-byte stretch of
+// a row: pixel k's Y0 U Y1 V at bytes 8k..8k+3), ColourTable::indexOfWord of each.
+inline void cellIndices8(const std::uint8_t* p, std::uint32_t* idx) {
+#if RS_SALIENCY_SSE2
+  // Four at a time in SSE2: the same bits as indexOfWord, Y>>2 to 12-17, V>>2 to 6-11 and
+  // U>>2 to 0-5, by shifts and masks (SSE2 has no 32-bit multiply). Six instructions for
+  // four pixels where the scalar way takes six a pixel; with the gather of the sampled words
+  // (every second 32-bit word) the scan went from 16.3 to 9.9 instructions a pixel (callgrind;
+  // the stage 1-2 us faster: what remains is mostly waiting for the frame).
+  const __m128i mY = _mm_set1_epi32(0x3F000), mV = _mm_set1_epi32(0xFC0), mU = _mm_set1_epi32(0x3F);
+  for (int h = 0; h < 2; ++h) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 32 * h));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 32 * h + 16));
+    // Words 0 and 2 of each: the sampled pixels' Y0 U Y1 V (words 1 and 3 are the pixels between).
+    const __m128i w = _mm_castps_si128(_mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(2, 0, 2, 0)));
+    const __m128i i = _mm_or_si128(_mm_and_si128(_mm_slli_epi32(w, 10), mY),
+                                   _mm_or_si128(_mm_and_si128(_mm_srli_epi32(w, 20), mV),
+                                                _mm_and_si128(_mm_srli_epi32(w, 10), mU)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(idx + 4 * h), i);
+  }
+#else
+  for (int k = 0; k < 8; ++k) {
+    std::uint32_t w;
+    std::memcpy(&w, p + 8 * k, 4);
+    idx[k] = ColourTable::indexOfWord(w);
+  }
+#endif
+}
+
+}  // namespace
 
 void prefetchSaliencyStart(const YuvImage& im) {
   const int rows = im.height / SALIENCY_DENSITY, rowBytes = 2 * im.width;
@@ -99,8 +139,18 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
     static_assert(2 * SALIENCY_DENSITY * 8 == 64, "eight sampled pixels a cache line");
     for (; x + 8 <= cols; x += 8) {
       __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
-      four(x);
-      four(x + 4);
+      alignas(16) std::uint32_t idx[8];
+      cellIndices8(p + 2 * SALIENCY_DENSITY * x, idx);
+      std::uint64_t w[8];
+#pragma GCC unroll 8  // GCC -O2 otherwise keeps it a loop with w[] on the stack
+      for (int k = 0; k < 8; ++k) {
+        const std::uint8_t c = lut[idx[k]];
+        out[(x + k) * MAX_SAL_ROWS] = c;
+        w[k] = INC[c];
+        colCount[static_cast<std::size_t>(x + k)] += w[k];
+      }
+      even += (w[0] + w[2]) + (w[4] + w[6]);
+      odd += (w[1] + w[3]) + (w[5] + w[7]);
     }
     if (x < cols) __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
     for (; x + 4 <= cols; x += 4) four(x);
