@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 
 namespace options {
@@ -178,6 +179,23 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
     throw Error(std::string("options: ") + e.what());
   }
   return out;
+}
+
+std::optional<int> parseToolCommandLine(const char* program, int argc, const char* const argv[],
+                                        const po::options_description& desc, po::variables_map& vm) {
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    // --help before notify: a tool with required options still prints them.
+    if (vm.count("help")) {
+      std::cout << desc << '\n';
+      return 0;
+    }
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << program << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  return std::nullopt;
 }
 
 }  // namespace options

@@ -9,6 +9,7 @@
 #include <boost/program_options/options_description.hpp>
 #include <boost/program_options/variables_map.hpp>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,6 +59,13 @@ struct FileEntry {
   int line = 0;
 };
 std::vector<FileEntry> parseIniFile(const std::string& path);
+
+// The workstation tools' command line (utils/: simulator, dcmhost, benches...): parses argv
+// against `desc` into `vm` (notified), `--help` prints `desc`. Returns the exit code the tool
+// should end with now - 0 after --help, 2 after a bad command line, which is printed as
+// "<program>: <error> (see --help)" - or nullopt to go on.
+std::optional<int> parseToolCommandLine(const char* program, int argc, const char* const argv[],
+                                        const po::options_description& desc, po::variables_map& vm);
 
 // The host name, lower-cased, up to the first dot (robots are named e.g. "heavy").
 std::string hostName();

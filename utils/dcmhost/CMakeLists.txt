@@ -9,10 +9,10 @@ target_link_libraries(dcmhost_lib PUBLIC agent_core rs_types ${CMAKE_DL_LIBS} PR
 add_dependencies(dcmhost_lib agent)
 
 add_executable(dcmhost dcmhost_main.cpp)
-target_link_libraries(dcmhost PRIVATE dcmhost_lib Boost::program_options runswift_warnings)
+target_link_libraries(dcmhost PRIVATE dcmhost_lib rs_utils Boost::program_options runswift_warnings)
 target_compile_definitions(dcmhost PRIVATE DCMHOST_DEFAULT_AGENT="$<TARGET_FILE:agent>")
 
 add_executable(libagent_latency_bench latency_bench.cpp)
-target_link_libraries(libagent_latency_bench PRIVATE dcmhost_lib rs_motion_agent Boost::program_options
+target_link_libraries(libagent_latency_bench PRIVATE dcmhost_lib rs_motion_agent rs_utils Boost::program_options
                       runswift_warnings)
 target_compile_definitions(libagent_latency_bench PRIVATE DCMHOST_DEFAULT_AGENT="$<TARGET_FILE:agent>")

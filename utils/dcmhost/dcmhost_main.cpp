@@ -13,6 +13,7 @@
 
 #include "DcmHost.hpp"
 #include "SensorScript.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -52,17 +53,7 @@ int main(int argc, char** argv) {
       ("verbose,v", "print libagent's log lines");
   libagent::addAgentOptions(desc);
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "dcmhost: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << "\n";
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("dcmhost", argc, argv, desc, vm)) return *exit;
   try {
     dcmhost::DcmHostConfig config;
     config.agentLibrary = vm["agent"].as<std::string>();

@@ -36,6 +36,7 @@
 #include "block/AgentClient.hpp"
 #include "motion/effector/AgentEffector.hpp"
 #include "motion/touch/AgentTouch.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -115,17 +116,7 @@ int main(int argc, char** argv) {
       ("clock", po::value<std::string>()->default_value("realtime"), "realtime | lockstep")
       ("rt", "ask for SCHED_FIFO in both processes (reported if refused)");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "libagent_latency_bench: " << e.what() << "\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << "\n";
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("libagent_latency_bench", argc, argv, desc, vm)) return *exit;
   const std::uint64_t cycles = vm["cycles"].as<std::uint64_t>(), warmup = vm["warmup"].as<std::uint64_t>();
   const bool rt = vm.count("rt") > 0;
 

@@ -6,7 +6,7 @@ target_include_directories(rs_gc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rs_gc_tools PUBLIC rs_gamecontroller_codec rs_udp PRIVATE runswift_warnings)
 
 add_executable(gc_listener gc_listener.cpp)
-target_link_libraries(gc_listener PRIVATE rs_gc_tools Boost::program_options runswift_warnings)
+target_link_libraries(gc_listener PRIVATE rs_gc_tools rs_utils Boost::program_options runswift_warnings)
 
 add_executable(gc_sender gc_sender.cpp)
-target_link_libraries(gc_sender PRIVATE rs_gc_tools Boost::program_options runswift_warnings)
+target_link_libraries(gc_sender PRIVATE rs_gc_tools rs_utils Boost::program_options runswift_warnings)

@@ -16,6 +16,7 @@
 #include "Json.hpp"
 #include "Pcap.hpp"
 #include "transmitter/UdpSocket.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -45,12 +46,7 @@ int main(int argc, char** argv) {
        "stop after this many seconds without a packet (0: never)");
   try {
     po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+    if (const auto exit = options::parseToolCommandLine("gc_listener", argc, argv, desc, vm)) return *exit;
     gcjson::DecodeOptions o;
     if (version == "7") o.version = 7;
     else if (version == "18") o.version = 18;

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "GameControllerSender.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -36,12 +37,7 @@ int main(int argc, char** argv) {
       ("forever", "keep broadcasting the last state after the script's 'end'");
   po::variables_map vm;
   try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+    if (const auto exit = options::parseToolCommandLine("gc_sender", argc, argv, desc, vm)) return *exit;
     if (port < 1 || port > 65535) throw std::invalid_argument("--port must be 1..65535");
     if (returnPort < 0 || returnPort > 65535) throw std::invalid_argument("--return-port must be 0..65535");
     o.port = static_cast<std::uint16_t>(port);

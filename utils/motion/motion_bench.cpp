@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "SimRig.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 using namespace motiontools;
@@ -48,17 +49,7 @@ int main(int argc, char** argv) {
       "seconds", po::value<double>()->default_value(30), "simulated seconds of walking")(
       "repeat", po::value<int>()->default_value(5), "replays of the recorded sensor frames");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-  } catch (const std::exception& e) {
-    std::cerr << "motion_bench: " << e.what() << '\n';
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("motion_bench", argc, argv, desc, vm)) return *exit;
   const double seconds = vm["seconds"].as<double>();
   RigOptions o;
   o.x = -2000;

@@ -14,6 +14,7 @@
 
 #include "Simulation.hpp"
 #include "WorldSetup.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -52,16 +53,7 @@ int main(int argc, char** argv) {
       "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time")(
       "six", po::bool_switch(), "also 6 robots (6 runswift processes), without and with cameras");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-  } catch (const po::error& e) {
-    std::cerr << "simulator_loop_bench: " << e.what() << '\n';
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("simulator_loop_bench", argc, argv, desc, vm)) return *exit;
   try {
     const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
     const double k = vm["seconds-scale"].as<double>();

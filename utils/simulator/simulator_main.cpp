@@ -14,6 +14,7 @@
 #include "Simulation.hpp"
 #include "WorldSetup.hpp"
 #include "core/AgentConfig.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -72,17 +73,7 @@ int main(int argc, char** argv) {
   libagent::addAgentOptions(desc);
   sim::addSimulatorOptions(desc);
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "simulator: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("simulator", argc, argv, desc, vm)) return *exit;
   if (!vm.count("scenario")) {
     std::cerr << "simulator: --scenario FILE is required (see config/simulator/scenarios/)\n";
     return 2;

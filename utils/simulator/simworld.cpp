@@ -14,6 +14,7 @@
 #include "Png.hpp"
 #include "SimWorld.hpp"
 #include "WorldSetup.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -33,17 +34,7 @@ int main(int argc, char** argv) {
       "limp-at", po::value<double>(), "at this many seconds, every joint of robot 0 goes to stiffness 0");
   sim::addSimulatorOptions(desc);
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "simworld: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("simworld", argc, argv, desc, vm)) return *exit;
   try {
     const sim::SimConfig config =
         sim::simulatorConfig(vm, sim::loadSimulatorConfig(vm["config"].as<std::string>()));

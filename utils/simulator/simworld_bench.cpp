@@ -13,6 +13,7 @@
 
 #include "SimWorld.hpp"
 #include "WorldSetup.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -63,16 +64,7 @@ int main(int argc, char** argv) {
       "config", po::value<std::string>()->default_value(sim::defaultConfigPath()), "simulator settings file")(
       "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-  } catch (const po::error& e) {
-    std::cerr << "simworld_bench: " << e.what() << '\n';
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
+  if (const auto exit = options::parseToolCommandLine("simworld_bench", argc, argv, desc, vm)) return *exit;
   try {
     const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
     const double k = vm["seconds-scale"].as<double>();
