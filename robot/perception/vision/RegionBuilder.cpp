@@ -203,6 +203,36 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
     bool inRun = false, orangeRun = false;
     int greens = 0, unclassified = 0;
     RunInfo ri{};
+    // The open run's colour counts and robot-colour rows live in registers, copied into `ri`
+    // when it ends: counted in ri (memory) every pixel waited on the previous pixel's store to
+    // the same counter and to robotLo (a sampling profile put a fifth of the builder's samples
+    // on that load). A class a byte, as in the saliency scan (§4.9): a run holds at most
+    // MAX_SAL_ROWS pixels and never Background (it ends there), so eight bytes hold them all.
+    // 2% more instructions (the unpacking), but the stage went from 17.7-18.4 to 17.0-17.5 us
+    // median (vision_bench, five alternating runs).
+    static constexpr std::array<std::uint64_t, Background> INC = {
+        1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56};
+    static_assert(Background == 8 && MAX_SAL_ROWS <= 255, "one byte a class in a 64-bit word");
+    std::uint64_t packed = 0;
+    int robotLo = rows, robotHi = -1;
+    // Ends the open run: its counts into ri, less `trail` pixels of class k.
+    auto unpack = [&](Colour k, int trail) {
+      const std::uint64_t w = packed - INC[k] * static_cast<std::uint64_t>(trail);
+      if constexpr (std::endian::native == std::endian::little) {
+        // Bytes to 16-bit lanes, four at a time, without a loop.
+        auto spread = [](std::uint64_t b) {
+          b = (b | b << 16) & 0x0000FFFF0000FFFFull;
+          return (b | b << 8) & 0x00FF00FF00FF00FFull;
+        };
+        const std::uint64_t lanes[2] = {spread(w & 0xFFFFFFFFull), spread(w >> 32)};
+        std::memcpy(ri.count, lanes, sizeof lanes);
+      } else {
+        for (int c = 0; c < Background; ++c) ri.count[c] = static_cast<std::uint16_t>(w >> (8 * c) & 0xFF);
+      }
+      ri.count[Background] = 0;
+      ri.robotLo = robotLo;
+      ri.robotHi = robotHi;
+    };
     int y = start;
     for (; y < rows; ++y) {
       if (!inRun) y = skipGreen(col, y, rows);  // most of a column is field
@@ -214,15 +244,15 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
         // greens), and mispredicted branches here were most of this stage's time (callgrind
         // --branch-sim: ~2000 a frame).
         auto add = [&](std::uint8_t k) {
-          ++ri.count[k];
+          packed += INC[k];
           const bool robot = k == Red || k == Blue;
-          ri.robotLo = std::min(ri.robotLo, robot ? y : ri.robotLo);
-          ri.robotHi = std::max(ri.robotHi, robot ? y : ri.robotHi);
+          robotLo = std::min(robotLo, robot ? y : robotLo);
+          robotHi = std::max(robotHi, robot ? y : robotHi);
         };
         // Ends the run at endY, dropping its `trail` trailing pixels of colour `k`.
         auto endAt = [&](int endY, Colour k, int trail) {
           ri.run.endY = I16(endY);
-          ri.count[k] = static_cast<std::uint16_t>(ri.count[k] - trail);
+          unpack(k, trail);
           inRun = false;
           finish(ri);
         };
@@ -256,17 +286,16 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
         ri.run.x = I16(x);
         ri.run.startY = I16(y);
         ri.run.fieldEdge = y <= start + 1;
-        ri.robotLo = rows;
-        ri.robotHi = -1;
-        ++ri.count[c];
-        if (c == Red || c == Blue) ri.robotLo = ri.robotHi = y;
+        packed = INC[c];
+        robotLo = rows;
+        robotHi = -1;
+        if (c == Red || c == Blue) robotLo = robotHi = y;
       }
     }
     if (inRun) {
       const int trail = orangeRun ? unclassified : greens;
       ri.run.endY = I16(y - 1 - trail);
-      ri.count[orangeRun ? Unclassified : Green] =
-          static_cast<std::uint16_t>(ri.count[orangeRun ? Unclassified : Green] - trail);
+      unpack(orangeRun ? Unclassified : Green, trail);
       finish(ri);
     }
     std::swap(prev_, cur_);
