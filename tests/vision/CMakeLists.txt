@@ -13,6 +13,9 @@ runswift_add_test(NAME test_vision_real_frames LABEL vision TIMEOUT 60
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 runswift_add_test(NAME test_vision_field_edge LABEL vision
   SOURCES FieldEdgeTest.cpp LIBS rs_vision)
+runswift_add_test(NAME test_vision_field_edge_portable LABEL vision
+  SOURCES FieldEdgeTest.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../robot/perception/vision/FieldEdge.cpp
+  LIBS rs_vision DEFINES RUNSWIFT_VISION_NO_SIMD)
 runswift_add_test(NAME test_vision_saliency LABEL vision
   SOURCES SaliencyTest.cpp LIBS rs_vision)
 # The same checks on the scan's portable path (no SSE2, as on the Nao's Geode): Saliency.cpp

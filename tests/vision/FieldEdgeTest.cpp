@@ -1,8 +1,11 @@
 // §4.10 field-edge detection on hand-made saliency images: the lines RANSAC keeps, and the
-// field-edge row the region builder scans below.
+// field-edge row the region builder scans below. Built twice: with the candidate search's
+// SSE2 path and (test_vision_field_edge_portable) without it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "perception/vision/FieldEdge.hpp"
@@ -31,7 +34,13 @@ struct Scene {
 
 }  // namespace
 
-TEST(FieldEdge, StraightEdge) {
+#if defined(RUNSWIFT_VISION_NO_SIMD)
+#define FIELD_EDGE_SUITE FieldEdgePortable
+#else
+#define FIELD_EDGE_SUITE FieldEdge
+#endif
+
+TEST(FIELD_EDGE_SUITE, StraightEdge) {
   Scene sc;
   for (int x = 0; x < 160; ++x) sc.column(x, 40);
   detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
@@ -44,7 +53,7 @@ TEST(FieldEdge, StraightEdge) {
 // the net's foot) hides the carpet down to row 48 in 50 columns. Those 50 points fit a second
 // line, parallel and lower; the field under both lines would start at row 48 everywhere and
 // lose a ball lying between rows 40 and 48 (the real frames 125-135).
-TEST(FieldEdge, ParallelLowerLineIsNotASecondEdge) {
+TEST(FIELD_EDGE_SUITE, ParallelLowerLineIsNotASecondEdge) {
   Scene sc;
   for (int x = 0; x < 160; ++x) sc.column(x, x >= 60 && x < 110 ? 48 : 40);
   detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
@@ -57,7 +66,7 @@ TEST(FieldEdge, ParallelLowerLineIsNotASecondEdge) {
 
 // A far field corner: two edges meeting at a peak in column 80 (rows 60 - 0.4 x and
 // 0.4 x - 4); both are kept and the field is below both.
-TEST(FieldEdge, CornerKeepsBothLines) {
+TEST(FIELD_EDGE_SUITE, CornerKeepsBothLines) {
   Scene sc;
   for (int x = 0; x < 160; ++x)
     sc.column(x, static_cast<int>(std::lround(std::max(60 - 0.4 * x, 0.4 * x - 4))));
@@ -74,7 +83,7 @@ TEST(FieldEdge, CornerKeepsBothLines) {
 // Green beyond the field (a neighbouring carpet, a green banner) above the edge in 40 columns:
 // their first green is at row 10. Those points lie outside the field the first line bounds,
 // so they make no second edge.
-TEST(FieldEdge, GreenAboveTheEdgeIsNotASecondEdge) {
+TEST(FIELD_EDGE_SUITE, GreenAboveTheEdgeIsNotASecondEdge) {
   Scene sc;
   for (int x = 0; x < 160; ++x) {
     sc.column(x, 40);
@@ -85,4 +94,79 @@ TEST(FieldEdge, GreenAboveTheEdgeIsNotASecondEdge) {
   EXPECT_EQ(sc.edge.candidate[5], 10);
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 80), 40, 0.5);
+}
+
+namespace {
+
+// The candidate rule of §4.10 pixel by pixel (how FieldEdge.cpp first did it; it now searches
+// a block at a time): the first greenRunToAccept greens in a row from the horizon on, before
+// any Background, and not with black within blackLookahead rows below them.
+int referenceCandidate(const std::uint8_t* col, int top, int rows, const VisionParams& p) {
+  int cand = -1, run = 0;
+  for (int y = top; y < rows; ++y) {
+    const std::uint8_t c = col[y];
+    if (c == Background) break;
+    if (c == Green) {
+      if (run == 0) cand = y;
+      if (++run >= p.greenRunToAccept) {
+        int yb = -1;
+        for (int k = y + 1; k < std::min(rows, y + 1 + p.blackLookahead); ++k) {
+          if (col[k] == Background) break;
+          if (col[k] == Black) { yb = k; break; }
+        }
+        if (yb < 0) break;
+        run = 0;
+        cand = -1;
+        y = yb;
+      }
+    } else {
+      run = 0;
+      cand = -1;
+    }
+  }
+  return run < p.greenRunToAccept ? -1 : cand;
+}
+
+}  // namespace
+
+// Random columns of green, black, background and other colours in stretches (so that green
+// runs, black borders below them and the body all occur, and at every block offset), at every
+// horizon row and for several run and lookahead lengths: the candidates equal the reference.
+TEST(FIELD_EDGE_SUITE, CandidatesEqualThePixelByPixelRule) {
+  std::uint32_t seed = 777;
+  auto next = [&] {
+    seed ^= seed << 13;
+    seed ^= seed >> 17;
+    seed ^= seed << 5;
+    return seed;
+  };
+  const Colour palette[] = {Green, Green, Green, Black, Black, White, Unclassified, Orange, Background};
+  int checked = 0, found = 0;
+  for (const int rows : {120, 60, MAX_SAL_ROWS, 37})
+    for (const int accept : {2, 1, 3, 5})
+      for (const int lookahead : {8, 0, 3, 20}) {
+        Scene sc;
+        sc.s->rows = sc.geo.rows = rows;
+        VisionParams p;
+        p.greenRunToAccept = accept;
+        p.blackLookahead = lookahead;
+        for (int x = 0; x < 160; ++x) {
+          for (int y = 0; y < MAX_SAL_ROWS;) {  // past `rows` too: the scan must not look there
+            const Colour c = palette[next() % 9];
+            const int len = 1 + static_cast<int>(next() % (c == Background ? 40 : 6));
+            for (int k = 0; k < len && y < MAX_SAL_ROWS; ++k, ++y) sc.s->px[static_cast<std::size_t>(x * MAX_SAL_ROWS + y)] = c;
+          }
+          sc.geo.horizon[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(next() % (rows + 1));
+        }
+        detectFieldEdge(*sc.s, sc.geo, p, sc.edge);
+        for (int x = 0; x < 160; ++x) {
+          const int want = referenceCandidate(sc.s->column(x), sc.geo.horizon[static_cast<std::size_t>(x)], rows, p);
+          ASSERT_EQ(sc.edge.candidate[static_cast<std::size_t>(x)], want)
+              << "column " << x << ", rows " << rows << ", run " << accept << ", lookahead " << lookahead;
+          ++checked;
+          found += want >= 0;
+        }
+      }
+  EXPECT_GT(found, checked / 4);  // the columns exercise both outcomes
+  EXPECT_LT(found, checked * 3 / 4);
 }
