@@ -90,7 +90,8 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     // block at a time (firstOf) instead of pixel by pixel: the stretch above the field is
     // long and its colours change unpredictably (the per-pixel branches were mispredicted):
     // the stage went from 7.7-7.9 to 6.5-6.7 us median (vision_bench, four alternating runs),
-    // 82k to 57k instructions a frame. FieldEdgeTest checks it against the per-pixel rule.
+    // 88k to 76k instructions a frame (callgrind, detectFieldEdge inclusive). FieldEdgeTest
+    // checks it against the per-pixel rule.
     const int accept = std::max(1, p.greenRunToAccept);
     int cand = -1;
     for (int y = top; y < rows;) {

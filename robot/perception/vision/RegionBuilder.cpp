@@ -208,8 +208,8 @@ void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const 
     // the same counter and to robotLo (a sampling profile put a fifth of the builder's samples
     // on that load). A class a byte, as in the saliency scan (§4.9): a run holds at most
     // MAX_SAL_ROWS pixels and never Background (it ends there), so eight bytes hold them all.
-    // 2% more instructions (the unpacking), but the stage went from 17.7-18.4 to 17.0-17.5 us
-    // median (vision_bench, five alternating runs).
+    // 6% more instructions (211k to 224k a frame, callgrind: the unpacking), but the stage went
+    // from 17.7-18.4 to 17.0-17.5 us median (vision_bench, five alternating runs).
     static constexpr std::array<std::uint64_t, Background> INC = {
         1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56};
     static_assert(Background == 8 && MAX_SAL_ROWS <= 255, "one byte a class in a 64-bit word");

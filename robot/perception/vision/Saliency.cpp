@@ -53,8 +53,9 @@ inline void cellIndices8(const std::uint8_t* p, std::uint32_t* idx) {
   // Four at a time in SSE2: the same bits as indexOfWord, Y>>2 to 12-17, V>>2 to 6-11 and
   // U>>2 to 0-5, by shifts and masks (SSE2 has no 32-bit multiply). Six instructions for
   // four pixels where the scalar way takes six a pixel; with the gather of the sampled words
-  // (every second 32-bit word) the scan went from 16.3 to 9.9 instructions a pixel (callgrind;
-  // the stage 1-2 us faster: what remains is mostly waiting for the frame).
+  // (every second 32-bit word) the stage went from 326k to 259k instructions a frame
+  // (callgrind, buildSaliency inclusive) and 1-2 us faster: what remains is mostly waiting
+  // for the frame.
   const __m128i mY = _mm_set1_epi32(0x3F000), mV = _mm_set1_epi32(0xFC0), mU = _mm_set1_epi32(0x3F);
   for (int h = 0; h < 2; ++h) {
     const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 32 * h));
