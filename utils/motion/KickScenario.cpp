@@ -38,25 +38,34 @@ sim::ObjectTruth ball(SimRig& rig) { return *rig.world().groundTruth().find("bal
 
 int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) {
   const std::string kind = vm["kick"].as<std::string>();
-  if (kind != "forward" && kind != "side") {
-    std::fprintf(stderr, "motion_scenarios: --kick '%s': must be forward or side\n", kind.c_str());
+  if (kind != "forward" && kind != "side" && kind != "backward") {
+    std::fprintf(stderr, "motion_scenarios: --kick '%s': must be forward, side or backward\n", kind.c_str());
     return 2;
   }
+  // KICK (the kick generator) or SLOW with power > 0.01 (SlowWalk's kick, §6.10 level 1).
+  const std::string action = vm["kick-action"].as<std::string>();
+  if (action != "kick" && action != "slow") {
+    std::fprintf(stderr, "motion_scenarios: --kick-action '%s': must be kick or slow\n", action.c_str());
+    return 2;
+  }
+  const bool back = kind == "backward";
   const int tries = vm["tries"].as<int>();
   const double power = vm["power"].as<double>();
   const double error = vm["ball-error"].as<double>();
   const bool right = vm["foot"].as<std::string>() != "left";
-  const walk::KickGenerator::Kind k =
-      kind == "forward" ? (right ? walk::KickGenerator::Kind::ForwardRight : walk::KickGenerator::Kind::ForwardLeft)
-                        : (right ? walk::KickGenerator::Kind::SideRight : walk::KickGenerator::Kind::SideLeft);
+  using Kind = walk::KickGenerator::Kind;
+  const Kind k = kind == "forward" ? (right ? Kind::ForwardRight : Kind::ForwardLeft)
+                 : back            ? (right ? Kind::BackwardRight : Kind::BackwardLeft)
+                                   : (right ? Kind::SideRight : Kind::SideLeft);
   const auto spot = walk::KickGenerator::ballSpot(k);
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(-error, error);
   Stats dist, dir, lateral;
   int falls = 0, missed = 0;
-  // Room to roll: forward kicks from the own half towards +x, side kicks from the side line.
-  o.x = kind == "forward" ? -2000 : 0;
-  o.y = kind == "forward" ? 0 : (right ? 1500 : -1500);
+  // Room to roll: forward kicks from the own half towards +x, backward ones from the other
+  // half towards -x, side kicks from the side line.
+  o.x = kind == "forward" ? -2000 : back ? 2000 : 0;
+  o.y = kind == "forward" || back ? 0 : (right ? 1500 : -1500);
   for (int i = 0; i < tries; ++i) {
     o.seed = static_cast<unsigned>(rng());
     SimRig rig(o);
@@ -71,13 +80,15 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
     rig.run(stand, 0.2);
     const sim::ObjectTruth b0 = ball(rig);
     ActionCommand::All kick;
-    kick.body.actionType = Body::KICK;
+    kick.body.actionType = action == "slow" ? Body::SLOW : Body::KICK;
     kick.body.forward = static_cast<std::int32_t>(std::lround(bx));
     kick.body.left = static_cast<std::int32_t>(std::lround(by));
-    kick.body.turn = kind == "forward" ? 0.0f : (right ? -1.5708f : 1.5708f);
+    // Appendix A.4: the direction to kick, 0 ahead, +-pi behind.
+    kick.body.turn = kind == "forward" ? 0.0f : back ? 3.14159f : (right ? -1.5708f : 1.5708f);
     kick.body.power = static_cast<float>(power);
     int ticks = 0;
-    rig.run(kick, 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
+    // The backward kick steps first and takes about 7 s; the others end well within 6.
+    rig.run(kick, back ? 10.0 : 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
     bool fell = rig.fallen();
     // Stand and let the ball roll out.
     rig.run(stand, 12.0, [&] {
@@ -91,7 +102,7 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
     const double fx = dx * c + dy * s, fy = -dx * s + dy * c;
     const double d = std::hypot(fx, fy);
     // The direction relative to the kick's intended one (0: straight ahead; side kicks +-90).
-    const double want = kind == "forward" ? 0 : (right ? -M_PI / 2 : M_PI / 2);
+    const double want = kind == "forward" ? 0 : back ? M_PI : (right ? -M_PI / 2 : M_PI / 2);
     const double a = std::remainder(std::atan2(fy, fx) - want, 2 * M_PI);
     std::printf("  kick %2d: ball at (%4.0f, %4.0f) mm: rolled %5.0f mm, direction %+6.1f deg off%s\n", i + 1, bx,
                 by, d, a * 180 / M_PI, fell ? " FELL" : "");
@@ -104,9 +115,9 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
     dir.v.push_back(a * 180 / M_PI);
     lateral.v.push_back(d * std::sin(a));
   }
-  std::printf("%s kick (%s foot) at power %.2f, x%d, ball within +-%.0f mm of (%.0f, %.0f): %d missed (< 10 cm), %d "
+  std::printf("%s kick (%s foot%s) at power %.2f, x%d, ball within +-%.0f mm of (%.0f, %.0f): %d missed (< 10 cm), %d "
               "fall(s)\n",
-              kind.c_str(), right ? "right" : "left", power, tries, error, spot[0], spot[1], missed, falls);
+              kind.c_str(), right ? "right" : "left", action == "slow" ? ", as SLOW" : "", power, tries, error, spot[0], spot[1], missed, falls);
   std::printf("  distance %.0f mm +- %.0f (sd), %.0f .. %.0f; direction %+.1f deg +- %.1f; spread across the kick "
               "%.0f mm (sd)\n",
               dist.mean(), dist.sd(), dist.min(), dist.max(), dir.mean(), dir.sd(), lateral.sd());

@@ -8,7 +8,8 @@
 
 namespace motiontools {
 
-// --tries kicks of --kick forward|side at --power, the ball placed at the kick's spot with a
+// --tries kicks of --kick forward|side|backward at --power (as KICK, or as SLOW with power:
+// --kick-action kick|slow), the ball placed at the kick's spot with a
 // uniform error of up to --ball-error mm in x and y; prints distance, direction and spread.
 int kickScenario(const boost::program_options::variables_map& vm, RigOptions rig);
 // --tries falls (pushed onto the --side front|back) and the get-up each triggers; prints the

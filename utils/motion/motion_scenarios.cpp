@@ -4,6 +4,7 @@
 // at the field centre facing +x.
 //
 //   motion_scenarios forward [--forward 60] [--distance 5000] [--record walk.csv]
+//   motion_scenarios forward --walk slow      (SlowWalk, §6.7: also sideways, turn, walk, random)
 //   motion_scenarios --help        (every scenario and option)
 #include <boost/program_options.hpp>
 #include <algorithm>
@@ -47,6 +48,18 @@ struct Context {
   po::variables_map vm;
   RigOptions rig;
   std::unique_ptr<Recorder> recorder;
+  bool slow = false;  // --walk slow: SLOW (SlowWalk, §6.7) instead of FAST
+
+  // The walk request of the chosen walk. SlowWalk walks at power 0 (§6.7: power > 0.01 kicks).
+  ActionCommand::All walk(double f, double l, double t) const {
+    ActionCommand::All r = walkRequest(f, l, t, slow ? Body::SLOW : Body::FAST);
+    if (slow) r.body.power = 0;
+    return r;
+  }
+  double maxForward() const { return slow ? rig.walk.slow.maxForwardMm : rig.walk.fast.maxForwardMm; }
+  double maxBackward() const { return slow ? rig.walk.slow.maxBackwardMm : rig.walk.fast.maxBackwardMm; }
+  double maxLeft() const { return slow ? rig.walk.slow.maxLeftMm : rig.walk.fast.maxLeftMm; }
+  double maxTurn() const { return slow ? rig.walk.slow.maxTurnRad : rig.walk.fast.maxTurnRad; }
 
   std::unique_ptr<SimRig> makeRig() {
     auto r = std::make_unique<SimRig>(rig);
@@ -63,31 +76,36 @@ struct Context {
 void settle(SimRig& rig) { rig.run(standRequest(), 1.0); }
 
 int forward(Context& c) {
-  const double f = c.vm.count("forward") ? c.vm["forward"].as<double>() : c.rig.walk.fast.maxForwardMm;
-  const double distance = c.vm["distance"].as<double>();
+  const double f = c.vm.count("forward") ? c.vm["forward"].as<double>() : c.maxForward();
+  const double distance = c.vm.count("distance") ? c.vm["distance"].as<double>() : c.slow ? 2000 : 5000;
   auto rig = c.makeRig();
   settle(*rig);
   const sim::ObjectTruth start = rig->truth();
-  double maxTime = c.vm["timeout"].as<double>();
+  double maxTime = c.vm.count("timeout") ? c.vm["timeout"].as<double>() : c.slow ? 150 : 60;
+  // SlowWalk reaches its step at once; FastWalk ramps up over the first metre.
+  const double measureFrom = c.slow ? 200 : 1000;
   double t0 = rig->seconds();
   // Speed is measured after the walk has reached its step length (1 m in), over the rest.
   double tMeasure = -1, xMeasure = 0;
   bool fell = false;
-  rig->run(walkRequest(f, 0, 0), maxTime, [&] {
+  rig->run(c.walk(f, 0, 0), maxTime, [&] {
     const sim::ObjectTruth t = rig->truth();
     const double d = t.x - start.x;
-    if (tMeasure < 0 && d > 1000) tMeasure = rig->seconds(), xMeasure = t.x;
+    if (tMeasure < 0 && d > measureFrom) tMeasure = rig->seconds(), xMeasure = t.x;
     if (t.fallen) fell = true;
     return fell || d >= distance;
   });
   const sim::ObjectTruth end = rig->truth();
   const double total = end.x - start.x;
   const double elapsed = rig->seconds() - t0;
-  std::printf("forward %.0f mm/step: %s after %.1f s, %.0f mm along x, %.0f mm sideways, heading %.1f deg\n", f,
+  std::printf("%sforward %.0f mm/step: %s after %.1f s, %.0f mm along x, %.0f mm sideways, heading %.1f deg\n",
+              c.slow ? "SlowWalk " : "", f,
               fell ? "FELL" : "upright", elapsed, total, end.y - start.y, end.heading * 180 / M_PI);
+  if (!fell && total < distance) std::printf("  did not reach %.0f mm within %.0f s\n", distance, maxTime);
   if (tMeasure > 0 && rig->seconds() > tMeasure + 1)
     std::printf("  sustained speed over the last %.0f mm: %.1f cm/s (average from the start %.1f cm/s)\n",
                 end.x - xMeasure, (end.x - xMeasure) / (rig->seconds() - tMeasure) / 10, total / elapsed / 10);
+  if (c.slow) return fell ? 1 : 0;  // the step counts below are FastWalk's
   const walk::FastWalkState& s = rig->fastWalk().state();
   std::printf("  steps %llu, re-timed by the CoP zero crossing %llu (%.0f%%), IK out of reach %llu, clamped %llu\n",
               static_cast<unsigned long long>(s.steps), static_cast<unsigned long long>(s.syncedSteps),
@@ -110,7 +128,7 @@ int constantWalk(Context& c, double f, double l, double t, const char* what) {
   double tMid = -1;
   const double tStart = rig->seconds();
   double headingTravelled = 0, lastHeading = rig->truth().heading;
-  rig->run(walkRequest(f, l, t), seconds, [&] {
+  rig->run(c.walk(f, l, t), seconds, [&] {
     const sim::ObjectTruth now = rig->truth();
     headingTravelled += std::remainder(now.heading - lastHeading, 2 * M_PI);
     lastHeading = now.heading;
@@ -123,8 +141,8 @@ int constantWalk(Context& c, double f, double l, double t, const char* what) {
   // Velocity in the robot's own frame at the middle heading.
   const double dx = end.x - mid.x, dy = end.y - mid.y, h = mid.heading + headingTravelled / 2;
   const double vf = (dx * std::cos(h) + dy * std::sin(h)) / dt, vl = (-dx * std::sin(h) + dy * std::cos(h)) / dt;
-  std::printf("%s (forward %.0f mm/step, left %.0f mm/step, turn %.3f rad/step) for %.0f s: %s\n", what, f, l, t,
-              seconds, fell ? "FELL" : "upright");
+  std::printf("%s%s (forward %.0f mm/step, left %.0f mm/step, turn %.3f rad/step) for %.0f s: %s\n",
+              c.slow ? "SlowWalk " : "", what, f, l, t, seconds, fell ? "FELL" : "upright");
   if (!fell && tMid > 0)
     std::printf("  over the last %.0f s: forward %.1f cm/s, left %.1f cm/s, turn %.1f deg/s\n", dt, vf / 10, vl / 10,
                 headingTravelled / dt * 180 / M_PI);
@@ -141,7 +159,9 @@ int randomWalk(Context& c) {
   settle(*rig);
   std::mt19937 rng(c.rig.seed);
   std::uniform_real_distribution<double> u(-1, 1), hold(1, 3), p(0, 1);
-  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  struct {
+    double maxForwardMm, maxBackwardMm, maxLeftMm, maxTurnRad;
+  } w{c.maxForward(), c.maxBackward(), c.maxLeft(), c.maxTurn()};
   int falls = 0, commands = 0;
   double walked = 0;
   sim::ObjectTruth last = rig->truth();
@@ -167,7 +187,7 @@ int randomWalk(Context& c) {
     ++commands;
     const double h = r > 1800 ? 1.0 : hold(rng);
     bool fell = false;
-    rig->run(walkRequest(f, l, t), h, [&] {
+    rig->run(c.walk(f, l, t), h, [&] {
       const sim::ObjectTruth n = rig->truth();
       walked += std::hypot(n.x - last.x, n.y - last.y);
       last = n;
@@ -187,7 +207,7 @@ int randomWalk(Context& c) {
       last = rig->truth();
     }
   }
-  std::printf("random walk: %.0f s, %d commands, %.1f m walked, %d fall(s)\n", seconds, commands, walked / 1000, falls);
+  std::printf("%srandom walk: %.0f s, %d commands, %.1f m walked, %d fall(s)\n", c.slow ? "SlowWalk " : "", seconds, commands, walked / 1000, falls);
   return falls ? 1 : 0;
 }
 
@@ -378,13 +398,16 @@ int main(int argc, char** argv) {
       "no-noise", po::bool_switch(), "ideal sensors instead of the §6.14 accuracies")(
       "record", po::value<std::string>(), "write a walk recording (CSV) for motion_plot")(
       "forward", po::value<double>(), "forward, mm/step (default: the walk's limit; walk: 0)")(
-      "distance", po::value<double>()->default_value(5000), "distance to walk, mm")(
+      "distance", po::value<double>(), "distance to walk, mm (default 5000; SlowWalk 2000)")(
       "left", po::value<double>()->default_value(30), "left, mm/step")(
       "turn", po::value<double>()->default_value(0.35), "turn, rad/step")(
       "seconds", po::value<double>()->default_value(10), "how long to walk, s")(
       "tries", po::value<int>()->default_value(10), "repetitions")(
-      "timeout", po::value<double>()->default_value(60), "give up after this many simulated seconds")(
-      "kick", po::value<std::string>()->default_value("forward"), "kick: forward or side")(
+      "timeout", po::value<double>(), "give up after this many simulated seconds (default 60; SlowWalk 150)")(
+      "kick", po::value<std::string>()->default_value("forward"), "kick: forward, side or backward")(
+      "kick-action", po::value<std::string>()->default_value("kick"),
+      "kick: ask for it as KICK (the kick generator) or as SLOW with power (SlowWalk's kick, §6.10)")(
+      "walk", po::value<std::string>()->default_value("fast"), "the walk of the walking scenarios: fast or slow")(
       "foot", po::value<std::string>()->default_value("right"), "kick: the kicking foot, left or right")(
       "power", po::value<double>()->default_value(1.0), "kick: power 0..1 (§6.10.1)")(
       "ball-error", po::value<double>()->default_value(15), "kick: the ball within +- this of its spot, mm")(
@@ -403,6 +426,10 @@ int main(int argc, char** argv) {
     c.rig.walk = walk::walkConfig(c.vm);
     c.rig.seed = c.vm["seed"].as<unsigned>();
     c.rig.sensorNoise = !c.vm["no-noise"].as<bool>();
+    const std::string walkName = c.vm["walk"].as<std::string>();
+    if (walkName != "fast" && walkName != "slow")
+      throw std::invalid_argument("--walk '" + walkName + "': must be fast or slow");
+    c.slow = walkName == "slow";
     if (c.vm.count("record")) c.recorder = std::make_unique<Recorder>(c.vm["record"].as<std::string>());
     const std::string s = c.vm["scenario"].as<std::string>();
     if (s == "forward") return forward(c);

@@ -3,6 +3,7 @@
 add_library(rs_walk STATIC
   LegStance.cpp
   FastWalkGenerator.cpp
+  SlowWalkGenerator.cpp
   KickGenerator.cpp
   WalkGenerators.cpp
   WalkConfig.cpp)

@@ -65,6 +65,38 @@ constexpr FastKey FAST_KEYS[] = {
     {"walk.fast.blend", &FastWalkConfig::blendS, 0.05f, 3, "time to blend into the walk's stance, s"},
 };
 
+struct SlowKey {
+  const char* name;
+  float SlowWalkConfig::*field;
+  float min, max;
+  const char* help;
+};
+
+// SlowWalk's parameters (§6.7) as walk.slow.*.
+constexpr SlowKey SLOW_KEYS[] = {
+    {"walk.slow.rock", &SlowWalkConfig::rockS, 0.2f, 5, "SlowWalk: weight from foot to foot, s (§6.7: 2 x 1.2 of 4.2 s)"},
+    {"walk.slow.lifttime", &SlowWalkConfig::liftS, 0.05f, 2, "SlowWalk: swing foot up, s"},
+    {"walk.slow.movetime", &SlowWalkConfig::moveS, 0.05f, 3, "SlowWalk: swing foot to its place, s"},
+    {"walk.slow.lowertime", &SlowWalkConfig::lowerS, 0.05f, 2, "SlowWalk: swing foot down, s"},
+    {"walk.slow.lift", &SlowWalkConfig::liftMm, 0, 60, "SlowWalk: swing foot lift, mm"},
+    {"walk.slow.liftdropleft", &SlowWalkConfig::liftDropLeft, 0, 0.8f, "SlowWalk: lift dropped at full left (§6.7 step 2)"},
+    {"walk.slow.liftdropturn", &SlowWalkConfig::liftDropTurn, 0, 0.8f, "SlowWalk: lift dropped at full turn (§6.7 step 2)"},
+    {"walk.slow.maxforward", &SlowWalkConfig::maxForwardMm, 0, 120, "SlowWalk: forward limit, mm/step"},
+    {"walk.slow.maxbackward", &SlowWalkConfig::maxBackwardMm, 0, 100, "SlowWalk: backward limit, mm/step"},
+    {"walk.slow.maxleft", &SlowWalkConfig::maxLeftMm, 0, 80, "SlowWalk: sideways limit, mm/step"},
+    {"walk.slow.maxturn", &SlowWalkConfig::maxTurnRad, 0, 0.5f, "SlowWalk: turn limit, rad/step"},
+    {"walk.slow.comforward", &SlowWalkConfig::comForwardMm, -40, 60, "SlowWalk: CoM over the support sole, mm ahead of the ankle"},
+    {"walk.slow.cominward", &SlowWalkConfig::comInwardMm, -30, 30, "SlowWalk: CoM over the support sole, mm inwards"},
+    {"walk.slow.cominwardperspread", &SlowWalkConfig::comInwardPerSpread, 0, 1,
+     "SlowWalk: CoM target inwards per mm the feet are apart sideways"},
+    {"walk.slow.slipforward", &SlowWalkConfig::slipForward, 0.1f, 2, "SlowWalk: odometry slip factor, forward"},
+    {"walk.slow.slipleft", &SlowWalkConfig::slipLeft, 0.1f, 2, "SlowWalk: odometry slip factor, left"},
+    {"walk.slow.slipturn", &SlowWalkConfig::slipTurn, 0.1f, 2, "SlowWalk: odometry slip factor, turn"},
+    {"walk.slow.legstiffness", &SlowWalkConfig::legStiffness, 0.1f, 1, "SlowWalk: leg stiffness"},
+    {"walk.slow.armstiffness", &SlowWalkConfig::armStiffness, 0, 1, "SlowWalk: arm and head stiffness"},
+    {"walk.slow.blend", &SlowWalkConfig::blendS, 0.05f, 3, "SlowWalk: time to blend into its stance, s"},
+};
+
 struct KickKey {
   const char* name;
   float KickConfig::*field;
@@ -87,6 +119,13 @@ constexpr KickKey KICK_KEYS[] = {
     {"kick.periodperpower", &KickConfig::periodPerPower, 0, 1.5f, "kickPeriod shortening per power, s (§6.10.1: 0.5)"},
     {"kick.lean", &KickConfig::torsoLeanDeg, -15, 15, "forward lean of the torso while kicking, deg"},
     {"kick.armcounter", &KickConfig::armCounter, -0.02f, 0.02f, "shoulder pitch per mm of the kicking foot, rad"},
+    {"kick.backball", &KickConfig::backBallMm, -40, 60, "backward kick: the ball this far ahead of the hips after the step, mm"},
+    {"kick.backstep", &KickConfig::backStepMaxMm, 40, 140, "backward kick: longest step of the other foot, mm (§6.10.2)"},
+    {"kick.backover", &KickConfig::backOverMm, 40, 110, "backward kick: lift to step over the ball, mm"},
+    {"kick.backfront", &KickConfig::backFrontMm, 60, 170, "backward kick: swing start ahead of the hips, mm"},
+    {"kick.backswing", &KickConfig::backSwingMm, 60, 340, "backward kick: swing length, mm"},
+    {"kick.backz", &KickConfig::backKickZMm, 0, 40, "backward kick: sole height during the swing, mm"},
+    {"kick.backcrouch", &KickConfig::backCrouchMm, 0, 60, "backward kick: extra crouch for reach, mm"},
 };
 
 }  // namespace
@@ -98,6 +137,8 @@ void addWalkOptions(po::options_description& desc) {
       "the walk WALK runs: Fast or Slow ([C] default Fast)");
   for (const FastKey& k : FAST_KEYS)
     add(k.name, po::value<float>()->default_value(d.fast.*(k.field)), k.help);
+  for (const SlowKey& k : SLOW_KEYS)
+    add(k.name, po::value<float>()->default_value(d.slow.*(k.field)), k.help);
   for (const KickKey& k : KICK_KEYS)
     add(k.name, po::value<float>()->default_value(d.kick.*(k.field)), k.help);
 }
@@ -116,6 +157,14 @@ WalkConfig walkConfig(const po::variables_map& vm) {
       throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
                                   std::to_string(k.min) + " .. " + std::to_string(k.max));
     c.fast.*(k.field) = v;
+  }
+  for (const SlowKey& k : SLOW_KEYS) {
+    if (!vm.count(k.name)) continue;
+    const float v = vm[k.name].as<float>();
+    if (!std::isfinite(v) || v < k.min || v > k.max)
+      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
+                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
+    c.slow.*(k.field) = v;
   }
   for (const KickKey& k : KICK_KEYS) {
     if (!vm.count(k.name)) continue;

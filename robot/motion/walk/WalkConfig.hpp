@@ -1,4 +1,4 @@
-// The walks' and kicks' configuration (keys walk.*, kick.* and motion.walk), defaults in one
+// The walks' and kicks' configuration (keys walk.*, walk.slow.*, kick.* and motion.walk), defaults in one
 // place: the structs below. `addWalkOptions` declares every key with its default and help;
 // `walkConfig` reads them back and checks their ranges, naming the key on error.
 #pragma once
@@ -7,6 +7,7 @@
 
 #include "motion/walk/FastWalkConfig.hpp"
 #include "motion/walk/KickConfig.hpp"
+#include "motion/walk/SlowWalkConfig.hpp"
 
 namespace boost::program_options {
 class options_description;
@@ -18,6 +19,7 @@ namespace walk {
 struct WalkConfig {
   std::string walk = "Fast";  // motion.walk: what WALK means (Fast or Slow; [C] default Fast)
   FastWalkConfig fast;
+  SlowWalkConfig slow;
   KickConfig kick;
 };
 

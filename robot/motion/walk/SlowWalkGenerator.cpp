@@ -1,0 +1,323 @@
+#include "motion/walk/SlowWalkGenerator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "motion/walk/WalkMath.hpp"
+#include "perception/kinematics/ForwardKinematics.hpp"
+
+namespace walk {
+
+namespace J = body::Joints;
+using kinematics::Side;
+
+namespace {
+
+constexpr double DT = 0.01;  // s, one DCM cycle (§6.7: base-level transitions every 0.01 s)
+constexpr double DEG = PI / 180;
+constexpr double MAX_SHIFT_MM = 100;  // the CoM shift's bound (a foot is 160 x 88 mm)
+
+bool nonZero(double f, double l, double t) {
+  return std::abs(f) > 0.5 || std::abs(l) > 0.5 || std::abs(t) > 0.005;
+}
+
+// The arms as the kicks hold them: hanging, a little out from the hips.
+void arms(std::array<float, J::NUM>& a) {
+  a[J::LShoulderPitch] = a[J::RShoulderPitch] = static_cast<float>(90 * DEG);
+  a[J::LShoulderRoll] = static_cast<float>(10 * DEG);
+  a[J::RShoulderRoll] = static_cast<float>(-10 * DEG);
+  a[J::LElbowYaw] = a[J::RElbowYaw] = 0;
+  a[J::LElbowRoll] = static_cast<float>(-5 * DEG);
+  a[J::RElbowRoll] = static_cast<float>(5 * DEG);
+}
+
+}  // namespace
+
+SlowWalkGenerator::SlowWalkGenerator(const SlowWalkConfig& config, double legBendDeg,
+                                     const KickConfig& kick)
+    : c_(config), legs_(legBendDeg * DEG), kick_(kick) {
+  reset();
+}
+
+void SlowWalkGenerator::reset() {
+  phase_ = Phase::Blend;
+  stopping_ = false;
+  kickArmed_ = true;
+  t_ = -1;  // blendFrom_ is taken from the first sensor reading
+  stance_ = last_ = {};
+  yaw_ = lastYaw_ = 0;
+  step_ = {};
+  shift_ = shiftFrom_ = shiftTarget_ = Eigen::Vector2d::Zero();
+  legs_.forgetLast();
+  kick_.reset();
+}
+
+double SlowWalkGenerator::phaseLength(Phase p) const {
+  switch (p) {
+    case Phase::Rock: return c_.rockS;
+    case Phase::Lift: return c_.liftS;
+    case Phase::Move: return c_.moveS;
+    case Phase::Lower: return c_.lowerS;
+    case Phase::Centre: return c_.rockS / 2;
+    case Phase::Blend: return c_.blendS;
+    case Phase::Stand: case Phase::Kick: return 0;
+  }
+  return 0;
+}
+
+void SlowWalkGenerator::targets(const ActionCommand::Body& b, double& f, double& l, double& t) const {
+  // §6.7 step 1: scale back ambitious requests; a kick request (power > 0.01 on SLOW) walks
+  // nowhere: the walk comes to a stop first.
+  const bool kick = b.actionType == ActionCommand::Body::SLOW && b.power > 0.01f;
+  f = stopping_ || kick ? 0 : b.forward;
+  l = stopping_ || kick ? 0 : b.left;
+  t = stopping_ || kick || !std::isfinite(b.turn) ? 0 : b.turn;
+  f = std::clamp(f, -static_cast<double>(c_.maxBackwardMm), static_cast<double>(c_.maxForwardMm));
+  l = std::clamp(l, -static_cast<double>(c_.maxLeftMm), static_cast<double>(c_.maxLeftMm));
+  t = std::clamp(t, -static_cast<double>(c_.maxTurnRad), static_cast<double>(c_.maxTurnRad));
+  const double fl = f >= 0 ? c_.maxForwardMm : c_.maxBackwardMm;
+  const double m = std::sqrt((f / fl) * (f / fl) + (l / c_.maxLeftMm) * (l / c_.maxLeftMm) +
+                             (t / c_.maxTurnRad) * (t / c_.maxTurnRad));
+  if (m > 1) f /= m, l /= m, t /= m;
+}
+
+bool SlowWalkGenerator::feetTogether() const {
+  auto near = [](const FootPose& p) { return std::abs(p.x) < 3 && std::abs(p.y) < 3 && std::abs(p.z) < 1; };
+  return near(stance_.left) && near(stance_.right) && std::abs(yaw_) < 0.02;
+}
+
+void SlowWalkGenerator::beginPhase(Phase p) {
+  phase_ = p;
+  t_ = 0;
+  last_ = stance_;
+  lastYaw_ = yaw_;
+  shiftFrom_ = shift_;
+}
+
+void SlowWalkGenerator::place(double t) {
+  FootPose& sup = supportLeft_ ? stance_.left : stance_.right;
+  FootPose& sw = supportLeft_ ? stance_.right : stance_.left;
+  const FootPose& sup0 = supportLeft_ ? last_.left : last_.right;
+  const FootPose& sw0 = supportLeft_ ? last_.right : last_.left;
+  const double L = phaseLength(phase_);
+  const double e = moveSin(0, 1, t, L);
+  switch (phase_) {
+    case Phase::Rock:
+      // §6.7 oRockRL: the hips travel over the support foot, whose offsets go to 0; the other
+      // foot, on the ground too, moves with it (forwardR -> -lastForwardL).
+      sup.x = moveSin(sup0.x, 0, t, L);
+      sup.y = moveSin(sup0.y, 0, t, L);
+      sw.x = moveSin(sw0.x, sw0.x - sup0.x, t, L);
+      sw.y = moveSin(sw0.y, sw0.y - sup0.y, t, L);
+      shift_ = shiftFrom_ * (1 - e) + shiftTarget_ * e;
+      break;
+    case Phase::Lift:
+      sw.z = moveSin(0, step_.lift, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::Move: {
+      // Appendix A.3: the swing foot's new place; the foot leading sideways or in the turn
+      // opens the feet, the other closes them.
+      const bool swingLeft = !supportLeft_;
+      const bool leadsLeft = step_.left != 0 && (step_.left > 0) == swingLeft;
+      const bool leadsTurn = step_.turn != 0 && (step_.turn > 0) == swingLeft;
+      sw.x = moveSin(sw0.x, step_.forward, t, L);
+      sw.y = moveSin(sw0.y, leadsLeft ? step_.left : 0, t, L);
+      yaw_ = moveSin(lastYaw_, leadsTurn ? std::abs(step_.turn) : 0, t, L);
+      shift_ = shiftTarget_;
+      break;
+    }
+    case Phase::Lower:
+      sw.z = moveSin(step_.lift, 0, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::Centre: {
+      // Both feet carry the robot again; what is left of the offsets fades out with the shift.
+      auto fade = [&](const FootPose& p0, FootPose& p) {
+        p.x = p0.x * (1 - e), p.y = p0.y * (1 - e), p.z = p0.z * (1 - e);
+      };
+      fade(last_.left, stance_.left);
+      fade(last_.right, stance_.right);
+      yaw_ = lastYaw_ * (1 - e);
+      shift_ = shiftFrom_ * (1 - e);
+      break;
+    }
+    case Phase::Blend: case Phase::Stand: case Phase::Kick: break;
+  }
+}
+
+void SlowWalkGenerator::solve(const Eigen::Vector2d& shift, const SensorValues& sensors,
+                              kinematics::JointAngles& a) {
+  a = sensors.jointAngles;
+  Stance ik = stance_;
+  ik.left.x += shift.x(), ik.right.x += shift.x();
+  ik.left.y += shift.y(), ik.right.y += shift.y();
+  // One motor yaws both hips (§6.6.1): the feet open symmetrically.
+  ik.left.yaw = yaw_;
+  ik.right.yaw = -yaw_;
+  legs_.solveOrHoldLast(ik, a);
+  arms(a);
+}
+
+Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, const SensorValues& sensors) {
+  // §6.6: "maintains balance by keeping the center-of-mass over the support polygon of the
+  // stance foot". The shift moves the soles under the CoM: moving both feet by d moves the
+  // CoM relative to them by about -d (less the legs' own share), so a fixed-point step of the
+  // error converges in a few iterations; two per tick, each starting from the last answer.
+  Eigen::Vector2d s = shiftTarget_;
+  const Side side = supportLeft ? Side::Left : Side::Right;
+  const double spread = std::abs(st.left.y - st.right.y);
+  const double inward = c_.comInwardMm + c_.comInwardPerSpread * spread;
+  for (int i = 0; i < 2; ++i) {
+    kinematics::JointAngles a = sensors.jointAngles;
+    Stance ik = st;
+    ik.left.x += s.x(), ik.right.x += s.x();
+    ik.left.y += s.y(), ik.right.y += s.y();
+    ik.left.yaw = yaw_;
+    ik.right.yaw = -yaw_;
+    // Out of reach: keep the last answer (a held solution would not show the shift's effect).
+    if (!legs_.solve(ik, a)) break;
+    arms(a);
+    const kinematics::BodyPose pose = kinematics::forwardKinematics(a);
+    const Eigen::Vector3d com = kinematics::centreOfMass(pose);
+    const Eigen::Isometry3d& sole = pose.soleOf(side);
+    const Eigen::Vector3d want =
+        sole * Eigen::Vector3d(c_.comForwardMm, supportLeft ? -inward : inward, 0);
+    const Eigen::Vector3d local = sole.inverse() * com;
+    comInSole_ = local.head<2>();
+    s += (com - want).head<2>();
+    s = s.cwiseMax(Eigen::Vector2d(-MAX_SHIFT_MM, -MAX_SHIFT_MM)).cwiseMin(Eigen::Vector2d(MAX_SHIFT_MM, MAX_SHIFT_MM));
+  }
+  return s;
+}
+
+JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, const SensorValues& sensors,
+                                          Odometry& odo) {
+  const ActionCommand::Body& b = request.body;
+  const bool slow = b.actionType == ActionCommand::Body::SLOW;
+  if (slow && b.power <= 0.01f) kickArmed_ = true;
+
+  if (phase_ == Phase::Kick) {
+    JointValues j = kick_.makeJoints(request, sensors, odo);
+    if (!kick_.isActive()) {
+      phase_ = Phase::Stand;
+      kickArmed_ = false;  // one kick per request
+      stance_ = {};
+      yaw_ = 0;
+      shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
+    }
+    return j;
+  }
+
+  double tf, tl, tt;
+  targets(b, tf, tl, tt);
+  const bool quiet = !nonZero(tf, tl, tt);
+
+  const FootPose supBefore = supportLeft_ ? stance_.left : stance_.right;
+  const double yawBefore = yaw_;
+  const bool supLeftBefore = supportLeft_;
+
+  if (phase_ == Phase::Blend && t_ < 0) {
+    blendFrom_ = sensors.jointAngles;
+    t_ = 0;
+  }
+  if (phase_ == Phase::Stand) {
+    if (stopping_) stopping_ = false;  // stopped: a later request may start again
+    if (slow && b.power > 0.01f && kickArmed_) {
+      // §6.10 level 1: a kick, from standing with the feet together.
+      phase_ = Phase::Kick;
+      kick_.reset();
+      return kick_.makeJoints(request, sensors, odo);
+    }
+    if (!quiet) {
+      // The first swing is the foot that leads sideways or in the turn (the left one for
+      // straight walking), so the weight goes onto the other foot first.
+      const bool swingLeft = tl > 0.5 || (std::abs(tl) <= 0.5 && tt >= -0.005);
+      supportLeft_ = !swingLeft;
+      beginPhase(Phase::Rock);
+    }
+  }
+
+  if (phase_ != Phase::Stand) {
+    t_ += DT;
+    if (phase_ != Phase::Blend) place(t_);
+    if (t_ >= phaseLength(phase_) - 1e-9) {
+      switch (phase_) {
+        case Phase::Blend: phase_ = Phase::Stand; break;
+        case Phase::Rock:
+          if (quiet && feetTogether()) {
+            beginPhase(Phase::Centre);
+          } else {
+            // §6.7 step 2: the lift drops with left and turn; the step is fixed now.
+            step_.forward = tf, step_.left = tl, step_.turn = tt;
+            step_.lift = c_.liftMm * std::max(0.2, 1 - c_.liftDropLeft * std::abs(tl) / c_.maxLeftMm -
+                                                       c_.liftDropTurn * std::abs(tt) / c_.maxTurnRad);
+            beginPhase(Phase::Lift);
+          }
+          break;
+        case Phase::Lift: beginPhase(Phase::Move); break;
+        case Phase::Move: beginPhase(Phase::Lower); break;
+        case Phase::Lower:
+          ++steps_;
+          if (quiet && feetTogether()) {
+            beginPhase(Phase::Centre);
+          } else {
+            supportLeft_ = !supportLeft_;  // the foot just put down takes the weight
+            beginPhase(Phase::Rock);
+          }
+          break;
+        case Phase::Centre:
+          phase_ = Phase::Stand;
+          stance_ = {};
+          yaw_ = 0;
+          shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
+          break;
+        case Phase::Stand: case Phase::Kick: break;
+      }
+    }
+  }
+  // The CoM over the foot that carries (or is about to carry) the robot.
+  // During the rock, over the foot as it will be at the rock's end: the rock's own move of the
+  // feet (the support foot's offsets to 0) carries the hips most of the way.
+  if (phase_ == Phase::Rock) {
+    Stance end = stance_;
+    FootPose& sup = supportLeft_ ? end.left : end.right;
+    FootPose& sw = supportLeft_ ? end.right : end.left;
+    const FootPose& sup0 = supportLeft_ ? last_.left : last_.right;
+    const FootPose& sw0 = supportLeft_ ? last_.right : last_.left;
+    sup.x = 0, sup.y = 0;
+    sw.x = sw0.x - sup0.x, sw.y = sw0.y - sup0.y;
+    shiftTarget_ = comShift(supportLeft_, end, sensors);
+  } else if (phase_ == Phase::Lift || phase_ == Phase::Move || phase_ == Phase::Lower) {
+    shiftTarget_ = comShift(supportLeft_, stance_, sensors);
+  }
+
+  // §6.7 step 3: odometry from the support foot's move under the hips (the CoM shift swings
+  // back and forth and is left out); the hips yaw over it as the feet open and close.
+  {
+    const FootPose& supAfter = supLeftBefore ? stance_.left : stance_.right;
+    odo.forward += static_cast<float>(-(supAfter.x - supBefore.x) * c_.slipForward);
+    odo.left += static_cast<float>(-(supAfter.y - supBefore.y) * c_.slipLeft);
+    odo.turn += static_cast<float>((supLeftBefore ? -1 : 1) * (yaw_ - yawBefore) * c_.slipTurn);
+  }
+
+  // §6.7 steps 5-6: the joints from the stance.
+  kinematics::JointAngles a;
+  solve(shift_, sensors, a);
+  if (phase_ == Phase::Blend) {
+    const double e = moveSin(0, 1, t_, c_.blendS);
+    for (std::size_t i = 0; i < J::NUM; ++i)
+      if (i != J::HeadYaw && i != J::HeadPitch)
+        a[i] = static_cast<float>(blendFrom_[i] + (a[i] - blendFrom_[i]) * e);
+  }
+  JointValues j;
+  j.angles = a;
+  for (std::size_t i = 0; i < J::NUM; ++i) {
+    const bool arm = (i >= J::LShoulderPitch && i <= J::LElbowRoll) || i >= J::RShoulderPitch;
+    j.stiffnesses[i] = arm ? c_.armStiffness : c_.legStiffness;
+  }
+  j.stiffnesses[J::HeadYaw] = j.stiffnesses[J::HeadPitch] = c_.armStiffness;
+  return j;
+}
+
+}  // namespace walk
