@@ -4,6 +4,7 @@
 
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
@@ -13,38 +14,8 @@ namespace {
 const GameControllerConfig kDefaults{};
 
 template <typename T>
-T get(const po::variables_map& vm, const std::string& key, T fallback) {
-  if (!vm.count(key)) return fallback;
-  try {
-    return vm[key].as<T>();
-  } catch (const boost::bad_any_cast&) {
-    throw std::invalid_argument(key + ": option has an unexpected type");
-  }
-}
-
-// player.team / player.number belong to the lead's options; accept int or unsigned.
-long numberOption(const po::variables_map& vm, const std::string& key, long fallback) {
-  if (!vm.count(key)) return fallback;
-  const boost::any& v = vm[key].value();
-  if (const int* i = boost::any_cast<int>(&v)) return *i;
-  if (const unsigned* u = boost::any_cast<unsigned>(&v)) return *u;
-  if (const long* l = boost::any_cast<long>(&v)) return *l;
-  if (const std::string* s = boost::any_cast<std::string>(&v)) {
-    try {
-      return std::stol(*s);
-    } catch (const std::exception&) {
-      throw std::invalid_argument(key + ": '" + *s + "' is not a number");
-    }
-  }
-  throw std::invalid_argument(key + ": option has an unexpected type");
-}
-
-template <typename T>
-T inRange(long v, long lo, long hi, const std::string& key) {
-  if (v < lo || v > hi)
-    throw std::invalid_argument(key + ": " + std::to_string(v) + " is outside " +
-                                std::to_string(lo) + ".." + std::to_string(hi));
-  return static_cast<T>(v);
+T rangeAs(long v, long lo, long hi, const std::string& key) {
+  return static_cast<T>(options::inRange(v, lo, hi, key));
 }
 
 }  // namespace
@@ -96,46 +67,46 @@ void addGameControllerOptions(po::options_description& options) {
 
 GameControllerConfig gameControllerConfig(const po::variables_map& vm) {
   GameControllerConfig c;
-  c.connect = get(vm, "gamecontroller.connect", c.connect);
-  c.version = get(vm, "gamecontroller.version", c.version);
-  c.bindAddress = get(vm, "gamecontroller.address", c.bindAddress);
-  c.port = inRange<std::uint16_t>(get(vm, "gamecontroller.port", int{c.port}), 1, 65535,
+  c.connect = options::valueOr(vm, "gamecontroller.connect", c.connect);
+  c.version = options::valueOr(vm, "gamecontroller.version", c.version);
+  c.bindAddress = options::valueOr(vm, "gamecontroller.address", c.bindAddress);
+  c.port = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.port", int{c.port}), 1, 65535,
                                   "gamecontroller.port");
-  c.returnPort = inRange<std::uint16_t>(get(vm, "gamecontroller.returnport", int{c.returnPort}), 0,
+  c.returnPort = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.returnport", int{c.returnPort}), 0,
                                         65535, "gamecontroller.returnport");
-  c.timeoutUs = 1000 * inRange<long>(get(vm, "gamecontroller.timeout", 3000), 100, 600000,
+  c.timeoutUs = 1000 * rangeAs<long>(options::valueOr(vm, "gamecontroller.timeout", 3000), 100, 600000,
                                      "gamecontroller.timeout");
-  c.manualHoldUs = 1000 * inRange<long>(get(vm, "gamecontroller.manualhold", 2000), 0, 600000,
+  c.manualHoldUs = 1000 * rangeAs<long>(options::valueOr(vm, "gamecontroller.manualhold", 2000), 0, 600000,
                                         "gamecontroller.manualhold");
-  c.statusRateHz = get(vm, "gamecontroller.statusrate", c.statusRateHz);
-  c.penaliseClicks = get(vm, "gamecontroller.penaliseclicks", c.penaliseClicks);
-  c.teamNumber = inRange<std::uint8_t>(numberOption(vm, "player.team", c.teamNumber), 0, 255,
+  c.statusRateHz = options::valueOr(vm, "gamecontroller.statusrate", c.statusRateHz);
+  c.penaliseClicks = options::valueOr(vm, "gamecontroller.penaliseclicks", c.penaliseClicks);
+  c.teamNumber = rangeAs<std::uint8_t>(options::integerOr(vm, "player.team", c.teamNumber), 0, 255,
                                        "player.team");
-  c.playerNumber = inRange<std::uint8_t>(numberOption(vm, "player.number", c.playerNumber), 1, 255,
+  c.playerNumber = rangeAs<std::uint8_t>(options::integerOr(vm, "player.number", c.playerNumber), 1, 255,
                                          "player.number");
 
-  const std::string state = get<std::string>(vm, "gamecontroller.state", "INITIAL");
+  const std::string state = options::valueOr<std::string>(vm, "gamecontroller.state", "INITIAL");
   if (auto s = gameStateFromName(state)) c.state = *s;
   else throw std::invalid_argument("gamecontroller.state: '" + state +
                                    "' is not INITIAL, READY, SET, PLAYING, FINISHED or STANDBY");
-  const std::string secondary = get<std::string>(vm, "gamecontroller.secondarystate", "NORMAL");
+  const std::string secondary = options::valueOr<std::string>(vm, "gamecontroller.secondarystate", "NORMAL");
   if (auto p = gamePhaseFromName(secondary)) c.secondaryState = *p;
   else throw std::invalid_argument("gamecontroller.secondarystate: '" + secondary +
                                    "' is not NORMAL, PENALTYSHOOT, OVERTIME or TIMEOUT");
-  const std::string colour = get<std::string>(vm, "gamecontroller.ourcolour", "blue");
+  const std::string colour = options::valueOr<std::string>(vm, "gamecontroller.ourcolour", "blue");
   if (auto t = teamColourFromName(colour)) c.ourColour = *t;
   else throw std::invalid_argument("gamecontroller.ourcolour: '" + colour + "' is not a team colour");
-  const std::string kickoff = get<std::string>(vm, "gamecontroller.kickoffteam", "red");
+  const std::string kickoff = options::valueOr<std::string>(vm, "gamecontroller.kickoffteam", "red");
   if (auto t = teamColourFromName(kickoff)) c.kickoffTeam = *t;
   else throw std::invalid_argument("gamecontroller.kickoffteam: '" + kickoff + "' is not a team colour");
-  c.opponentTeam = inRange<std::uint8_t>(get(vm, "gamecontroller.opponentteam", 1), 0, 255,
+  c.opponentTeam = rangeAs<std::uint8_t>(options::valueOr(vm, "gamecontroller.opponentteam", 1), 0, 255,
                                          "gamecontroller.opponentteam");
-  c.ourScore = inRange<std::uint8_t>(get(vm, "gamecontroller.ourscore", 0), 0, 255,
+  c.ourScore = rangeAs<std::uint8_t>(options::valueOr(vm, "gamecontroller.ourscore", 0), 0, 255,
                                      "gamecontroller.ourscore");
-  c.opponentScore = inRange<std::uint8_t>(get(vm, "gamecontroller.opponentscore", 0), 0, 255,
+  c.opponentScore = rangeAs<std::uint8_t>(options::valueOr(vm, "gamecontroller.opponentscore", 0), 0, 255,
                                           "gamecontroller.opponentscore");
-  c.firstHalf = get(vm, "gamecontroller.firsthalf", c.firstHalf);
-  c.secsRemaining = inRange<std::int32_t>(get(vm, "gamecontroller.secsremaining", 600), 0, 100000,
+  c.firstHalf = options::valueOr(vm, "gamecontroller.firsthalf", c.firstHalf);
+  c.secsRemaining = rangeAs<std::int32_t>(options::valueOr(vm, "gamecontroller.secsremaining", 600), 0, 100000,
                                           "gamecontroller.secsremaining");
   validate(c);
   return c;

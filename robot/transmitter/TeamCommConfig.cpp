@@ -4,40 +4,13 @@
 
 #include "transmitter/TeamPacket.hpp"
 #include "transmitter/UdpSocket.hpp"
+#include "utils/options.hpp"
 
 namespace po = boost::program_options;
 
 namespace teamcomm {
 namespace {
-
 const TeamCommConfig kDefaults{};
-
-template <typename T>
-T get(const po::variables_map& vm, const std::string& key, T fallback) {
-  if (!vm.count(key)) return fallback;
-  try {
-    return vm[key].as<T>();
-  } catch (const boost::bad_any_cast&) {
-    throw std::invalid_argument(key + ": option has an unexpected type");
-  }
-}
-
-long numberOption(const po::variables_map& vm, const std::string& key, long fallback) {
-  if (!vm.count(key)) return fallback;
-  const boost::any& v = vm[key].value();
-  if (const int* i = boost::any_cast<int>(&v)) return *i;
-  if (const unsigned* u = boost::any_cast<unsigned>(&v)) return *u;
-  if (const long* l = boost::any_cast<long>(&v)) return *l;
-  throw std::invalid_argument(key + ": option has an unexpected type");
-}
-
-long inRange(long v, long lo, long hi, const std::string& key) {
-  if (v < lo || v > hi)
-    throw std::invalid_argument(key + ": " + std::to_string(v) + " is outside " +
-                                std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
-}
-
 }  // namespace
 
 void addTeamCommOptions(po::options_description& options) {
@@ -59,18 +32,18 @@ void addTeamCommOptions(po::options_description& options) {
 
 TeamCommConfig teamCommConfig(const po::variables_map& vm) {
   TeamCommConfig c;
-  c.address = get(vm, "transmitter.address", c.address);
+  c.address = options::valueOr(vm, "transmitter.address", c.address);
   c.port = static_cast<std::uint16_t>(
-      inRange(get(vm, "transmitter.port", int{c.port}), 1, 65535, "transmitter.port"));
-  c.rateHz = get(vm, "transmitter.rate", c.rateHz);
-  c.bindAddress = get(vm, "receiver.address", c.bindAddress);
+      options::inRange(options::valueOr(vm, "transmitter.port", int{c.port}), 1, 65535, "transmitter.port"));
+  c.rateHz = options::valueOr(vm, "transmitter.rate", c.rateHz);
+  c.bindAddress = options::valueOr(vm, "receiver.address", c.bindAddress);
   c.players = static_cast<std::uint8_t>(
-      inRange(get(vm, "receiver.players", int{c.players}), 1, kMaxPlayer, "receiver.players"));
-  c.timeoutUs = 1000 * inRange(get(vm, "receiver.timeout", 2000), 100, 600000, "receiver.timeout");
+      options::inRange(options::valueOr(vm, "receiver.players", int{c.players}), 1, kMaxPlayer, "receiver.players"));
+  c.timeoutUs = 1000 * options::inRange(options::valueOr(vm, "receiver.timeout", 2000), 100, 600000, "receiver.timeout");
   c.teamNumber = static_cast<std::uint8_t>(
-      inRange(numberOption(vm, "player.team", c.teamNumber), 0, 255, "player.team"));
+      options::inRange(options::integerOr(vm, "player.team", c.teamNumber), 0, 255, "player.team"));
   c.playerNumber = static_cast<std::uint8_t>(
-      inRange(numberOption(vm, "player.number", c.playerNumber), 1, kMaxPlayer, "player.number"));
+      options::inRange(options::integerOr(vm, "player.number", c.playerNumber), 1, kMaxPlayer, "player.number"));
   validate(c);
   return c;
 }

@@ -181,6 +181,31 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
   return out;
 }
 
+long integerOr(const po::variables_map& vm, const std::string& key, long fallback) {
+  if (!vm.count(key)) return fallback;
+  const boost::any& v = vm[key].value();
+  if (const int* i = boost::any_cast<int>(&v)) return *i;
+  if (const unsigned* u = boost::any_cast<unsigned>(&v)) return *u;
+  if (const long* l = boost::any_cast<long>(&v)) return *l;
+  if (const std::string* s = boost::any_cast<std::string>(&v)) {
+    std::size_t used = 0;
+    try {
+      const long n = std::stol(*s, &used);
+      if (used == s->size()) return n;
+    } catch (const std::exception&) {
+    }
+    throw std::invalid_argument(key + ": '" + *s + "' is not a number");
+  }
+  throw std::invalid_argument(key + ": option has an unexpected type");
+}
+
+long inRange(long v, long lo, long hi, const std::string& key) {
+  if (v < lo || v > hi)
+    throw std::invalid_argument(key + ": " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                                std::to_string(hi));
+  return v;
+}
+
 std::optional<int> parseToolCommandLine(const char* program, int argc, const char* const argv[],
                                         const po::options_description& desc, po::variables_map& vm) {
   try {

@@ -60,6 +60,21 @@ struct FileEntry {
 };
 std::vector<FileEntry> parseIniFile(const std::string& path);
 
+// Reading one value in a subsystem's *Config(vm) function. `fallback` when the key is absent
+// (a variables_map built without that subsystem's options); std::invalid_argument naming the
+// key when its value has another type or lies outside lo..hi.
+template <typename T>
+T valueOr(const po::variables_map& vm, const std::string& key, T fallback) {
+  if (!vm.count(key)) return fallback;
+  const T* v = boost::any_cast<T>(&vm[key].value());
+  if (!v) throw std::invalid_argument(key + ": option has an unexpected type");
+  return *v;
+}
+// An integer that another subsystem declares (player.team, player.number): int, unsigned, long
+// or a numeric string are all accepted.
+long integerOr(const po::variables_map& vm, const std::string& key, long fallback);
+long inRange(long v, long lo, long hi, const std::string& key);
+
 // The workstation tools' command line (utils/: simulator, dcmhost, benches...): parses argv
 // against `desc` into `vm` (notified), `--help` prints `desc`. Returns the exit code the tool
 // should end with now - 0 after --help, 2 after a bad command line, which is printed as

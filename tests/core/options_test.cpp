@@ -166,3 +166,30 @@ TEST_F(OptionsTest, FileErrorsAreCheckedEvenWhenCommandLineSetsTheKey) {
   write("runswift.cfg", "[player]\nnumbr=4\n");
   EXPECT_FALSE(errorOf({"--player.number", "3"}).empty());
 }
+
+// The readers the subsystems' *Config(vm) functions share.
+TEST(OptionValues, AbsentKeyGivesTheFallbackAndAWrongTypeNamesTheKey) {
+  po::variables_map vm;
+  vm.emplace("a.int", po::variable_value(boost::any(7), false));
+  vm.emplace("a.text", po::variable_value(boost::any(std::string("12")), false));
+  vm.emplace("a.bad", po::variable_value(boost::any(std::string("12x")), false));
+  EXPECT_EQ(options::valueOr(vm, "a.int", 3), 7);
+  EXPECT_EQ(options::valueOr(vm, "a.missing", 3), 3);
+  try {
+    (void)options::valueOr(vm, "a.text", 3);
+    FAIL() << "a string read as an int";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a.text"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(options::integerOr(vm, "a.int", 0), 7);
+  EXPECT_EQ(options::integerOr(vm, "a.text", 0), 12);
+  EXPECT_EQ(options::integerOr(vm, "a.missing", 5), 5);
+  EXPECT_THROW((void)options::integerOr(vm, "a.bad", 0), std::invalid_argument);
+  EXPECT_EQ(options::inRange(5, 1, 5, "k"), 5);
+  try {
+    (void)options::inRange(6, 1, 5, "player.number");
+    FAIL() << "6 accepted in 1..5";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "player.number: 6 is outside 1..5");
+  }
+}
