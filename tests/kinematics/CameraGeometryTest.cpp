@@ -11,17 +11,10 @@
 #include "perception/kinematics/ForwardKinematics.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/kinematics/LegIK.hpp"
+#include "RecordFigure.hpp"
 
 using namespace kinematics;
 using J = body::Joints::JointCode;
-
-namespace {
-std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-}  // namespace
 
 namespace {
 
@@ -90,7 +83,7 @@ TEST(CameraGeometry, PixelToGroundToPixelWithinAHundredthOfAPixel) {
   }
   EXPECT_GT(tested, 5000);
   EXPECT_LT(worst, 0.01);
-  RecordProperty("worst_px", sci(worst));
+  kintest::recordFigure("worst_px", worst);
 }
 
 TEST(CameraGeometry, HorizonIsTheImageOfTheGroundAtInfinity) {

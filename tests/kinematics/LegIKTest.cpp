@@ -8,17 +8,10 @@
 #include <random>
 
 #include "perception/kinematics/LegIK.hpp"
+#include "RecordFigure.hpp"
 
 using namespace kinematics;
 using J = body::Joints::JointCode;
-
-namespace {
-std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-}  // namespace
 
 namespace {
 
@@ -68,8 +61,8 @@ TEST(LegIK, RoundTripTenThousandRandomReachablePosesPerLeg) {
     }
     EXPECT_LT(worstPos, POS_TOL_MM) << sideName(s);
     EXPECT_LT(worstRot, ROT_TOL_RAD) << sideName(s);
-    RecordProperty(std::string(sideName(s)) + "_worst_position_mm", sci(worstPos));
-    RecordProperty(std::string(sideName(s)) + "_worst_rotation_rad", sci(worstRot));
+    kintest::recordFigure(std::string(sideName(s)) + "_worst_position_mm", worstPos);
+    kintest::recordFigure(std::string(sideName(s)) + "_worst_rotation_rad", worstRot);
   }
 }
 

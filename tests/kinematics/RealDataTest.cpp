@@ -11,14 +11,7 @@
 #include <cstdlib>
 
 #include "BHumanLog.hpp"
-
-namespace {
-std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-}  // namespace
+#include "RecordFigure.hpp"
 
 namespace {
 
@@ -60,8 +53,8 @@ TEST(RealData, CameraHeightWithinFiveMillimetresWhereTheRobotStands) {
     d.push_back(c.oursHeightMm - c.theirsHeightMm);
   }
   const auto dist = bhuman::distributionOfAbs(d);
-  RecordProperty("height_median_mm", sci(dist.median));
-  RecordProperty("height_max_mm", sci(dist.max));
+  kintest::recordFigure("height_median_mm", dist.median);
+  kintest::recordFigure("height_max_mm", dist.max);
 }
 
 // Pitch: within 1 degree wherever the head is level or raised. With the head pitched down
@@ -82,8 +75,8 @@ TEST(RealData, CameraPitchAgreesWhereTheRobotStands) {
   }
   EXPECT_GE(headUp, 6);
   const auto dist = bhuman::distributionOfAbs(d);
-  RecordProperty("pitch_median_deg", sci(dist.median));
-  RecordProperty("pitch_max_deg", sci(dist.max));
+  kintest::recordFigure("pitch_median_deg", dist.median);
+  kintest::recordFigure("pitch_max_deg", dist.max);
 }
 
 TEST(RealData, LoaderNamesWhatIsWrong) {

@@ -6,14 +6,7 @@
 
 #include "FrameAnalysis.hpp"
 #include "types/FieldGeometry.hpp"
-
-namespace {
-std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-}  // namespace
+#include "RecordFigure.hpp"
 
 namespace {
 const std::vector<bhuman::Frame>& frames() {
@@ -36,7 +29,7 @@ TEST(RealFrames, FieldLinesAgreeWithOurCameraPitch) {
     const auto p = bhuman::fitPitch(f, bhuman::YuyvFrame::load(f.png), HFOV_DEG, map);
     EXPECT_LT(std::abs(p.linesDeg - p.oursDeg), 0.5) << "frame " << i;
     EXPECT_LT(p.rmsOursMm, 15.0) << "frame " << i;  // the lines fit without any calibration
-    RecordProperty("frame" + std::to_string(i) + "_lines_minus_ours_deg", sci(p.linesDeg - p.oursDeg));
+    kintest::recordFigure("frame" + std::to_string(i) + "_lines_minus_ours_deg", p.linesDeg - p.oursDeg);
   }
 }
 
