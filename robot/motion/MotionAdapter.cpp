@@ -26,7 +26,7 @@ void MotionAdapter::tick() {
   bb_.motion.write(state_);
   if (frame.buttons.chestClicks) {  // a gesture libagent passed on (§6.13), e.g. penalise
     buttons_.chestClicks = frame.buttons.chestClicks;
-    ++buttons_.gestures;
+    buttons_.gestures += frame.buttons.gestures ? frame.buttons.gestures : 1;  // a Touch that does not count: 1
     bb_.buttons.write(buttons_);
   }
 }

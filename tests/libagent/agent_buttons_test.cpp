@@ -219,9 +219,23 @@ TEST(Buttons, AClickRunswiftWasTooSlowToSeeIsStillDeliveredOnce) {
   h.cycle();
   rs.touch.read();
   tap(h, 1);  // runswift reads nothing meanwhile
-  EXPECT_EQ(rs.touch.read().buttons.chestClicks, 1);
+  const TouchFrame late = rs.touch.read();
+  EXPECT_EQ(late.buttons.chestClicks, 1);
+  EXPECT_EQ(late.buttons.gestures, 1u);
   h.cycle();
   EXPECT_EQ(rs.touch.read().buttons.chestClicks, 0);
+}
+
+TEST(Buttons, TwoGesturesInOneGapAreBothCounted) {
+  DcmHost h(hostConfig("passtwo"));
+  testsupport::InProcessRunswift rs(h.config().agent.names);
+  h.cycle();
+  rs.touch.read();
+  tap(h, 1);
+  tap(h, 5);  // runswift reads nothing meanwhile: both gestures land in one gap
+  const TouchFrame f = rs.touch.read();
+  EXPECT_EQ(f.buttons.chestClicks, 5);  // the newest
+  EXPECT_EQ(f.buttons.gestures, 2u);
 }
 
 TEST(Buttons, LibagentsClicksNeverReachRunswift) {

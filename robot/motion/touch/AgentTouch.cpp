@@ -25,6 +25,7 @@ TouchFrame AgentTouch::read() {
   }
   if (f.clickSequence != lastClicks_) {
     out.buttons.chestClicks = f.lastClicks;  // a burst of several in one skipped gap: the newest
+    out.buttons.gestures = static_cast<std::uint32_t>(f.clickSequence - lastClicks_);
     lastClicks_ = f.clickSequence;
   }
   if (f.standingSequence != lastStanding_) {
