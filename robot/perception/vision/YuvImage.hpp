@@ -22,7 +22,10 @@ struct YuvImage {
   kinematics::Camera camera = kinematics::Camera::Bottom;
 
   int storedRows() const { return height / rowStep; }
-  const std::uint8_t* row(int v) const { return data + (v / rowStep) * strideBytes; }
+  // v / rowStep as a shift (rowStep is 1 or 2, valid(); v >= 0 inside the image): the ball and
+  // goal scans (§4.14.1, §4.15.2) call this for every pixel they step over, and the division
+  // was an idiv each time.
+  const std::uint8_t* row(int v) const { return data + (v >> (rowStep >> 1)) * strideBytes; }
   // Y of pixel (u, v); U and V are shared by the even/odd pixel pair.
   std::uint8_t y(int u, int v) const { return row(v)[2 * u]; }
   std::uint8_t u(int u, int v) const { return row(v)[((u & ~1) << 1) + 1]; }
