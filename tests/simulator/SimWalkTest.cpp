@@ -42,3 +42,18 @@ TEST(SimWalk, RealRunswiftKicksTheBallForward) {
   EXPECT_GT(forward, 1000) << "ball moved " << forward << " mm forward; " << log;
   EXPECT_LT(std::abs(sideways), 0.3 * forward) << "ball went " << sideways << " mm sideways";
 }
+
+// walk-turn.scn: the real runswift turns on the spot (the rig measures 92-93 deg/s).
+TEST(SimWalk, RealRunswiftTurnsOnTheSpot) {
+  sim::Scenario sc = simloop::scenario("walk-turn.scn");
+  sc.duration = 8;
+  const sim::SimulationOptions o = simloop::options("turn");
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ASSERT_EQ(r.robots.size(), 1u);
+  const sim::RobotSummary& rs = r.robots[0];
+  const std::string log = "runswift's output: " + o.runDir + "/robot0/runswift.out";
+  EXPECT_FALSE(rs.everFallen) << log;
+  EXPECT_GT(rs.secondHalfTurned, M_PI / 2) << "turned " << rs.secondHalfTurned << " rad in the last 4 s; " << log;
+  EXPECT_LT(rs.secondHalfMoved, 300) << "wandered " << rs.secondHalfMoved << " mm while turning on the spot";
+}

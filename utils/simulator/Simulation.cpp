@@ -56,6 +56,10 @@ struct Simulation::Robot {
   bool everFallen = false;
   double minTorso = 1e9;
   ObjectTruth start;  // the true pose at t = 0
+  double lastHeading = 0, turned = 0;  // rad; turned: the heading unwrapped, summed since t = 0
+  std::optional<ObjectTruth> half;     // the true pose half-way through the scenario
+  double turnedAtHalf = 0;
+  std::int64_t halfUs = 0;
   // Start-up: this robot's runswift has control and its first command is through; its Agent
   // is not cycled (so its runswift waits, its state frozen) until every robot is this far, so
   // that each runswift begins the scenario in the same state whatever the others' start-up.
@@ -227,7 +231,11 @@ void Simulation::start() {
   if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath);
   {
     const GroundTruthFrame f = world_->groundTruth();
-    for (int i = 0; i < robotCount(); ++i) robots_[static_cast<std::size_t>(i)]->start = f.objects.at(static_cast<std::size_t>(i));
+    for (int i = 0; i < robotCount(); ++i) {
+      Robot& r = *robots_[static_cast<std::size_t>(i)];
+      r.start = f.objects.at(static_cast<std::size_t>(i));
+      r.lastHeading = r.start.heading;
+    }
     if (const ObjectTruth* ball = f.find("ball")) ballStart_ = *ball;
   }
   wallScenarioUs_ = rstime::nowUs();
@@ -270,10 +278,19 @@ void Simulation::dcmCycle(bool stepWorld) {
   if (stepWorld) {
     applyEvents();
     world_->step10ms();
+    const GroundTruthFrame truth = world_->groundTruth();
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
       r.everFallen |= world_->fallen(i);
       r.minTorso = std::min(r.minTorso, world_->torsoHeight(i));
+      const double heading = truth.objects.at(static_cast<std::size_t>(i)).heading;
+      if (started_) r.turned += std::remainder(heading - r.lastHeading, 2 * M_PI);
+      r.lastHeading = heading;
+      if (started_ && !r.half && world_->timeUs() * 2 >= static_cast<std::int64_t>(scenario_.duration * 1e6)) {
+        r.half = truth.objects.at(static_cast<std::size_t>(i));
+        r.turnedAtHalf = r.turned;
+        r.halfUs = world_->timeUs();
+      }
     }
   }
   dcmNowUs_ += kCycleUs;
@@ -408,6 +425,12 @@ SimulationSummary Simulation::summary() const {
     rs.finalTorsoHeight = world_->torsoHeight(i);
     rs.start = r.start;
     rs.end = world_->groundTruth().objects.at(static_cast<std::size_t>(i));
+    rs.turned = r.turned;
+    if (r.half) {
+      rs.secondHalfMoved = std::hypot(rs.end.x - r.half->x, rs.end.y - r.half->y);
+      rs.secondHalfTurned = r.turned - r.turnedAtHalf;
+      rs.secondHalfSeconds = s.simulatedSeconds - r.halfUs / 1e6;
+    }
     rs.cameraFrames = r.camera ? r.camera->published() : 0;
     if (r.process) rs.runswift = r.process->describeStatus();
     else if (r.setup.runswift == RunswiftMode::Attach) rs.runswift = "attached";

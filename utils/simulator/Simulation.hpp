@@ -64,6 +64,9 @@ struct RobotSummary {
   double minTorsoHeight = 0;  // m, since t = 0
   double finalTorsoHeight = 0;
   ObjectTruth start, end;     // true poses at t = 0 and at the end (mm, rad)
+  double turned = 0;          // rad turned since t = 0, anticlockwise positive (not wrapped)
+  // Over the second half of the scenario (start-up and stand-up over): a walk's steady speed.
+  double secondHalfSeconds = 0, secondHalfMoved = 0 /* mm */, secondHalfTurned = 0 /* rad */;
   std::string runswift;       // "exit code 0", "killed by Killed", "attached (pid 123)", "none"
   std::uint64_t cameraFrames = 0;
 };

@@ -38,10 +38,15 @@ void printSummary(const sim::Simulation& s, const sim::SimulationSummary& r) {
                 static_cast<unsigned long long>(c.commandsForwarded), static_cast<unsigned long long>(c.missedCycles),
                 static_cast<unsigned long long>(c.safetySits), rs.runswift.c_str());
     if (rs.cameraFrames) std::printf("; %llu camera frames", static_cast<unsigned long long>(rs.cameraFrames));
-    std::printf("\n           moved from (%.0f, %.0f, %.0f deg) to (%.0f, %.0f, %.0f deg) mm: %.0f mm, %.1f cm/s\n",
+    const double moved = std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y), t = r.simulatedSeconds;
+    const double turnedDeg = rs.turned * 180 / M_PI;
+    std::printf("\n           moved from (%.0f, %.0f, %.0f deg) to (%.0f, %.0f, %.0f deg) mm: %.0f mm, %.1f cm/s; "
+                "turned %.0f deg, %.1f deg/s (whole run, stand-up included)\n",
                 rs.start.x, rs.start.y, rs.start.heading * 180 / M_PI, rs.end.x, rs.end.y, rs.end.heading * 180 / M_PI,
-                std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y),
-                r.simulatedSeconds > 0 ? std::hypot(rs.end.x - rs.start.x, rs.end.y - rs.start.y) / r.simulatedSeconds / 10 : 0.0);
+                moved, t > 0 ? moved / t / 10 : 0.0, turnedDeg, t > 0 ? turnedDeg / t : 0.0);
+    if (rs.secondHalfSeconds > 0)
+      std::printf("           second half (%.1f s): %.1f cm/s, %.1f deg/s\n", rs.secondHalfSeconds,
+                  rs.secondHalfMoved / rs.secondHalfSeconds / 10, rs.secondHalfTurned * 180 / M_PI / rs.secondHalfSeconds);
   }
   // Where the ball went: a kick scenario's result (§6.9, §6.10).
   std::printf("  ball: from (%.0f, %.0f) to (%.0f, %.0f) mm: moved %.0f mm\n", r.ballStart.x, r.ballStart.y, r.ballEnd.x,
