@@ -94,6 +94,20 @@ double signedDistance(const P2& p, const std::vector<P2>& h) {
   return inside ? d : -d;
 }
 
+// The centre of mass against the hull of the soles' contacts with the carpet (m, + inside).
+double feetMargin(const mjModel* m, const mjData* d, int torso, int lfoot, int rfoot) {
+  std::vector<P2> feet;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    if (b1 != 0 && b2 != 0) continue;
+    const int b = b1 == 0 ? b2 : b1;
+    if (b == lfoot || b == rfoot) feet.push_back({c.pos[0], c.pos[1]});
+  }
+  const mjtNum* com = d->subtree_com + 3 * torso;
+  return signedDistance({com[0], com[1]}, convexHull(feet));
+}
+
 int lying(const mjData* d, int torso) {
   const double xz = d->xmat[9 * torso + 6];  // world z of the torso's x axis
   return xz < -0.7 ? 1 : xz > 0.7 ? -1 : 0;
@@ -105,19 +119,22 @@ void describe(const mjModel* m, const mjData* d, int torso, int keyframe, double
   const double pitch = std::asin(std::clamp(-R[6], -1.0, 1.0)) * 180 / M_PI;
   const double roll = std::atan2(R[7], R[8]) * 180 / M_PI;
   const mjtNum* com = d->subtree_com + 3 * torso;
-  std::vector<P2> pts;
+  std::vector<P2> pts, feet;
   std::set<std::string> touching;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-    if ((b1 == 0) == (b2 == 0)) continue;  // only robot against the world
+    if ((b1 == 0) == (b2 == 0)) continue;  // only against the world's geoms
     const char* n = mj_id2name(m, mjOBJ_BODY, b1 == 0 ? b2 : b1);
     std::string name = n ? n : "?";
-    if (name.rfind("r0/", 0) == 0) name = name.substr(3);
+    if (name.rfind("r0/", 0) != 0) continue;  // the ball on the carpet
+    name = name.substr(3);
     touching.insert(name);
     pts.push_back({c.pos[0], c.pos[1]});
+    if (name == "l_ankle" || name == "r_ankle") feet.push_back({c.pos[0], c.pos[1]});
   }
   const double margin = signedDistance({com[0], com[1]}, convexHull(pts));
+  const double footMargin = signedDistance({com[0], com[1]}, convexHull(feet));
   std::string sat;
   for (std::size_t j = 0; j < J::NUM; ++j) {
     const int a = mj_name2id(m, mjOBJ_ACTUATOR, (sim::robotPrefix(0) + std::string(J::names[j])).c_str());
@@ -127,8 +144,18 @@ void describe(const mjModel* m, const mjData* d, int torso, int keyframe, double
   }
   std::string on;
   for (const std::string& s : touching) on += (on.empty() ? "" : ",") + s;
-  std::printf("  kf %2d t %5.2f: torso %3.0f mm pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull | on %s%s%s\n",
-              keyframe, t, d->xpos[3 * torso + 2] * 1000, pitch, roll, com[2] * 1000, margin * 1000,
+  // The measured angles that matter most (deg): left shoulder pitch, then the left leg.
+  std::string angles;
+  for (const char* jn : {"LShoulderPitch", "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch",
+                         "LAnkleRoll"}) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, (sim::robotPrefix(0) + jn).c_str());
+    char b[16];
+    std::snprintf(b, sizeof b, " %.0f", d->qpos[m->jnt_qposadr[id]] * 180 / M_PI);
+    angles += b;
+  }
+  on += " | SP HYP HR HP KP AP AR" + angles;
+  std::printf("  kf %2d t %5.2f: torso %3.0f mm pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull, %+5.0f in feet's | on %s%s%s\n",
+              keyframe, t, d->xpos[3 * torso + 2] * 1000, pitch, roll, com[2] * 1000, margin * 1000, footMargin * 1000,
               on.empty() ? "-" : on.c_str(), sat.empty() ? "" : " | at torque limit:", sat.c_str());
 }
 
@@ -162,6 +189,8 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
   const mjModel* m = w.model();
   const mjData* d = w.data();
   const int torso = mj_name2id(m, mjOBJ_BODY, (sim::robotPrefix(0) + "torso").c_str());
+  const int lfoot = mj_name2id(m, mjOBJ_BODY, (sim::robotPrefix(0) + "l_ankle").c_str());
+  const int rfoot = mj_name2id(m, mjOBJ_BODY, (sim::robotPrefix(0) + "r_ankle").c_str());
   auto tick = [&] {
     Odometry odo;
     w.command(0, tree.makeJoints(stand, w.sensors(0), odo));
@@ -185,6 +214,7 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
   constexpr int WINDOW = 50;
   std::array<double, WINDOW> q{};
   double best = 0;
+  double prone = 0;  // how far the torso got onto its front once a get-up ran (a back get-up may roll)
   for (long n = 0; n < timeout; ++n) {
     tick();
     const long now = static_cast<long>(w.cycle()) - t0;
@@ -211,8 +241,11 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
       res.landed = lying(d, torso);
       if (o.onlySide != 0 && res.landed != o.onlySide) return res;
     }
-    const double up = std::clamp(d->xmat[9 * torso + 8], 0.0, 1.0) * std::min(z / 0.30, 1.0);
+    // Height and uprightness, and (half as much) the centre of mass coming over the feet.
+    const double up = std::clamp(d->xmat[9 * torso + 8], 0.0, 1.0) * std::min(z / 0.30, 1.0) +
+                      0.5 * std::clamp((feetMargin(m, d, torso, lfoot, rfoot) + 0.3) / 0.3, 0.0, 1.0);
     q[static_cast<std::size_t>(n % WINDOW)] = up;
+    if (getups > 0) prone = std::max(prone, -d->xmat[9 * torso + 6]);
     if (n >= WINDOW) best = std::max(best, *std::min_element(q.begin(), q.end()));
     if (wasDown && !fallen && z > 0.25) {
       if (upFor++ == 0) upSince = now;
@@ -225,7 +258,7 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
       upFor = 0;
     }
   }
-  res.score = res.stood ? 10 - res.tUp / 10 : best;
+  res.score = res.stood ? 10 - res.tUp / 10 : best + 0.5 * prone;  // <= 2
   if (o.verbose) {
     std::printf("  end t %5.2f: ", (static_cast<long>(w.cycle()) - t0) / 100.0);
     describe(m, d, torso, 0, (static_cast<long>(w.cycle()) - t0) / 100.0);
@@ -251,56 +284,92 @@ StaticPose staticPose(const mjModel* m, mjData* d, const std::array<float, J::NU
   d->qpos[jointQpos(sim::robotnames::COUPLED_HIP)] = angles[J::LHipYawPitch];
   mj_kinematics(m, d);
   mj_comPos(m, d);
-  const int lsole = mj_name2id(m, mjOBJ_SITE, (pre + sim::robotnames::LEFT_SOLE_SITE).c_str());
-  const mjtNum* Rs = d->site_xmat + 9 * lsole;
-  const mjtNum* ps = d->site_xpos + 3 * lsole;
-  // World' = Rs^T (p - ps): the left sole flat at the origin.
-  auto toW = [&](const mjtNum* p) {
-    const double v[3] = {p[0] - ps[0], p[1] - ps[1], p[2] - ps[2]};
-    return std::array<double, 3>{Rs[0] * v[0] + Rs[3] * v[1] + Rs[6] * v[2], Rs[1] * v[0] + Rs[4] * v[1] + Rs[7] * v[2],
-                                 Rs[2] * v[0] + Rs[5] * v[1] + Rs[8] * v[2]};
-  };
-  auto rotW = [&](const double* v) {  // a direction
-    return std::array<double, 3>{Rs[0] * v[0] + Rs[3] * v[1] + Rs[6] * v[2], Rs[1] * v[0] + Rs[4] * v[1] + Rs[7] * v[2],
-                                 Rs[2] * v[0] + Rs[5] * v[1] + Rs[8] * v[2]};
+  // The two soles' normals averaged point straight up (a symmetric pose stands with no roll);
+  // Q is the smallest rotation that does that. World' = Q p, the lowest sole corner at z = 0.
+  const int gl = mj_name2id(m, mjOBJ_GEOM, (pre + "LFoot").c_str());
+  const int gr = mj_name2id(m, mjOBJ_GEOM, (pre + "RFoot").c_str());
+  const mjtNum* RL = d->geom_xmat + 9 * gl;
+  const mjtNum* RR = d->geom_xmat + 9 * gr;
+  double n[3] = {RL[2] + RR[2], RL[5] + RR[5], RL[8] + RR[8]};
+  const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double& v : n) v /= nn;
+  // Rodrigues: rotate n onto z about k = n x z.
+  const double k[3] = {n[1], -n[0], 0};
+  const double sinA = std::hypot(k[0], k[1]), cosA = n[2];
+  double Q[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (sinA > 1e-9) {
+    const double u[3] = {k[0] / sinA, k[1] / sinA, 0};
+    const double K[9] = {0, -u[2], u[1], u[2], 0, -u[0], -u[1], u[0], 0};
+    double K2[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) K2[3 * i + j] = K[3 * i] * K[j] + K[3 * i + 1] * K[3 + j] + K[3 * i + 2] * K[6 + j];
+    for (int i = 0; i < 9; ++i) Q[i] += sinA * K[i] + (1 - cosA) * K2[i];
+  }
+  auto rot = [&](const double* v) {
+    return std::array<double, 3>{Q[0] * v[0] + Q[1] * v[1] + Q[2] * v[2], Q[3] * v[0] + Q[4] * v[1] + Q[5] * v[2],
+                                 Q[6] * v[0] + Q[7] * v[1] + Q[8] * v[2]};
   };
   StaticPose out;
-  const std::array<double, 3> t = toW(d->xpos + 3 * torso);
-  out.torsoZ = t[2];
-  const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
-  const std::array<double, 3> X = rotW(ex), Y = rotW(ey), Z = rotW(ez);
-  out.pitchDeg = std::asin(std::clamp(-X[2], -1.0, 1.0)) * 180 / M_PI;
-  out.rollDeg = std::atan2(Y[2], Z[2]) * 180 / M_PI;
-  const std::array<double, 3> com = toW(d->subtree_com + 3 * torso);
-  out.comZ = com[2];
-  std::vector<P2> corners;
-  double rz = 0;
-  for (const char* foot : {"LFoot", "RFoot"}) {
-    const int g = mj_name2id(m, mjOBJ_GEOM, (pre + foot).c_str());
+  std::vector<std::array<double, 3>> corners;
+  for (int g : {gl, gr}) {
     const mjtNum* R = d->geom_xmat + 9 * g;
-    const mjtNum* s = m->geom_size + 3 * g;
+    const mjtNum* sz = m->geom_size + 3 * g;
     for (int sx : {-1, 1})
       for (int sy : {-1, 1}) {
-        const double local[3] = {sx * s[0], sy * s[1], -s[2]};
-        mjtNum p[3];
+        const double local[3] = {sx * sz[0], sy * sz[1], -sz[2]};
+        double p[3];
         for (int i = 0; i < 3; ++i)
           p[i] = d->geom_xpos[3 * g + i] + R[3 * i] * local[0] + R[3 * i + 1] * local[1] + R[3 * i + 2] * local[2];
-        const std::array<double, 3> pw = toW(p);
-        corners.push_back({pw[0], pw[1]});
-        if (std::string(foot) == "RFoot") rz += pw[2] / 4;
+        corners.push_back(rot(p));
       }
-    if (std::string(foot) == "RFoot") {
-      const double zr[3] = {R[2], R[5], R[8]};
-      out.rightSoleTiltDeg = std::acos(std::clamp(rotW(zr)[2], -1.0, 1.0)) * 180 / M_PI;
-    }
   }
-  out.rightSoleDz = rz;
-  const std::vector<P2> hull = convexHull(corners);
-  out.comMargin = signedDistance({com[0], com[1]}, hull);
+  double lowest = 1e9;
+  for (const auto& c : corners) lowest = std::min(lowest, c[2]);
+  const double zl[3] = {RL[2], RL[5], RL[8]};
+  out.rightSoleTiltDeg = std::acos(std::clamp(rot(zl)[2], -1.0, 1.0)) * 180 / M_PI;  // both tilt alike
+  double dz = 0;
+  for (int i = 0; i < 4; ++i) dz += (corners[4 + i][2] - corners[i][2]) / 4;
+  out.rightSoleDz = dz;
+  const double* tp = d->xpos + 3 * torso;
+  out.torsoZ = rot(tp)[2] - lowest;
+  const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
+  const std::array<double, 3> X = rot(ex), Y = rot(ey), Z = rot(ez);
+  out.pitchDeg = std::asin(std::clamp(-X[2], -1.0, 1.0)) * 180 / M_PI;
+  out.rollDeg = std::atan2(Y[2], Z[2]) * 180 / M_PI;
+  const std::array<double, 3> com = rot(d->subtree_com + 3 * torso);
+  out.comZ = com[2] - lowest;
+  std::vector<P2> pts;
   P2 c{0, 0};
-  for (const P2& p : corners) c.x += p.x / 8, c.y += p.y / 8;
+  for (const auto& q : corners) {
+    pts.push_back({q[0], q[1]});
+    c.x += q[0] / 8, c.y += q[1] / 8;
+  }
+  out.comMargin = signedDistance({com[0], com[1]}, convexHull(pts));
   const double hn = std::hypot(X[0], X[1]);
   if (hn > 1e-6) out.comAheadOfCentre = ((com[0] - c.x) * X[0] + (com[1] - c.y) * X[1]) / hn;
+  // The hands: the end of the wrist capsule (RobotXml's shape), less its radius.
+  out.handZ = 1e9;
+  for (const char* b : {"l_wrist", "r_wrist"}) {
+    const int id = mj_name2id(m, mjOBJ_BODY, (pre + b).c_str());
+    if (id < 0) continue;
+    const mjtNum* R = d->xmat + 9 * id;
+    const double local[3] = {0.055, 0, -0.005};
+    double p[3];
+    for (int i = 0; i < 3; ++i) p[i] = d->xpos[3 * id + i] + R[3 * i] * local[0] + R[3 * i + 1] * local[1] + R[3 * i + 2] * local[2];
+    const std::array<double, 3> w = rot(p);
+    if (w[2] - lowest - 0.022 < out.handZ) {
+      out.handZ = w[2] - lowest - 0.022;
+      out.handAhead = hn > 1e-6 ? ((w[0] - com[0]) * X[0] + (w[1] - com[1]) * X[1]) / hn : 0;
+    }
+  }
+  const int sh = mj_name2id(m, mjOBJ_BODY, (pre + "LShoulder").c_str());
+  if (sh >= 0) out.shoulderZ = rot(d->xpos + 3 * sh)[2] - lowest;
+  const int kl = mj_name2id(m, mjOBJ_BODY, (pre + "LTibia").c_str()), kr = mj_name2id(m, mjOBJ_BODY, (pre + "RTibia").c_str());
+  if (kl >= 0 && kr >= 0) {
+    const mjtNum* a = d->xpos + 3 * kl;
+    const mjtNum* b = d->xpos + 3 * kr;
+    out.kneeGap = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  }
   return out;
 }
 

@@ -44,7 +44,7 @@ struct TrialResult {
   double tUp = -1;        // s after the push when it was up for good
   int landed = 0;         // +1 front, -1 back, 0 a side (first time it was down)
   int getups = 0;         // get-ups the guard started
-  double score = 0;       // for the search: 10 - tUp/10 if stood, else 0..1 for how high and upright it got
+  double score = 0;       // for the search: 10 - tUp/10 if stood, else 0..2: how high, upright, over its feet and (rolling) prone it got
 };
 
 TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, const TrialOptions& o);
@@ -53,9 +53,12 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
 struct StaticPose {
   double torsoZ = 0, pitchDeg = 0, rollDeg = 0;  // m, torso pitch (forward +) and roll
   double comZ = 0;
-  double rightSoleDz = 0, rightSoleTiltDeg = 0;  // the right sole against the left's plane
+  double rightSoleDz = 0, rightSoleTiltDeg = 0;  // the right sole above the left; each sole's tilt
   double comMargin = 0;         // m: CoM inside (+) the convex hull of the two soles, or outside (-)
   double comAheadOfCentre = 0;  // m: CoM ahead of the hull's centroid, along the torso's heading
+  double handZ = 0, handAhead = 0;  // m: the lower hand's lowest point, and how far ahead of the CoM
+  double shoulderZ = 0;
+  double kneeGap = 0;  // m between the knees (the shins' tops): the model has no self-collision
 };
 StaticPose staticPose(const mjModel* m, mjData* scratch, const std::array<float, body::Joints::NUM>& angles);
 

@@ -61,11 +61,14 @@ std::string scriptText(const std::vector<Keyframe>& s) {
   return o.str();
 }
 
+void mirror(Keyframe& k);
+
 // ---- pose: one keyframe set down statically ----
 
 int pose(const po::variables_map& vm) {
-  const std::vector<Keyframe> s = loadPosFile(vm["pos"].as<std::string>());
-  const int line = vm["line"].as<int>();
+  const std::vector<Keyframe> s = vm.count("angles") ? parsePos(vm["angles"].as<std::string>() + " 100", "--angles")
+                                                     : loadPosFile(vm["pos"].as<std::string>());
+  const int line = vm.count("angles") ? 1 : vm["line"].as<int>();
   if (line < 1 || line > static_cast<int>(s.size())) {
     std::fprintf(stderr, "getup_tool: --line %d: the script has %zu keyframes\n", line, s.size());
     return 2;
@@ -77,12 +80,73 @@ int pose(const po::variables_map& vm) {
   mjData* d = mj_makeData(m);
   const StaticPose p = staticPose(m, d, s[static_cast<std::size_t>(line - 1)].angles);
   mj_deleteData(d);
-  std::printf("keyframe %d set down on its left sole: torso %.0f mm high, pitch %.0f deg, roll %.0f deg\n", line,
+  std::printf("keyframe %d set down on its soles: torso %.0f mm high, pitch %.0f deg, roll %.0f deg\n", line,
               p.torsoZ * 1000, p.pitchDeg, p.rollDeg);
-  std::printf("  right sole %.0f mm above the left, tilted %.0f deg; centre of mass %.0f mm high\n", p.rightSoleDz * 1000,
-              p.rightSoleTiltDeg, p.comZ * 1000);
+  std::printf("  soles tilted %.0f deg each, the right %.0f mm above the left; centre of mass %.0f mm high\n",
+              p.rightSoleTiltDeg, p.rightSoleDz * 1000, p.comZ * 1000);
   std::printf("  centre of mass %+.0f mm inside the soles' hull (negative: outside), %.0f mm ahead of the hull's "
               "centre\n", p.comMargin * 1000, p.comAheadOfCentre * 1000);
+  std::printf("  shoulders %.0f mm high, the lower hand %.0f mm above the carpet, %.0f mm ahead of the centre of mass;"
+              " knees %.0f mm apart\n", p.shoulderZ * 1000, p.handZ * 1000, p.handAhead * 1000, p.kneeGap * 1000);
+  return 0;
+}
+
+// ---- squat: a static search for a flat-footed pose with the centre of mass over the soles ----
+
+// Penalised objective: the CoM's margin inside the soles' hull, the soles flat, the hands
+// down to the carpet (--hand-z) ahead of the CoM, the torso pitched at least --min-pitch.
+double squatCost(const StaticPose& p, double handZ, double minPitch, double maxPitch) {
+  double c = -p.comMargin;
+  c += 0.005 * std::max(0.0, p.pitchDeg - maxPitch);
+  c += 2 * std::max(0.0, 0.075 - p.kneeGap);  // the knees' capsules (30 mm) clear of each other
+  c += 0.01 * std::max(0.0, p.rightSoleTiltDeg - 2);
+  c += 2 * std::max(0.0, p.handZ - handZ);
+  c += 0.005 * std::max(0.0, minPitch - p.pitchDeg);
+  c += 2 * std::max(0.0, -p.handZ - 0.01);  // not through the carpet either
+  return c;
+}
+
+int squat(const po::variables_map& vm) {
+  std::vector<Keyframe> s = vm.count("angles") ? parsePos(vm["angles"].as<std::string>() + " 100", "--angles")
+                                               : loadPosFile(vm["pos"].as<std::string>());
+  Keyframe k = s[static_cast<std::size_t>(vm.count("angles") ? 0 : vm["line"].as<int>() - 1)];
+  sim::SimConfig config = sim::loadSimulatorConfig(sim::defaultConfigPath());
+  sim::RobotSetup r;
+  sim::SimWorld w(config, {r});
+  const mjModel* m = w.model();
+  mjData* d = mj_makeData(m);
+  const double handZ = vm["hand-z"].as<double>() / 1000, minPitch = vm["min-pitch"].as<double>(),
+               maxPitch = vm["max-pitch"].as<double>();
+  constexpr std::size_t vars[] = {J::LShoulderPitch, J::LShoulderRoll, J::LElbowRoll, J::LHipYawPitch, J::LHipRoll,
+                                  J::LHipPitch, J::LKneePitch, J::LAnklePitch, J::LAnkleRoll};
+  auto fix = [](Keyframe& f) {
+    for (std::size_t j = 0; j < J::NUM; ++j) f.angles[j] = std::clamp(f.angles[j], J::limits[j].min, J::limits[j].max);
+  };
+  StaticPose best = staticPose(m, d, k.angles);
+  double bestCost = squatCost(best, handZ, minPitch, maxPitch);
+  std::mt19937 rng(vm["search-seed"].as<unsigned>());
+  std::normal_distribution<float> n(0, 1);
+  float sigma = units::deg2rad(10);
+  for (int it = 0; it < vm["iters"].as<int>(); ++it) {
+    Keyframe c = k;
+    for (std::size_t v : vars)
+      if (rng() % 3 == 0) c.angles[v] += sigma * n(rng);
+    // HYP is one motor for both legs; the rest mirror.
+    mirror(c);
+    fix(c);
+    const StaticPose p = staticPose(m, d, c.angles);
+    const double cost = squatCost(p, handZ, minPitch, maxPitch);
+    if (cost < bestCost) bestCost = cost, best = p, k = c;
+    if (it % 2000 == 1999) sigma = std::max(units::deg2rad(1), sigma * 0.7f);
+  }
+  mj_deleteData(d);
+  std::printf("best (cost %.4f):\n  ", bestCost);
+  std::vector<Keyframe> one{k};
+  std::printf("%s", scriptText(one).c_str());
+  std::printf("  torso %.0f mm, pitch %.0f deg; soles tilted %.1f deg; CoM %+.0f mm inside the soles' hull, %.0f mm high;"
+              " shoulders %.0f mm; hand %.0f mm high, %.0f mm ahead of the CoM; knees %.0f mm apart\n",
+              best.torsoZ * 1000, best.pitchDeg, best.rightSoleTiltDeg, best.comMargin * 1000, best.comZ * 1000,
+              best.shoulderZ * 1000, best.handZ * 1000, best.handAhead * 1000, best.kneeGap * 1000);
   return 0;
 }
 
@@ -118,6 +182,10 @@ int play(const po::variables_map& vm) {
 constexpr std::size_t kLeft[] = {J::HeadPitch, J::LShoulderPitch, J::LShoulderRoll, J::LElbowYaw, J::LElbowRoll,
                                  J::LHipYawPitch, J::LHipRoll, J::LHipPitch, J::LKneePitch, J::LAnklePitch,
                                  J::LAnkleRoll};
+
+// With --asym the right side is varied on its own (a roll is not symmetric).
+constexpr std::size_t kRight[] = {J::RShoulderPitch, J::RShoulderRoll, J::RElbowYaw, J::RElbowRoll, J::RHipRoll,
+                                  J::RHipPitch, J::RKneePitch, J::RAnklePitch, J::RAnkleRoll, J::HeadYaw};
 
 void mirror(Keyframe& k) {
   k.angles[J::RShoulderPitch] = k.angles[J::LShoulderPitch];
@@ -165,6 +233,7 @@ int search(const po::variables_map& vm) {
   const std::string out = vm["out"].as<std::string>();
   const double sigma = units::deg2rad(vm["sigma"].as<double>());
   const double timeout = vm["timeout"].as<double>();
+  const bool asym = vm.count("asym") > 0;
   const std::vector<TrialCondition> cs = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
   std::mt19937 rng(vm["search-seed"].as<unsigned>());
   std::normal_distribution<float> n(0, 1);
@@ -180,15 +249,18 @@ int search(const po::variables_map& vm) {
     std::uniform_int_distribution<std::size_t> pickFrame(from, to - 1);
     const int changes = 1 + static_cast<int>(rng() % 3);
     const std::size_t f = pickFrame(rng);
+    const std::size_t nl = std::size(kLeft), nr = asym ? std::size(kRight) : 0;
     for (int c = 0; c < changes; ++c) {
-      const std::size_t p = rng() % (std::size(kLeft) + 1);
-      if (p == std::size(kLeft)) {
+      const std::size_t p = rng() % (nl + nr + 1);
+      if (p == nl + nr) {
         cs_[f].durationMs *= std::exp(0.3f * n(rng));
+      } else if (p >= nl) {
+        cs_[f].angles[kRight[p - nl]] += static_cast<float>(sigma) * n(rng);
       } else {
         cs_[f].angles[kLeft[p]] += static_cast<float>(sigma) * n(rng);
       }
     }
-    mirror(cs_[f]);
+    if (!asym) mirror(cs_[f]);
     clampToLimits(cs_[f]);
     int stood = 0;
     const double score = evaluate(cand, cs, front, timeout, &stood);
@@ -215,6 +287,7 @@ int main(int argc, char** argv) {
       "side", po::value<std::string>()->default_value("front"), "front or back")(
       "pos", po::value<std::string>(), ".pos script to use for --side (default: config/pos's)")(
       "line", po::value<int>()->default_value(1), "pose: the keyframe (1-based)")(
+      "angles", po::value<std::string>(), "pose: the 21 angles in degrees instead of --pos/--line")(
       "tries", po::value<int>()->default_value(4), "pushes per evaluation")(
       "seed", po::value<unsigned>()->default_value(1), "the scenario's seed (motion_scenarios --seed)")(
       "timeout", po::value<double>()->default_value(20), "s after the push")(
@@ -223,7 +296,11 @@ int main(int argc, char** argv) {
       "to", po::value<int>()->default_value(1000), "search: last keyframe varied (1-based)")(
       "iters", po::value<int>()->default_value(300), "search: candidates")(
       "sigma", po::value<double>()->default_value(8), "search: deg, size of a change")(
-      "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed");
+      "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed")(
+      "asym", "search: vary the right side on its own (no mirroring)")(
+      "hand-z", po::value<double>()->default_value(0), "squat: mm, the hands at most this high")(
+      "min-pitch", po::value<double>()->default_value(0), "squat: deg, the torso pitched at least this")(
+      "max-pitch", po::value<double>()->default_value(90), "squat: deg, the torso pitched at most this");
   po::positional_options_description pos;
   pos.add("command", 1);
   po::variables_map vm;
@@ -247,6 +324,7 @@ int main(int argc, char** argv) {
   try {
     const std::string c = vm["command"].as<std::string>();
     if (c == "pose") return pose(vm);
+    if (c == "squat") return squat(vm);
     if (c == "play") return play(vm);
     if (c == "search") {
       if (!vm.count("pos")) {
