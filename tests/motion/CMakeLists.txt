@@ -7,3 +7,7 @@ runswift_add_test(NAME motion_fallguard_kick_test LABEL motion SOURCES fallguard
 # In the simulator (MuJoCo, the Nao model from RUNSWIFT_SHARED_DIR): robust facts only.
 runswift_add_test(NAME motion_sim_test LABEL motion SOURCES sim_motion_test.cpp
                   LIBS rs_motion_sim TIMEOUT 120)
+# SlowWalk (§6.7) and its kicks (§6.10): the CoM over the support foot, the WALK wiring, and
+# in the simulator upright, forward and kicking.
+runswift_add_test(NAME motion_slowwalk_test LABEL motion SOURCES slowwalk_test.cpp
+                  LIBS rs_motion_sim TIMEOUT 120)

@@ -8,6 +8,7 @@
 
 #include "Scenarios.hpp"
 #include "motion/walk/KickGenerator.hpp"
+#include "motion/walk/SlowWalkGenerator.hpp"
 
 namespace motiontools {
 
@@ -43,21 +44,25 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
     return 2;
   }
   // KICK (the kick generator) or SLOW with power > 0.01 (SlowWalk's kick, §6.10 level 1).
-  const std::string action = vm["kick-action"].as<std::string>();
+  const bool back = kind == "backward";
+  // The backward kick is SlowWalk's own (§6.10.2): always asked for as SLOW.
+  const std::string action = back ? "slow" : vm["kick-action"].as<std::string>();
   if (action != "kick" && action != "slow") {
     std::fprintf(stderr, "motion_scenarios: --kick-action '%s': must be kick or slow\n", action.c_str());
     return 2;
   }
-  const bool back = kind == "backward";
   const int tries = vm["tries"].as<int>();
   const double power = vm["power"].as<double>();
   const double error = vm["ball-error"].as<double>();
   const bool right = vm["foot"].as<std::string>() != "left";
   using Kind = walk::KickGenerator::Kind;
   const Kind k = kind == "forward" ? (right ? Kind::ForwardRight : Kind::ForwardLeft)
-                 : back            ? (right ? Kind::BackwardRight : Kind::BackwardLeft)
                                    : (right ? Kind::SideRight : Kind::SideLeft);
-  const auto spot = walk::KickGenerator::ballSpot(k);
+  std::array<double, 2> spot = walk::KickGenerator::ballSpot(k);
+  if (back) {
+    const Eigen::Vector2d b = walk::SlowWalkGenerator::backwardBallSpot(right);
+    spot = {b.x(), b.y()};
+  }
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(-error, error);
   Stats dist, dir, lateral;
@@ -87,8 +92,10 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
     kick.body.turn = kind == "forward" ? 0.0f : back ? 3.14159f : (right ? -1.5708f : 1.5708f);
     kick.body.power = static_cast<float>(power);
     int ticks = 0;
-    // The backward kick steps first and takes about 7 s; the others end well within 6.
-    rig.run(kick, back ? 10.0 : 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
+    // The backward kick steps first and takes about 8 s; the others end well within 6.
+    rig.run(kick, back ? 12.0 : 6.0, [&] {
+      return ++ticks > 10 && !rig.tree().isActive();
+    });
     bool fell = rig.fallen();
     // Stand and let the ball roll out.
     rig.run(stand, 12.0, [&] {

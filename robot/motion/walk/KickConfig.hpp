@@ -26,17 +26,20 @@ struct KickConfig {
   float armCounter = 0.006f;  // rad of shoulder pitch per mm of the kicking foot's forward
   // Backward kick (§6.10.2: the other foot moves next to the ball, the kicking foot steps over
   // it): the support foot steps forward until the ball is backBallMm ahead of the hips (the
-  // step clamped to backStepMaxMm), the kicking foot lifts backOverMm to clear the 56 mm ball,
-  // comes down backFrontMm ahead of the hips at backKickZMm (the heel's 20 mm face at the
-  // ball's centre height) and sweeps backSwingMm back. Both knees bend backCrouchMm deeper for
-  // the reach this needs (the 203 mm leg cannot put the foot 140 mm ahead at the 30 deg bend).
-  float backBallMm = 20;
-  float backStepMaxMm = 125;
-  float backOverMm = 80;
-  float backFrontMm = 140;
-  float backSwingMm = 280;
+  // step clamped to backStepMaxMm, what the 30 deg crouch reaches), the kicking foot lifts
+  // backOverMm to clear the 56 mm ball (the knee's 121 deg limit allows about 70), moves
+  // backFrontMm ahead of the hips, comes down to backKickZMm (the heel's 20 mm face at the
+  // ball's centre height) while both knees bend backCrouchMm deeper for the reach, and sweeps
+  // backSwingMm back: the heel meets the ball early and pushes it until the swing's peak speed.
+  float backBallMm = 45;
+  float backStepMaxMm = 88;
+  float backOverMm = 66;
+  float backFrontMm = 150;
+  float backSwingMm = 260;
   float backKickZMm = 15;
-  float backCrouchMm = 30;
+  float backCrouchMm = 25;
+  // The CoM this far inwards of the support sole's centre during the backward kick.
+  float backComInwardMm = 5;
 };
 
 }  // namespace walk

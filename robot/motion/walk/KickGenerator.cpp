@@ -24,8 +24,6 @@ void KickGenerator::reset() {
   blend_ = 0;
   stance_ = {};
   rock_ = 0;
-  crouch_ = 0;
-  backStep_ = 0;
   legs_.forgetLast();
 }
 
@@ -35,10 +33,6 @@ std::array<double, 2> KickGenerator::ballSpot(Kind k) {
     case Kind::ForwardLeft: return {135, 60};
     case Kind::SideLeft: return {40, 130};  // beside the left foot's outer edge
     case Kind::SideRight: return {40, -130};
-    // In front of the kicking foot (its toe is at +100 mm), as the forward kick's; the other
-    // foot steps 120 mm forward next to it.
-    case Kind::BackwardRight: return {140, -60};
-    case Kind::BackwardLeft: return {140, 60};
   }
   return {0, 0};
 }
@@ -51,76 +45,11 @@ double KickGenerator::phaseLength(Phase p) const {
     case Phase::Draw: case Phase::Replace: return c_.drawS;
     case Phase::Kick: return period_;
     case Phase::Done: return 0;
-    case Phase::StepRock: return c_.rockS;
-    case Phase::StepLift: case Phase::StepLower: case Phase::Down: return c_.liftS;
-    case Phase::StepMove: case Phase::Over: return 2 * c_.liftS;
   }
   return 0;
 }
 
-KickGenerator::Phase KickGenerator::next(Phase p) const {
-  if (!backward()) return p == Phase::Done ? p : static_cast<Phase>(static_cast<int>(p) + 1);
-  switch (p) {
-    case Phase::Start: return Phase::StepRock;
-    case Phase::StepRock: return Phase::StepLift;
-    case Phase::StepLift: return Phase::StepMove;
-    case Phase::StepMove: return Phase::StepLower;
-    case Phase::StepLower: return Phase::Rock;
-    case Phase::Rock: return Phase::Lift;
-    case Phase::Lift: return Phase::Over;
-    case Phase::Over: return Phase::Down;
-    case Phase::Down: return Phase::Kick;
-    case Phase::Kick: return Phase::Replace;
-    case Phase::Replace: return Phase::Lower;
-    case Phase::Lower: return Phase::Unrock;
-    case Phase::Unrock: case Phase::Draw: case Phase::Done: return Phase::Done;
-  }
-  return Phase::Done;
-}
-
-void KickGenerator::placeBackward(double t) {
-  const bool leftKicks = kind_ == Kind::BackwardLeft;
-  const double out = leftKicks ? 1 : -1;  // +y for the left foot
-  FootPose& kick = leftKicks ? stance_.left : stance_.right;
-  FootPose& sup = leftKicks ? stance_.right : stance_.left;
-  const double L = phaseLength(phase_);
-  const double rockFull = out * c_.rockMm;
-  const double front = c_.backFrontMm, back = c_.backFrontMm - c_.backSwingMm;
-  switch (phase_) {
-    case Phase::StepRock:  // the weight onto the kicking foot first, and the crouch
-      rock_ = moveSin(0, -rockFull, t, L);
-      crouch_ = moveSin(0, c_.backCrouchMm, t, L);
-      break;
-    case Phase::StepLift: sup.z = moveSin(0, c_.liftMm, t, L); break;
-    case Phase::StepMove: sup.x = moveSin(0, backStep_, t, L); break;
-    case Phase::StepLower: sup.z = moveSin(c_.liftMm, 0, t, L); break;
-    case Phase::Rock:  // §6.7 RockRL: over the support foot, which ends under the hips
-      rock_ = moveSin(-rockFull, rockFull, t, L);
-      sup.x = moveSin(backStep_, 0, t, L);
-      kick.x = moveSin(0, -backStep_, t, L);
-      break;
-    case Phase::Lift: kick.z = moveSin(0, c_.backOverMm, t, L); break;
-    case Phase::Over: kick.x = moveSin(-backStep_, front, t, L); break;
-    case Phase::Down: kick.z = moveSin(c_.backOverMm, c_.backKickZMm, t, L); break;
-    case Phase::Kick: kick.x = moveSin(front, back, t, L); break;
-    case Phase::Replace:  // beside the support foot again, once the ball has gone
-      kick.x = moveSin(back, 0, t, L);
-      kick.z = moveSin(c_.backKickZMm, c_.liftMm, t, L);
-      break;
-    case Phase::Lower: kick.z = moveSin(c_.liftMm, 0, t, L); break;
-    case Phase::Unrock:
-      rock_ = moveSin(rockFull, 0, t, L);
-      crouch_ = moveSin(c_.backCrouchMm, 0, t, L);
-      break;
-    case Phase::Start: case Phase::Draw: case Phase::Done: break;
-  }
-}
-
 void KickGenerator::place(double t) {
-  if (backward()) {
-    placeBackward(t);
-    return;
-  }
   const bool leftKicks = kind_ == Kind::ForwardLeft || kind_ == Kind::SideLeft;
   const bool side = kind_ == Kind::SideLeft || kind_ == Kind::SideRight;
   const double out = leftKicks ? 1 : -1;  // +y for the left foot
@@ -144,8 +73,7 @@ void KickGenerator::place(double t) {
     case Phase::Unrock:
       rock_ = moveSin(rockFull, 0, t, L);
       break;
-    case Phase::Start: case Phase::Done: case Phase::StepRock: case Phase::StepLift:
-    case Phase::StepMove: case Phase::StepLower: case Phase::Over: case Phase::Down: break;
+    case Phase::Start: case Phase::Done: break;
   }
 }
 
@@ -154,18 +82,14 @@ JointValues KickGenerator::makeJoints(const ActionCommand::All& request, const S
   if (phase_ == Phase::Start) {
     const ActionCommand::Body& b = request.body;
     const double turn = std::isfinite(b.turn) ? b.turn : 0;
-    if (std::abs(turn) >= 3 * PI / 4) kind_ = b.left >= 0 ? Kind::BackwardLeft : Kind::BackwardRight;
-    else if (turn >= PI / 4) kind_ = Kind::SideLeft;
+    if (turn >= PI / 4) kind_ = Kind::SideLeft;
     else if (turn <= -PI / 4) kind_ = Kind::SideRight;
     else kind_ = b.left >= 0 ? Kind::ForwardLeft : Kind::ForwardRight;
     const double power = std::clamp(std::isfinite(b.power) ? b.power : 1.0f, 0.01f, 1.0f);
     period_ = c_.periodBase - c_.periodPerPower * power;
     from_ = sensors.jointAngles;
     blend_ = 0;
-    // §6.10.2: the support foot steps forward until the ball is beside it.
-    backStep_ = std::clamp(static_cast<double>(b.forward) - c_.backBallMm, 40.0,
-                           static_cast<double>(c_.backStepMaxMm));
-    phase_ = next(Phase::Start);
+    phase_ = Phase::Rock;
     t_ = 0;
   }
   if (phase_ != Phase::Done) {
@@ -173,7 +97,7 @@ JointValues KickGenerator::makeJoints(const ActionCommand::All& request, const S
     place(t_);
     if (t_ >= phaseLength(phase_) - 1e-9) {
       if (phase_ == Phase::Kick) ++kicks_;
-      phase_ = next(phase_);
+      phase_ = static_cast<Phase>(static_cast<int>(phase_) + 1);
       t_ = 0;
     }
   }
@@ -182,11 +106,9 @@ JointValues KickGenerator::makeJoints(const ActionCommand::All& request, const S
   ik.torsoPitch = c_.torsoLeanDeg * DEG;
   ik.left.y += rock_;
   ik.right.y += rock_;
-  ik.left.z += crouch_;
-  ik.right.z += crouch_;
   std::array<float, J::NUM> a = sensors.jointAngles;
   legs_.solveOrHoldLast(ik, a);
-  const bool leftKicks = kind_ == Kind::ForwardLeft || kind_ == Kind::SideLeft || kind_ == Kind::BackwardLeft;
+  const bool leftKicks = kind_ == Kind::ForwardLeft || kind_ == Kind::SideLeft;
   const FootPose& kick = leftKicks ? stance_.left : stance_.right;
   // Arms: the one opposite the kicking leg swings forward with it, the other back (§6.10.1).
   const double counter = c_.armCounter * kick.x;

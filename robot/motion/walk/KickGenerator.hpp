@@ -6,10 +6,7 @@
 //   |turn| < 45 deg   forward kick with the foot on the ball's side (the ball at forward 135,
 //                     left -60 for the right foot, §6.10.1);
 //   turn >= 45 deg    sideways kick to the left with the left foot's outside (the ball beside it);
-//   turn <= -45 deg   sideways kick to the right with the right foot;
-//   |turn| >= 135 deg backward kick (A.4: -pi is directly behind) with the foot on the ball's
-//                     side (§6.10.2): the other foot first steps forward next to the ball,
-//                     the kicking foot steps over it and sweeps it back with the heel.
+//   turn <= -45 deg   sideways kick to the right with the right foot.
 // The kick action lasts kickPeriod = 0.9 - k power seconds (§6.10.1: k = 0.5; KickConfig has
 // the simulator's k); the forward swing is a cosine from 60 mm behind to 140 mm forward, as
 // the text of §6.10.1 says ([!] its Eq 6.12, -60 + 140 (1 - cos(angle))/2, would stop at 80).
@@ -36,14 +33,8 @@ class KickGenerator : public Generator {
   void stop() override {}
   void reset() override;
 
-  enum class Kind { ForwardLeft, ForwardRight, SideLeft, SideRight, BackwardLeft, BackwardRight };
-  // Forward and sideways kicks run Start .. Done in order. The backward kick (§6.10.2) first
-  // steps the support foot forward (StepRock .. StepLower, a SlowWalk half-step with the
-  // weight on the kicking foot), then Rock (the hips come forward over the support foot, as
-  // SlowWalk's RockRL does), Lift, Over the ball, Down in front of it, Kick, Replace, Lower,
-  // Unrock.
-  enum class Phase { Start, Rock, Lift, Draw, Kick, Replace, Lower, Unrock, Done,
-                     StepRock, StepLift, StepMove, StepLower, Over, Down };
+  enum class Kind { ForwardLeft, ForwardRight, SideLeft, SideRight };
+  enum class Phase { Start, Rock, Lift, Draw, Kick, Replace, Lower, Unrock, Done };
   Phase phase() const { return phase_; }
   Kind kind() const { return kind_; }
   double kickPeriod() const { return period_; }
@@ -53,9 +44,6 @@ class KickGenerator : public Generator {
 
  private:
   double phaseLength(Phase p) const;
-  Phase next(Phase p) const;
-  bool backward() const { return kind_ == Kind::BackwardLeft || kind_ == Kind::BackwardRight; }
-  void placeBackward(double t);
   void place(double t);  // stance for the current phase at time t into it
 
   KickConfig c_;
@@ -65,8 +53,6 @@ class KickGenerator : public Generator {
   double t_ = 0, period_ = 0.65, blend_ = 0;
   Stance stance_;
   double rock_ = 0;  // mm the feet shift sideways (the torso over the support foot)
-  double crouch_ = 0;  // mm both feet rise (the hips lower) for the backward kick's reach
-  double backStep_ = 0;  // mm the support foot steps forward for the backward kick
   std::array<float, body::Joints::NUM> from_{};
   std::uint64_t kicks_ = 0;
 };

@@ -35,7 +35,7 @@ void arms(std::array<float, J::NUM>& a) {
 
 SlowWalkGenerator::SlowWalkGenerator(const SlowWalkConfig& config, double legBendDeg,
                                      const KickConfig& kick)
-    : c_(config), legs_(legBendDeg * DEG), kick_(kick) {
+    : c_(config), kc_(kick), legs_(legBendDeg * DEG), kick_(kick) {
   reset();
 }
 
@@ -43,6 +43,7 @@ void SlowWalkGenerator::reset() {
   phase_ = Phase::Blend;
   stopping_ = false;
   kickArmed_ = true;
+  pending_ = false;
   t_ = -1;  // blendFrom_ is taken from the first sensor reading
   stance_ = last_ = {};
   yaw_ = lastYaw_ = 0;
@@ -50,6 +51,8 @@ void SlowWalkGenerator::reset() {
   shift_ = shiftFrom_ = shiftTarget_ = Eigen::Vector2d::Zero();
   legs_.forgetLast();
   kick_.reset();
+  back_ = BackStage::None;
+  crouch_ = lastCrouch_ = 0;
 }
 
 double SlowWalkGenerator::phaseLength(Phase p) const {
@@ -61,6 +64,9 @@ double SlowWalkGenerator::phaseLength(Phase p) const {
     case Phase::Centre: return c_.rockS / 2;
     case Phase::Blend: return c_.blendS;
     case Phase::Stand: case Phase::Kick: return 0;
+    case Phase::KickLift: case Phase::KickDown: case Phase::KickReplace: return kc_.liftS;
+    case Phase::KickOver: return 2 * kc_.liftS;
+    case Phase::KickSwing: return backPeriod_;
   }
   return 0;
 }
@@ -91,6 +97,7 @@ void SlowWalkGenerator::beginPhase(Phase p) {
   t_ = 0;
   last_ = stance_;
   lastYaw_ = yaw_;
+  lastCrouch_ = crouch_;
   shiftFrom_ = shift_;
 }
 
@@ -140,8 +147,32 @@ void SlowWalkGenerator::place(double t) {
       fade(last_.right, stance_.right);
       yaw_ = lastYaw_ * (1 - e);
       shift_ = shiftFrom_ * (1 - e);
+      crouch_ = lastCrouch_ * (1 - e);
       break;
     }
+    // §6.10.2 the backward kick's routine, in place of the kicking foot's Lift/Move/Lower.
+    case Phase::KickLift:
+      sw.z = moveSin(0, kc_.backOverMm, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::KickOver:
+      sw.x = moveSin(sw0.x, kc_.backFrontMm, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::KickDown:  // and crouch: over the ball the hips had to be high, now reach
+      sw.z = moveSin(kc_.backOverMm, kc_.backKickZMm, t, L);
+      crouch_ = moveSin(0, kc_.backCrouchMm, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::KickSwing:  // the heel meets the ball on the way back (Eq 6.12's cosine)
+      sw.x = moveSin(kc_.backFrontMm, kc_.backFrontMm - kc_.backSwingMm, t, L);
+      shift_ = shiftTarget_;
+      break;
+    case Phase::KickReplace:
+      sw.x = moveSin(sw0.x, 0, t, L);
+      sw.z = moveSin(kc_.backKickZMm, step_.lift, t, L);
+      shift_ = shiftTarget_;
+      break;
     case Phase::Blend: case Phase::Stand: case Phase::Kick: break;
   }
 }
@@ -152,6 +183,7 @@ void SlowWalkGenerator::solve(const Eigen::Vector2d& shift, const SensorValues& 
   Stance ik = stance_;
   ik.left.x += shift.x(), ik.right.x += shift.x();
   ik.left.y += shift.y(), ik.right.y += shift.y();
+  ik.left.z += crouch_, ik.right.z += crouch_;
   // One motor yaws both hips (§6.6.1): the feet open symmetrically.
   ik.left.yaw = yaw_;
   ik.right.yaw = -yaw_;
@@ -167,12 +199,14 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
   Eigen::Vector2d s = shiftTarget_;
   const Side side = supportLeft ? Side::Left : Side::Right;
   const double spread = std::abs(st.left.y - st.right.y);
-  const double inward = c_.comInwardMm + c_.comInwardPerSpread * spread;
+  const double inward = back_ != BackStage::None ? kc_.backComInwardMm
+                                                : c_.comInwardMm + c_.comInwardPerSpread * spread;
   for (int i = 0; i < 2; ++i) {
     kinematics::JointAngles a = sensors.jointAngles;
     Stance ik = st;
     ik.left.x += s.x(), ik.right.x += s.x();
     ik.left.y += s.y(), ik.right.y += s.y();
+    ik.left.z += crouch_, ik.right.z += crouch_;
     ik.left.yaw = yaw_;
     ik.right.yaw = -yaw_;
     // Out of reach: keep the last answer (a held solution would not show the shift's effect).
@@ -225,9 +259,21 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
     if (stopping_) stopping_ = false;  // stopped: a later request may start again
     if (slow && b.power > 0.01f && kickArmed_) {
       // §6.10 level 1: a kick, from standing with the feet together.
-      phase_ = Phase::Kick;
-      kick_.reset();
-      return kick_.makeJoints(request, sensors, odo);
+      const double turn = std::isfinite(b.turn) ? b.turn : 0;
+      if (std::abs(turn) < 3 * PI / 4) {
+        phase_ = Phase::Kick;
+        kick_.reset();
+        return kick_.makeJoints(request, sensors, odo);
+      }
+      // Backward (§6.10.2): the kicking foot is the one on the ball's side; the other steps
+      // forward until the ball is beside it.
+      back_ = BackStage::Step;
+      const bool kickLeft = b.left >= 0;
+      supportLeft_ = kickLeft;  // the weight onto the kicking foot for the step
+      backStep_ = std::clamp(static_cast<double>(b.forward) - kc_.backBallMm, 40.0,
+                             static_cast<double>(kc_.backStepMaxMm));
+      backPeriod_ = kc_.periodBase - kc_.periodPerPower * std::clamp(b.power, 0.01f, 1.0f);
+      beginPhase(Phase::Rock);
     }
     if (!quiet) {
       // The first swing is the foot that leads sideways or in the turn (the left one for
@@ -245,7 +291,13 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
       switch (phase_) {
         case Phase::Blend: phase_ = Phase::Stand; break;
         case Phase::Rock:
-          if (quiet && feetTogether()) {
+          if (back_ == BackStage::Step) {
+            step_ = {backStep_, 0, 0, kc_.liftMm};
+            beginPhase(Phase::Lift);
+          } else if (back_ == BackStage::Kick) {
+            step_ = {0, 0, 0, kc_.liftMm};
+            beginPhase(Phase::KickLift);
+          } else if (quiet && feetTogether()) {
             beginPhase(Phase::Centre);
           } else {
             // §6.7 step 2: the lift drops with left and turn; the step is fixed now.
@@ -259,7 +311,16 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
         case Phase::Move: beginPhase(Phase::Lower); break;
         case Phase::Lower:
           ++steps_;
-          if (quiet && feetTogether()) {
+          if (back_ == BackStage::Step) {
+            back_ = BackStage::Kick;  // the support foot is next to the ball: onto it
+            supportLeft_ = !supportLeft_;
+            beginPhase(Phase::Rock);
+          } else if (back_ == BackStage::Done) {
+            back_ = BackStage::None;
+            ++backKicks_;
+            kickArmed_ = false;  // one kick per request
+            beginPhase(Phase::Centre);
+          } else if (quiet && feetTogether()) {
             beginPhase(Phase::Centre);
           } else {
             supportLeft_ = !supportLeft_;  // the foot just put down takes the weight
@@ -270,7 +331,16 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
           phase_ = Phase::Stand;
           stance_ = {};
           yaw_ = 0;
+          crouch_ = 0;
           shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
+          break;
+        case Phase::KickLift: beginPhase(Phase::KickOver); break;
+        case Phase::KickOver: beginPhase(Phase::KickDown); break;
+        case Phase::KickDown: beginPhase(Phase::KickSwing); break;
+        case Phase::KickSwing: beginPhase(Phase::KickReplace); break;
+        case Phase::KickReplace:
+          back_ = BackStage::Done;
+          beginPhase(Phase::Lower);
           break;
         case Phase::Stand: case Phase::Kick: break;
       }
@@ -288,9 +358,11 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
     sup.x = 0, sup.y = 0;
     sw.x = sw0.x - sup0.x, sw.y = sw0.y - sup0.y;
     shiftTarget_ = comShift(supportLeft_, end, sensors);
-  } else if (phase_ == Phase::Lift || phase_ == Phase::Move || phase_ == Phase::Lower) {
+  } else if (phase_ != Phase::Blend && phase_ != Phase::Stand && phase_ != Phase::Centre) {
     shiftTarget_ = comShift(supportLeft_, stance_, sensors);
   }
+
+  pending_ = !stopping_ && ((slow && b.power > 0.01f && kickArmed_) || !quiet);
 
   // §6.7 step 3: odometry from the support foot's move under the hips (the CoM shift swings
   // back and forth and is left out); the hips yaw over it as the feet open and close.

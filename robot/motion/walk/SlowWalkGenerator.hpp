@@ -25,11 +25,20 @@
 // from the support foot's move; the stance for the phase; leg IK (LegStance); the joints.
 //
 // Kicks (§6.10): on a SLOW request with power > 0.01 (the report's SlowWalk interface; power
-// 0 walks) SlowWalk comes to a stop with the feet together, then runs the kick routine of
-// KickGenerator (levels 2-4 of Fig 6.22: rock onto the support foot, the kick's foot moves,
-// rock back) with the request read as Appendix A.4's ball position, direction and power; one
-// kick per request (power must drop to 0 before the next). Through WALK (motion.walk = Slow)
-// SlowWalk only walks: WALK's power is a walk's speed knob (§6.8.1 step 3), never a kick.
+// 0 walks) SlowWalk comes to a stop with the feet together, then kicks, the request read as
+// Appendix A.4's ball position (forward, left), direction (turn) and power; one kick per
+// request (power must drop to 0 before the next). Through WALK (motion.walk = Slow) SlowWalk
+// only walks: WALK's power is a walk's speed knob (§6.8.1 step 3), never a kick.
+//   |turn| < 135 deg  forward and sideways kicks: KickGenerator's routine (levels 2-4 of
+//                     Fig 6.22: rock onto the support foot, draw back, kick, replace, rock back);
+//   |turn| >= 135 deg the backward kick (§6.10.2), in SlowWalk's own phases (level 2): a step
+//                     puts the other foot forward next to the ball (Rock onto the kicking foot,
+//                     Lift, Move, Lower), the weight goes onto it (Rock: the hips come forward
+//                     over it), and the kicking foot's Lift/Move/Lower are replaced by the kick
+//                     routine (level 3): lift over the ball, move in front of it, down, sweep
+//                     back with the heel (kickPeriod, §6.10.1), replace beside the support foot;
+//                     then Lower and Centre. The CoM stays over the support foot throughout,
+//                     and both knees bend kick.backcrouch deeper for the reach.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,20 +53,26 @@ namespace walk {
 
 class SlowWalkGenerator : public Generator {
  public:
-  enum class Phase { Blend, Stand, Rock, Lift, Move, Lower, Centre, Kick };
+  enum class Phase { Blend, Stand, Rock, Lift, Move, Lower, Centre, Kick,
+                     KickLift, KickOver, KickDown, KickSwing, KickReplace };
 
   explicit SlowWalkGenerator(const SlowWalkConfig& config = {}, double legBendDeg = 30,
                              const KickConfig& kick = {});
   JointValues makeJoints(const ActionCommand::All& request, const SensorValues& sensors,
                          Odometry& odometry) override;
-  bool isActive() const override { return phase_ != Phase::Stand; }
+  // Standing with nothing asked for is inactive; standing with a walk or kick about to start
+  // is not (the tree must not switch away in between).
+  bool isActive() const override { return phase_ != Phase::Stand || pending_; }
   void stop() override { stopping_ = true; }
   void reset() override;
 
   Phase phase() const { return phase_; }
   bool supportLeft() const { return supportLeft_; }
   std::uint64_t steps() const { return steps_; }  // swing feet put down
-  std::uint64_t kicks() const { return kick_.kicks(); }
+  std::uint64_t kicks() const { return kick_.kicks() + backKicks_; }
+  bool kickingBackward() const { return back_ != BackStage::None; }
+  // Where the backward kick wants the ball (robot frame, mm): in front of the kicking foot.
+  static Eigen::Vector2d backwardBallSpot(bool rightFoot) { return {140, rightFoot ? -60 : 60}; }
   const Stance& stance() const { return stance_; }
   // The CoM the commanded joints give, in the support sole's frame (mm; both feet: the left).
   const Eigen::Vector2d& comInSupport() const { return comInSole_; }
@@ -65,6 +80,7 @@ class SlowWalkGenerator : public Generator {
   const SlowWalkConfig& config() const { return c_; }
 
  private:
+  enum class BackStage { None, Step, Kick, Done };
   struct Step {  // what a step does, fixed as its swing begins
     double forward = 0, left = 0, turn = 0, lift = 0;
   };
@@ -79,12 +95,14 @@ class SlowWalkGenerator : public Generator {
   bool feetTogether() const;
 
   SlowWalkConfig c_;
+  KickConfig kc_;
   LegStance legs_;
   KickGenerator kick_;
   Phase phase_ = Phase::Blend;
   bool stopping_ = false;
   bool supportLeft_ = true;
   bool kickArmed_ = true;
+  bool pending_ = false;
   double t_ = 0;
   Stance stance_, last_;  // now, and at the start of the phase (the last* of §6.7)
   double yaw_ = 0, lastYaw_ = 0;  // the feet open by +-yaw_: left foot +yaw_, right -yaw_
@@ -93,6 +111,10 @@ class SlowWalkGenerator : public Generator {
   Eigen::Vector2d comInSole_{0, 0};
   std::array<float, body::Joints::NUM> blendFrom_{};
   std::uint64_t steps_ = 0;
+  BackStage back_ = BackStage::None;
+  double backStep_ = 0, backPeriod_ = 0.5;
+  double crouch_ = 0, lastCrouch_ = 0;  // mm both feet rise (the hips lower)
+  std::uint64_t backKicks_ = 0;
 };
 
 }  // namespace walk

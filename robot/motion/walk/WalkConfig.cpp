@@ -126,6 +126,7 @@ constexpr KickKey KICK_KEYS[] = {
     {"kick.backswing", &KickConfig::backSwingMm, 60, 340, "backward kick: swing length, mm"},
     {"kick.backz", &KickConfig::backKickZMm, 0, 40, "backward kick: sole height during the swing, mm"},
     {"kick.backcrouch", &KickConfig::backCrouchMm, 0, 60, "backward kick: extra crouch for reach, mm"},
+    {"kick.backcominward", &KickConfig::backComInwardMm, -20, 35, "backward kick: CoM inwards of the support sole, mm"},
 };
 
 }  // namespace
