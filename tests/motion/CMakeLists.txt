@@ -11,3 +11,6 @@ runswift_add_test(NAME motion_sim_test LABEL motion SOURCES sim_motion_test.cpp
 # in the simulator upright, forward and kicking.
 runswift_add_test(NAME motion_slowwalk_test LABEL motion SOURCES slowwalk_test.cpp
                   LIBS rs_motion_sim TIMEOUT 120)
+# Get-ups (§6.11) in the simulator: pushed over, the fall guard's script stands the robot up.
+runswift_add_test(NAME motion_getup_sim_test LABEL motion SOURCES getup_sim_test.cpp
+                  LIBS rs_motion_sim TIMEOUT 300)

@@ -154,8 +154,8 @@ void describe(const mjModel* m, const mjData* d, int torso, int keyframe, double
     angles += b;
   }
   on += " | SP HYP HR HP KP AP AR" + angles;
-  std::printf("  kf %2d t %5.2f: torso %3.0f mm pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull, %+5.0f in feet's | on %s%s%s\n",
-              keyframe, t, d->xpos[3 * torso + 2] * 1000, pitch, roll, com[2] * 1000, margin * 1000, footMargin * 1000,
+  std::printf("  kf %2d t %5.2f: torso %3.0f mm x-up %+.2f pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull, %+5.0f in feet's | on %s%s%s\n",
+              keyframe, t, d->xpos[3 * torso + 2] * 1000, R[6], pitch, roll, com[2] * 1000, margin * 1000, footMargin * 1000,
               on.empty() ? "-" : on.c_str(), sat.empty() ? "" : " | at torque limit:", sat.c_str());
 }
 
@@ -245,7 +245,7 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
     const double up = std::clamp(d->xmat[9 * torso + 8], 0.0, 1.0) * std::min(z / 0.30, 1.0) +
                       0.5 * std::clamp((feetMargin(m, d, torso, lfoot, rfoot) + 0.3) / 0.3, 0.0, 1.0);
     q[static_cast<std::size_t>(n % WINDOW)] = up;
-    if (getups > 0) prone = std::max(prone, -d->xmat[9 * torso + 6]);
+    if (getups > 0) prone = std::max(prone, (1 - d->xmat[9 * torso + 6]) / 2);  // 0 on the back, 1 on the front
     if (n >= WINDOW) best = std::max(best, *std::min_element(q.begin(), q.end()));
     if (wasDown && !fallen && z > 0.25) {
       if (upFor++ == 0) upSince = now;
