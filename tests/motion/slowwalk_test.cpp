@@ -103,8 +103,11 @@ TEST(SlowWalk, ServesSlowAndTheConfiguredWalk) {
   EXPECT_NE(fast, walkGen);
   EXPECT_TRUE(std::dynamic_pointer_cast<SlowWalkGenerator>(slow));
   c.walk = "Fast";
-  for (const walk::WalkSlot& s : walk::makeWalkGenerators(c))
-    if (s.action == Body::WALK) EXPECT_FALSE(std::dynamic_pointer_cast<SlowWalkGenerator>(s.generator));
+  for (const walk::WalkSlot& s : walk::makeWalkGenerators(c)) {
+    if (s.action == Body::WALK) {
+      EXPECT_FALSE(std::dynamic_pointer_cast<SlowWalkGenerator>(s.generator));
+    }
+  }
 }
 
 // In the simulator: a short SlowWalk forward keeps the robot upright and moves it forward,

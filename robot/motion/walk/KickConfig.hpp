@@ -33,13 +33,17 @@ struct KickConfig {
   // backSwingMm back: the heel meets the ball early and pushes it until the swing's peak speed.
   float backBallMm = 45;
   float backStepMaxMm = 88;
-  float backOverMm = 66;
+  float backOverMm = 72;
   float backFrontMm = 150;
   float backSwingMm = 260;
   float backKickZMm = 15;
   float backCrouchMm = 25;
+  float backRiseMm = 8;  // ... and stretch this much taller while the foot passes over the ball
+  float backSagPerMm = 0.15f;  // extra lift per mm the foot is ahead of the hips (servo sag)
   // The CoM this far inwards of the support sole's centre during the backward kick.
   float backComInwardMm = 5;
+  // ... and this far ahead of the ankle while the foot comes down, sweeps and is replaced.
+  float backComForwardMm = 10;
 };
 
 }  // namespace walk

@@ -151,26 +151,33 @@ void SlowWalkGenerator::place(double t) {
       break;
     }
     // §6.10.2 the backward kick's routine, in place of the kicking foot's Lift/Move/Lower.
-    case Phase::KickLift:
+    case Phase::KickLift:  // the support leg stretches so the foot clears the ball
       sw.z = moveSin(0, kc_.backOverMm, t, L);
+      sw.x = moveSin(sw0.x, sw0.x - 20, t, L);  // and back: the toe was 12 mm behind the ball
+      crouch_ = moveSin(0, -kc_.backRiseMm, t, L);
       shift_ = shiftTarget_;
       break;
     case Phase::KickOver:
       sw.x = moveSin(sw0.x, kc_.backFrontMm, t, L);
+      // The leg held out in front sags on its servos: higher the further forward it is.
+      sw.z = kc_.backOverMm + kc_.backSagPerMm * std::max(0.0, sw.x);
       shift_ = shiftTarget_;
       break;
     case Phase::KickDown:  // and crouch: over the ball the hips had to be high, now reach
-      sw.z = moveSin(kc_.backOverMm, kc_.backKickZMm, t, L);
-      crouch_ = moveSin(0, kc_.backCrouchMm, t, L);
+      sw.z = moveSin(kc_.backOverMm + kc_.backSagPerMm * kc_.backFrontMm, kc_.backKickZMm, t, L);
+      crouch_ = moveSin(-kc_.backRiseMm, kc_.backCrouchMm, t, L);
       shift_ = shiftTarget_;
       break;
     case Phase::KickSwing:  // the heel meets the ball on the way back (Eq 6.12's cosine)
       sw.x = moveSin(kc_.backFrontMm, kc_.backFrontMm - kc_.backSwingMm, t, L);
+      // Past the ball, up off the carpet: a heel still low behind would catch the ground.
+      sw.z = kc_.backKickZMm + (step_.lift - kc_.backKickZMm) * std::max(0.0, 2 * e - 1);
       shift_ = shiftTarget_;
       break;
-    case Phase::KickReplace:
+    case Phase::KickReplace:  // and up out of the crouch, which leaves the hip roll no room
       sw.x = moveSin(sw0.x, 0, t, L);
-      sw.z = moveSin(kc_.backKickZMm, step_.lift, t, L);
+      crouch_ = moveSin(lastCrouch_, 0, t, L);
+
       shift_ = shiftTarget_;
       break;
     case Phase::Blend: case Phase::Stand: case Phase::Kick: break;
@@ -201,6 +208,9 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
   const double spread = std::abs(st.left.y - st.right.y);
   const double inward = back_ != BackStage::None ? kc_.backComInwardMm
                                                 : c_.comInwardMm + c_.comInwardPerSpread * spread;
+  // The backward kick's swing throws the body the other way: the CoM waits for it off centre.
+  const bool sweeping = phase_ == Phase::KickDown || phase_ == Phase::KickSwing || phase_ == Phase::KickReplace;
+  const double forward = sweeping ? kc_.backComForwardMm : c_.comForwardMm;
   for (int i = 0; i < 2; ++i) {
     kinematics::JointAngles a = sensors.jointAngles;
     Stance ik = st;
@@ -216,7 +226,7 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
     const Eigen::Vector3d com = kinematics::centreOfMass(pose);
     const Eigen::Isometry3d& sole = pose.soleOf(side);
     const Eigen::Vector3d want =
-        sole * Eigen::Vector3d(c_.comForwardMm, supportLeft ? -inward : inward, 0);
+        sole * Eigen::Vector3d(forward, supportLeft ? -inward : inward, 0);
     const Eigen::Vector3d local = sole.inverse() * com;
     comInSole_ = local.head<2>();
     s += (com - want).head<2>();

@@ -126,7 +126,11 @@ constexpr KickKey KICK_KEYS[] = {
     {"kick.backswing", &KickConfig::backSwingMm, 60, 340, "backward kick: swing length, mm"},
     {"kick.backz", &KickConfig::backKickZMm, 0, 40, "backward kick: sole height during the swing, mm"},
     {"kick.backcrouch", &KickConfig::backCrouchMm, 0, 60, "backward kick: extra crouch for reach, mm"},
+    {"kick.backrise", &KickConfig::backRiseMm, 0, 25, "backward kick: stretch taller over the ball, mm"},
+    {"kick.backsag", &KickConfig::backSagPerMm, 0, 0.4f, "backward kick: extra lift per mm ahead of the hips"},
     {"kick.backcominward", &KickConfig::backComInwardMm, -20, 35, "backward kick: CoM inwards of the support sole, mm"},
+    {"kick.backcomforward", &KickConfig::backComForwardMm, -50, 80,
+     "backward kick: CoM ahead of the support ankle during the swing, mm"},
 };
 
 }  // namespace
