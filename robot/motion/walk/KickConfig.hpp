@@ -28,15 +28,15 @@ struct KickConfig {
   // it): the support foot steps forward until the ball is backBallMm ahead of the hips (the
   // step clamped to backStepMaxMm, what the 30 deg crouch reaches), the kicking foot lifts
   // backOverMm to clear the 56 mm ball (the knee's 121 deg limit allows about 70), moves
-  // backFrontMm ahead of the hips, comes down to backKickZMm (the heel's 20 mm face at the
+  // backFrontMm ahead of the hips, comes down to backKickZMm (the heel's 20 mm face near the
   // ball's centre height) while both knees bend backCrouchMm deeper for the reach, and sweeps
   // backSwingMm back: the heel meets the ball early and pushes it until the swing's peak speed.
   float backBallMm = 45;
   float backStepMaxMm = 88;
   float backOverMm = 72;
   float backFrontMm = 150;
-  float backSwingMm = 260;
-  float backKickZMm = 15;
+  float backSwingMm = 200;
+  float backKickZMm = 25;
   float backCrouchMm = 25;
   float backRiseMm = 8;  // ... and stretch this much taller while the foot passes over the ball
   float backSagPerMm = 0.15f;  // extra lift per mm the foot is ahead of the hips (servo sag)

@@ -386,6 +386,14 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
   // §6.7 steps 5-6: the joints from the stance.
   kinematics::JointAngles a;
   solve(shift_, sensors, a);
+  if (back_ == BackStage::Kick || back_ == BackStage::Done) {
+    // §6.10.1: the arms counter-balance the kicking leg, the opposite one swinging with it (a
+    // heel sweep otherwise spins the robot on its support foot).
+    const bool kickLeft = !supportLeft_;
+    const double counter = kc_.armCounter * (kickLeft ? stance_.left.x : stance_.right.x);
+    a[J::LShoulderPitch] = static_cast<float>(90 * DEG + (kickLeft ? counter : -counter));
+    a[J::RShoulderPitch] = static_cast<float>(90 * DEG + (kickLeft ? -counter : counter));
+  }
   if (phase_ == Phase::Blend) {
     const double e = moveSin(0, 1, t_, c_.blendS);
     for (std::size_t i = 0; i < J::NUM; ++i)
