@@ -3,6 +3,11 @@
 //   getup_tool pose --pos config/pos/getupFront.pos --line 7
 //       the pose of one keyframe set down statically with the left sole flat on the carpet:
 //       centre of mass over the support polygon of the two soles, torso height and pitch
+//   getup_tool squat --angles "21 angles" [--hand-z 0] [--min-pitch 0] [--max-pitch 90]
+//       a random search from that pose for a flat-footed one with the centre of mass inside the
+//       soles' hull (hands down to --hand-z, torso pitch within the bounds, knees apart)
+//   getup_tool arm --angles "21 angles"
+//       the left shoulder, elbow and hand tip in the torso frame (where an arm meets the carpet)
 //   getup_tool play --side front [--pos FILE] [--tries 4] [--seed 1]
 //       the fall guard's tree plays the script after a push, as `motion_scenarios getup` does;
 //       at each keyframe's end: torso height, pitch and roll, what touches the carpet, the
@@ -88,6 +93,29 @@ int pose(const po::variables_map& vm) {
               "centre\n", p.comMargin * 1000, p.comAheadOfCentre * 1000);
   std::printf("  shoulders %.0f mm high, the lower hand %.0f mm above the carpet, %.0f mm ahead of the centre of mass;"
               " knees %.0f mm apart\n", p.shoulderZ * 1000, p.handZ * 1000, p.handAhead * 1000, p.kneeGap * 1000);
+  return 0;
+}
+
+// ---- arm: where the left elbow and hand are in the torso frame (x forward, z up) ----
+
+int arm(const po::variables_map& vm) {
+  const std::vector<Keyframe> s = parsePos(vm["angles"].as<std::string>() + " 100", "--angles");
+  sim::SimConfig config = sim::loadSimulatorConfig(sim::defaultConfigPath());
+  sim::RobotSetup r;
+  sim::SimWorld w(config, {r});
+  const mjModel* m = w.model();
+  mjData* d = mj_makeData(m);
+  staticPose(m, d, s[0].angles);  // sets the joints, the torso at the origin unrotated
+  const int torso = mj_name2id(m, mjOBJ_BODY, "r0/torso");
+  const mjtNum* t = d->xpos + 3 * torso;
+  for (const char* b : {"r0/LShoulder", "r0/LForeArm", "r0/l_wrist"}) {
+    const int id = mj_name2id(m, mjOBJ_BODY, b);
+    const mjtNum* R = d->xmat + 9 * id;
+    const double tip = std::string(b) == "r0/l_wrist" ? 0.055 : 0;
+    std::printf("%-14s x %+6.0f y %+6.0f z %+6.0f mm (torso frame)\n", b + 3, (d->xpos[3 * id] + R[0] * tip - t[0]) * 1000,
+                (d->xpos[3 * id + 1] + R[3] * tip - t[1]) * 1000, (d->xpos[3 * id + 2] + R[6] * tip - t[2]) * 1000);
+  }
+  mj_deleteData(d);
   return 0;
 }
 
@@ -325,6 +353,7 @@ int main(int argc, char** argv) {
     const std::string c = vm["command"].as<std::string>();
     if (c == "pose") return pose(vm);
     if (c == "squat") return squat(vm);
+    if (c == "arm") return arm(vm);
     if (c == "play") return play(vm);
     if (c == "search") {
       if (!vm.count("pos")) {
