@@ -19,20 +19,23 @@
 #include <vector>
 
 #include "FrameSet.hpp"
+#include "ToolArgs.hpp"
 #include "perception/vision/Vision.hpp"
 
 using namespace vision;
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> a;
-  bool callgrind = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--callgrind") { callgrind = true; continue; }
-    if (i + 1 < argc) a[k] = argv[++i];
+  const char* usage = "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind] [--cpu K]\n";
+  tools::ToolArgs args;
+  std::string why;
+  if (!tools::parseToolArgs(argc, argv, {"--frames", "--table", "--passes", "--cpu"}, {"--callgrind"}, args, why)) {
+    std::fprintf(stderr, "vision_bench: %s\n%s", why.c_str(), usage);
+    return 2;
   }
+  auto& a = args.values;
+  const bool callgrind = args.flag("--callgrind");
   if (!a.count("--frames") || !a.count("--table")) {
-    std::fprintf(stderr, "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind] [--cpu K]\n");
+    std::fputs(usage, stderr);
     return 2;
   }
   try {

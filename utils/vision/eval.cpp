@@ -7,13 +7,20 @@
 
 #include "Evaluation.hpp"
 #include "FrameSet.hpp"
+#include "ToolArgs.hpp"
 #include "perception/vision/Vision.hpp"
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> a;
-  for (int i = 1; i + 1 < argc; i += 2) a[argv[i]] = argv[i + 1];
-  if (argc != 7 || !a.count("--frames") || !a.count("--table") || !a.count("--labels")) {
-    std::fprintf(stderr, "usage: vision_eval --frames DIR --table FILE.ctable --labels FILE.labels\n");
+  const char* usage = "usage: vision_eval --frames DIR --table FILE.ctable --labels FILE.labels\n";
+  vision::tools::ToolArgs args;
+  std::string why;
+  if (!vision::tools::parseToolArgs(argc, argv, {"--frames", "--table", "--labels"}, {}, args, why)) {
+    std::fprintf(stderr, "vision_eval: %s\n%s", why.c_str(), usage);
+    return 2;
+  }
+  auto& a = args.values;
+  if (!a.count("--frames") || !a.count("--table") || !a.count("--labels")) {
+    std::fputs(usage, stderr);
     return 2;
   }
   try {
