@@ -163,3 +163,36 @@ TEST(SlowWalkSim, SlowWithPowerKicksTheBallForward) {
   EXPECT_FALSE(rig.fallen());
   EXPECT_GT(rig.world().groundTruth().find("ball")->x - x0, 300);
 }
+
+// §6.10.2: SLOW with power and a direction behind (|turn| >= 135 deg) kicks backward: the
+// robot steps past the ball, the heel sweeps it back, and the robot stands on both feet again
+// (still upright 3 s after the kick ends), at full and at half power (the sweep's period with
+// a floor). In the simulator the ball rolls 0.9-1.7 m; 0.3 m is the margin asserted.
+TEST(SlowWalkSim, SlowWithPowerBehindKicksTheBallBackwardAndStaysUp) {
+  for (const float power : {1.0f, 0.5f}) {
+    SCOPED_TRACE(power);
+    RigOptions o;
+    o.x = 2000;
+    SimRig rig(o);
+    rig.run(request(Body::STAND), 1.0);
+    const sim::ObjectTruth r = rig.truth();
+    const Eigen::Vector2d spot = SlowWalkGenerator::backwardBallSpot(true);
+    const double c = std::cos(r.heading), s = std::sin(r.heading);
+    rig.world().placeBall(r.x + spot.x() * c - spot.y() * s, r.y + spot.x() * s + spot.y() * c);
+    rig.run(request(Body::STAND), 0.2);
+    const sim::ObjectTruth b0 = *rig.world().groundTruth().find("ball");
+    int ticks = 0;
+    rig.run(request(Body::SLOW, spot.x(), spot.y(), 3.14159, power), 15.0,
+            [&] { return ++ticks > 10 && !rig.tree().isActive(); });
+    EXPECT_FALSE(rig.tree().isActive()) << "the kick ends with the feet together";
+    rig.run(request(Body::STAND), 3.0);
+    EXPECT_FALSE(rig.fallen());
+    EXPECT_GT(rig.truth().z, 250);
+    const sim::ObjectTruth b1 = *rig.world().groundTruth().find("ball");
+    // The ball's travel in the robot's frame at the kick.
+    const double dx = b1.x - b0.x, dy = b1.y - b0.y;
+    const double fx = dx * c + dy * s, fy = -dx * s + dy * c;
+    EXPECT_LT(fx, -300) << "the ball goes backward";
+    EXPECT_LT(std::abs(fy), std::abs(fx)) << "within 45 deg of straight back";
+  }
+}

@@ -26,15 +26,17 @@ struct KickConfig {
   float armCounter = 0.006f;  // rad of shoulder pitch per mm of the kicking foot's forward
   // Backward kick (§6.10.2: the other foot moves next to the ball, the kicking foot steps over
   // it): the support foot steps forward until the ball is backBallMm ahead of the hips (the
-  // step clamped to backStepMaxMm, what the 30 deg crouch reaches), the kicking foot lifts
-  // backOverMm to clear the 56 mm ball (the knee's 121 deg limit allows about 70), moves
-  // backFrontMm ahead of the hips, comes down to backKickZMm (the heel's 20 mm face near the
-  // ball's centre height) while both knees bend backCrouchMm deeper for the reach, and sweeps
-  // backSwingMm back: the heel meets the ball early and pushes it until the swing's peak speed.
+  // step clamped to backStepMaxMm; the trailing leg is straight at its 27.7 deg hip extension
+  // by then), the kicking foot lifts backOverMm to clear the 56 mm ball (the toe droops: the
+  // ankle is at its pitch limit), moves backFrontMm ahead of the support ankle so its heel (60 mm
+  // behind the ankle) is past the ball even at the far end of the +-15 mm placement, comes down
+  // to backKickZMm (the heel's face near the ball's centre height) while both knees bend
+  // backCrouchMm deeper for the reach, and sweeps backSwingMm back: the heel meets the ball early
+  // and pushes it (a long contact, like the report's passing kick) until the swing's peak speed.
   float backBallMm = 45;
   float backStepMaxMm = 88;
-  float backOverMm = 72;
-  float backFrontMm = 150;
+  float backOverMm = 85;
+  float backFrontMm = 185;
   float backSwingMm = 200;
   float backKickZMm = 25;
   float backCrouchMm = 25;
@@ -42,8 +44,30 @@ struct KickConfig {
   float backSagPerMm = 0.15f;  // extra lift per mm the foot is ahead of the hips (servo sag)
   // The CoM this far inwards of the support sole's centre during the backward kick.
   float backComInwardMm = 5;
-  // ... and this far ahead of the ankle while the foot comes down, sweeps and is replaced.
-  float backComForwardMm = 10;
+  // ... and this far ahead of the ankle (the sole reaches 100 mm ahead) while the foot passes
+  // over the ball, comes down and sweeps: with the hips over the support foot's toes the leg
+  // reaches backFrontMm at all (at 10 mm the foot 150 mm ahead was out of the IK's reach, held
+  // high, and dropped onto the ball once the sweep brought it back within reach).
+  float backComForwardMm = 35;
+  // The kicking foot moves at most this far in towards the other foot to line up on the ball
+  // (the feet are 100 mm apart, 88 mm wide); a foot out under its shifted hip leaves the
+  // support leg's hip roll at its 21.7 deg limit before the CoM is over the foot.
+  float backInwardMaxMm = 10;
+  // The hips' sideways shift over the support foot at most this (mm) while on one foot: beyond
+  // the hip roll's limit the CoM controller ran away to 100 mm, twisting the ankles.
+  float backMaxShiftMm = 68;
+  // The backward kick's own timing (the forward and sideways kicks keep theirs): lift, come
+  // down and replace take backLiftS each (passing over the ball twice that), the heel's sweep
+  // backPeriodBase - backPeriodPerPower * power, never shorter than backPeriodMin, and the foot
+  // is put down in backLowerS. In the simulator (motion_scenarios kick --kick backward, 20
+  // tries each): a 0.3 s sweep falls 5 in 10, 0.4 s 1 in 20, 0.45 s and longer none; 0.5 s rolls
+  // the ball 1.6 m, 0.65 s 0.9 m, 0.8 s 0.6 m. Put down in 0.25 s the foot landed hard and the
+  // robot rolled off the support foot's outer edge in the following Centre, every time.
+  float backLiftS = 0.5f;
+  float backPeriodBase = 0.8f;
+  float backPeriodPerPower = 0.3f;
+  float backPeriodMin = 0.45f;
+  float backLowerS = 0.6f;
 };
 
 }  // namespace walk

@@ -60,12 +60,14 @@ double SlowWalkGenerator::phaseLength(Phase p) const {
     case Phase::Rock: return c_.rockS;
     case Phase::Lift: return c_.liftS;
     case Phase::Move: return c_.moveS;
-    case Phase::Lower: return c_.lowerS;
+    // The kicking foot comes down slowly: put down fast, it lands hard beside a support foot
+    // whose hip roll is at its limit, and the robot rolls off that foot's outer edge.
+    case Phase::Lower: return back_ == BackStage::Done ? kc_.backLowerS : c_.lowerS;
     case Phase::Centre: return c_.rockS / 2;
     case Phase::Blend: return c_.blendS;
     case Phase::Stand: case Phase::Kick: return 0;
-    case Phase::KickLift: case Phase::KickDown: case Phase::KickReplace: return kc_.liftS;
-    case Phase::KickOver: return 2 * kc_.liftS;
+    case Phase::KickLift: case Phase::KickDown: case Phase::KickReplace: return kc_.backLiftS;
+    case Phase::KickOver: return 2 * kc_.backLiftS;
     case Phase::KickSwing: return backPeriod_;
   }
   return 0;
@@ -166,6 +168,7 @@ void SlowWalkGenerator::place(double t) {
     case Phase::KickDown:  // and crouch: over the ball the hips had to be high, now reach
       sw.z = moveSin(kc_.backOverMm + kc_.backSagPerMm * kc_.backFrontMm, kc_.backKickZMm, t, L);
       crouch_ = moveSin(-kc_.backRiseMm, kc_.backCrouchMm, t, L);
+      sw.y = moveSin(sw0.y, supportLeft_ ? backInward_ : -backInward_, t, L);
       shift_ = shiftTarget_;
       break;
     case Phase::KickSwing:  // the heel meets the ball on the way back (Eq 6.12's cosine)
@@ -176,6 +179,7 @@ void SlowWalkGenerator::place(double t) {
       break;
     case Phase::KickReplace:  // and up out of the crouch, which leaves the hip roll no room
       sw.x = moveSin(sw0.x, 0, t, L);
+      sw.y = moveSin(sw0.y, 0, t, L);
       crouch_ = moveSin(lastCrouch_, 0, t, L);
 
       shift_ = shiftTarget_;
@@ -208,9 +212,15 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
   const double spread = std::abs(st.left.y - st.right.y);
   const double inward = back_ != BackStage::None ? kc_.backComInwardMm
                                                 : c_.comInwardMm + c_.comInwardPerSpread * spread;
-  // The backward kick's swing throws the body the other way: the CoM waits for it off centre.
-  const bool sweeping = phase_ == Phase::KickDown || phase_ == Phase::KickSwing || phase_ == Phase::KickReplace;
-  const double forward = sweeping ? kc_.backComForwardMm : c_.comForwardMm;
+  // The kicking leg reaches furthest when the hips are over the support foot's toes: the CoM
+  // moves forward while the foot passes over the ball and back while it is replaced.
+  double forward = c_.comForwardMm;
+  if (phase_ == Phase::KickOver)
+    forward = moveSin(c_.comForwardMm, kc_.backComForwardMm, t_, phaseLength(phase_));
+  else if (phase_ == Phase::KickDown || phase_ == Phase::KickSwing)
+    forward = kc_.backComForwardMm;
+  else if (phase_ == Phase::KickReplace)
+    forward = moveSin(kc_.backComForwardMm, c_.comForwardMm, t_, phaseLength(phase_));
   for (int i = 0; i < 2; ++i) {
     kinematics::JointAngles a = sensors.jointAngles;
     Stance ik = st;
@@ -230,7 +240,11 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
     const Eigen::Vector3d local = sole.inverse() * com;
     comInSole_ = local.head<2>();
     s += (com - want).head<2>();
-    s = s.cwiseMax(Eigen::Vector2d(-MAX_SHIFT_MM, -MAX_SHIFT_MM)).cwiseMin(Eigen::Vector2d(MAX_SHIFT_MM, MAX_SHIFT_MM));
+    // On one foot in the backward kick the support hip roll is near its limit: beyond it the
+    // shift only twists the legs (the ankle roll away from the hip's), so it stops there.
+    const double maxY =
+        back_ != BackStage::None && phase_ >= Phase::KickLift ? kc_.backMaxShiftMm : MAX_SHIFT_MM;
+    s = s.cwiseMax(Eigen::Vector2d(-MAX_SHIFT_MM, -maxY)).cwiseMin(Eigen::Vector2d(MAX_SHIFT_MM, maxY));
   }
   return s;
 }
@@ -282,7 +296,17 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
       supportLeft_ = kickLeft;  // the weight onto the kicking foot for the step
       backStep_ = std::clamp(static_cast<double>(b.forward) - kc_.backBallMm, 40.0,
                              static_cast<double>(kc_.backStepMaxMm));
-      backPeriod_ = kc_.periodBase - kc_.periodPerPower * std::clamp(b.power, 0.01f, 1.0f);
+      // The kicking foot lines up on the ball's line: inwards of its own place by as much as
+      // the ball is (its nominal place is half the feet's 100 mm spacing out), within the room
+      // the other foot leaves.
+      const double ballLeft = std::abs(static_cast<double>(b.left));
+      backInward_ = std::clamp(ballLeft < 1 ? 0.0 : 50.0 - ballLeft, -20.0,
+                               static_cast<double>(kc_.backInwardMaxMm));
+      // Power maps to the sweep's period with a floor: shorter sweeps spin the robot on its
+      // support foot and topple it (§6.10.1 kickPeriod, the backward kick's own figures).
+      const double power = std::clamp(b.power, 0.01f, 1.0f);
+      backPeriod_ = std::max(static_cast<double>(kc_.backPeriodMin),
+                             kc_.backPeriodBase - kc_.backPeriodPerPower * power);
       beginPhase(Phase::Rock);
     }
     if (!quiet) {

@@ -38,7 +38,11 @@
 //                     routine (level 3): lift over the ball, move in front of it, down, sweep
 //                     back with the heel (kickPeriod, §6.10.1), replace beside the support foot;
 //                     then Lower and Centre. The CoM stays over the support foot throughout,
-//                     and both knees bend kick.backcrouch deeper for the reach.
+//                     forward over its toes while the kicking leg reaches in front of the
+//                     ball, and both knees bend kick.backcrouch deeper for the reach; the
+//                     sweep is a push (long contact), its period from power with a floor, and
+//                     the foot goes down slowly (kick.backlowertime) before the feet come
+//                     together and the next request is read.
 #pragma once
 
 #include <Eigen/Core>
@@ -71,8 +75,11 @@ class SlowWalkGenerator : public Generator {
   std::uint64_t steps() const { return steps_; }  // swing feet put down
   std::uint64_t kicks() const { return kick_.kicks() + backKicks_; }
   bool kickingBackward() const { return back_ != BackStage::None; }
-  // Where the backward kick wants the ball (robot frame, mm): in front of the kicking foot.
-  static Eigen::Vector2d backwardBallSpot(bool rightFoot) { return {140, rightFoot ? -60 : 60}; }
+  // Where the backward kick wants the ball (robot frame, mm): in front of the kicking foot, its
+  // back clear of the toe (100 mm ahead) at the near end of a +-15 mm placement (at 140 the
+  // ball touched the toe, rolled forward and was stepped on), and inwards of the foot's centre
+  // (a kicking foot out under its hip leaves the support hip roll no room).
+  static Eigen::Vector2d backwardBallSpot(bool rightFoot) { return {150, rightFoot ? -40 : 40}; }
   const Stance& stance() const { return stance_; }
   // The CoM the commanded joints give, in the support sole's frame (mm; both feet: the left).
   const Eigen::Vector2d& comInSupport() const { return comInSole_; }
@@ -113,6 +120,7 @@ class SlowWalkGenerator : public Generator {
   std::uint64_t steps_ = 0;
   BackStage back_ = BackStage::None;
   double backStep_ = 0, backPeriod_ = 0.5;
+  double backInward_ = 0;  // mm the kicking foot moves towards the other to line up on the ball
   double crouch_ = 0, lastCrouch_ = 0;  // mm both feet rise (the hips lower)
   std::uint64_t backKicks_ = 0;
 };
