@@ -35,11 +35,12 @@ TEST(GetupSim, FromTheFrontMostTriesStandAndStayUp) {
   EXPECT_GE(stood, 2);    // 20/20 in motion_scenarios; 2 of 3 leaves a margin
 }
 
-// The back get-up does not yet stand the robot up in the simulator (config/pos/getupBack.pos
-// says why); what holds is the §7.4 part: the fall is seen and GETUP_BACK is started.
-TEST(GetupSim, FromTheBackTheGuardStartsTheBackGetup) {
+// From the back (config/pos/getupBack.pos): the fall is seen, GETUP_BACK sits the robot up and
+// tips it onto its face, and the front get-up, started by the guard, stands it up.
+TEST(GetupSim, FromTheBackMostTriesStandAndStayUp) {
   int landed = 0, started = 0;
-  stoodOf(false, 2, &landed, &started);
-  EXPECT_EQ(landed, 2);
-  EXPECT_EQ(started, 2);
+  const int stood = stoodOf(false, 3, &landed, &started);
+  EXPECT_EQ(landed, 3);
+  EXPECT_EQ(started, 3);
+  EXPECT_GE(stood, 2);  // 20/20 in motion_scenarios (also with --seed 2); 2 of 3 leaves a margin
 }
