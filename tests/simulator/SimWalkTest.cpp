@@ -63,3 +63,21 @@ TEST(SimWalk, RealRunswiftTurnsOnTheSpot) {
   EXPECT_GT(rs.secondHalfTurned, M_PI / 2) << "turned " << rs.secondHalfTurned << " rad in the last 4 s; " << r.log;
   EXPECT_LT(rs.secondHalfMoved, 300) << "wandered " << rs.secondHalfMoved << " mm while turning on the spot";
 }
+
+// getup.scn: two robots with the real runswift pushed onto the front and the back at 4 s; the fall
+// guard (§7.4) starts the get-ups (§6.11) and both stand again by the end (the back one rolls
+// onto its front first, config/pos/getupBack.pos).
+TEST(SimWalk, RealRunswiftGetsUpFromTheFrontAndTheBack) {
+  const sim::Scenario sc = simloop::scenario("getup.scn");
+  const sim::SimulationOptions o = simloop::options("getup");
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ASSERT_EQ(r.robots.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const sim::RobotSummary& rs = r.robots[static_cast<std::size_t>(i)];
+    const std::string log = "runswift's output: " + o.runDir + "/robot" + std::to_string(i) + "/runswift.out";
+    EXPECT_TRUE(rs.everFallen) << "robot" << i << " was not pushed over; " << log;
+    EXPECT_FALSE(rs.fallen) << "robot" << i << " is still down at the end; " << log;
+    EXPECT_GT(rs.finalTorsoHeight, 0.25) << "robot" << i << "; " << log;
+  }
+}
