@@ -96,4 +96,13 @@ bool LegStance::solve(const Stance& st, kinematics::JointAngles& joints) {
   return true;
 }
 
+void setWalkStiffness(JointValues& j, float arm, float leg) {
+  namespace J = body::Joints;
+  for (std::size_t i = 0; i < J::NUM; ++i) {
+    const bool isArm = (i >= J::LShoulderPitch && i <= J::LElbowRoll) || i >= J::RShoulderPitch;
+    j.stiffnesses[i] = isArm ? arm : leg;
+  }
+  j.stiffnesses[J::HeadYaw] = j.stiffnesses[J::HeadPitch] = arm;
+}
+
 }  // namespace walk

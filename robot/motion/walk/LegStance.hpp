@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "perception/kinematics/ForwardKinematics.hpp"
+#include "types/JointValues.hpp"
 
 namespace walk {
 
@@ -64,5 +65,9 @@ class LegStance {
   kinematics::JointAngles last_{};
   bool haveLast_ = false;
 };
+
+// The walks' stiffness: the legs at `leg`, the arms and the head at `arm` (both walks hold the
+// arms and head softer than the legs that carry the robot).
+void setWalkStiffness(JointValues& j, float arm, float leg);
 
 }  // namespace walk

@@ -426,11 +426,7 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
   }
   JointValues j;
   j.angles = a;
-  for (std::size_t i = 0; i < J::NUM; ++i) {
-    const bool arm = (i >= J::LShoulderPitch && i <= J::LElbowRoll) || i >= J::RShoulderPitch;
-    j.stiffnesses[i] = arm ? c_.armStiffness : c_.legStiffness;
-  }
-  j.stiffnesses[J::HeadYaw] = j.stiffnesses[J::HeadPitch] = c_.armStiffness;
+  setWalkStiffness(j, c_.armStiffness, c_.legStiffness);
   return j;
 }
 
