@@ -15,28 +15,14 @@
 #include "motion/generator/Poses.hpp"
 #include "motion/generator/StandGenerator.hpp"
 #include "motion/walk/KickGenerator.hpp"
+#include "MotionRequests.hpp"
 
 using namespace motiontools;
 using Body = ActionCommand::Body;
+using motiontest::displacement;
+using motiontest::request;
 
 namespace {
-
-ActionCommand::All request(Body::ActionType a, double f = 0, double l = 0, double t = 0, float power = 1) {
-  ActionCommand::All r;
-  r.body.actionType = a;
-  r.body.forward = static_cast<std::int32_t>(f);
-  r.body.left = static_cast<std::int32_t>(l);
-  r.body.turn = static_cast<float>(t);
-  r.body.power = power;
-  return r;
-}
-
-// The robot's displacement since `a`, in a's robot frame.
-void displacement(const sim::ObjectTruth& a, const sim::ObjectTruth& b, double& fx, double& fy) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  fx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
-  fy = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
-}
 
 }  // namespace
 

@@ -8,28 +8,15 @@
 #include "motion/generator/Poses.hpp"
 #include "motion/walk/SlowWalkGenerator.hpp"
 #include "motion/walk/WalkGenerators.hpp"
+#include "MotionRequests.hpp"
 
 using namespace motiontools;
 using Body = ActionCommand::Body;
+using motiontest::displacement;
+using motiontest::request;
 using walk::SlowWalkGenerator;
 
 namespace {
-
-ActionCommand::All request(Body::ActionType a, double f = 0, double l = 0, double t = 0, float power = 0) {
-  ActionCommand::All r;
-  r.body.actionType = a;
-  r.body.forward = static_cast<std::int32_t>(f);
-  r.body.left = static_cast<std::int32_t>(l);
-  r.body.turn = static_cast<float>(t);
-  r.body.power = power;
-  return r;
-}
-
-void displacement(const sim::ObjectTruth& a, const sim::ObjectTruth& b, double& fx, double& fy) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  fx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
-  fy = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
-}
 
 // Standing sensors with the joints where the generator last put them (no simulator).
 SensorValues standingAt(const JointValues& j) {
@@ -53,7 +40,7 @@ TEST(SlowWalk, TheCommandedCentreOfMassIsOverTheSupportFootOnOneLeg) {
   int singleSupport = 0, phasesSeen = 0;
   SlowWalkGenerator::Phase last = g.phase();
   for (int i = 0; i < 1500; ++i) {
-    const JointValues j = g.makeJoints(request(Body::SLOW, 50, 0, 0), s, odo);
+    const JointValues j = g.makeJoints(request(Body::SLOW, 50, 0, 0, 0.0f), s, odo);
     s = standingAt(j);
     if (g.phase() != last) ++phasesSeen, last = g.phase();
     const bool oneFoot = g.phase() == SlowWalkGenerator::Phase::Lift || g.phase() == SlowWalkGenerator::Phase::Move ||
@@ -78,7 +65,7 @@ TEST(SlowWalk, StopsWithTheFeetTogether) {
   SensorValues s;
   s.jointAngles = poses::stand();
   Odometry odo;
-  for (int i = 0; i < 600; ++i) s = standingAt(g.makeJoints(request(Body::SLOW, 50, 20, 0.1), s, odo));
+  for (int i = 0; i < 600; ++i) s = standingAt(g.makeJoints(request(Body::SLOW, 50, 20, 0.1, 0.0f), s, odo));
   EXPECT_TRUE(g.isActive());
   g.stop();
   for (int i = 0; i < 1200 && g.isActive(); ++i) s = standingAt(g.makeJoints(request(Body::STAND), s, odo));
@@ -117,7 +104,7 @@ TEST(SlowWalkSim, UprightAfterAShortWalkForwardAndStops) {
   SimRig rig(o);
   rig.run(request(Body::STAND), 1.0);
   const sim::ObjectTruth a = rig.truth();
-  rig.run(request(Body::SLOW, 50, 0, 0), 12.0);
+  rig.run(request(Body::SLOW, 50, 0, 0, 0.0f), 12.0);
   EXPECT_FALSE(rig.fallen());
   rig.run(request(Body::STAND), 5.0, [&] { return !rig.tree().isActive(); });
   rig.run(request(Body::STAND), 1.0);
