@@ -11,12 +11,17 @@ namespace po = boost::program_options;
 
 namespace {
 
-struct FastKey {
+// One float parameter of a config struct C: its option name, field, allowed range and help.
+template <typename C>
+struct FloatKey {
   const char* name;
-  float FastWalkConfig::*field;
+  float C::*field;
   float min, max;
   const char* help;
 };
+using FastKey = FloatKey<FastWalkConfig>;
+using SlowKey = FloatKey<SlowWalkConfig>;
+using KickKey = FloatKey<KickConfig>;
 
 // Every FastWalk parameter as walk.* (the 2010 walk.b is the leg bend of every walk).
 constexpr FastKey FAST_KEYS[] = {
@@ -65,13 +70,6 @@ constexpr FastKey FAST_KEYS[] = {
     {"walk.fast.blend", &FastWalkConfig::blendS, 0.05f, 3, "time to blend into the walk's stance, s"},
 };
 
-struct SlowKey {
-  const char* name;
-  float SlowWalkConfig::*field;
-  float min, max;
-  const char* help;
-};
-
 // SlowWalk's parameters (§6.7) as walk.slow.*.
 constexpr SlowKey SLOW_KEYS[] = {
     {"walk.slow.rock", &SlowWalkConfig::rockS, 0.2f, 5, "SlowWalk: weight from foot to foot, s (§6.7: 2 x 1.2 of 4.2 s)"},
@@ -95,13 +93,6 @@ constexpr SlowKey SLOW_KEYS[] = {
     {"walk.slow.legstiffness", &SlowWalkConfig::legStiffness, 0.1f, 1, "SlowWalk: leg stiffness"},
     {"walk.slow.armstiffness", &SlowWalkConfig::armStiffness, 0, 1, "SlowWalk: arm and head stiffness"},
     {"walk.slow.blend", &SlowWalkConfig::blendS, 0.05f, 3, "SlowWalk: time to blend into its stance, s"},
-};
-
-struct KickKey {
-  const char* name;
-  float KickConfig::*field;
-  float min, max;
-  const char* help;
 };
 
 // The kicks' parameters (§6.10) as kick.*.
@@ -142,6 +133,25 @@ constexpr KickKey KICK_KEYS[] = {
      "backward kick: CoM ahead of the support ankle during the swing, mm"},
 };
 
+template <typename C, std::size_t N>
+void addKeys(po::options_description_easy_init& add, const FloatKey<C> (&keys)[N], const C& defaults) {
+  for (const FloatKey<C>& k : keys) add(k.name, po::value<float>()->default_value(defaults.*(k.field)), k.help);
+}
+
+// Each key given is range-checked (invalid_argument naming the key) and stored into `out`.
+template <typename C, std::size_t N>
+void readKeys(const po::variables_map& vm, const FloatKey<C> (&keys)[N], C& out) {
+  for (const FloatKey<C>& k : keys) {
+    if (!vm.count(k.name)) continue;
+    const po::variable_value& value = vm[k.name];
+    const float v = value.as<float>();
+    if (!std::isfinite(v) || v < k.min || v > k.max)
+      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
+                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
+    out.*(k.field) = v;
+  }
+}
+
 }  // namespace
 
 void addWalkOptions(po::options_description& desc) {
@@ -149,12 +159,9 @@ void addWalkOptions(po::options_description& desc) {
   auto add = desc.add_options();
   add("motion.walk", po::value<std::string>()->default_value(d.walk),
       "the walk WALK runs: Fast or Slow ([C] default Fast)");
-  for (const FastKey& k : FAST_KEYS)
-    add(k.name, po::value<float>()->default_value(d.fast.*(k.field)), k.help);
-  for (const SlowKey& k : SLOW_KEYS)
-    add(k.name, po::value<float>()->default_value(d.slow.*(k.field)), k.help);
-  for (const KickKey& k : KICK_KEYS)
-    add(k.name, po::value<float>()->default_value(d.kick.*(k.field)), k.help);
+  addKeys(add, FAST_KEYS, d.fast);
+  addKeys(add, SLOW_KEYS, d.slow);
+  addKeys(add, KICK_KEYS, d.kick);
 }
 
 WalkConfig walkConfig(const po::variables_map& vm) {
@@ -164,30 +171,9 @@ WalkConfig walkConfig(const po::variables_map& vm) {
     if (c.walk != "Fast" && c.walk != "Slow")
       throw std::invalid_argument("motion.walk = '" + c.walk + "': must be Fast or Slow");
   }
-  for (const FastKey& k : FAST_KEYS) {
-    if (!vm.count(k.name)) continue;
-    const float v = vm[k.name].as<float>();
-    if (!std::isfinite(v) || v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    c.fast.*(k.field) = v;
-  }
-  for (const SlowKey& k : SLOW_KEYS) {
-    if (!vm.count(k.name)) continue;
-    const float v = vm[k.name].as<float>();
-    if (!std::isfinite(v) || v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    c.slow.*(k.field) = v;
-  }
-  for (const KickKey& k : KICK_KEYS) {
-    if (!vm.count(k.name)) continue;
-    const float v = vm[k.name].as<float>();
-    if (!std::isfinite(v) || v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    c.kick.*(k.field) = v;
-  }
+  readKeys(vm, FAST_KEYS, c.fast);
+  readKeys(vm, SLOW_KEYS, c.slow);
+  readKeys(vm, KICK_KEYS, c.kick);
   c.kick.legBendDeg = c.fast.legBendDeg;  // walk.b is every walk's and kick's leg bend (§6.6.1)
   if (c.kick.periodBase - c.kick.periodPerPower < 0.05f)
     throw std::invalid_argument("kick.periodbase - kick.periodperpower = " +
