@@ -188,17 +188,21 @@ void SlowWalkGenerator::place(double t) {
   }
 }
 
-void SlowWalkGenerator::solve(const Eigen::Vector2d& shift, const SensorValues& sensors,
-                              kinematics::JointAngles& a) {
-  a = sensors.jointAngles;
-  Stance ik = stance_;
+Stance SlowWalkGenerator::shifted(const Stance& st, const Eigen::Vector2d& shift) const {
+  Stance ik = st;
   ik.left.x += shift.x(), ik.right.x += shift.x();
   ik.left.y += shift.y(), ik.right.y += shift.y();
   ik.left.z += crouch_, ik.right.z += crouch_;
   // One motor yaws both hips (§6.6.1): the feet open symmetrically.
   ik.left.yaw = yaw_;
   ik.right.yaw = -yaw_;
-  legs_.solveOrHoldLast(ik, a);
+  return ik;
+}
+
+void SlowWalkGenerator::solve(const Eigen::Vector2d& shift, const SensorValues& sensors,
+                              kinematics::JointAngles& a) {
+  a = sensors.jointAngles;
+  legs_.solveOrHoldLast(shifted(stance_, shift), a);
   arms(a);
 }
 
@@ -223,12 +227,7 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
     forward = moveSin(kc_.backComForwardMm, c_.comForwardMm, t_, phaseLength(phase_));
   for (int i = 0; i < 2; ++i) {
     kinematics::JointAngles a = sensors.jointAngles;
-    Stance ik = st;
-    ik.left.x += s.x(), ik.right.x += s.x();
-    ik.left.y += s.y(), ik.right.y += s.y();
-    ik.left.z += crouch_, ik.right.z += crouch_;
-    ik.left.yaw = yaw_;
-    ik.right.yaw = -yaw_;
+    const Stance ik = shifted(st, s);
     // Out of reach: keep the last answer (a held solution would not show the shift's effect).
     if (!legs_.solve(ik, a)) break;
     arms(a);

@@ -98,6 +98,8 @@ class SlowWalkGenerator : public Generator {
   // the current stance (two fixed-point iterations from the last answer).
   Eigen::Vector2d comShift(bool supportLeft, const Stance& stance, const SensorValues& sensors);
   void solve(const Eigen::Vector2d& shift, const SensorValues& sensors, kinematics::JointAngles& a);
+  // `st` with both soles moved by the CoM shift, the crouch and the hips' yaw: what the IK solves.
+  Stance shifted(const Stance& st, const Eigen::Vector2d& shift) const;
   double phaseLength(Phase p) const;
   bool feetTogether() const;
 
