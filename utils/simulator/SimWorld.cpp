@@ -503,10 +503,7 @@ GroundTruthFrame SimWorld::groundTruth() const {
     o.x = (l[0] + rr[0]) / 2 * 1000;
     o.y = (l[1] + rr[1]) / 2 * 1000;
     o.z = d_->xpos[3 * r.torso + 2] * 1000;
-    // Appendix A.2: the robot-relative frame's heading is the average of the feet directions.
-    const mjtNum* Rl = d_->xmat + 9 * r.leftFoot;
-    const mjtNum* Rr = d_->xmat + 9 * r.rightFoot;
-    o.heading = units::normaliseAngle(static_cast<float>(std::atan2(Rl[3] + Rr[3], Rl[0] + Rr[0])));
+    o.heading = heading(r.index);
     o.vx = d_->qvel[r.rootDof] * 1000;
     o.vy = d_->qvel[r.rootDof + 1] * 1000;
     o.fallen = fallen(r.index);
@@ -536,5 +533,13 @@ bool SimWorld::fallen(int robot) const {
 
 double SimWorld::robotMass(int robot) const { return robots_.at(robot)->mass; }
 double SimWorld::torsoHeight(int robot) const { return d_->xpos[3 * robots_.at(robot)->torso + 2]; }
+
+double SimWorld::heading(int robot) const {
+  const Robot& r = *robots_.at(robot);
+  // Appendix A.2: the robot-relative frame's heading is the average of the feet directions.
+  const mjtNum* Rl = d_->xmat + 9 * r.leftFoot;
+  const mjtNum* Rr = d_->xmat + 9 * r.rightFoot;
+  return units::normaliseAngle(static_cast<float>(std::atan2(Rl[3] + Rr[3], Rl[0] + Rr[0])));
+}
 
 }  // namespace sim

@@ -110,6 +110,7 @@ class SimWorld {
   bool fallen(int robot) const;
   double robotMass(int robot) const;  // kg
   double torsoHeight(int robot) const;  // m
+  double heading(int robot) const;      // rad, the robot-relative frame's (Appendix A.2), as in groundTruth()
 
   // For tests and tools that need MuJoCo itself, and the generated MJCF text.
   const mjModel_* model() const { return m_; }

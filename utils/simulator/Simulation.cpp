@@ -278,16 +278,15 @@ void Simulation::dcmCycle(bool stepWorld) {
   if (stepWorld) {
     applyEvents();
     world_->step10ms();
-    const GroundTruthFrame truth = world_->groundTruth();
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
       r.everFallen |= world_->fallen(i);
       r.minTorso = std::min(r.minTorso, world_->torsoHeight(i));
-      const double heading = truth.objects.at(static_cast<std::size_t>(i)).heading;
+      const double heading = world_->heading(i);
       if (started_) r.turned += std::remainder(heading - r.lastHeading, 2 * M_PI);
       r.lastHeading = heading;
       if (started_ && !r.half && world_->timeUs() * 2 >= static_cast<std::int64_t>(scenario_.duration * 1e6)) {
-        r.half = truth.objects.at(static_cast<std::size_t>(i));
+        r.half = world_->groundTruth().objects.at(static_cast<std::size_t>(i));  // once
         r.turnedAtHalf = r.turned;
         r.halfUs = world_->timeUs();
       }
