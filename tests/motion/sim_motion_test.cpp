@@ -131,11 +131,11 @@ TEST(SimMotion, ForwardKickMovesTheBallForward) {
   rig.world().placeBall(r.x + spot[0] * std::cos(r.heading) - spot[1] * std::sin(r.heading),
                         r.y + spot[0] * std::sin(r.heading) + spot[1] * std::cos(r.heading));
   rig.run(request(Body::STAND), 0.2);
-  const sim::ObjectTruth b0 = *rig.world().groundTruth().find("ball");
+  const sim::ObjectTruth b0 = rig.world().groundTruth().at("ball");
   int ticks = 0;
   rig.run(request(Body::KICK, spot[0], spot[1], 0, 1), 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
   rig.run(request(Body::STAND), 4.0);
-  const sim::ObjectTruth b1 = *rig.world().groundTruth().find("ball");
+  const sim::ObjectTruth b1 = rig.world().groundTruth().at("ball");
   EXPECT_FALSE(rig.fallen());
   double fx, fy;
   sim::ObjectTruth frame = r;

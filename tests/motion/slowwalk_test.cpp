@@ -143,12 +143,12 @@ TEST(SlowWalkSim, SlowWithPowerKicksTheBallForward) {
   const sim::ObjectTruth r = rig.truth();
   rig.world().placeBall(r.x + 135, r.y - 60);
   rig.run(request(Body::STAND), 0.2);
-  const double x0 = rig.world().groundTruth().find("ball")->x;
+  const double x0 = rig.world().groundTruth().at("ball").x;
   int ticks = 0;
   rig.run(request(Body::SLOW, 135, -60, 0, 1.0f), 8.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
   rig.run(request(Body::STAND), 4.0);
   EXPECT_FALSE(rig.fallen());
-  EXPECT_GT(rig.world().groundTruth().find("ball")->x - x0, 300);
+  EXPECT_GT(rig.world().groundTruth().at("ball").x - x0, 300);
 }
 
 // §6.10.2: SLOW with power and a direction behind (|turn| >= 135 deg) kicks backward: the
@@ -167,7 +167,7 @@ TEST(SlowWalkSim, SlowWithPowerBehindKicksTheBallBackwardAndStaysUp) {
     const double c = std::cos(r.heading), s = std::sin(r.heading);
     rig.world().placeBall(r.x + spot.x() * c - spot.y() * s, r.y + spot.x() * s + spot.y() * c);
     rig.run(request(Body::STAND), 0.2);
-    const sim::ObjectTruth b0 = *rig.world().groundTruth().find("ball");
+    const sim::ObjectTruth b0 = rig.world().groundTruth().at("ball");
     int ticks = 0;
     rig.run(request(Body::SLOW, spot.x(), spot.y(), 3.14159, power), 15.0,
             [&] { return ++ticks > 10 && !rig.tree().isActive(); });
@@ -175,7 +175,7 @@ TEST(SlowWalkSim, SlowWithPowerBehindKicksTheBallBackwardAndStaysUp) {
     rig.run(request(Body::STAND), 3.0);
     EXPECT_FALSE(rig.fallen());
     EXPECT_GT(rig.truth().z, 250);
-    const sim::ObjectTruth b1 = *rig.world().groundTruth().find("ball");
+    const sim::ObjectTruth b1 = rig.world().groundTruth().at("ball");
     // The ball's travel in the robot's frame at the kick.
     const double dx = b1.x - b0.x, dy = b1.y - b0.y;
     const double fx = dx * c + dy * s, fy = -dx * s + dy * c;

@@ -13,12 +13,11 @@ TEST(Ball, AKickedBallRollsAndStops) {
   int still = 0;
   for (int c = 0; c < 2000 && still < 50; ++c) {
     w.step10ms();
-    const sim::ObjectTruth* b = w.groundTruth().find("ball");
-    ASSERT_NE(b, nullptr);
-    EXPECT_NEAR(b->z, 28, 2);  // rolling, not bouncing
-    EXPECT_NEAR(b->y, 0, 50);  // straight
-    still = std::hypot(b->vx, b->vy) < 5 ? still + 1 : 0;
-    lastX = b->x;
+    const sim::ObjectTruth b = w.groundTruth().at("ball");  // a copy: the frame is a temporary
+    EXPECT_NEAR(b.z, 28, 2);  // rolling, not bouncing
+    EXPECT_NEAR(b.y, 0, 50);  // straight
+    still = std::hypot(b.vx, b.vy) < 5 ? still + 1 : 0;
+    lastX = b.x;
   }
   EXPECT_GE(still, 50) << "the ball never stopped";
   // A 2 m/s kick on felt carpet rolls some metres: 3 to 7 m.

@@ -84,9 +84,8 @@ TEST(Camera, FrameIsYuv422OfTheConfiguredSize) {
 
 TEST(Camera, BallAndGoalPostAppearWherePinholeGeometrySays) {
   Scene s(0.0, 0.3, 1500, -180);
-  const sim::ObjectTruth* ball = s.world.groundTruth().find("ball");
-  ASSERT_NE(ball, nullptr);
-  const Pixel expected = project(s.camera, {ball->x / 1000, ball->y / 1000, ball->z / 1000});
+  const sim::ObjectTruth ball = s.world.groundTruth().at("ball");  // a copy: the frame is a temporary
+  const Pixel expected = project(s.camera, {ball.x / 1000, ball.y / 1000, ball.z / 1000});
   ASSERT_TRUE(expected.inFront);
 
   double su = 0, sv = 0;

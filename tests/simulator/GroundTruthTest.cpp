@@ -3,6 +3,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 #include "GroundTruth.hpp"
 
@@ -48,4 +51,31 @@ TEST(GroundTruth, MalformedFilesNameTheLine) {
   EXPECT_THROW(sim::readGroundTruth(path), sim::GroundTruthError);
   std::remove(path.c_str());
   EXPECT_THROW(sim::readGroundTruth("/nonexistent/truth.csv"), sim::GroundTruthError);
+}
+
+// find() hands out a pointer into the frame, so it exists only on a frame that is kept: on the
+// temporary that SimWorld::groundTruth() returns the pointer would dangle at the end of the
+// statement (issue 23). at() works on both, copying out of a temporary.
+template <class Frame>
+concept FindCompiles = requires(Frame&& f) { std::forward<Frame>(f).find(std::string("ball")); };
+static_assert(FindCompiles<sim::GroundTruthFrame&>);
+static_assert(FindCompiles<const sim::GroundTruthFrame&>);
+static_assert(!FindCompiles<sim::GroundTruthFrame>, "find() on a temporary frame must not compile");
+static_assert(!FindCompiles<const sim::GroundTruthFrame>, "find() on a temporary frame must not compile");
+static_assert(std::is_same_v<decltype(std::declval<sim::GroundTruthFrame>().at("ball")), sim::ObjectTruth>,
+              "at() on a temporary frame returns a copy");
+static_assert(std::is_same_v<decltype(std::declval<const sim::GroundTruthFrame&>().at("ball")), const sim::ObjectTruth&>);
+
+TEST(GroundTruth, AtNamesAMissingObject) {
+  sim::GroundTruthFrame f;
+  f.timeUs = 20000;
+  f.objects.push_back({"ball", 1, 2, 28, 0, 0, 0, false});
+  EXPECT_EQ(f.at("ball").z, 28);
+  EXPECT_EQ(f.find("robot3"), nullptr);
+  try {
+    (void)std::move(f).at("robot3");
+    FAIL() << "at() found an object that is not there";
+  } catch (const sim::GroundTruthError& e) {
+    EXPECT_NE(std::string(e.what()).find("'robot3'"), std::string::npos) << e.what();
+  }
 }

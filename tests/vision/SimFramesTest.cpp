@@ -34,7 +34,7 @@ struct Shot {
 Shot shoot(sim::SimWorld& w, double x, double y, double theta, double bx, double by, sim::Camera cam) {
   w.placeBall(bx, by);
   w.placeRobot(0, x, y, theta, sim::standPose(1.0f));
-  const sim::ObjectTruth& r = *w.groundTruth().find("robot0");
+  const sim::ObjectTruth r = w.groundTruth().at("robot0");  // a copy: the frame is a temporary
   Shot s;
   s.me = {static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.heading), {}};
   s.g = tools::cameraGeometryFromSim(w.cameraPose(0, cam), s.me,

@@ -33,7 +33,7 @@ struct Stats {
   double max() const { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 };
 
-sim::ObjectTruth ball(SimRig& rig) { return *rig.world().groundTruth().find("ball"); }
+sim::ObjectTruth ball(SimRig& rig) { return rig.world().groundTruth().at("ball"); }
 
 }  // namespace
 

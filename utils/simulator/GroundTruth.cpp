@@ -7,10 +7,20 @@
 
 namespace sim {
 
-const ObjectTruth* GroundTruthFrame::find(const std::string& object) const {
+const ObjectTruth* GroundTruthFrame::find(const std::string& object) const& {
   for (const ObjectTruth& o : objects)
     if (o.object == object) return &o;
   return nullptr;
+}
+
+const ObjectTruth& GroundTruthFrame::at(const std::string& object) const& {
+  if (const ObjectTruth* o = find(object)) return *o;
+  throw GroundTruthError("ground truth at " + std::to_string(timeUs) + " us has no object '" + object + "'");
+}
+
+ObjectTruth GroundTruthFrame::at(const std::string& object) const&& {
+  // A copy: the caller's frame is a temporary and ends with its statement.
+  return static_cast<const GroundTruthFrame&>(*this).at(object);
 }
 
 GroundTruthWriter::GroundTruthWriter(const std::string& path) : path_(path), out_(path) {

@@ -38,7 +38,15 @@ struct GroundTruthFrame {
   std::int64_t timeUs = 0;
   std::vector<ObjectTruth> objects;  // robots in index order, then the ball
 
-  const ObjectTruth* find(const std::string& object) const;
+  // The object named `object`, or nullptr. Only on a frame that outlives the pointer: on a
+  // temporary (`world.groundTruth().find("ball")`) the pointer would dangle at the end of the
+  // statement, so that does not compile; use at() there, which returns a copy.
+  const ObjectTruth* find(const std::string& object) const&;
+  const ObjectTruth* find(const std::string& object) const&& = delete;
+  // The object named `object`; throws GroundTruthError naming it if the frame has none. A
+  // reference into a frame that is kept, a copy out of a temporary one.
+  const ObjectTruth& at(const std::string& object) const&;
+  ObjectTruth at(const std::string& object) const&&;
 };
 
 inline constexpr const char* GROUND_TRUTH_HEADER = "time_us,object,x_mm,y_mm,z_mm,heading_rad,vx_mm_s,vy_mm_s,fallen";

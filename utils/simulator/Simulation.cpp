@@ -414,6 +414,7 @@ SimulationSummary Simulation::summary() const {
   s.wallSeconds = started_ ? (end - wallScenarioUs_) / 1e6 : 0;
   s.startupWallSeconds = started_ ? (wallScenarioUs_ - wallStartUs_) / 1e6 : 0;
   s.startupCycles = startupCycles_;
+  const GroundTruthFrame truth = world_->groundTruth();  // kept: rs.end and s.ballEnd are copied from it
   for (int i = 0; i < robotCount(); ++i) {
     const Robot& r = *robots_[static_cast<std::size_t>(i)];
     RobotSummary rs;
@@ -423,7 +424,7 @@ SimulationSummary Simulation::summary() const {
     rs.minTorsoHeight = r.minTorso > 1e8 ? world_->torsoHeight(i) : r.minTorso;
     rs.finalTorsoHeight = world_->torsoHeight(i);
     rs.start = r.start;
-    rs.end = world_->groundTruth().objects.at(static_cast<std::size_t>(i));
+    rs.end = truth.objects.at(static_cast<std::size_t>(i));
     rs.turned = r.turned;
     if (r.half) {
       rs.secondHalfMoved = std::hypot(rs.end.x - r.half->x, rs.end.y - r.half->y);
@@ -437,7 +438,7 @@ SimulationSummary Simulation::summary() const {
     s.robots.push_back(rs);
   }
   s.ballStart = ballStart_;
-  if (const ObjectTruth* ball = world_->groundTruth().find("ball")) s.ballEnd = *ball;
+  s.ballEnd = truth.at("ball");
   return s;
 }
 
