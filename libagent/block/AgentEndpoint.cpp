@@ -135,4 +135,18 @@ Hello AgentEndpoint::hello() const {
 
 bool AgentEndpoint::runswiftAttached() const { return byteLockedByOther(fd_.get(), kRunswiftLockByte); }
 
+pid_t AgentEndpoint::lockHolderPid() const {
+  const std::int32_t pid = ownerPid();
+  return processHoldsLockByte(pid, fd_.get(), kRunswiftLockByte) ? pid : 0;
+}
+
+pid_t AgentEndpoint::lockHolderPidCached() const {
+  const std::int32_t claim = ownerPid();
+  if (claim != cachedClaim_ || cachedUses_++ % 100 == 0) {
+    cachedClaim_ = claim;
+    cachedHolder_ = lockHolderPid();
+  }
+  return cachedHolder_;
+}
+
 }  // namespace agentblock

@@ -46,7 +46,15 @@ class AgentEndpoint {
   bool waitForCommands(std::int64_t timeoutUs);
 
   Hello hello() const;
+  // The pid the block's header names as the lock holder: written by runswift, so only a claim
+  // (it may be stale, 0, -1 or any process). Never signal it; use lockHolderPid().
   std::int32_t ownerPid() const { return block_->header.ownerPid.load(std::memory_order_acquire); }
+  // ownerPid() if that process really holds the runswift lock on this block right now
+  // (processHoldsLockByte), else 0. Costs a scan of its /proc/<pid>/fdinfo.
+  pid_t lockHolderPid() const;
+  // The same, re-checked only when the claim changes or every 100th call: for status(), which
+  // hosts call every cycle. Never the basis of a signal.
+  pid_t lockHolderPidCached() const;
   // Whether a runswift holds the runswift lock right now (a live process: a dead one's lock is
   // gone). Costs one fcntl().
   bool runswiftAttached() const;
@@ -64,6 +72,9 @@ class AgentEndpoint {
   NamedSemaphore sem_;
   Block* block_ = nullptr;
   ino_t inode_ = 0;
+  mutable std::int32_t cachedClaim_ = 0;
+  mutable pid_t cachedHolder_ = 0;
+  mutable unsigned cachedUses_ = 0;
 };
 
 }  // namespace agentblock

@@ -1,11 +1,17 @@
 #include "block/SharedFile.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace agentblock {
@@ -79,6 +85,45 @@ bool byteLockedByOther(int fd, long byte) {
   struct flock fl = byteLock(byte, F_WRLCK);
   if (::fcntl(fd, F_OFD_GETLK, &fl) != 0) return false;
   return fl.l_type != F_UNLCK;
+}
+
+namespace {
+// One "lock:" line of /proc/<pid>/fdinfo/<fd>, e.g. "lock:\t1: OFDLCK ADVISORY  WRITE -1 00:1b:2 1 1"
+// (fs/locks.c lock_get_status: id, class, kind, mode, pid, major:minor:inode, start, end|EOF).
+bool lockLineCovers(const std::string& line, const std::string& devIno, long byte) {
+  std::istringstream in(line.substr(5));
+  std::string id, cls, kind, mode, pid, file, start, end;
+  if (!(in >> id >> cls >> kind >> mode >> pid >> file >> start >> end)) return false;
+  if (cls != "OFDLCK" || mode != "WRITE" || file != devIno) return false;
+  try {
+    if (std::stol(start) > byte) return false;
+    return end == "EOF" || std::stol(end) >= byte;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+bool processHoldsLockByte(pid_t pid, int fd, long byte) {
+  if (pid <= 0) return false;
+  struct stat st{};
+  if (::fstat(fd, &st) != 0) return false;
+  char devIno[64];
+  std::snprintf(devIno, sizeof devIno, "%02x:%02x:%lu", ::major(st.st_dev), ::minor(st.st_dev),
+                static_cast<unsigned long>(st.st_ino));
+  const std::string dir = "/proc/" + std::to_string(pid) + "/fdinfo";
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return false;
+  bool found = false;
+  while (const dirent* e = ::readdir(d)) {
+    if (e->d_name[0] == '.') continue;
+    std::ifstream info(dir + "/" + e->d_name);
+    for (std::string line; !found && std::getline(info, line);)
+      found = line.rfind("lock:", 0) == 0 && lockLineCovers(line, devIno, byte);
+    if (found) break;
+  }
+  ::closedir(d);
+  return found;
 }
 
 std::string errnoText(const std::string& what) {

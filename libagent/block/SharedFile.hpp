@@ -73,6 +73,14 @@ bool tryLockByte(int fd, long byte);
 // Whether some other open file description holds a lock on byte `byte` (takes nothing).
 bool byteLockedByOther(int fd, long byte);
 
+// Whether process `pid` (> 0) holds an OFD lock covering byte `byte` of the file `fd` refers
+// to, as /proc/<pid>/fdinfo/* shows it. F_OFD_GETLK cannot say who holds a lock (it reports
+// l_pid -1), and a pid read from the shared block is only a claim: libagent signals a pid only
+// after this check (issue 20: a pid of -1 or 0 made "kill {pid}" signal every process or its
+// own group). False for pid <= 0, an unreadable /proc entry (another user's process) or any
+// doubt.
+bool processHoldsLockByte(pid_t pid, int fd, long byte);
+
 // strerror(errno) as a std::string, prefixed with what failed.
 std::string errnoText(const std::string& what);
 

@@ -1,5 +1,7 @@
 #include "core/Agent.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -140,7 +142,7 @@ void Agent::handleGesture(const Gesture& g) {
       if (g.bumper)
         runCommand(SystemCommand::RestartNaoqi);
       else if (endpoint_.runswiftAttached())
-        runCommand(SystemCommand::StopRunswift, endpoint_.ownerPid());
+        stopRunswift();
       else
         runCommand(SystemCommand::StartRunswift);
       break;
@@ -153,6 +155,23 @@ void Agent::handleGesture(const Gesture& g) {
       ++status_.counters.passedClicks;
       break;
   }
+}
+
+// Only ever a positive pid that holds the runswift lock on our block, and never libagent's own
+// process (NaoQi): the header's ownerPid is written by whoever maps the block, so -1 ("kill -1":
+// every process we may signal), 0 (our own process group) or a stranger's pid are refused.
+void Agent::stopRunswift() {
+  const pid_t claimed = endpoint_.ownerPid();
+  const pid_t pid = endpoint_.lockHolderPid();
+  if (pid <= 0 || pid == ::getpid()) {
+    ++status_.counters.refusedSignals;
+    log(LogLevel::Error, "libagent: button: not stopping runswift: the block names pid " +
+                             std::to_string(claimed) +
+                             (pid == ::getpid() && pid > 0 ? ", libagent's own process"
+                                                           : ", which does not hold the runswift lock"));
+    return;
+  }
+  runCommand(SystemCommand::StopRunswift, pid);
 }
 
 void Agent::toggleStiffness() {
@@ -372,7 +391,7 @@ AgentStatus Agent::status() const noexcept {
   s.headLimp = headLimp_;
   s.sitRelaxing = mode_ == AgentMode::SafetySit && sit_.relaxing();
   try {
-    s.runswiftPid = endpoint_.runswiftAttached() ? endpoint_.ownerPid() : 0;
+    s.runswiftPid = endpoint_.runswiftAttached() ? endpoint_.lockHolderPidCached() : 0;
   } catch (...) {
     s.runswiftPid = 0;
   }

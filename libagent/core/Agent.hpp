@@ -57,6 +57,7 @@ class Agent final : public AgentApi {
   void pre();
   void handleGesture(const Gesture& g);
   void toggleStiffness();
+  void stopRunswift();
   void checkHello();
   bool runswiftAsking() const;
   bool accepted(std::int32_t pid) const;

@@ -32,6 +32,7 @@ struct AgentCounters {
   std::uint64_t ignoredCommands = 0;    // command frames from a runswift that was not accepted
   std::uint64_t passedClicks = 0;       // chest clicks handed to runswift
   std::uint64_t systemCommands = 0;     // commands given to the CommandRunner
+  std::uint64_t refusedSignals = 0;     // StopRunswift not run: the block's pid was not the lock holder's
   std::uint64_t warningsSpoken = 0;     // hot joints, low battery, lost contact, refusals
   std::uint64_t internalErrors = 0;     // exceptions caught inside a cycle (should stay 0)
 };

@@ -20,6 +20,10 @@ std::string commandLine(const SystemCommandConfig& c, const SystemRequest& r) {
     case SystemCommand::Halt: line = c.halt; break;
     case SystemCommand::FlashAll: line = c.flashAll; break;
   }
+  // Defence in depth behind Agent::stopRunswift(): "{pid}" is never filled with a pid <= 0
+  // ("kill -1" signals every process we may signal, "kill 0" our own process group); such a
+  // line is not run at all.
+  if (line.find("{pid}") != std::string::npos && r.runswiftPid <= 0) return {};
   const std::string pid = std::to_string(r.runswiftPid);
   for (std::size_t at = line.find("{pid}"); at != std::string::npos; at = line.find("{pid}", at + pid.size()))
     line.replace(at, 5, pid);

@@ -35,7 +35,8 @@ struct SystemCommandConfig {
 void addSystemCommandOptions(boost::program_options::options_description& desc);
 SystemCommandConfig systemCommandConfig(const boost::program_options::variables_map& vm);
 
-// The shell line for a request ("{pid}" substituted).
+// The shell line for a request ("{pid}" substituted); empty (not run) when the line has a
+// "{pid}" and the request's pid is not positive.
 std::string commandLine(const SystemCommandConfig& config, const SystemRequest& request);
 
 class SystemCommandRunner final : public CommandRunner {

@@ -153,12 +153,16 @@ TEST(Buttons, ThreeClicksStartRunswiftWhenNoneIsAttached) {
   check(h, {SystemCommand::StartRunswift}, "3 clicks");
 }
 
-TEST(Buttons, ThreeClicksStopTheAttachedRunswift) {
+// The runswift attached here is this process, which is libagent's host (NaoQi on a robot):
+// "kill {pid}" would kill libagent itself, so it is refused (runswift_process_test has the
+// stop of a real second process, and the refusals of a forged pid).
+TEST(Buttons, ThreeClicksNeverStopLibagentsOwnProcess) {
   DcmHost h(hostConfig("b3stop"));
   testsupport::InProcessRunswift rs(h.config().agent.names);
   tap(h, 3);
-  check(h, {SystemCommand::StopRunswift}, "3 clicks, runswift attached");
-  EXPECT_EQ(h.commands()[0].runswiftPid, ::getpid());
+  check(h, {std::nullopt}, "3 clicks, runswift attached in libagent's process");
+  EXPECT_EQ(h.status().counters.refusedSignals, 1u);
+  EXPECT_EQ(h.status().counters.systemCommands, 0u);
 }
 
 TEST(Buttons, ThreeClicksWithABumperRestartNaoqi) {

@@ -34,6 +34,17 @@ bool runUntil(DcmHost& h, int limit, F done) {
   return done();
 }
 
+// n chest taps (3 cycles pressed, 6 released), then 30 cycles released so the click completes.
+void tap(DcmHost& h, int n) {
+  for (int i = 0; i < n; ++i) {
+    h.sensors().sensors[body::Sensors::ChestBoardButton] = 1.0f;
+    h.run(3);
+    h.sensors().sensors[body::Sensors::ChestBoardButton] = 0.0f;
+    h.run(6);
+  }
+  h.run(30);
+}
+
 int count(const std::vector<std::string>& v, const std::string& s) {
   int n = 0;
   for (const auto& x : v) n += x == s;
@@ -186,4 +197,42 @@ TEST(RunswiftProcess, ARunswiftOfAnotherLayoutRefusesAndSaysWhy) {
   ::munmap(h, 4096);
   ::close(fd);
   ::shm_unlink(n.shm.c_str());
+}
+
+// Issue 20: 3 clicks ran "kill {pid}" with the pid read from the shared block, which any
+// process mapping it can write: -1 became "kill -1", 0 "kill 0". Only the lock holder's pid is
+// ever signalled.
+TEST(RunswiftProcess, ThreeClicksStopOnlyThePidThatHoldsTheRunswiftLock) {
+  const DcmHostConfig cfg = lockstep("stoppid");
+  DcmHost host(cfg);
+  Child rs(fakeRunswiftArgs(cfg.agent.names), false);
+  ASSERT_TRUE(runUntil(host, 500, [&] { return host.status().counters.commandsForwarded > 0; }));
+
+  const int fd = ::shm_open(cfg.agent.names.shm.c_str(), O_RDWR, 0);
+  ASSERT_GE(fd, 0);
+  auto* h = static_cast<agentblock::BlockHeader*>(
+      ::mmap(nullptr, sizeof(agentblock::BlockHeader), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
+  ::close(fd);
+  ASSERT_NE(h, MAP_FAILED);
+  ASSERT_EQ(h->ownerPid.load(), rs.pid());
+
+  Child bystander({"/bin/sleep", "30"}, false);  // alive, but holds no lock on the block
+  for (const std::int32_t forged : {-1, 0, static_cast<std::int32_t>(::getpid()),
+                                    static_cast<std::int32_t>(bystander.pid())}) {
+    SCOPED_TRACE("ownerPid " + std::to_string(forged));
+    const auto refusedBefore = host.status().counters.refusedSignals;
+    h->ownerPid.store(forged);
+    tap(host, 3);
+    EXPECT_TRUE(host.commands().empty()) << libagent::name(host.commands().front().command);
+    EXPECT_EQ(host.status().counters.refusedSignals, refusedBefore + 1);
+    EXPECT_EQ(host.status().runswiftPid, 0) << "status() reports no pid it could not verify";
+  }
+  EXPECT_TRUE(bystander.running());
+
+  h->ownerPid.store(rs.pid());
+  tap(host, 3);
+  ASSERT_EQ(host.commands().size(), 1u);
+  EXPECT_EQ(host.commands()[0].command, libagent::SystemCommand::StopRunswift);
+  EXPECT_EQ(host.commands()[0].runswiftPid, rs.pid());
+  ::munmap(h, sizeof(agentblock::BlockHeader));
 }

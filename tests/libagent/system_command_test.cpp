@@ -20,6 +20,17 @@ TEST(SystemCommandRunner, SubstitutesThePid) {
   EXPECT_EQ(commandLine(c, {SystemCommand::FlashChestBoard, 0}), "/sbin/init c");
 }
 
+// Issue 20: "kill -1" signals every process the user may signal, "kill 0" the caller's group.
+TEST(SystemCommandRunner, NeverFillsThePidWithOneThatIsNotPositive) {
+  SystemCommandConfig c;
+  EXPECT_EQ(commandLine(c, {SystemCommand::StopRunswift, -1}), "");
+  EXPECT_EQ(commandLine(c, {SystemCommand::StopRunswift, 0}), "");
+  EXPECT_EQ(commandLine(c, {SystemCommand::StopRunswift, -4242}), "");
+  EXPECT_EQ(commandLine(c, {SystemCommand::StopRunswift, 4242}), "kill 4242");
+  c.halt = "echo {pid}";  // any command line with a pid, not only stop_runswift
+  EXPECT_EQ(commandLine(c, {SystemCommand::Halt, 0}), "");
+}
+
 TEST(SystemCommandRunner, RunsTheCommandAndReturnsAtOnce) {
   const auto dir = std::filesystem::temp_directory_path() / ("la-cmd-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
