@@ -1,0 +1,17 @@
+# Localisation (chapter 5): the pose Kalman filter and the particle filter, the ball and the
+# obstacle filters. Depends only on Eigen, the project's types and vision's detection types.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(rs_localisation STATIC
+  LocalisationConfig.cpp
+  FieldModel.cpp
+  FieldLineMap.cpp
+  Observations.cpp
+  PoseFilter.cpp
+  Fixes.cpp
+  ParticleFilter.cpp
+  BallFilter.cpp
+  ObstacleFilter.cpp
+  Localiser.cpp)
+target_include_directories(rs_localisation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rs_localisation PUBLIC rs_types rs_vision Eigen3::Eigen
+                      PRIVATE Boost::program_options runswift_warnings)

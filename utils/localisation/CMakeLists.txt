@@ -1,0 +1,5 @@
+# Localisation tools (chapter 5): loc_bench times the filters and measures their error on a
+# synthetic tour of constructed observations (tests/localisation/Synth.hpp).
+add_executable(loc_bench bench.cpp)
+target_include_directories(loc_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/localisation)
+target_link_libraries(loc_bench PRIVATE rs_localisation runswift_warnings)
