@@ -11,6 +11,12 @@ void addCoreOptions(po::options_description& all) {
       ("player.number", po::value<int>()->default_value(d.playerNumber), "player number, 1..11")
       ("player.team", po::value<int>()->default_value(d.teamNumber), "SPL team number");
 
+  po::options_description network("Network");
+  network.add_options()
+      ("network.field", po::value<bool>()->default_value(false),
+       "on the field network: team packets and GameController return packets may go beyond "
+       "loopback, and off-host GameControllers are heard (only the robot's field.cfg sets it)");
+
   po::options_description debug("Debugging and threads");
   debug.add_options()
       ("debug.log", po::value<std::string>()->default_value("SILENT"),
@@ -56,7 +62,7 @@ void addCoreOptions(po::options_description& all) {
       ("speech.wavdir", po::value<std::string>()->default_value("speech"),
        "directory for speech.output=wav, one WAV per utterance");
 
-  all.add(player).add(debug).add(motion).add(speech);
+  all.add(player).add(network).add(debug).add(motion).add(speech);
 }
 
 namespace {

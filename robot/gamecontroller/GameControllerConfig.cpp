@@ -70,6 +70,7 @@ GameControllerConfig gameControllerConfig(const po::variables_map& vm) {
   c.connect = options::valueOr(vm, "gamecontroller.connect", c.connect);
   c.version = options::valueOr(vm, "gamecontroller.version", c.version);
   c.bindAddress = options::valueOr(vm, "gamecontroller.address", c.bindAddress);
+  c.fieldNetwork = options::valueOr(vm, "network.field", c.fieldNetwork);
   c.port = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.port", int{c.port}), 1, 65535,
                                   "gamecontroller.port");
   c.returnPort = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.returnport", int{c.returnPort}), 0,

@@ -16,6 +16,9 @@ struct GameControllerConfig {
   bool connect = true;
   int version = 7;                       // 7 (2010) or 18 (today's GameController)
   std::string bindAddress = "0.0.0.0";
+  // network.field: the robot is on the field network. Off (every workstation run), packets
+  // from outside 127.0.0.0/8 are dropped (OffHost) and nothing is sent beyond loopback.
+  bool fieldNetwork = false;
   std::uint16_t port = 3838;             // RoboCupGameControlData broadcasts
   std::uint16_t returnPort = 0;          // 0: the version's own (v7 3838, v18 3939)
   std::uint8_t teamNumber = 19;          // player.team (digest §3.2: 19)

@@ -5,6 +5,7 @@
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "gamecontroller/GameInterpreter.hpp"
+#include "transmitter/UdpSocket.hpp"
 
 namespace gc {
 namespace {
@@ -38,7 +39,11 @@ std::optional<Rejection> GameControllerCore::onDatagram(std::span<const std::uin
   ParsedGame parsed = parseGamePacket(config_.version, bytes, config_.teamNumber,
                                       config_.playerNumber);
   std::optional<Rejection> rejection;
-  if (!parsed) {
+  if (!config_.fieldNetwork && !net::isLoopback(fromAddress)) {
+    // A workstation (simulator, tests, a run by hand) answers no GameController but its own
+    // host's: a referee on the LAN must not steer it, and its return packets could not go back.
+    rejection = Rejection::OffHost;
+  } else if (!parsed) {
     rejection = parsed.rejection();
   } else if (latched_ && *latched_ != fromAddress) {
     // §3.4.1 hostile networks: a second GameController (another field's, a team's test

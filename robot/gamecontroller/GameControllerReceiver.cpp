@@ -21,6 +21,7 @@ GameControllerReceiver::GameControllerReceiver(const GameControllerConfig& confi
     net::UdpSocket::Options o;
     o.bindAddress = config_.bindAddress;
     o.port = config_.port;
+    o.fieldNetwork = config_.fieldNetwork;
     socket_ = std::make_unique<net::UdpSocket>(o);
     llog(INFO) << "GameController v" << config_.version << " on " << config_.bindAddress << ":"
                << config_.port << ", team " << int{config_.teamNumber} << " player "

@@ -16,6 +16,7 @@ enum class Rejection : std::uint8_t {
   BadValue,             // a field outside the values the version defines (e.g. state 9)
   NotOurTeam,           // neither TeamInfo carries our team number
   OtherGameController,  // valid, but from a second GameController while we are latched on one
+  OffHost,              // from outside this machine while network.field is off (a workstation)
   kCount
 };
 
@@ -31,6 +32,7 @@ constexpr std::string_view name(Rejection r) {
     case Rejection::BadValue: return "bad_value";
     case Rejection::NotOurTeam: return "not_our_team";
     case Rejection::OtherGameController: return "other_gamecontroller";
+    case Rejection::OffHost: return "off_host";
     case Rejection::kCount: break;
   }
   return "unknown";

@@ -37,6 +37,7 @@ TeamCommConfig teamCommConfig(const po::variables_map& vm) {
       options::inRange(options::valueOr(vm, "transmitter.port", int{c.port}), 1, 65535, "transmitter.port"));
   c.rateHz = options::valueOr(vm, "transmitter.rate", c.rateHz);
   c.bindAddress = options::valueOr(vm, "receiver.address", c.bindAddress);
+  c.fieldNetwork = options::valueOr(vm, "network.field", c.fieldNetwork);
   c.players = static_cast<std::uint8_t>(
       options::inRange(options::valueOr(vm, "receiver.players", int{c.players}), 1, kMaxPlayer, "receiver.players"));
   c.timeoutUs = 1000 * options::inRange(options::valueOr(vm, "receiver.timeout", 2000), 100, 600000, "receiver.timeout");
@@ -49,7 +50,11 @@ TeamCommConfig teamCommConfig(const po::variables_map& vm) {
 }
 
 void validate(const TeamCommConfig& c) {
-  net::parseIPv4(c.address, "transmitter.address");
+  const std::uint32_t to = net::parseIPv4(c.address, "transmitter.address");
+  if (!c.fieldNetwork && !net::isLoopback(to))
+    throw std::invalid_argument("transmitter.address: " + c.address +
+                                " is not a loopback address (127.x.x.x); sending beyond this "
+                                "machine needs network.field=true, which the robot's field.cfg sets");
   net::parseIPv4(c.bindAddress, "receiver.address");
   // port 0 (any free port) is allowed here for tests; the option itself must be 1..65535.
   if (!(c.rateHz > 0 && c.rateHz <= 50))

@@ -11,10 +11,14 @@
 namespace teamcomm {
 
 struct TeamCommConfig {
-  std::string address = "192.168.0.255";  // transmitter.address: the team's broadcast address
+  std::string address = "127.255.255.255";  // transmitter.address: the team's broadcast address
+                                            // (the robot's field.cfg: 192.168.0.255)
   std::uint16_t port = 13371;             // transmitter.port: sending and receiving
   double rateHz = 5.0;                    // transmitter.rate (§3.4.2: 5 Hz)
   std::string bindAddress = "0.0.0.0";    // receiver.address
+  // network.field: may send beyond loopback (only the robot's field.cfg sets it). Off, a
+  // transmitter.address outside 127.0.0.0/8 is a configuration error.
+  bool fieldNetwork = false;
   std::uint8_t players = 3;               // receiver.players: our team's player numbers 1..n
                                           // (SPL 2010 fielded three robots a team)
   rstime::Microseconds timeoutUs = 2'000'000;  // receiver.timeout: a team-mate's data ages out

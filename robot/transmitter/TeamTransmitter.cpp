@@ -48,6 +48,7 @@ TeamTransmitter::TeamTransmitter(const TeamCommConfig& config, const Section<Own
   address_ = net::parseIPv4(config_.address, "transmitter.address");
   net::UdpSocket::Options o;
   o.port = 0;  // send from any port; the receiver binds transmitter.port
+  o.fieldNetwork = config_.fieldNetwork;
   socket_ = std::make_unique<net::UdpSocket>(o);
   periodUs_ = static_cast<rstime::Microseconds>(1e6 / config_.rateHz);
   nextUs_ = rstime::nowUs();

@@ -31,7 +31,7 @@ struct UdpSocket::Impl {
   boost::system::error_code lastError;
 };
 
-UdpSocket::UdpSocket(const Options& o) : impl_(std::make_unique<Impl>()) {
+UdpSocket::UdpSocket(const Options& o) : impl_(std::make_unique<Impl>()), fieldNetwork_(o.fieldNetwork) {
   const std::string where = o.bindAddress + ":" + std::to_string(o.port);
   const auto address = asio::ip::address_v4(parseIPv4(o.bindAddress, "bind address"));
   boost::system::error_code ec;
@@ -85,6 +85,11 @@ std::optional<Datagram> UdpSocket::receive(rstime::Microseconds timeoutUs) {
 
 bool UdpSocket::sendTo(std::span<const std::uint8_t> bytes, std::uint32_t address,
                        std::uint16_t port) {
+  if (!fieldNetwork_ && !isLoopback(address)) {
+    error_ = "send to " + formatIPv4(address) + ":" + std::to_string(port) +
+             " refused: not a loopback address and network.field is off";
+    return false;
+  }
   boost::system::error_code ec;
   impl_->socket.send_to(asio::buffer(bytes.data(), bytes.size()),
                         udp::endpoint(asio::ip::address_v4(address), port), 0, ec);

@@ -24,6 +24,9 @@ struct Datagram {
   rstime::Microseconds receivedUs = 0;
 };
 
+// 127.0.0.0/8: the only destinations a socket without fieldNetwork may send to.
+constexpr bool isLoopback(std::uint32_t address) { return (address >> 24) == 127; }
+
 // "a.b.c.d" -> host-order IPv4; throws std::invalid_argument naming `what` when malformed.
 std::uint32_t parseIPv4(const std::string& text, const std::string& what);
 std::string formatIPv4(std::uint32_t address);
@@ -35,6 +38,11 @@ class UdpSocket {
     std::uint16_t port = 0;  // 0: any free port (a sender)
     bool reuseAddress = true;  // several processes (simulated robots) share a port
     bool broadcast = true;     // allowed to send to a broadcast address
+    // Off (the default everywhere but on the field): sendTo() refuses every destination
+    // outside 127.0.0.0/8, so nothing started from a checkout, by the simulator, a test or a
+    // tool can put a packet on the machine's real network. On: network.field=true, which only
+    // the robot's field.cfg sets (image/home/nao/data/field.cfg).
+    bool fieldNetwork = false;
   };
   explicit UdpSocket(const Options& options);
   ~UdpSocket();
@@ -43,7 +51,8 @@ class UdpSocket {
 
   // Waits at most timeoutUs for one datagram (larger ones than 64 KiB cannot exist in UDP).
   std::optional<Datagram> receive(rstime::Microseconds timeoutUs);
-  // True if the datagram was handed to the kernel; on failure `error()` says why.
+  // True if the datagram was handed to the kernel; on failure `error()` says why. A
+  // destination outside loopback without Options::fieldNetwork is refused (never sent).
   bool sendTo(std::span<const std::uint8_t> bytes, std::uint32_t address, std::uint16_t port);
   const std::string& error() const { return error_; }
 
@@ -52,6 +61,7 @@ class UdpSocket {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  bool fieldNetwork_ = false;
   std::string error_;
 };
 

@@ -159,10 +159,13 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
   if (out.robotName.empty()) out.robotName = settings.robotName;
   if (out.robotName.empty()) out.robotName = hostName();
 
-  // 2. <robot>.cfg then runswift.cfg: each sets only what no higher layer has set.
+  // 2. <robot>.cfg, field.cfg, then runswift.cfg: each sets only what no higher layer has set.
+  // field.cfg holds the field network's settings (broadcast address, network.field=true); only
+  // the robot has one (image/home/nao/data/field.cfg), so a checkout stays on loopback.
   namespace fs = std::filesystem;
   std::vector<std::string> files;
   if (!out.robotName.empty()) files.push_back((fs::path(dir) / (out.robotName + ".cfg")).string());
+  files.push_back((fs::path(dir) / "field.cfg").string());
   files.push_back((fs::path(dir) / "runswift.cfg").string());
   for (const std::string& f : files) {
     std::error_code ec;

@@ -1,5 +1,6 @@
-// Options (report §3.5): boost::program_options with four layers, later wins:
-//   defaults in code  <  runswift.cfg  <  <robotname>.cfg  <  command line.
+// Options (report §3.5): boost::program_options with five layers, later wins:
+//   defaults in code  <  runswift.cfg  <  field.cfg  <  <robotname>.cfg  <  command line.
+// field.cfg is the field network's (only on a robot: image/home/nao/data/field.cfg).
 // Config files are INI: `[section]` then `key=value`, so `[player] number=2` is player.number.
 // Every value remembers where it came from, so an error can name the file, line and key.
 // An unknown key, a malformed value or an unreadable file throws options::Error; main prints

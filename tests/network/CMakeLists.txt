@@ -30,3 +30,14 @@ runswift_add_test(NAME test_runswift_team LABEL network
   LIBS rs_udp rs_utils
   DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"" "GC_SENDER=\"$<TARGET_FILE:gc_sender>\"")
 add_dependencies(test_runswift_team runswift gc_sender)
+runswift_add_test(NAME test_loopback_only LABEL network
+  SOURCES test_loopback_only.cpp
+  LIBS rs_udp)
+# Issue 22: the simulator with the real runswift and libagent (bin/play's scenario and two robots
+# getting up), runswift as the README runs it by hand, and gc_sender, all under strace: every
+# datagram and connection they make must go to loopback.
+add_test(NAME no_packet_leaves_the_machine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_packet_leaves.sh
+          $<TARGET_FILE:simulator> $<TARGET_FILE:runswift> $<TARGET_FILE:gc_sender>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(no_packet_leaves_the_machine PROPERTIES LABELS network TIMEOUT 300)

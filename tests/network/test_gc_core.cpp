@@ -15,8 +15,9 @@ using gc::Event;
 using gc::GameState;
 using gc::Rejection;
 
-constexpr std::uint32_t kGc = 0xC0A80064;     // 192.168.0.100
-constexpr std::uint32_t kOther = 0xC0A800C8;  // 192.168.0.200
+constexpr std::uint32_t kGc = 0x7F000064;     // 127.0.0.100
+constexpr std::uint32_t kOther = 0x7F0000C8;  // 127.0.0.200
+constexpr std::uint32_t kLan = 0xC0A80064;    // 192.168.0.100: off this host
 
 gc::GameControllerConfig config(int version) {
   gc::GameControllerConfig c;
@@ -292,6 +293,24 @@ TEST(GcCore, RejectsBadConfig) {
   c = config(18);
   c.playerNumber = 12;
   EXPECT_NO_THROW(gc::GameControllerCore{c});
+}
+
+// Issue 22: a workstation (network.field off) hears only its own host's GameControllers, so a
+// referee on the LAN cannot steer a simulated robot; on the field every address counts.
+TEST(GcCore, OffHostGameControllerNeedsTheFieldNetwork) {
+  gc::GameControllerCore core(config(7));
+  EXPECT_EQ(core.onDatagram(v7Packet(3), kLan, 1000), Rejection::OffHost);
+  EXPECT_FALSE(core.live());
+  EXPECT_EQ(core.info().state, GameState::Initial);
+  EXPECT_EQ(core.info().dropped[static_cast<std::size_t>(Rejection::OffHost)], 1u);
+  EXPECT_EQ(core.onDatagram(v7Packet(3), kGc, 2000), std::nullopt);
+  EXPECT_TRUE(core.live());
+
+  gc::GameControllerConfig field = config(7);
+  field.fieldNetwork = true;
+  gc::GameControllerCore robot(field);
+  EXPECT_EQ(robot.onDatagram(v7Packet(3), kLan, 1000), std::nullopt);
+  EXPECT_EQ(robot.info().state, GameState::Playing);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ po::variables_map parse(const std::vector<std::string>& args) {
   po::options_description d;
   gc::addGameControllerOptions(d);
   teamcomm::addTeamCommOptions(d);
+  d.add_options()("network.field", po::value<bool>()->default_value(false), "");
   std::vector<const char*> argv{"test"};
   for (const auto& a : args) argv.push_back(a.c_str());
   po::variables_map vm;
@@ -57,10 +58,28 @@ TEST(NetworkConfig, Defaults2010) {
   EXPECT_EQ(c.teamNumber, 19);
   EXPECT_EQ(c.playerNumber, 2);
 
+  // Issue 22: a workstation's defaults stay on loopback; the robot's 2010 broadcast address
+  // (192.168.0.255) is in its field.cfg (FieldConfig below).
   const auto t = teamcomm::teamCommConfig(parse({}));
-  EXPECT_EQ(t.address, "192.168.0.255");
+  EXPECT_EQ(t.address, "127.255.255.255");
+  EXPECT_FALSE(t.fieldNetwork);
+  EXPECT_FALSE(c.fieldNetwork);
   EXPECT_EQ(t.port, 13371);
   EXPECT_DOUBLE_EQ(t.rateHz, 5.0);
+}
+
+// Issue 22: nothing is sent beyond loopback unless network.field says the robot is on the field.
+TEST(NetworkConfig, OffLoopbackNeedsTheFieldNetwork) {
+  const std::string e = teamError({"--transmitter.address=192.168.0.255"});
+  EXPECT_NE(e.find("transmitter.address: 192.168.0.255 is not a loopback address"), std::string::npos) << e;
+  EXPECT_NE(e.find("network.field"), std::string::npos) << e;
+  EXPECT_EQ(teamError({"--transmitter.address=10.0.0.255"}).rfind("transmitter.address", 0), 0u);
+  EXPECT_EQ(teamError({"--transmitter.address=127.0.0.1"}), "no error");
+
+  const auto t = teamcomm::teamCommConfig(parse({"--transmitter.address=192.168.0.255", "--network.field=true"}));
+  EXPECT_TRUE(t.fieldNetwork);
+  EXPECT_EQ(t.address, "192.168.0.255");
+  EXPECT_TRUE(gc::gameControllerConfig(parse({"--network.field=true"})).fieldNetwork);
 }
 
 TEST(NetworkConfig, Version18) {

@@ -35,8 +35,13 @@ void GameControllerSender::run(const std::atomic<bool>& stop) {
   net::UdpSocket::Options so;
   so.bindAddress = options_.bindAddress;
   so.port = returnPort;
-  net::UdpSocket socket(so);
+  so.fieldNetwork = options_.fieldNetwork;
   const std::uint32_t destination = net::parseIPv4(options_.address, "address");
+  if (!options_.fieldNetwork && !net::isLoopback(destination))
+    throw std::invalid_argument("address: " + options_.address +
+                                " is not a loopback address (127.x.x.x); a field network needs "
+                                "--field-network");
+  net::UdpSocket socket(so);
   const rstime::Microseconds periodUs = static_cast<rstime::Microseconds>(1e6 / options_.rateHz);
 
   const rstime::Microseconds startUs = rstime::nowUs();

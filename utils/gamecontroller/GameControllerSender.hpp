@@ -17,10 +17,11 @@ namespace gcsim {
 
 struct SenderOptions {
   int version = 7;
-  std::string address = "255.255.255.255";  // where the packets go (a broadcast address)
+  std::string address = "127.255.255.255";  // where the packets go: every process on this host
   std::uint16_t port = 3838;
   std::uint16_t returnPort = 0;             // 0: 3838 for v7, 3939 for v18
   std::string bindAddress = "0.0.0.0";      // the address the packets come from
+  bool fieldNetwork = false;                // may send beyond 127.0.0.0/8 (--field-network)
   double rateHz = 2.0;
   bool stopAtEnd = true;                    // stop after the script's 'end'
 };

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       ("bind,b", po::value<std::string>(&o.bindAddress)->default_value(o.bindAddress),
        "local address to send from and receive return packets on")
       ("rate", po::value<double>(&o.rateHz)->default_value(o.rateHz), "packets per second")
-      ("forever", "keep broadcasting the last state after the script's 'end'");
+      ("forever", "keep broadcasting the last state after the script's 'end'")
+      ("field-network", "allow an --address outside 127.0.0.0/8 (a real field's network)");
   po::variables_map vm;
   try {
     if (const auto exit = options::parseToolCommandLine("gc_sender", argc, argv, desc, vm)) return *exit;
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     o.port = static_cast<std::uint16_t>(port);
     o.returnPort = static_cast<std::uint16_t>(returnPort);
     o.stopAtEnd = !vm.count("forever");
+    o.fieldNetwork = vm.count("field-network") > 0;
     gcsim::GameControllerSender sender(o, gcsim::loadGameScript(script), [](const std::string& line) {
       std::cout << line << std::endl;
     });

@@ -172,6 +172,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
         else p.fail("clock must be lockstep or realtime, not '" + value + "'");
       } else if (key == "cameras") {
         sc.cameras = p.boolean(value, "cameras");
+      } else if (key == "network") {
+        if (value == "loopback") sc.realNetwork = false;
+        else if (value == "real") sc.realNetwork = true;
+        else p.fail("network must be loopback or real, not '" + value + "'");
       } else if (key == "seed") {
         sc.seed = static_cast<unsigned>(p.integer(value, "seed", 0, 1 << 30));
       } else if (key == "red_team") {
@@ -219,6 +223,14 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     }
   }
   if (sc.robots.empty()) throw ScenarioError(path + ": no [robot] section (a scenario needs 1 to 6 robots)");
+  if (!sc.realNetwork)
+    for (const ScenarioRobot& r : sc.robots)
+      for (const std::string& a : r.args)
+        for (const char* key : kNetworkKeys)
+          if (a.rfind(std::string("--") + key, 0) == 0)
+            throw ScenarioError(path + ":" + std::to_string(r.line) + ": args set " + key +
+                                ", but the simulator gives its robots loopback addresses; add "
+                                "'network = real' to [scenario] to choose them yourself");
   for (const ScenarioEvent& e : sc.events)
     if (e.robot >= static_cast<int>(sc.robots.size()))
       throw ScenarioError(path + ":" + std::to_string(e.line) + ": robot " + std::to_string(e.robot) +

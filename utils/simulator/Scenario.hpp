@@ -66,12 +66,20 @@ struct ScenarioEvent {
   int line = 0;
 };
 
+// The runswift options that choose where packets go and come from (network = loopback sets them).
+inline constexpr const char* kNetworkKeys[] = {"transmitter.address", "receiver.address",
+                                               "gamecontroller.address", "network.field"};
+
 struct Scenario {
   std::string path;
   double duration = 10;
   ClockMode clock = ClockMode::Lockstep;
   bool cameras = false;
   unsigned seed = 1;
+  // network = loopback (default): the simulator gives every runswift loopback addresses for team
+  // packets and the GameController, and refuses robot args that set them. network = real: the
+  // robots' args choose (runswift's own defaults are loopback too, unless network.field=true).
+  bool realNetwork = false;
   int redTeam = 19, blueTeam = 20;
   std::vector<ScenarioRobot> robots;
   double ballX = 0, ballY = 0, ballVx = 0, ballVy = 0;

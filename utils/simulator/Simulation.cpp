@@ -141,6 +141,15 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
                                 "--motion.path", options_.sourceDir + "/config/pos",
                                 "--debug.logpath", dir + "/log",
                                 "--speech.output", "log"};
+  if (!scenario_.realNetwork) {
+    // Issue 22: nothing a simulated robot sends may leave this machine, and nothing from the
+    // LAN may steer it. 127.255.255.255 reaches every process on this host (as 192.168.0.255
+    // reaches every robot on the field); sockets bound to it hear only loopback broadcasts.
+    for (const char* k : {"--transmitter.address", "--receiver.address", "--gamecontroller.address"}) {
+      a.emplace_back(k);
+      a.emplace_back("127.255.255.255");
+    }
+  }
   if (scenario_.cameras) {
     for (const char* s : {"--camera", "sim", "--vision.sim_shm_name"}) a.emplace_back(s);
     a.push_back(cameraName(robot));
