@@ -23,6 +23,7 @@
 #include "motion/walk/WalkConfig.hpp"
 #include "perception/PerceptionAdapter.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
+#include "perception/localisation/LocalisationConfig.hpp"
 #include "perception/vision/ColourTable.hpp"
 #include "perception/vision/VisionConfig.hpp"
 #include "perception/vision/camera/NaoCamera.hpp"
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
   kinematics::addKinematicsOptions(desc);
   walk::addWalkOptions(desc);
   vision::addVisionOptions(desc);
+  loc::addLocalisationOptions(desc);
   gc::addGameControllerOptions(desc);
   teamcomm::addTeamCommOptions(desc);
 
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   kinematics::KinematicsConfig kinematicsConfig;
   walk::WalkConfig walkConfig;
   vision::VisionConfig visionConfig;
+  loc::LocalisationConfig localisationConfig;
   gc::GameControllerConfig gameControllerConfig;
   teamcomm::TeamCommConfig teamCommConfig;
   options::Loaded loaded;
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
     kinematicsConfig = kinematics::kinematicsConfig(loaded.values);
     walkConfig = walk::walkConfig(loaded.values);
     visionConfig = vision::visionConfig(loaded.values);
+    localisationConfig = loc::localisationConfig(loaded.values);
     gameControllerConfig = gc::gameControllerConfig(loaded.values);
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
   } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
@@ -182,7 +186,8 @@ int main(int argc, char** argv) {
         watcher.start({"perception",
                        [&] {
                          return std::make_unique<PerceptionAdapter>(
-                             blackboard, config.defaultBody, kinematicsConfig, camera, colourTable);
+                             blackboard, config.defaultBody, kinematicsConfig, camera, colourTable,
+                             localisationConfig);
                        },
                        camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0});
       }

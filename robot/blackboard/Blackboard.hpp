@@ -8,6 +8,7 @@
 #include "blackboard/Section.hpp"
 #include "gamecontroller/GameInfo.hpp"
 #include "perception/kinematics/Kinematics.hpp"
+#include "perception/localisation/LocalisationTypes.hpp"
 #include "perception/vision/VisionTypes.hpp"
 #include "receiver/TeamData.hpp"
 #include "transmitter/OwnState.hpp"
@@ -47,6 +48,7 @@ struct Blackboard {
   Section<ButtonPresses> buttons{"buttons"};  // Motion, on each chest gesture libagent passes on
   Section<PerceptionBlackboard> perception{"perception"};
   Section<BehaviourBlackboard> behaviour{"behaviour"};
+  Section<loc::LocalisationState> localisation{"localisation"};  // Perception (chapter 5)
   Section<OwnState> own{"own"};                  // Perception: what we tell the team (§3.4.2)
   Section<gc::GameInfo> game{"game"};            // GameController thread (§3.4.1)
   Section<teamcomm::TeamData> team{"team"};      // Nao Receiver thread (§3.4.2)

@@ -11,11 +11,13 @@ constexpr float kUnknownVarRad2 = 4 * 3.15f * 3.15f;  // any heading
 PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody,
                                      const kinematics::KinematicsConfig& kinematicsConfig,
                                      std::shared_ptr<vision::Camera> camera,
-                                     std::shared_ptr<const vision::ColourTable> colourTable)
+                                     std::shared_ptr<const vision::ColourTable> colourTable,
+                                     const loc::LocalisationConfig& localisationConfig)
     : bb_(bb),
       defaultBody_(defaultBody),
       kinematics_(kinematicsConfig),
       camera_(std::move(camera)),
+      localiser_(localisationConfig),
       perception_(bb.perception.read()),
       own_(bb.own.read()),
       out_(bb.behaviour.read()) {
@@ -34,17 +36,52 @@ void PerceptionAdapter::tick() {
   // §4.3: the kinematic chain from the support foot to both cameras, for this cycle's joints.
   kinematics_.update(motion.sensors.jointAngles, kinematics::supportFootFromFsrs(motion.sensors),
                      perception_.geometry);
+  bool newFrame = false;
   if (vision_ && frame.yuyv) {
     vision_->process(frame.image(), perception_.geometry.cameraOf(frame.which), perception_.vision);
     ++perception_.frames;
+    newFrame = true;
   }
   ++perception_.cycles;
   bb_.perception.write(perception_);
 
-  // What we tell the team (§3.4.2). Without localisation the pose is unknown: its variance
-  // says so (a team-mate weighs it by the variance, §5.6.3).
+  // Chapter 5: odometry, action and feet from Motion, the new frame, the team's balls (§5.6.3)
+  // with their ages carried onto Motion's clock.
+  const teamcomm::TeamData team = bb_.team.read();
+  const rstime::Microseconds now = rstime::nowUs();
+  std::array<loc::TeamBall, teamcomm::kMaxPlayer + 1> mates{};
+  std::size_t numMates = 0;
+  for (const teamcomm::Teammate& m : team.mates) {
+    const rstime::Microseconds age = m.present ? m.ballAgeUs(now) : -1;
+    if (age < 0) continue;
+    const teamcomm::TeamPacket& p = m.packet;
+    mates[numMates++] = {p.ball[0], p.ball[1], {p.ballVar[0], p.ballVar[1], p.ballVar[1], p.ballVar[2]},
+                         motion.sensorTimestamp - age};
+  }
+  loc::LocalisationInput in;
+  in.nowUs = motion.sensorTimestamp;
+  in.odometry = motion.odometry;
+  in.action = motion.activeAction;
+  in.footPressureKg = motion.ticks ? motion.sensors.totalFootWeight() : -1;
+  in.frame = newFrame ? &perception_.vision : nullptr;
+  in.sonarMm = {1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Left, 0)],
+                1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Right, 0)]};
+  in.teamBalls = std::span<const loc::TeamBall>(mates.data(), numMates);
+  localiser_.tick(in, localisation_);
+  bb_.localisation.write(localisation_);
+
+  // What we tell the team (§3.4.2): the pose and its covariance; until the first fix the
+  // variance says the pose is unknown (a team-mate weighs it by the variance, §5.6.3).
   own_.action = motion.activeAction;
-  own_.pose.var = {kUnknownVarMm2, 0, 0, 0, kUnknownVarMm2, 0, 0, 0, kUnknownVarRad2};
+  own_.pose = localisation_.pose;
+  if (!localisation_.converged)
+    own_.pose.var = {kUnknownVarMm2, 0, 0, 0, kUnknownVarMm2, 0, 0, 0, kUnknownVarRad2};
+  if (localisation_.ballEgo.valid) {
+    const loc::BallEstimate& b = localisation_.ballEgo;
+    own_.ballAbs.x = b.x;
+    own_.ballAbs.y = b.y;
+    own_.ballAbs.var = {b.var[0], b.var[1], 0, b.var[2], b.var[3], 0, 0, 0, 0};
+  }
   if (frame.yuyv && perception_.vision.ballSeen && perception_.vision.ball.rrValid) {
     own_.ballRr = perception_.vision.ball.rr;
     own_.ballSeenUs = rstime::nowUs();

@@ -4,17 +4,20 @@
 //    per camera). Without one (offline, vision.camera=none) the watcher's 30 Hz period does.
 //  - Kinematics runs every cycle from Motion's newest joint angles and foot sensors (§4.3).
 //  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15).
-//  - Localisation and the Python behaviour come with their own issues; until then a cycle
-//    publishes the configured default ActionCommand (default.* options: "what Motion does
-//    while behaviour is not running", §3.5).
-// Reads: the motion section. Writes: perception (geometry, detections), own (what the team
-// transmitter sends) and behaviour.
+//  - Localisation (chapter 5) runs every cycle: Motion's odometry, action and feet, the new
+//    frame's detections (if any) and the team's balls in; the localisation section out.
+//  - The Python behaviour comes with its own issue; until then a cycle publishes the
+//    configured default ActionCommand (default.* options: "what Motion does while behaviour
+//    is not running", §3.5).
+// Reads: motion, team. Writes: perception (geometry, detections), localisation (pose, balls,
+// obstacles), own (what the team transmitter sends) and behaviour.
 #pragma once
 
 #include <memory>
 
 #include "blackboard/Blackboard.hpp"
 #include "perception/kinematics/Kinematics.hpp"
+#include "perception/localisation/Localiser.hpp"
 #include "perception/vision/Vision.hpp"
 #include "perception/vision/camera/Camera.hpp"
 #include "thread/Module.hpp"
@@ -26,7 +29,8 @@ class PerceptionAdapter : public Module {
   PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody,
                     const kinematics::KinematicsConfig& kinematicsConfig,
                     std::shared_ptr<vision::Camera> camera,
-                    std::shared_ptr<const vision::ColourTable> colourTable);
+                    std::shared_ptr<const vision::ColourTable> colourTable,
+                    const loc::LocalisationConfig& localisationConfig = {});
   void tick() override;
 
  private:
@@ -35,6 +39,8 @@ class PerceptionAdapter : public Module {
   kinematics::Kinematics kinematics_;
   std::shared_ptr<vision::Camera> camera_;
   std::unique_ptr<vision::Vision> vision_;
+  loc::Localiser localiser_;
+  loc::LocalisationState localisation_{};
   PerceptionBlackboard perception_{};
   OwnState own_{};
   BehaviourBlackboard out_{};
