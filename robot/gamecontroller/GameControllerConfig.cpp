@@ -43,7 +43,10 @@ void addGameControllerOptions(po::options_description& options) {
       ("gamecontroller.manualhold", po::value<int>()->default_value(static_cast<int>(d.manualHoldUs / 1000)),
        "ms a chest-button penalise/unpenalise holds before the GameController must confirm it")
       ("gamecontroller.statusrate", po::value<double>()->default_value(d.statusRateHz),
-       "Hz of v18 status packets to the GameController (0: none)")
+       "Hz of return packets while a GameController is heard: v7 ALIVE, v18 status (0: none)")
+      ("gamecontroller.ourgoal", po::value<std::string>()->default_value("auto"),
+       "v7: the goal we defend in the first half when the packet's goal colours are equal "
+       "(auto: the blue team's is the blue goal; blue; yellow)")
       ("gamecontroller.penaliseclicks", po::value<int>()->default_value(d.penaliseClicks),
        "chest-button clicks that penalise/unpenalise")
       ("gamecontroller.state", po::value<std::string>()->default_value("INITIAL"),
@@ -107,6 +110,11 @@ GameControllerConfig gameControllerConfig(const po::variables_map& vm) {
   c.opponentScore = rangeAs<std::uint8_t>(options::valueOr(vm, "gamecontroller.opponentscore", 0), 0, 255,
                                           "gamecontroller.opponentscore");
   c.firstHalf = options::valueOr(vm, "gamecontroller.firsthalf", c.firstHalf);
+  const std::string goal = options::valueOr<std::string>(vm, "gamecontroller.ourgoal", "auto");
+  if (goal == "auto") c.ourGoal = GameControllerConfig::OurGoal::Auto;
+  else if (goal == "blue") c.ourGoal = GameControllerConfig::OurGoal::Blue;
+  else if (goal == "yellow") c.ourGoal = GameControllerConfig::OurGoal::Yellow;
+  else throw std::invalid_argument("gamecontroller.ourgoal: '" + goal + "' is not auto, blue or yellow");
   c.secsRemaining = rangeAs<std::int32_t>(options::valueOr(vm, "gamecontroller.secsremaining", 600), 0, 100000,
                                           "gamecontroller.secsremaining");
   validate(c);
@@ -150,13 +158,21 @@ GameInfo fallbackGameInfo(const GameControllerConfig& c) {
   g.opponentTeam = c.opponentTeam;
   g.ourColour = c.ourColour;
   g.opponentColour = c.ourColour == TeamColour::Blue ? TeamColour::Red : TeamColour::Blue;
-  // Assumed (unsure): in the 2010 GameController's default pairing the blue team defends the
-  // blue goal; a real GameController packet overrides this at once.
   if (c.version == static_cast<int>(v7::kVersion))
-    g.ourGoalColour = c.ourColour == TeamColour::Blue ? GoalColour::Blue : GoalColour::Yellow;
+    g.ourGoalColour = configuredGoalColour(c, c.ourColour, c.firstHalf);
   g.ourScore = c.ourScore;
   g.opponentScore = c.opponentScore;
   return g;
+}
+
+GoalColour configuredGoalColour(const GameControllerConfig& c, TeamColour ourColour, bool firstHalf) {
+  // Assumed (unsure): in the 2010 GameController's default pairing the blue team defends the
+  // blue goal in the first half; gamecontroller.ourgoal overrides it.
+  bool blue = ourColour == TeamColour::Blue;
+  if (c.ourGoal == GameControllerConfig::OurGoal::Blue) blue = true;
+  if (c.ourGoal == GameControllerConfig::OurGoal::Yellow) blue = false;
+  if (!firstHalf) blue = !blue;
+  return blue ? GoalColour::Blue : GoalColour::Yellow;
 }
 
 }  // namespace gc

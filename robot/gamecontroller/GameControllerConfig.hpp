@@ -27,7 +27,9 @@ struct GameControllerConfig {
   rstime::Microseconds timeoutUs = 3'000'000;
   // How long a chest-button request overrides the GameController before it must confirm it.
   rstime::Microseconds manualHoldUs = 2'000'000;
-  double statusRateHz = 1.0;             // v18 status packets to the GameController
+  // Return packets while a GameController is heard (issue 21): v7 ALIVE (the robot-side
+  // library of the GameController sends it every 500 ms), v18 status packets; 0: none.
+  double statusRateHz = 2.0;
   int penaliseClicks = 1;                // chest clicks that mean penalise/unpenalise
 
   // The game used when no GameController is heard (digest §3.3, all [C] defaults).
@@ -39,6 +41,12 @@ struct GameControllerConfig {
   std::uint8_t opponentScore = 0;
   bool firstHalf = true;
   TeamColour kickoffTeam = TeamColour::Red;
+  // gamecontroller.ourgoal: the goal we defend in the first half when a v7 packet does not say
+  // (both teams' goal colours equal, as the 2013 GameController's defaults send). Auto: the
+  // blue team defends the blue goal (the pairing the project's GameController sends). Teams
+  // change ends at half time (report App. A), so the second half swaps it.
+  enum class OurGoal : std::uint8_t { Auto, Blue, Yellow };
+  OurGoal ourGoal = OurGoal::Auto;
   std::int32_t secsRemaining = 600;
 
   std::uint16_t effectiveReturnPort() const;
@@ -54,5 +62,8 @@ void validate(const GameControllerConfig& c);
 
 // The fallback game of a config, from our team's point of view.
 GameInfo fallbackGameInfo(const GameControllerConfig& c);
+
+// The goal colour we defend in a v7 game whose packet did not say (see OurGoal).
+GoalColour configuredGoalColour(const GameControllerConfig& c, TeamColour ourColour, bool firstHalf);
 
 }  // namespace gc

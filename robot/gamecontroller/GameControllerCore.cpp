@@ -64,11 +64,13 @@ std::optional<Rejection> GameControllerCore::onDatagram(std::span<const std::uin
   if (!latched_) {
     latched_ = fromAddress;
     emit(Event::GameControllerHeard, dotted(fromAddress));
-    nextStatusUs_ = now;  // report ourselves at once
+    nextReturnUs_ = now;  // report ourselves at once
   }
   ++accepted_;
   lastPacketUs_ = now;
   gc_ = *parsed;
+  if (config_.version == static_cast<int>(v7::kVersion) && gc_->ourGoalColour == GoalColour::None)
+    gc_->ourGoalColour = configuredGoalColour(config_, gc_->ourColour, gc_->firstHalf);
   recompute(now);
   return std::nullopt;
 }
@@ -76,13 +78,10 @@ std::optional<Rejection> GameControllerCore::onDatagram(std::span<const std::uin
 std::optional<Outgoing> GameControllerCore::onChestClick(rstime::Microseconds now) {
   std::optional<Outgoing> out;
   if (live() && config_.version == static_cast<int>(v7::kVersion)) {
-    const bool penalise = !info_.penalised;
+    // A second press while a request waits asks for the opposite (the referee changed mind).
+    const bool penalise = pending_ ? !pending_->penalise : !info_.penalised;
     pending_ = Pending{penalise, now + config_.manualHoldUs};
-    v7::ReturnData r;
-    r.team = config_.teamNumber;
-    r.player = config_.playerNumber;
-    r.message = penalise ? v7::kManualPenalise : v7::kManualUnpenalise;
-    out = Outgoing{v7::encodeReturn(r), *latched_, config_.effectiveReturnPort()};
+    out = v7Return(penalise ? v7::kManualPenalise : v7::kManualUnpenalise);
     emit(Event::ManualRequest, penalise ? "penalise" : "unpenalise");
   } else if (live()) {
     emit(Event::ButtonIgnored, "the GameController decides penalties");
@@ -115,10 +114,14 @@ std::optional<Outgoing> GameControllerCore::onTick(rstime::Microseconds now, con
   }
   recompute(now);
 
-  if (!live() || config_.version != v18::kVersion || config_.statusRateHz <= 0 ||
-      now < nextStatusUs_)
-    return std::nullopt;
-  nextStatusUs_ = now + static_cast<rstime::Microseconds>(1e6 / config_.statusRateHz);
+  if (!live() || config_.statusRateHz <= 0 || now < nextReturnUs_) return std::nullopt;
+  nextReturnUs_ = now + static_cast<rstime::Microseconds>(1e6 / config_.statusRateHz);
+  if (config_.version == static_cast<int>(v7::kVersion)) {
+    // A waiting request is repeated (a lost datagram must not lose the referee's press; the
+    // GameController ignores a repeated message), otherwise ALIVE.
+    if (pending_) return v7Return(pending_->penalise ? v7::kManualPenalise : v7::kManualUnpenalise);
+    return v7Return(v7::kAlive);
+  }
   v18::ReturnData r;
   r.playerNum = config_.playerNumber;
   r.teamNum = config_.teamNumber;
@@ -131,6 +134,14 @@ std::optional<Outgoing> GameControllerCore::onTick(rstime::Microseconds now, con
   return Outgoing{v18::encodeReturn(r), *latched_, config_.effectiveReturnPort()};
 }
 
+Outgoing GameControllerCore::v7Return(std::uint32_t message) const {
+  v7::ReturnData r;
+  r.team = config_.teamNumber;
+  r.player = config_.playerNumber;
+  r.message = message;
+  return Outgoing{v7::encodeReturn(r), latched_.value_or(0), config_.effectiveReturnPort()};
+}
+
 void GameControllerCore::noteReturnSent() {
   ++returnsSent_;
   info_.returnsSent = returnsSent_;
@@ -139,13 +150,14 @@ void GameControllerCore::noteReturnSent() {
 void GameControllerCore::recompute(rstime::Microseconds now) {
   GameInfo e = gc_ ? *gc_ : local_;
   if (pending_) {
-    if (now >= pending_->untilUs || (gc_ && gc_->penalised == pending_->penalise)) {
-      pending_.reset();  // confirmed, or not confirmed in time: the GameController rules again
+    if (gc_ && gc_->penalised == pending_->penalise) {
+      pending_.reset();  // confirmed: the change of penalised below says so
+    } else if (now >= pending_->untilUs || !gc_) {
+      emit(Event::ManualUnconfirmed, pending_->penalise ? "penalise" : "unpenalise");
+      pending_.reset();  // not confirmed in time: the GameController rules
     } else {
-      e.penalised = pending_->penalise;
-      e.penalty = pending_->penalise ? kPenaltyManual : 0;
-      e.secsTillUnpenalised = 0;
       e.manualRequestPending = true;
+      e.manualRequestPenalise = pending_->penalise;
     }
   }
   e.gameControllerAddress = latched_.value_or(0);

@@ -7,11 +7,19 @@
 //    the robots of a running game for a Wi-Fi hiccup would cost more than playing on);
 //  - before any GameController is heard, reports the configured fallback game;
 //  - turns chest-button clicks into a manual penalise/unpenalise: with a v7 GameController a
-//    "RGrt" v1 request which holds locally for gamecontroller.manualhold until the
-//    GameController confirms it (the robot stops at once); without a GameController the SPL
-//    button interface (a click penalises; the next unpenalises into PLAYING); with a v18
-//    GameController nothing, as v18 has no manual message and the GameController decides;
-//  - sends the v18 status ("RGrt" v4) packets at gamecontroller.statusrate.
+//    "RGrt" v1 request, repeated with each return packet until the GameController's packets
+//    confirm it or gamecontroller.manualhold runs out; meanwhile GameInfo says "waiting for the
+//    GameController" (manualRequestPending) and penalised stays what the GameController says,
+//    which is spoken when it changes. Without a GameController the SPL button interface (a
+//    click penalises; the next unpenalises into PLAYING); with a v18 GameController nothing, as
+//    v18 has no manual message and the GameController decides;
+//  - while a GameController is heard, sends return packets at gamecontroller.statusrate (2 Hz):
+//    v7 ALIVE, as the GameController's own robot library does, and v18 status ("RGrt" v4).
+//    Issue 21: the 2013 GameController acts on a robot's message only when it differs from the
+//    last one it had from that slot, and that starts at 0 = MAN_PENALISE; the ALIVEs in between
+//    make every request a change, and keep the robot shown online;
+//  - v7: when the packet's two goal colours are equal it does not say which goal is ours; the
+//    configured one (gamecontroller.ourgoal, swapped in the second half) is used.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +48,7 @@ struct Event {
     GameControllerLost,
     OtherGameController,  // a second GameController sent (reported once per address)
     ManualRequest,        // chest button: a penalise/unpenalise request sent
+    ManualUnconfirmed,    // the GameController did not confirm the request in time
     ButtonInterface,      // chest button without a GameController: local state changed
     ButtonIgnored,        // chest button while a v18 GameController decides
   };
@@ -56,7 +65,7 @@ class GameControllerCore {
                                       std::uint32_t fromAddress, rstime::Microseconds now);
   // A chest-button penalise/unpenalise gesture. Returns the packet to send, if any.
   std::optional<Outgoing> onChestClick(rstime::Microseconds now);
-  // Time passes: GameController loss, manual-request expiry, the v18 status packet if due.
+  // Time passes: GameController loss, manual-request expiry, the return packet if due.
   std::optional<Outgoing> onTick(rstime::Microseconds now, const OwnState* own);
   void noteReturnSent();
 
@@ -67,6 +76,7 @@ class GameControllerCore {
 
  private:
   void recompute(rstime::Microseconds now);
+  Outgoing v7Return(std::uint32_t message) const;
   void emit(Event::Kind k, std::string text);
 
   GameControllerConfig config_;
@@ -79,7 +89,7 @@ class GameControllerCore {
     rstime::Microseconds untilUs;
   };
   std::optional<Pending> pending_;
-  rstime::Microseconds nextStatusUs_ = 0;
+  rstime::Microseconds nextReturnUs_ = 0;
   std::vector<std::uint32_t> warnedAddresses_;
   std::uint64_t accepted_ = 0;
   std::array<std::uint64_t, kRejectionCount> dropped_{};

@@ -93,7 +93,13 @@ void GameControllerReceiver::report() {
         llog(WARNING) << "ignoring a second GameController at " << e.text;
         break;
       case Event::ManualRequest:
-        llog(INFO) << "chest button: asking the GameController to " << e.text << " us";
+        llog(INFO) << "chest button: asking the GameController to " << e.text
+                   << " us; waiting for the GameController";
+        break;
+      case Event::ManualUnconfirmed:
+        llog(WARNING) << "the GameController did not confirm the " << e.text << " request within "
+                      << config_.manualHoldUs / 1000 << " ms";
+        SAY("not confirmed");
         break;
       case Event::ButtonInterface:
         llog(INFO) << "chest button without a GameController: " << e.text;

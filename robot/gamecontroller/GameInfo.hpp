@@ -61,7 +61,11 @@ struct GameInfo {
   bool penalised = false;
   std::uint16_t penalty = 0;
   std::uint16_t secsTillUnpenalised = 0;
-  bool manualRequestPending = false;  // a chest-button request not yet confirmed by the GC
+  // A chest-button request sent to a v7 GameController and not yet confirmed by its packets
+  // (issue 21): "waiting for the GameController". penalised above stays what the
+  // GameController says; behaviour stands still while a penalise request waits.
+  bool manualRequestPending = false;
+  bool manualRequestPenalise = false;  // what the pending request asks for
 
   // Diagnostics (Off-Nao, tests): the latched GameController and what was dropped.
   std::uint32_t gameControllerAddress = 0;  // IPv4, host order; 0 = none

@@ -28,7 +28,13 @@ ParsedGame interpret(const v7::ControlData& d, std::uint8_t ourTeam, std::uint8_
   g.opponentTeam = theirs.teamNumber;
   g.ourColour = static_cast<TeamColour>(ours.teamColour);
   g.opponentColour = static_cast<TeamColour>(theirs.teamColour);
-  g.ourGoalColour = ours.goalColour == v7::kGoalYellow ? GoalColour::Yellow : GoalColour::Blue;
+  // Issue 21: the 2013 GameController (GC2 1.1) sends YELLOW for both teams unless the
+  // operator sets the goals; a packet whose two goal colours are equal says nothing about
+  // which goal is ours (None), and GameControllerCore decides it from gamecontroller.ourgoal.
+  if (ours.goalColour != theirs.goalColour)
+    g.ourGoalColour = ours.goalColour == v7::kGoalYellow ? GoalColour::Yellow : GoalColour::Blue;
+  else
+    g.ourGoalColour = GoalColour::None;
   g.ourScore = ours.score;
   g.opponentScore = theirs.score;
   if (ourPlayer >= 1 && ourPlayer <= v7::kMaxPlayers) {

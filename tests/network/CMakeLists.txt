@@ -30,6 +30,9 @@ runswift_add_test(NAME test_runswift_team LABEL network
   LIBS rs_udp rs_utils
   DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"" "GC_SENDER=\"$<TARGET_FILE:gc_sender>\"")
 add_dependencies(test_runswift_team runswift gc_sender)
+runswift_add_test(NAME test_gc_interop LABEL network
+  SOURCES test_gc_interop.cpp
+  LIBS rs_gamecontroller rs_gc_tools)
 runswift_add_test(NAME test_loopback_only LABEL network
   SOURCES test_loopback_only.cpp
   LIBS rs_udp)

@@ -119,7 +119,7 @@ TEST(GameModel, EncodesWhatTheRobotReads) {
     gcsim::resolvePenalties(s, version);
     auto g = play(s, 0);
     auto info = gc::parseGamePacket(version, g.encode(version), 19, 3);
-    ASSERT_TRUE(info.ok()) << version;
+    ASSERT_TRUE(info.ok()) << version << " " << gc::name(info.rejection());
     EXPECT_EQ(info->state, gc::GameState::Playing);
     EXPECT_EQ(info->ourScore, 2);
     EXPECT_EQ(info->opponentScore, 1);
@@ -139,6 +139,8 @@ TEST(GameModel, EncodesWhatTheRobotReads) {
 
 TEST(GameModel, V7ReturnPacketsPenaliseAndUnpenalise) {
   gcsim::GameModel g;
+  const auto alive = gc::v7::encodeReturn({19, 2, gc::v7::kAlive});
+  g.applyReturn(alive, 7);
   auto desc = g.applyReturn(gc::v7::encodeReturn({19, 2, gc::v7::kManualPenalise}), 7);
   ASSERT_TRUE(desc.has_value());
   EXPECT_NE(desc->find("MANUAL_PENALISE"), std::string::npos);
@@ -155,6 +157,52 @@ TEST(GameModel, V7ReturnPacketsPenaliseAndUnpenalise) {
   st.playerNum = 2;
   st.teamNum = 19;
   EXPECT_TRUE(g.applyReturn(gc::v18::encodeReturn(st), 18).has_value());
+}
+
+// Issue 21: the 2013 GameController (GC2 1.1) acts on a robot's message only when it differs from
+// the last one of its slot, which starts at 0 = MAN_PENALISE and stays with the slot when the
+// teams swap slots at half time. This model is what runswift is tested against.
+TEST(GameModel, V7ActsOnlyOnAChangedMessagePerSlot) {
+  gcsim::GameModel g;
+  const auto msg = [](std::uint32_t m) { return gc::v7::encodeReturn({19, 2, m}); };
+  const auto penalty = [&] { return g.team(19)->players[1].penalty; };
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  EXPECT_EQ(penalty(), 0) << "the first press is the slot's initial message: ignored";
+  g.applyReturn(msg(gc::v7::kManualUnpenalise), 7);
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  EXPECT_EQ(penalty(), gc::v7::kPenaltyManual);
+  g.applyReturn(msg(gc::v7::kManualUnpenalise), 7);
+  EXPECT_EQ(penalty(), 0);
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  g.team(19)->players[1] = gcsim::PlayerModel{};  // the referee unpenalises at the GameController
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  EXPECT_EQ(penalty(), 0) << "a penalise after a penalise is not a change";
+  g.applyReturn(msg(gc::v7::kAlive), 7);
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  EXPECT_EQ(penalty(), gc::v7::kPenaltyManual) << "with ALIVE in between it is";
+
+  // Half time: the slots swap; team 19 now sits in the slot whose last message is 0.
+  g.team(19)->players[1] = gcsim::PlayerModel{};
+  ASSERT_EQ(g.teams[0].number, 19);
+  g.swapSlots();
+  ASSERT_EQ(g.teams[1].number, 19);
+  g.applyReturn(msg(gc::v7::kManualPenalise), 7);
+  EXPECT_EQ(penalty(), 0) << "the first press of the second half, without ALIVE";
+
+  // Online: a return packet within the last 2 s.
+  EXPECT_TRUE(g.online(19, 2));
+  EXPECT_FALSE(g.online(19, 3));
+  g.advance(2.5);
+  EXPECT_FALSE(g.online(19, 2));
+}
+
+TEST(GameModel, BothGoalsYellowAsThe2013Defaults) {
+  gcsim::GameModel g;
+  g.bothGoalsYellow = true;
+  const auto d = gc::v7::decode(g.encode(7));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->teams[0].goalColour, gc::v7::kGoalYellow);
+  EXPECT_EQ(d->teams[1].goalColour, gc::v7::kGoalYellow);
 }
 
 }  // namespace

@@ -190,25 +190,31 @@ TEST(GcCore, V7ChestButtonSendsManualPenaliseAndHoldsUntilConfirmed) {
   EXPECT_EQ(r->team, 19);
   EXPECT_EQ(r->player, 2);
   EXPECT_EQ(r->message, gc::v7::kManualPenalise);
-  // The robot stops at once, before the GameController answers.
-  EXPECT_TRUE(core.info().penalised);
+  // Issue 21: until the GameController's packets say so the robot is not penalised, only
+  // waiting for the GameController (behaviour stands still), and says nothing yet.
+  EXPECT_FALSE(core.info().penalised);
   EXPECT_TRUE(core.info().manualRequestPending);
-  EXPECT_EQ(core.info().penalty, gc::v7::kPenaltyManual);
-  EXPECT_EQ(spoken(core), std::vector<std::string>{"penalised"});
+  EXPECT_TRUE(core.info().manualRequestPenalise);
+  EXPECT_TRUE(spoken(core).empty());
 
-  // A packet sent before the GameController processed the request does not undo it.
+  // A packet sent before the GameController processed the request does not end the wait.
   core.onDatagram(v7Packet(3), kGc, 1'200'000);
-  EXPECT_TRUE(core.info().penalised);
-  // The GameController confirms.
+  EXPECT_FALSE(core.info().penalised);
+  EXPECT_TRUE(core.info().manualRequestPending);
+  // The GameController confirms: now the robot is penalised and says so.
   core.onDatagram(v7Packet(3, gc::v7::kPenaltyManual), kGc, 1'500'000);
   EXPECT_TRUE(core.info().penalised);
+  EXPECT_EQ(core.info().penalty, gc::v7::kPenaltyManual);
   EXPECT_FALSE(core.info().manualRequestPending);
+  EXPECT_EQ(spoken(core), std::vector<std::string>{"penalised"});
 
   // Unpenalise.
   out = core.onChestClick(2'000'000);
   ASSERT_TRUE(out.has_value());
   EXPECT_EQ(gc::v7::decodeReturn(out->bytes)->message, gc::v7::kManualUnpenalise);
-  EXPECT_FALSE(core.info().penalised);
+  EXPECT_TRUE(core.info().penalised);  // still, until the GameController lets us go
+  EXPECT_TRUE(core.info().manualRequestPending);
+  EXPECT_FALSE(core.info().manualRequestPenalise);
   core.onDatagram(v7Packet(3), kGc, 2'300'000);
   EXPECT_FALSE(core.info().penalised);
   EXPECT_FALSE(core.info().manualRequestPending);
@@ -218,12 +224,15 @@ TEST(GcCore, V7UnconfirmedRequestExpires) {
   gc::GameControllerCore core(config(7));
   core.onDatagram(v7Packet(3), kGc, 1'000'000);
   ASSERT_TRUE(core.onChestClick(1'000'000).has_value());
-  EXPECT_TRUE(core.info().penalised);
+  EXPECT_TRUE(core.info().manualRequestPending);
   core.onDatagram(v7Packet(3), kGc, 2'500'000);
-  EXPECT_TRUE(core.info().penalised);  // still within gamecontroller.manualhold
+  EXPECT_TRUE(core.info().manualRequestPending);  // still within gamecontroller.manualhold
+  EXPECT_FALSE(core.info().penalised);
+  core.takeEvents();
   core.onDatagram(v7Packet(3), kGc, 3'000'001);
   EXPECT_FALSE(core.info().penalised);  // the GameController never agreed: it rules
   EXPECT_FALSE(core.info().manualRequestPending);
+  EXPECT_EQ(count(core.takeEvents(), Event::ManualUnconfirmed), 1u);
 }
 
 TEST(GcCore, ButtonInterfaceWithoutGameController) {
@@ -311,6 +320,95 @@ TEST(GcCore, OffHostGameControllerNeedsTheFieldNetwork) {
   gc::GameControllerCore robot(field);
   EXPECT_EQ(robot.onDatagram(v7Packet(3), kLan, 1000), std::nullopt);
   EXPECT_EQ(robot.info().state, GameState::Playing);
+}
+
+// Issue 21: ALIVE at gamecontroller.statusrate (2 Hz) while a v7 GameController is heard, none
+// before; a waiting request is repeated in its place until the GameController confirms it.
+TEST(GcCore, V7AliveWhileHeardAndRequestsRepeatedUntilConfirmed) {
+  auto c = config(7);
+  gc::GameControllerCore core(c);
+  EXPECT_FALSE(core.onTick(1'000'000, nullptr).has_value());  // no GameController yet
+  core.onDatagram(v7Packet(3), kGc, 1'000'000);
+  std::vector<std::uint32_t> messages;
+  std::vector<rstime::Microseconds> at;
+  for (rstime::Microseconds t = 1'000'000; t < 3'000'000; t += 10'000) {
+    if (t == 2'000'000) {
+      ASSERT_TRUE(core.onChestClick(t).has_value());
+    }
+    if (t == 2'600'000) {
+      core.onDatagram(v7Packet(3, gc::v7::kPenaltyManual), kGc, t);
+    } else if (t % 300'000 == 0) {
+      core.onDatagram(v7Packet(3), kGc, t);
+    }
+    if (auto o = core.onTick(t, nullptr)) {
+      auto r = gc::v7::decodeReturn(o->bytes);
+      ASSERT_TRUE(r.ok());
+      EXPECT_EQ(o->address, kGc);
+      EXPECT_EQ(r->team, 19);
+      EXPECT_EQ(r->player, 2);
+      messages.push_back(r->message);
+      at.push_back(t);
+    }
+  }
+  // 1.0, 1.5 ALIVE; 2.0 (after the click) and 2.5 the request again; 3.0 would be ALIVE.
+  ASSERT_EQ(messages.size(), 4u);
+  EXPECT_EQ(messages[0], gc::v7::kAlive);
+  EXPECT_EQ(messages[1], gc::v7::kAlive);
+  EXPECT_EQ(messages[2], gc::v7::kManualPenalise);
+  EXPECT_EQ(messages[3], gc::v7::kManualPenalise);
+  EXPECT_EQ(at[1] - at[0], 500'000);
+  const auto after = core.onTick(3'000'000, nullptr);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_EQ(gc::v7::decodeReturn(after->bytes)->message, gc::v7::kAlive);
+
+  // Lost: no more return packets.
+  core.onTick(6'700'000, nullptr);
+  EXPECT_FALSE(core.live());
+  EXPECT_FALSE(core.onTick(7'000'000, nullptr).has_value());
+
+  c.statusRateHz = 0;
+  gc::GameControllerCore quiet(c);
+  quiet.onDatagram(v7Packet(3), kGc, 1'000'000);
+  EXPECT_FALSE(quiet.onTick(1'000'000, nullptr).has_value());
+}
+
+// Issue 21: which goal is ours. A packet whose goal colours differ says it; the 2013
+// GameController's defaults (YELLOW for both) say nothing, and gamecontroller.ourgoal decides
+// (auto: the blue team's goal is blue), swapped in the second half.
+TEST(GcCore, V7OurGoalFromThePacketOrTheConfig) {
+  auto packet = [](std::uint8_t ourGoal, std::uint8_t theirGoal, std::uint8_t ourColour, bool firstHalf) {
+    gc::v7::ControlData d;
+    d.playersPerTeam = 3;
+    d.state = 3;
+    d.firstHalf = firstHalf ? 1 : 0;
+    d.teams[0].teamNumber = 1;
+    d.teams[0].teamColour = ourColour == gc::v7::kTeamBlue ? gc::v7::kTeamRed : gc::v7::kTeamBlue;
+    d.teams[0].goalColour = theirGoal;
+    d.teams[1].teamNumber = 19;
+    d.teams[1].teamColour = ourColour;
+    d.teams[1].goalColour = ourGoal;
+    return gc::v7::encode(d);
+  };
+  using G = gc::GoalColour;
+  auto ourGoal = [&](gc::GameControllerConfig c, std::vector<std::uint8_t> bytes) {
+    gc::GameControllerCore core(c);
+    EXPECT_EQ(core.onDatagram(bytes, kGc, 1000), std::nullopt);
+    return core.info().ourGoalColour;
+  };
+  const auto c = config(7);
+  const std::uint8_t Y = gc::v7::kGoalYellow, B = gc::v7::kGoalBlue;
+  // A correctly configured GameController: the packet rules, whatever the config says.
+  EXPECT_EQ(ourGoal(c, packet(Y, B, gc::v7::kTeamBlue, true)), G::Yellow);
+  EXPECT_EQ(ourGoal(c, packet(B, Y, gc::v7::kTeamRed, true)), G::Blue);
+  auto yellow = c;
+  yellow.ourGoal = gc::GameControllerConfig::OurGoal::Yellow;
+  EXPECT_EQ(ourGoal(yellow, packet(B, Y, gc::v7::kTeamBlue, true)), G::Blue);
+  // The 2013 defaults: both YELLOW.
+  EXPECT_EQ(ourGoal(c, packet(Y, Y, gc::v7::kTeamBlue, true)), G::Blue);
+  EXPECT_EQ(ourGoal(c, packet(Y, Y, gc::v7::kTeamBlue, false)), G::Yellow);
+  EXPECT_EQ(ourGoal(c, packet(Y, Y, gc::v7::kTeamRed, true)), G::Yellow);
+  EXPECT_EQ(ourGoal(yellow, packet(Y, Y, gc::v7::kTeamBlue, true)), G::Yellow);
+  EXPECT_EQ(ourGoal(yellow, packet(Y, Y, gc::v7::kTeamBlue, false)), G::Blue);
 }
 
 }  // namespace

@@ -145,8 +145,55 @@ TEST(GcLoopback, V7PenaliseUnpenaliseRoundTrip) {
     const auto g = rig.game.read();
     return !g.penalised && !g.manualRequestPending;
   }, 3000));
-  EXPECT_EQ(gc->returnsReceived(), 2u);
-  EXPECT_EQ(rig.game.read().returnsSent, 2u);
+  // ALIVE (5 Hz here) besides the two requests, every one of them received.
+  EXPECT_GT(gc->returnsReceived(), 2u);
+  EXPECT_TRUE(gc->game().online(19, 2));
+  EXPECT_GE(rig.game.read().returnsSent, gc->returnsReceived());
+}
+
+// Issue 21 over real sockets: the first chest press of each half penalises (the project's
+// GameController acts only on a changed message per slot and swaps the slots at half time, as
+// the 2013 one does).
+TEST(GcLoopback, V7FirstPressOfEachHalfPenalises) {
+  Rig rig(7);
+  rig.buttons.write(ButtonPresses{});
+  auto robot = rig.startRobot();
+  SenderThread gc(rig.senderOptions(),
+                  "teams 19 1\nplayers 3\nstate PLAYING\nat 2.5 state READY\nhalf second\n"
+                  "unpenalise 19 2\nat 3 state PLAYING\nat 60 end\n");
+  ASSERT_TRUE(waitFor([&] { return rig.game.read().state == gc::GameState::Playing; }, 5000));
+  rig.click();
+  ASSERT_TRUE(waitFor([&] { return rig.game.read().penalised; }, 2000)) << "first half";
+  ASSERT_TRUE(waitFor([&] { return !rig.game.read().firstHalf; }, 5000));
+  ASSERT_TRUE(waitFor([&] {
+    const auto g = rig.game.read();
+    return g.state == gc::GameState::Playing && !g.penalised;
+  }, 5000));
+  rig.click();
+  ASSERT_TRUE(waitFor([&] { return rig.game.read().penalised; }, 2000)) << "second half";
+  EXPECT_EQ(gc->game().teams[1].number, 19);  // the slots did swap
+}
+
+// Issue 21: several runswifts and a GameController on one host. The GameController listens for
+// v7 return packets on the port it broadcasts to (3838): runswifts bound to 0.0.0.0 on that
+// port would take unicast return packets meant for it. Bound to the loopback broadcast address
+// (the simulator's set-up) they hear only broadcasts, and every robot shows online.
+TEST(GcLoopback, SingleHostRobotsDoNotSwallowReturnPackets) {
+  Rig rig(7);
+  rig.returnPort = rig.robotPort;  // one port for everything, as with the real defaults
+  Section<gc::GameInfo> game3{"game3"};
+  auto c2 = rig.robotConfig(), c3 = rig.robotConfig();
+  c2.bindAddress = c3.bindAddress = "127.255.255.255";
+  c3.playerNumber = 3;
+  ModuleThread r2([&] { return std::make_unique<gc::GameControllerReceiver>(c2, rig.game, nullptr, nullptr); });
+  ModuleThread r3([&] { return std::make_unique<gc::GameControllerReceiver>(c3, game3, nullptr, nullptr); });
+  auto o = rig.senderOptions("0.0.0.0");
+  o.address = "127.255.255.255";
+  SenderThread gc(o, kPlaying);
+  ASSERT_TRUE(waitFor([&] {
+    return rig.game.read().state == gc::GameState::Playing && game3.read().state == gc::GameState::Playing;
+  }, 5000));
+  ASSERT_TRUE(waitFor([&] { return gc->game().online(19, 2) && gc->game().online(19, 3); }, 3000));
 }
 
 TEST(GcLoopback, SecondGameControllerIgnored) {

@@ -17,6 +17,7 @@ GameControllerSender::GameControllerSender(const SenderOptions& options, GameScr
     throw std::invalid_argument("rate must be in (0, 100] Hz");
   net::parseIPv4(options_.address, "address");
   resolvePenalties(script_, options_.version);
+  game_.bothGoalsYellow = options_.bothGoalsYellow;
   if (options_.version == 7)
     for (const ScriptEvent& e : script_.events)
       if (e.command.kind == ScriptCommand::Colour && e.command.colour > gc::TeamColour::Red)

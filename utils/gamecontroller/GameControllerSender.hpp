@@ -24,6 +24,7 @@ struct SenderOptions {
   bool fieldNetwork = false;                // may send beyond 127.0.0.0/8 (--field-network)
   double rateHz = 2.0;
   bool stopAtEnd = true;                    // stop after the script's 'end'
+  bool bothGoalsYellow = false;             // v7 goal colours as the 2013 GameController's defaults
 };
 
 class GameControllerSender {

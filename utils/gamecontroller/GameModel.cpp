@@ -28,6 +28,7 @@ const TeamModel* GameModel::team(int number) const {
 
 void GameModel::advance(double seconds) {
   if (seconds <= 0) return;
+  elapsedS += seconds;
   if (state == gc::GameState::Playing) secsRemaining = std::max(0.0, secsRemaining - seconds);
   secondaryTime = std::max(0.0, secondaryTime - seconds);
   for (TeamModel& t : teams)
@@ -65,7 +66,9 @@ std::vector<std::uint8_t> GameModel::encode(int version) {
       // v7 knows blue and red only (the sender refuses scripts that use others with v7).
       o.teamColour = t.colour == gc::TeamColour::Blue ? gc::v7::kTeamBlue : gc::v7::kTeamRed;
       // Assumed 2010 pairing: the blue team's goal is the blue one.
-      o.goalColour = t.colour == gc::TeamColour::Blue ? gc::v7::kGoalBlue : gc::v7::kGoalYellow;
+      o.goalColour = bothGoalsYellow                      ? gc::v7::kGoalYellow
+                     : t.colour == gc::TeamColour::Blue ? gc::v7::kGoalBlue
+                                                        : gc::v7::kGoalYellow;
       o.score = t.score;
       for (std::size_t p = 0; p < gc::v7::kMaxPlayers; ++p) {
         o.players[p].penalty = t.players[p].penalty;
@@ -110,15 +113,29 @@ std::optional<std::string> GameModel::applyReturn(std::span<const std::uint8_t> 
     if (!r) return std::nullopt;
     TeamModel* t = team(r->team);
     if (t && r->player >= 1 && r->player <= gc::v7::kMaxPlayers) {
-      PlayerModel& p = t->players[r->player - 1u];
-      if (r->message == gc::v7::kManualPenalise) p = PlayerModel{gc::v7::kPenaltyManual, 0, false};
-      if (r->message == gc::v7::kManualUnpenalise) p = PlayerModel{};
+      const std::size_t slot = t == &teams[0] ? 0 : 1, i = r->player - 1u;
+      returns.lastHeardS[slot][i] = elapsedS;
+      if (r->message != returns.lastMessage[slot][i]) {
+        PlayerModel& p = t->players[i];
+        if (r->message == gc::v7::kManualPenalise) p = PlayerModel{gc::v7::kPenaltyManual, 0, false};
+        if (r->message == gc::v7::kManualUnpenalise) p = PlayerModel{};
+      }
+      returns.lastMessage[slot][i] = r->message;
     }
     return gcjson::toJson(*r);
   }
   auto r = gc::v18::decodeReturn(bytes);
   if (!r) return std::nullopt;
+  if (TeamModel* t = team(r->teamNum); t && r->playerNum >= 1 && r->playerNum <= kMaxPlayers)
+    returns.lastHeardS[t == &teams[0] ? 0 : 1][r->playerNum - 1u] = elapsedS;
   return gcjson::toJson(*r);
+}
+
+bool GameModel::online(int teamNumber, int player) const {
+  const TeamModel* t = team(teamNumber);
+  if (!t || player < 1 || player > static_cast<int>(kMaxPlayers)) return false;
+  const double heard = returns.lastHeardS[t == &teams[0] ? 0 : 1][static_cast<std::size_t>(player - 1)];
+  return heard >= 0 && elapsedS - heard <= 2.0;
 }
 
 }  // namespace gcsim

@@ -33,6 +33,18 @@ struct TeamModel {
   std::array<PlayerModel, kMaxPlayers> players{};
 };
 
+// How the GameController treats the return packets of v7 robots (issue 21). The official one
+// of 2013 (GC2 1.1, the oldest public release) keeps, per slot (packet team index x player), the
+// last message it had and acts only on a different one; the last message starts at 0, the code
+// of MAN_PENALISE, and stays with the slot when the teams swap slots at half time.
+struct ReturnSlots {
+  std::array<std::array<std::uint32_t, kMaxPlayers>, 2> lastMessage{};
+  std::array<std::array<double, kMaxPlayers>, 2> lastHeardS{};  // game time; < 0 never
+  ReturnSlots() {
+    for (auto& t : lastHeardS) t.fill(-1);
+  }
+};
+
 struct GameModel {
   gc::GameState state = gc::GameState::Initial;
   gc::GamePhase phase = gc::GamePhase::Normal;
@@ -44,6 +56,11 @@ struct GameModel {
   std::uint8_t playersPerTeam = 3;
   std::uint8_t packetNumber = 0;
   std::array<TeamModel, 2> teams{};
+  // v7 goal colours as the 2013 GameController's defaults send them: YELLOW for both teams.
+  // Off: the blue team's goal is blue, the red team's yellow.
+  bool bothGoalsYellow = false;
+  double elapsedS = 0;  // time advanced so far (return packets are stamped with it)
+  ReturnSlots returns;
 
   GameModel();
   TeamModel* team(int number);
@@ -57,9 +74,14 @@ struct GameModel {
   std::vector<std::uint8_t> encode(int version);
 
   // A return packet from a robot, as the GameController of `version` treats it: v7 manual
-  // penalise/unpenalise act on the game; v18 status packets change nothing. Returns a JSON
-  // description, or nothing if the bytes are not a valid return packet of that version.
+  // penalise/unpenalise act on the game when they differ from the slot's last message (see
+  // ReturnSlots); v18 status packets change nothing. Every valid one marks its robot online.
+  // Returns a JSON description, or nothing if the bytes are not a valid return packet.
   std::optional<std::string> applyReturn(std::span<const std::uint8_t> bytes, int version);
+  // The robot sent a return packet within the last 2 s (the GameController shows it online).
+  bool online(int teamNumber, int player) const;
+  // Half time: the 2013 GameController swaps the teams' slots in its packets.
+  void swapSlots() { std::swap(teams[0], teams[1]); }
 };
 
 }  // namespace gcsim

@@ -286,7 +286,10 @@ void apply(const ScriptCommand& c, GameModel& g) {
     case ScriptCommand::Score:
       if (t) t->score = static_cast<std::uint8_t>(c.number);
       break;
-    case ScriptCommand::Half: g.firstHalf = c.flag; break;
+    case ScriptCommand::Half:
+      if (g.firstHalf && !c.flag) g.swapSlots();  // as the 2013 GameController does
+      g.firstHalf = c.flag;
+      break;
     case ScriptCommand::Secs: g.secsRemaining = c.number; break;
     case ScriptCommand::SecondaryTime: g.secondaryTime = c.number; break;
     case ScriptCommand::Penalise:

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
        "local address to send from and receive return packets on")
       ("rate", po::value<double>(&o.rateHz)->default_value(o.rateHz), "packets per second")
       ("forever", "keep broadcasting the last state after the script's 'end'")
-      ("field-network", "allow an --address outside 127.0.0.0/8 (a real field's network)");
+      ("field-network", "allow an --address outside 127.0.0.0/8 (a real field's network)")
+      ("goals-yellow", "v7: send YELLOW as both teams' goal colour, as the 2013 GameController's defaults do");
   po::variables_map vm;
   try {
     if (const auto exit = options::parseToolCommandLine("gc_sender", argc, argv, desc, vm)) return *exit;
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     o.returnPort = static_cast<std::uint16_t>(returnPort);
     o.stopAtEnd = !vm.count("forever");
     o.fieldNetwork = vm.count("field-network") > 0;
+    o.bothGoalsYellow = vm.count("goals-yellow") > 0;
     gcsim::GameControllerSender sender(o, gcsim::loadGameScript(script), [](const std::string& line) {
       std::cout << line << std::endl;
     });
