@@ -22,6 +22,8 @@ PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& 
       own_(bb.own.read()),
       out_(bb.behaviour.read()) {
   if (camera_ && colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable));
+  if (!localisationConfig.logFile.empty())
+    localisationLog_ = std::make_unique<loc::LocalisationLog>(localisationConfig.logFile);
 }
 
 void PerceptionAdapter::tick() {
@@ -69,6 +71,7 @@ void PerceptionAdapter::tick() {
   in.teamBalls = std::span<const loc::TeamBall>(mates.data(), numMates);
   localiser_.tick(in, localisation_);
   bb_.localisation.write(localisation_);
+  if (localisationLog_) localisationLog_->write(motion.sensorTimestamp, in.frame, localisation_);
 
   // What we tell the team (§3.4.2): the pose and its covariance; until the first fix the
   // variance says the pose is unknown (a team-mate weighs it by the variance, §5.6.3).

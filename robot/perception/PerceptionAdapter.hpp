@@ -17,6 +17,7 @@
 
 #include "blackboard/Blackboard.hpp"
 #include "perception/kinematics/Kinematics.hpp"
+#include "perception/localisation/LocalisationLog.hpp"
 #include "perception/localisation/Localiser.hpp"
 #include "perception/vision/Vision.hpp"
 #include "perception/vision/camera/Camera.hpp"
@@ -41,6 +42,7 @@ class PerceptionAdapter : public Module {
   std::unique_ptr<vision::Vision> vision_;
   loc::Localiser localiser_;
   loc::LocalisationState localisation_{};
+  std::unique_ptr<loc::LocalisationLog> localisationLog_;  // localisation.logfile, if set
   PerceptionBlackboard perception_{};
   OwnState own_{};
   BehaviourBlackboard out_{};

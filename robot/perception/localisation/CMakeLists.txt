@@ -11,7 +11,8 @@ add_library(rs_localisation STATIC
   ParticleFilter.cpp
   BallFilter.cpp
   ObstacleFilter.cpp
-  Localiser.cpp)
+  Localiser.cpp
+  LocalisationLog.cpp)
 target_include_directories(rs_localisation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rs_localisation PUBLIC rs_types rs_vision Eigen3::Eigen
                       PRIVATE Boost::program_options runswift_warnings)

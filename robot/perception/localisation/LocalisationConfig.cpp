@@ -84,6 +84,8 @@ void addLocalisationOptions(po::options_description& desc) {
       "pose filter: Diagonal (the report's §5.3, no covariance) or Full (EKF with x/y/theta covariance)");
   add("localisation.opponentgoal", po::value<std::string>()->default_value(d.opponentGoal == vision::Yellow ? "Yellow" : "Blue"),
       "colour of the goal at +x (the one we attack): Yellow or Blue");
+  add("localisation.logfile", po::value<std::string>()->default_value(""),
+      "write the estimates each perception cycle to this CSV file (for loc_eval); empty: none");
   add("localisation.obstacle.sonar", po::value<bool>()->default_value(d.useSonar), "§5.7 sonar echoes become obstacles");
   for (const FloatKey& k : FLOAT_KEYS) add(k.name, po::value<float>()->default_value(d.*(k.field)), k.help);
   for (const IntKey& k : INT_KEYS) add(k.name, po::value<int>()->default_value(d.*(k.field)), k.help);
@@ -103,6 +105,7 @@ LocalisationConfig localisationConfig(const po::variables_map& vm) {
       throw std::invalid_argument("localisation.opponentgoal = '" + g + "': must be Yellow or Blue");
     c.opponentGoal = g == "Yellow" ? vision::Yellow : vision::Blue;
   }
+  if (vm.count("localisation.logfile")) c.logFile = vm["localisation.logfile"].as<std::string>();
   if (vm.count("localisation.obstacle.sonar")) c.useSonar = vm["localisation.obstacle.sonar"].as<bool>();
   for (const FloatKey& k : FLOAT_KEYS) {
     if (!vm.count(k.name)) continue;

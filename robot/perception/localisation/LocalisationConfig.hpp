@@ -3,6 +3,8 @@
 // reads them back and checks their ranges, naming the key on error (std::invalid_argument).
 #pragma once
 
+#include <string>
+
 #include "perception/vision/Colour.hpp"
 #include "types/FieldGeometry.hpp"
 
@@ -79,6 +81,9 @@ struct LocalisationConfig {
   // Pick-up by the feet (§5.5: the robot lifted is kidnapped): total FSR below this for so long.
   float pickupFsrKg = 0.5f;
   float pickupTimeS = 0.3f;
+  // localisation.logfile: one CSV row of the estimates per perception cycle (utils/localisation
+  // loc_eval reads it against the simulator's ground truth); empty: none.
+  std::string logFile;
 };
 
 void addLocalisationOptions(boost::program_options::options_description& desc);

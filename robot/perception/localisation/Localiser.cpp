@@ -178,6 +178,7 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   }
   ball_.fuseTeam(in.nowUs, in.teamBalls);
 
+  kf_.clampTo(field_.halfCarpetX() + 500, field_.halfCarpetY() + 500);
   const Eigen::Vector3f& m = kf_.mean();
   const Eigen::Matrix3f& P = kf_.cov();
   out.pose.x = m[0], out.pose.y = m[1], out.pose.theta = m[2];

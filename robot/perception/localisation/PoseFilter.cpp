@@ -54,6 +54,11 @@ void PoseFilter::predict(const Odometry& d, float cycles) {
   P_(2, 2) += qT;
 }
 
+void PoseFilter::clampTo(float halfX, float halfY) {
+  x_[0] = std::clamp(x_[0], -halfX, halfX);
+  x_[1] = std::clamp(x_[1], -halfY, halfY);
+}
+
 void PoseFilter::noteError(float e) {
   // §5.4: kidnapFactor = 0.9 kidnapFactor + 0.1 observationError. One wild observation adds at
   // most kidnapClip / 10, so a single false post cannot trigger the particle filter alone.

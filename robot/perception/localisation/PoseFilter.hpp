@@ -48,6 +48,10 @@ class PoseFilter {
   // The normalised error a post observation would have (for choosing among candidates).
   float postError(const field::Point& post, float d, float h, float varD, float varH) const;
 
+  // Keeps the mean within |x| <= halfX, |y| <= halfY: a robot is never off the carpet, and an
+  // update with a field-sized variance must not throw the estimate there.
+  void clampTo(float halfX, float halfY);
+
   bool full() const { return full_; }
   const Eigen::Vector3f& mean() const { return x_; }
   const Eigen::Matrix3f& cov() const { return P_; }
