@@ -18,7 +18,17 @@ void LocalisationLog::write(std::int64_t timeUs, const vision::VisionFrame* fram
        << ',' << s.ballEgo.x << ',' << s.ballEgo.y << ',' << s.ballEgo.vx << ',' << s.ballEgo.vy << ','
        << s.ballRr.x << ',' << s.ballRr.y << ',' << s.ballEgo.seenUs << ',' << s.numObstacles << ',' << s.updates << ','
        << s.outliers << ',' << (frame ? frame->numPosts : -1) << ',' << (frame ? frame->numEdges : -1) << ','
-       << (frame ? frame->numLinePoints : -1) << '\n';
+       << (frame ? frame->numLinePoints : -1) << ',';
+  // The first edge and post as vision gave them (mm, rad; colour and side as their enum values).
+  if (frame && frame->numEdges > 0 && frame->edges[0].groundValid)
+    out_ << frame->edges[0].rr.distance << ',' << frame->edges[0].rr.heading << ',';
+  else
+    out_ << ",,";
+  if (frame && frame->numPosts > 0)
+    out_ << frame->posts[0].rr.distance << ',' << frame->posts[0].rr.heading << ','
+         << static_cast<int>(frame->posts[0].colour) << ',' << static_cast<int>(frame->posts[0].side) << '\n';
+  else
+    out_ << ",,,\n";
 }
 
 }  // namespace loc

@@ -1,7 +1,7 @@
 // The estimates as CSV, one row per perception cycle, for loc_eval (utils/localisation):
 //   time_us,frame,x_mm,y_mm,theta_rad,var_xx,var_xy,var_yy,var_tt,mode,converged,kidnap,
 //   particles,ball_valid,ball_x,ball_y,ball_vx,ball_vy,ballrr_x,ballrr_y,ball_seen_us,obstacles,
-//   updates,outliers,posts,edges,line_points
+//   updates,outliers,posts,edges,line_points,edge0_d,edge0_phi,post0_d,post0_h,post0_colour,post0_side
 // time_us is the stamp of Motion's sensor reading the cycle used (the simulation's clock in the
 // simulator, so rows line up with its ground truth); frame is 1 when a camera frame was used;
 // mode 0 Kalman, 1 particle filter; updates and outliers are running totals; posts, edges and
@@ -19,7 +19,7 @@ namespace loc {
 inline constexpr const char* LOG_HEADER =
     "time_us,frame,x_mm,y_mm,theta_rad,var_xx,var_xy,var_yy,var_tt,mode,converged,kidnap,particles,"
     "ball_valid,ball_x,ball_y,ball_vx,ball_vy,ballrr_x,ballrr_y,ball_seen_us,obstacles,updates,outliers,posts,edges,"
-    "line_points";
+    "line_points,edge0_d,edge0_phi,post0_d,post0_h,post0_colour,post0_side";
 
 class LocalisationLog {
  public:
