@@ -19,4 +19,24 @@ function(runswift_add_test)
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
                ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}"
     DISCOVERY_TIMEOUT 30)
+  # The sanitizer options (ProjectOptions.cmake) join the environment. gtest_discover_tests
+  # splits a list-valued PROPERTIES entry into separate arguments (CMake 3.25), so a second
+  # variable cannot go in above: this file, which ctest reads after the discovered tests (their
+  # names are in <target>_TESTS), sets the whole list on them.
+  if(RUNSWIFT_SANITIZER_ENV)
+    set(env "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}" ${RUNSWIFT_SANITIZER_ENV})
+    set(file "${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_sanitizer_env.cmake")
+    file(WRITE "${file}"
+      "if(DEFINED ${T_NAME}_TESTS)\n"
+      "  set_tests_properties(\${${T_NAME}_TESTS} PROPERTIES ENVIRONMENT [==[${env}]==])\n"
+      "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
+  endif()
+endfunction()
+
+# The sanitizer options for a test made with add_test() (runswift_add_test() sets them itself).
+function(runswift_sanitizer_environment)
+  if(RUNSWIFT_SANITIZER_ENV)
+    set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT ${RUNSWIFT_SANITIZER_ENV})
+  endif()
 endfunction()
