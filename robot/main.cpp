@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
         if (visionConfig.camera == "sim") {  // utils/simulator's rendered frames
           colourTable = std::make_shared<const vision::ColourTable>(
               vision::ColourTable::load(visionConfig.colourTable));
-          camera = std::make_shared<vision::SimCamera>(visionConfig.simShmName, visionConfig.simTimeoutMs);
+          camera = std::make_shared<vision::SimCamera>(visionConfig.simShmName, visionConfig.simTimeoutMs,
+                                                       [&watcher] { return watcher.stopRequested(); });
         }
         if (visionConfig.camera == "nao") {
           colourTable = std::make_shared<const vision::ColourTable>(

@@ -1,7 +1,9 @@
 // SimCamera (runswift's Camera seam over the simulator's shared memory) against CameraFeed (the
 // simulator's writer), and the simulator's cameras end to end: frames at 30 per simulated
 // second, stamped with the DCM clock.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -54,6 +56,54 @@ TEST(SimCamera, DeliversTheSelectedCamerasNewestFrameWithItsTimestamp) {
   EXPECT_EQ(f.timestampUs, 1'066'667);
   EXPECT_EQ(f.yuyv[0], 12);
   EXPECT_EQ(cam.skipped(), 1u);
+}
+
+// Issue 20: when the newest slot never carries the sequence `latest` promises (a writer that
+// died mid-frame, a corrupt block), read() looped without looking at its deadline: 100% CPU
+// for ever, deaf to debug.shutdowntime and SIGTERM. It must end at its deadline (here: the test
+// hangs until ctest's timeout on the old code) and at once when asked to stop.
+TEST(SimCamera, ACorruptNewestSlotEndsAtTheDeadlineAndGivesWayToShutdown) {
+  const std::string name = uniqueName("corrupt");
+  sim::CameraFeed feed(name, 64, 48);
+  const int fd = ::shm_open(name.c_str(), O_RDWR, 0);
+  ASSERT_GE(fd, 0);
+  void* p = ::mmap(nullptr, sizeof(vision::simcam::Block), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  ::close(fd);
+  ASSERT_NE(p, MAP_FAILED);
+  auto* block = static_cast<vision::simcam::Block*>(p);
+  block->streams[0].latest.store(7);  // slot 7 % 3 never reads sequence 14
+  {
+    vision::SimCamera cam(name, 300);
+    try {
+      cam.read();
+      ADD_FAILURE() << "read() returned a frame from a corrupt block";
+    } catch (const vision::CameraError& e) {
+      EXPECT_NE(std::string(e.what()).find("never became complete"), std::string::npos) << e.what();
+    }
+  }
+  {
+    std::atomic<bool> stop{false};
+    vision::SimCamera cam(name, 600'000, [&] { return stop.load(); });  // 10 minutes: only stop ends it
+    std::thread stopper([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      stop = true;
+    });
+    try {
+      cam.read();
+      ADD_FAILURE() << "read() returned a frame from a corrupt block";
+    } catch (const vision::CameraError& e) {
+      EXPECT_NE(std::string(e.what()).find("shutting down"), std::string::npos) << e.what();
+    }
+    stopper.join();
+  }
+  {
+    // A healthy block with no frames gives way to shutdown too.
+    block->streams[0].latest.store(0);
+    std::atomic<bool> stop{true};
+    vision::SimCamera cam(name, 600'000, [&] { return stop.load(); });
+    EXPECT_THROW(cam.read(), vision::CameraError);
+  }
+  ::munmap(p, sizeof(vision::simcam::Block));
 }
 
 TEST(SimCamera, ABlockingReadWakesForTheNextFrame) {

@@ -15,7 +15,8 @@ namespace {
 int index(kinematics::Camera c) { return c == kinematics::Camera::Top ? 0 : 1; }
 }  // namespace
 
-SimCamera::SimCamera(std::string shmName, int timeoutMs) : name_(std::move(shmName)), timeoutMs_(timeoutMs) {
+SimCamera::SimCamera(std::string shmName, int timeoutMs, std::function<bool()> stopRequested)
+    : name_(std::move(shmName)), timeoutMs_(timeoutMs), stopRequested_(std::move(stopRequested)) {
   if (timeoutMs_ <= 0) throw CameraError("sim camera " + name_ + ": timeout must be positive");
   // The simulator may not have created the block yet: try until the timeout.
   const rstime::Microseconds deadline = rstime::nowUs() + rstime::Microseconds{timeoutMs_} * 1000;
@@ -55,6 +56,7 @@ SimCamera::SimCamera(std::string shmName, int timeoutMs) : name_(std::move(shmNa
     if (rstime::nowUs() >= deadline)
       throw CameraError("sim camera " + name_ + ": no simulator block after " + std::to_string(timeoutMs_) +
                         " ms (" + why + "); is the simulator running with cameras on?");
+    checkStop();
     rstime::sleepUntilUs(rstime::nowUs() + 10'000);
   }
   frame_.resize(std::size_t{block_->width} * block_->height * 2);
@@ -65,12 +67,19 @@ SimCamera::~SimCamera() {
   if (block_) ::munmap(block_, mapped_);
 }
 
+void SimCamera::checkStop() const {
+  if (stopRequested_ && stopRequested_()) throw CameraError("sim camera " + name_ + ": shutting down");
+}
+
 CameraFrame SimCamera::read() {
   const int k = index(selected_);
   simcam::CameraStream& s = block_->streams[k];
   const rstime::Microseconds deadline = rstime::nowUs() + rstime::Microseconds{timeoutMs_} * 1000;
+  // Every pass ends at the deadline check: a newest slot that never carries its sequence (the
+  // writer died mid-write, or the block is corrupt) used to loop here at 100% CPU for ever.
   while (true) {
     const std::uint32_t n = s.latest.load(std::memory_order_acquire);
+    bool torn = false;
     if (n != 0 && n != lastRead_[k]) {
       simcam::Slot& slot = simcam::slotFor(s, n);
       const std::uint64_t want = std::uint64_t{n} * 2;
@@ -92,13 +101,20 @@ CameraFrame SimCamera::read() {
           return f;
         }
       }
-      continue;  // the writer lapped us mid-copy: take the newer frame
+      torn = true;  // being written, or the writer lapped us mid-copy: try again (newer frame)
     }
     const rstime::Microseconds left = deadline - rstime::nowUs();
     if (left <= 0)
       throw CameraError("sim camera " + name_ + ": no new " + kinematics::cameraName(selected_) + " frame for " +
-                        std::to_string(timeoutMs_) + " ms (simulator stopped or paused?)");
-    simcam::futexWait(s.latest, n, left < 100'000 ? left : 100'000);
+                        std::to_string(timeoutMs_) + " ms (" +
+                        (torn ? "the newest slot never became complete: a corrupt block or a dead writer"
+                              : "simulator stopped or paused?") +
+                        ")");
+    checkStop();
+    if (torn)
+      rstime::sleepForUs(left < 200 ? left : 200);  // a real writer finishes a frame in well under 1 ms
+    else
+      simcam::futexWait(s.latest, n, left < 100'000 ? left : 100'000);
   }
 }
 

@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <ctime>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,12 @@ class SimCamera : public Camera {
  public:
   // Opens the simulator's block `shmName` (e.g. "/rs-sim-camera-r0"). Waits up to timeoutMs for
   // the simulator to create it (runswift may start first), then CameraError naming the block.
-  // read() also gives up after timeoutMs without a new frame.
-  explicit SimCamera(std::string shmName, int timeoutMs = 5000);
+  // read() also gives up after timeoutMs without a new frame, whatever the block holds (a
+  // corrupt block whose newest slot never carries its sequence included: issue 20).
+  // `stopRequested`, if given, is asked at least every 100 ms while waiting (in the
+  // constructor and in read()); when it says true, the wait ends with a CameraError saying so,
+  // so a shutdown never waits for the timeout.
+  explicit SimCamera(std::string shmName, int timeoutMs = 5000, std::function<bool()> stopRequested = {});
   ~SimCamera() override;
   SimCamera(const SimCamera&) = delete;
   SimCamera& operator=(const SimCamera&) = delete;
@@ -89,8 +94,11 @@ class SimCamera : public Camera {
   std::uint64_t skipped() const { return skipped_; }
 
  private:
+  void checkStop() const;
+
   std::string name_;
   int timeoutMs_;
+  std::function<bool()> stopRequested_;
   simcam::Block* block_ = nullptr;
   std::size_t mapped_ = 0;
   kinematics::Camera selected_ = kinematics::Camera::Top;
