@@ -8,6 +8,7 @@
 
 #include "utils/llog.hpp"
 #include "utils/speech.hpp"
+#include "utils/ReadFile.hpp"
 
 namespace po = boost::program_options;
 
@@ -25,8 +26,11 @@ AgentModule::AgentModule(boost::shared_ptr<AL::ALBroker> broker, const std::stri
   addAgentOptions(desc);
   addSystemCommandOptions(desc);
   po::variables_map vm;
-  std::ifstream file(kConfigFile);
-  if (file) po::store(po::parse_config_file(file, desc), vm);
+  // A regular file of bounded size, or absent (issue 20: no reader takes /dev/zero).
+  if (const auto text = rsfile::readFileIfExists(kConfigFile, rsfile::kConfigMaxBytes, "libagent config")) {
+    std::istringstream file(*text);
+    po::store(po::parse_config_file(file, desc), vm);
+  }
   po::notify(vm);
   config_ = agentConfig(vm);
 

@@ -1,5 +1,6 @@
 #include "utils/options.hpp"
 
+#include "utils/ReadFile.hpp"
 #include "utils/text.hpp"
 
 #include <unistd.h>
@@ -74,8 +75,12 @@ void addGeneralOptions(po::options_description& desc) {
 }
 
 std::vector<FileEntry> parseIniFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot read config file: " + std::strerror(errno));
+  std::istringstream in;
+  try {
+    in = rsfile::openFile(path, rsfile::kConfigMaxBytes, "config file");
+  } catch (const rsfile::FileError& e) {
+    throw Error(e.what());
+  }
   std::vector<FileEntry> out;
   std::string section, raw;
   int lineNo = 0;

@@ -6,6 +6,8 @@ runswift_add_test(NAME core_blackboard_test LABEL core SOURCES blackboard_test.c
                   LIBS rs_section rs_utils)
 runswift_add_test(NAME core_watcher_test LABEL core SOURCES watcher_test.cpp LIBS rs_thread)
 runswift_add_test(NAME core_touch_test LABEL core SOURCES null_touch_test.cpp LIBS rs_motion)
+runswift_add_test(NAME core_read_file_test LABEL core SOURCES read_file_test.cpp
+                  LIBS rs_vision rs_motion rs_utils)
 runswift_add_test(NAME core_runswift_test LABEL core SOURCES runswift_process_test.cpp LIBS rs_utils
                   DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"")
 

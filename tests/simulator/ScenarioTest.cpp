@@ -97,6 +97,21 @@ TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_THROW(sim::loadScenario("/nonexistent/x.scn"), sim::ScenarioError);
 }
 
+// Issue 20: a scenario, a robot model or any other file the simulator reads is a regular file
+// under a size limit (utils/ReadFile.hpp), refused by name otherwise.
+TEST(Scenario, OnlyARegularFileOfBoundedSizeIsRead) {
+  auto messageOf = [](const std::string& path) {
+    try {
+      sim::loadScenario(path);
+    } catch (const sim::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(loaded)");
+  };
+  EXPECT_EQ(messageOf("/dev/zero"), "scenario /dev/zero: a character device, not a regular file");
+  EXPECT_EQ(messageOf("/"), "scenario /: a directory, not a regular file");
+}
+
 TEST(Scenario, EveryShippedScenarioLoads) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(SOURCE_DIR) + "/config/simulator/scenarios")) {

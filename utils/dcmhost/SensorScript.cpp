@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include "utils/ReadFile.hpp"
 
 namespace dcmhost {
 
@@ -101,8 +102,7 @@ SensorScript SensorScript::parse(std::istream& in, const std::string& source) {
 }
 
 SensorScript SensorScript::load(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read sensor script '" + path + "'");
+  std::istringstream f = rsfile::openFile(path, rsfile::kConfigMaxBytes, "sensor script");
   return parse(f, path);
 }
 

@@ -8,6 +8,7 @@
 
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
+#include "utils/ReadFile.hpp"
 
 namespace gcsim {
 namespace {
@@ -241,11 +242,11 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
 }
 
 GameScript loadGameScript(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScriptError(path + ": cannot open the game script");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseGameScript(s.str(), path);
+  try {
+    return parseGameScript(rsfile::readFile(path, rsfile::kConfigMaxBytes, "game script"), path);
+  } catch (const rsfile::FileError& e) {
+    throw ScriptError(e.what());
+  }
 }
 
 void resolvePenalties(GameScript& script, int version) {

@@ -17,6 +17,7 @@
 #include "Pcap.hpp"
 #include "transmitter/UdpSocket.hpp"
 #include "utils/options.hpp"
+#include "utils/ReadFile.hpp"
 
 namespace po = boost::program_options;
 
@@ -73,9 +74,8 @@ int main(int argc, char** argv) {
     };
 
     if (!pcapPath.empty()) {
-      std::ifstream in(pcapPath, std::ios::binary);
-      if (!in) throw std::runtime_error(pcapPath + ": cannot open");
-      const std::vector<std::uint8_t> file((std::istreambuf_iterator<char>(in)), {});
+      const std::string bytes = rsfile::readFile(pcapPath, rsfile::kBinaryDataMaxBytes, "capture");
+      const std::vector<std::uint8_t> file(bytes.begin(), bytes.end());
       auto capture = pcap::parse(file);
       if (!capture) throw std::runtime_error(pcapPath + ": " + capture.rejection());
       for (const auto& d : capture->datagrams) {

@@ -3,11 +3,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include "utils/ReadFile.hpp"
 
 namespace bhuman {
 
 YuyvFrame YuyvFrame::load(const std::string& path) {
   YuyvFrame f;
+  rsfile::checkFile(path, rsfile::kImageMaxBytes, "image");
   f.raw = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (f.raw.empty()) throw std::runtime_error("cannot read image " + path);
   if (f.raw.cols % 4 != 0 || !f.raw.isContinuous())

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include "utils/ReadFile.hpp"
 
 namespace sim {
 
@@ -43,8 +44,12 @@ void GroundTruthWriter::write(const GroundTruthFrame& f) {
 void GroundTruthWriter::flush() { out_.flush(); }
 
 std::vector<GroundTruthFrame> readGroundTruth(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw GroundTruthError(path + ": cannot read ground truth: " + std::strerror(errno));
+  std::istringstream in;
+  try {
+    in = rsfile::openFile(path, 1u << 30, "ground truth");  // a long run's CSV is large
+  } catch (const rsfile::FileError& e) {
+    throw GroundTruthError(e.what());
+  }
   std::vector<GroundTruthFrame> frames;
   std::string line;
   int lineNo = 0;

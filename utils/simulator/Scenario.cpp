@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "utils/ReadFile.hpp"
 
 namespace sim {
 
@@ -246,11 +247,11 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScenario(ss.str(), path);
+  try {
+    return parseScenario(rsfile::readFile(path, rsfile::kConfigMaxBytes, "scenario"), path);
+  } catch (const rsfile::FileError& e) {
+    throw ScenarioError(e.what());
+  }
 }
 
 }  // namespace sim

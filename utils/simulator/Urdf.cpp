@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include "utils/ReadFile.hpp"
 
 namespace sim {
 
@@ -142,11 +143,11 @@ UrdfRobot parseUrdf(const std::string& xmlText, const std::string& where) {
 }
 
 UrdfRobot loadUrdf(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UrdfError(path + ": cannot read the robot model");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseUrdf(text.str(), path);
+  try {
+    return parseUrdf(rsfile::readFile(path, rsfile::kTextDataMaxBytes, "robot model"), path);
+  } catch (const rsfile::FileError& e) {
+    throw UrdfError(e.what());
+  }
 }
 
 }  // namespace sim

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include "utils/ReadFile.hpp"
 
 namespace vision::tools {
 
 std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::istringstream in = rsfile::openFile(path, rsfile::kTextDataMaxBytes, "labels");
   std::map<std::string, FrameLabels> out;
   std::string line;
   int n = 0;

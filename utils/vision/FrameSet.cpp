@@ -9,6 +9,7 @@
 
 #include "perception/kinematics/Kinematics.hpp"
 #include "types/body.hpp"
+#include "utils/ReadFile.hpp"
 
 namespace vision::tools {
 
@@ -29,6 +30,7 @@ YuvImage RecordedFrame::image() const {
 namespace {
 
 void readPng(RecordedFrame& f, const FrameSetOptions& opts) {
+  rsfile::checkFile(f.path, rsfile::kImageMaxBytes, "frame");
   cv::Mat m = cv::imread(f.path, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw std::runtime_error(f.path + ": cannot read as a grey PNG");
   if (m.cols % 4 != 0)
@@ -51,7 +53,7 @@ std::vector<RecordedFrame> loadFrameSet(const std::string& dir, const FrameSetOp
   std::vector<RecordedFrame> out;
   const fs::path meta = fs::path(dir) / "meta.json";
   if (fs::exists(meta)) {
-    std::ifstream in(meta);
+    std::istringstream in = rsfile::openFile(meta.string(), rsfile::kTextDataMaxBytes, "frame list");
     nlohmann::json j;
     try {
       in >> j;

@@ -3,12 +3,12 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include "utils/ReadFile.hpp"
 
 namespace vision::tools {
 
 std::vector<SampleShape> loadSamples(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::istringstream in = rsfile::openFile(path, rsfile::kTextDataMaxBytes, "samples");
   std::vector<SampleShape> out;
   std::string line;
   int n = 0;

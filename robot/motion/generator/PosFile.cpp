@@ -7,13 +7,14 @@
 #include <sstream>
 
 #include "types/Coords.hpp"
+#include "utils/ReadFile.hpp"
 
 std::vector<Keyframe> loadPosFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw PosFileError(path + ": cannot read: " + std::strerror(errno));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parsePos(ss.str(), path);
+  try {
+    return parsePos(rsfile::readFile(path, rsfile::kTextDataMaxBytes, ""), path);
+  } catch (const rsfile::FileError& e) {
+    throw PosFileError(e.what());
+  }
 }
 
 std::vector<Keyframe> parsePos(const std::string& text, const std::string& name) {

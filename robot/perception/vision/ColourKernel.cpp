@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "utils/ReadFile.hpp"
+
 namespace vision {
 
 namespace {
@@ -155,11 +157,7 @@ ColourKernel ColourKernel::parse(const std::string& text, const std::string& whe
 }
 
 ColourKernel ColourKernel::load(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("colour kernel " + path + ": cannot open");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse(ss.str(), path);
+  return parse(rsfile::readFile(path, rsfile::kTextDataMaxBytes, "colour kernel"), path);
 }
 
 }  // namespace vision

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "utils/ReadFile.hpp"
+
 namespace vision {
 
 namespace {
@@ -98,11 +100,9 @@ ColourTable ColourTable::parse(const std::string& bytes, const std::string& wher
 }
 
 ColourTable ColourTable::load(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("colour table " + path + ": cannot open");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse(ss.str(), path);
+  // A table is 256 KiB; 16 MiB refuses /dev/zero and a wrong file early (issue 20), with
+  // SIGTERM still blocked at this point of start-up.
+  return parse(rsfile::readFile(path, 16u << 20, "colour table"), path);
 }
 
 }  // namespace vision
