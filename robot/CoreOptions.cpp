@@ -27,6 +27,8 @@ void addCoreOptions(po::options_description& all) {
        "directory for the per-module log files ('-' for stderr)")
       ("debug.shutdowntime", po::value<double>()->default_value(d.shutdownTime),
        "stop after this many seconds (0: run until SIGINT/SIGTERM)")
+      ("debug.log.maxkb", po::value<long>()->default_value(static_cast<long>(d.logMaxBytes / 1024)),
+       "cap on each module's log file (KiB); a full one becomes <module>.log.1 (0: no cap)")
       ("debug.perception", po::value<bool>()->default_value(true), "run the Perception thread")
       ("debug.motion", po::value<bool>()->default_value(true), "run the Motion thread")
       ("debug.gamecontroller", po::value<bool>()->default_value(true),
@@ -99,7 +101,11 @@ CoreConfig coreConfig(const options::Loaded& l) {
   c.logMotion = l.get<bool>("debug.log.motion");
   c.logPath = l.get<std::string>("debug.logpath");
   c.shutdownTime = l.get<double>("debug.shutdowntime");
-  require(l, "debug.shutdowntime", [&] { return c.shutdownTime >= 0; }, "must be >= 0");
+  require(l, "debug.shutdowntime", [&] { return c.shutdownTime >= 0 && c.shutdownTime <= 1e9; },
+          "must be 0..1e9 s");
+  const long maxKb = l.get<long>("debug.log.maxkb");
+  require(l, "debug.log.maxkb", [&] { return maxKb >= 0 && maxKb <= (1L << 30); }, "must be 0..2^30 KiB");
+  c.logMaxBytes = static_cast<std::uintmax_t>(maxKb) * 1024;
   c.perception = l.get<bool>("debug.perception");
   c.motion = l.get<bool>("debug.motion");
   c.gameController = l.get<bool>("debug.gamecontroller");

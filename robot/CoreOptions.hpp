@@ -2,6 +2,7 @@
 // is, what to log, which threads to run and which seams (Touch/Effector/Camera) to use.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "utils/llog.hpp"
@@ -17,6 +18,7 @@ struct CoreConfig {
   bool logMotion = false;  // the Motion thread is real-time: off unless asked (§6.3)
   std::string logPath = "/var/volatile/runswift";  // a RAM disk on the Nao (§3.2.1)
   double shutdownTime = 0;  // s; 0: run until SIGINT/SIGTERM
+  std::uintmax_t logMaxBytes = 1u << 20;  // per module log file, then rotated (llog.hpp)
 
   bool perception = true, motion = true, gameController = true, naoTransmitter = true,
        naoReceiver = true, offnaoTransmitter = true;

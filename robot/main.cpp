@@ -135,11 +135,15 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  rslog::configure({config.logLevel, config.logPath == "-" ? std::string() : config.logPath, true});
+  rslog::configure({config.logLevel, config.logPath == "-" ? std::string() : config.logPath, true, config.logMaxBytes});
   speech::configure(config.speech);
   llog(INFO) << "runswift starting as " << (loaded.robotName.empty() ? "?" : loaded.robotName)
              << ", player " << config.playerNumber << " of team " << config.teamNumber;
   for (const std::string& f : loaded.filesRead) llog(INFO) << "config file: " << f;
+  for (const std::string& note : loaded.notes) {  // worth seeing even with logging off
+    llog(WARNING) << note;
+    std::cerr << "runswift: " << note << '\n';
+  }
 
   Blackboard blackboard;
   std::unique_ptr<Seams> seams;  // these outlive the watcher's threads
@@ -253,6 +257,21 @@ int main(int argc, char** argv) {
     std::printf("  game: %s (%s, %llu GameController packets accepted); team: %llu packets accepted\n",
                 std::string(gc::name(g.state)).c_str(), std::string(gc::name(g.source)).c_str(),
                 static_cast<unsigned long long>(g.accepted), static_cast<unsigned long long>(t.accepted));
+    // What the receivers refused (issue 20: before, only DEBUG logging showed it), by reason.
+    const auto dropped = [](const auto& counts, auto nameOf) {
+      std::string out;
+      unsigned long long total = 0;
+      for (std::size_t i = 0; i < counts.size(); ++i) {
+        if (counts[i] == 0) continue;
+        total += counts[i];
+        out += std::string(out.empty() ? "" : ", ") + std::string(nameOf(i)) + " " + std::to_string(counts[i]);
+      }
+      return std::to_string(total) + (out.empty() ? "" : " (" + out + ")");
+    };
+    std::printf("  rejected: GameController %s; team %s\n",
+                dropped(g.dropped, [](std::size_t i) { return gc::name(static_cast<gc::Rejection>(i)); }).c_str(),
+                dropped(t.dropped, [](std::size_t i) { return teamcomm::name(static_cast<teamcomm::Rejection>(i)); })
+                    .c_str());
   }
   speech::shutdown();
   rslog::shutdown();

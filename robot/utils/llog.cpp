@@ -1,5 +1,6 @@
 #include "utils/llog.hpp"
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <cstdio>
@@ -78,6 +79,7 @@ class Writer {
     std::lock_guard<std::mutex> lock(mutex_);
     config_ = c;
     files_.clear();
+    byModule_.clear();  // a new directory (or cap) opens its files anew
     if (!config_.directory.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(config_.directory, ec);
@@ -132,24 +134,46 @@ class Writer {
     flushed_.notify_all();
   }
 
-  std::ostream& sinkFor(const char* file) {
-    if (config_.directory.empty()) return std::cerr;
+  // One module's log file and how much it holds (for the cap).
+  struct Sink {
+    std::filesystem::path path;
+    std::ofstream out;
+    std::uintmax_t bytes = 0;
+  };
+
+  void rotate(Sink& s) {
+    s.out.close();
+    std::error_code ec;
+    std::filesystem::rename(s.path, s.path.string() + ".1", ec);  // replaces the older .1
+    if (ec) std::filesystem::remove(s.path, ec);
+    s.out.open(s.path, std::ios::trunc);
+    s.bytes = 0;
+  }
+
+  // nullptr: stderr.
+  Sink* sinkFor(const char* file) {
+    if (config_.directory.empty()) return nullptr;
     auto it = files_.find(file);
     if (it == files_.end()) {
       const std::string module = moduleOf(file);
       auto byName = byModule_.find(module);
-      std::shared_ptr<std::ofstream> f;
-      if (byName != byModule_.end() && byName->second->is_open()) {
+      std::shared_ptr<Sink> f;
+      if (byName != byModule_.end() && byName->second->out.is_open()) {
         f = byName->second;
       } else {
-        f = std::make_shared<std::ofstream>(
-            std::filesystem::path(config_.directory) / (module + ".log"), std::ios::app);
+        f = std::make_shared<Sink>();
+        f->path = std::filesystem::path(config_.directory) / (module + ".log");
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(f->path, ec);  // earlier runs' lines
+        f->bytes = ec ? 0 : size;
+        f->out.open(f->path, std::ios::app);
+        if (config_.maxFileBytes > 0 && f->bytes >= config_.maxFileBytes) rotate(*f);
         byModule_[module] = f;
       }
       it = files_.emplace(file, f).first;
     }
-    if (!it->second->is_open()) return std::cerr;
-    return *it->second;
+    if (!it->second->out.is_open()) return nullptr;
+    return it->second.get();
   }
 
   void drainLocked() {
@@ -157,13 +181,19 @@ class Writer {
     Entry e;
     for (auto& ring : rings_) {
       while (ring->pop(e)) {
-        std::ostream& out = sinkFor(e.file);
+        Sink* sink = sinkFor(e.file);
+        if (sink && config_.maxFileBytes > 0 && sink->bytes + e.text.size() + 1 > config_.maxFileBytes &&
+            sink->bytes > 0)
+          rotate(*sink);
+        std::ostream& out = sink ? sink->out : std::cerr;
         out << e.text << '\n';
-        if (config_.echoToStderr && &out != &std::cerr && e.level <= Level::WARNING)
-          std::cerr << e.text << '\n';
+        if (sink) sink->bytes += e.text.size() + 1;
+        if (config_.echoToStderr && sink && e.level <= Level::WARNING) std::cerr << e.text << '\n';
         touched.push_back(&out);
       }
     }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (std::ostream* o : touched) o->flush();
   }
 
@@ -174,8 +204,8 @@ class Writer {
   std::uint64_t flushRequests_ = 0, flushesDone_ = 0;
   Config config_;
   std::vector<std::shared_ptr<Ring>> rings_;
-  std::map<const char*, std::shared_ptr<std::ofstream>> files_;
-  std::map<std::string, std::shared_ptr<std::ofstream>> byModule_;
+  std::map<const char*, std::shared_ptr<Sink>> files_;
+  std::map<std::string, std::shared_ptr<Sink>> byModule_;
 };
 
 Writer& writer() {

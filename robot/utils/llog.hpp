@@ -44,6 +44,10 @@ struct Config {
   Level level = Level::SILENT;
   std::string directory;      // empty: lines go to stderr
   bool echoToStderr = false;  // also copy ERROR and WARNING lines to stderr
+  // Cap on each <module>.log (issue 20: the robot's log folder is a small RAM disk). A file
+  // that reaches it is renamed <module>.log.1 (replacing the previous one) and started anew,
+  // so the folder holds at most 2 x maxFileBytes per module, across runs too. 0: no cap.
+  std::uintmax_t maxFileBytes = 1u << 20;
 };
 
 // Sets the level and log directory and starts the writer thread. Safe to call again

@@ -22,6 +22,11 @@ namespace {
 
 using text::trim;
 
+// Boost's default style lets "--player.num 3" set player.number (allow_guessing): a typo must
+// not silently set another key (issue 20), so only whole names are taken.
+constexpr int kCommandLineStyle =
+    po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+
 // Stores one value into `vm` with boost's own validation of its type; a failure names where.
 void storeOne(po::variables_map& vm, const po::options_description& desc, const std::string& key,
               const std::string& value, const std::string& where) {
@@ -132,7 +137,7 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
   }
   po::parsed_options cmd(&desc);
   try {
-    cmd = po::command_line_parser(args).options(desc).run();
+    cmd = po::command_line_parser(args).options(desc).style(kCommandLineStyle).run();
   } catch (const po::error& e) {
     throw Error(std::string("command line: ") + e.what());
   }
@@ -155,11 +160,31 @@ Loaded load(int argc, const char* const argv[], const po::options_description& d
                                                                 : std::string();
   };
   std::string dir = cmdString("config-dir");
-  if (dir.empty()) dir = settings.configDir;
+  std::string dirFrom = "--config-dir";
+  if (dir.empty() && fromCommandLine.count("config-dir"))
+    throw Error("command line: --config-dir is empty");
+  if (dir.empty()) {
+    dir = settings.configDir;
+    dirFrom = "the program's setting";
+  }
   if (dir.empty()) {
     const char* env = std::getenv("RUNSWIFT_CONFIG_DIR");
     dir = env && *env ? env : "/home/nao/data";
+    dirFrom = env && *env ? "$RUNSWIFT_CONFIG_DIR" : "the default";
   }
+  {
+    // Given explicitly, a config directory that is not there is a mistake (a typo would
+    // otherwise run on the defaults); found by default, it is normal (a checkout) but said.
+    std::error_code ec;
+    const bool isDir = std::filesystem::is_directory(dir, ec);
+    if (!isDir && dirFrom == "--config-dir")
+      throw Error("--config-dir " + dir + ": " +
+                  (std::filesystem::exists(dir, ec) ? "not a directory" : "no such directory"));
+    if (!isDir)
+      out.notes.push_back("config directory " + dir + " (" + dirFrom +
+                          ") does not exist: running on the defaults and the command line");
+  }
+  out.configDir = dir;
   out.robotName = cmdString("robot");
   if (out.robotName.empty()) out.robotName = settings.robotName;
   if (out.robotName.empty()) out.robotName = hostName();
@@ -217,7 +242,7 @@ long inRange(long v, long lo, long hi, const std::string& key) {
 std::optional<int> parseToolCommandLine(const char* program, int argc, const char* const argv[],
                                         const po::options_description& desc, po::variables_map& vm) {
   try {
-    po::store(po::parse_command_line(argc, argv, desc), vm);
+    po::store(po::command_line_parser(argc, argv).options(desc).style(kCommandLineStyle).run(), vm);
     // --help before notify: a tool with required options still prints them.
     if (vm.count("help")) {
       std::cout << desc << '\n';

@@ -37,6 +37,8 @@ struct Loaded {
   std::map<std::string, std::string> origin;  // key -> "file:line", "command line" or absent (default)
   std::vector<std::string> filesRead;         // in the order applied, lowest first
   std::string robotName;
+  std::string configDir;           // the directory the files were looked for in
+  std::vector<std::string> notes;  // things worth a log line (a config directory that is absent)
   bool helpRequested = false;
 
   // "player.number (from /home/nao/data/nao1.cfg:3)" for error messages.

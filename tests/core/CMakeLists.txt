@@ -21,3 +21,8 @@ if(VALGRIND AND NOT RUNSWIFT_SANITIZE)
                    --debug.logpath - --speech.output log)
   set_tests_properties(core_runswift_valgrind PROPERTIES LABELS core TIMEOUT 120)
 endif()
+
+# Issue 20: a simulator's start removes the shared-memory blocks of simulators that are gone.
+runswift_add_test(NAME core_stale_blocks_test LABEL simulator SOURCES stale_blocks_test.cpp
+                  DEFINES "SIMULATOR_BIN=\"$<TARGET_FILE:simulator>\"")
+add_dependencies(core_stale_blocks_test simulator)

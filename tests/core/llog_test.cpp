@@ -170,3 +170,27 @@ TEST_F(LlogTest, ManyThreadsLogCompleteLines) {
   }
   EXPECT_EQ(count + static_cast<int>(rslog::droppedLines()), kThreads * kLines);
 }
+
+// Issue 20: the robot's log folder is a small RAM disk, and it grew without bound. Each module
+// file is capped: a full one becomes <module>.log.1 and a new one is started, across runs too.
+TEST_F(LlogTest, EachModuleFileIsCappedAndRotatedOnce) {
+  rslog::configure({rslog::Level::INFO, dir_.string(), false, 2000});
+  for (int i = 0; i < 400; ++i) {
+    llog(INFO) << "line " << i << " of the cap test, padded to about fifty bytes";
+    if (i % 50 == 0) rslog::flush();
+  }
+  rslog::flush();
+  const auto size = [&](const char* name) { return fs::exists(dir_ / name) ? fs::file_size(dir_ / name) : 0; };
+  EXPECT_LE(size("core.log"), 2000u);
+  EXPECT_GT(size("core.log.1"), 0u) << "the full file was kept once";
+  EXPECT_LE(size("core.log.1"), 2000u);
+  EXPECT_FALSE(fs::exists(dir_ / "core.log.2"));
+  EXPECT_NE(readFile(dir_ / "core.log").find("line 399 "), std::string::npos) << "the newest lines are kept";
+
+  // A new run (configure again) appending to a full file starts it anew first.
+  rslog::configure({rslog::Level::INFO, dir_.string(), false, 100});
+  llog(INFO) << "after the restart";
+  rslog::flush();
+  EXPECT_LE(size("core.log"), 100u);
+  EXPECT_NE(readFile(dir_ / "core.log").find("after the restart"), std::string::npos);
+}

@@ -193,3 +193,43 @@ TEST(OptionValues, AbsentKeyGivesTheFallbackAndAWrongTypeNamesTheKey) {
     EXPECT_STREQ(e.what(), "player.number: 6 is outside 1..5");
   }
 }
+
+// Issue 20: Boost guesses "--player.num" means player.number (allow_guessing); a typo must be
+// refused, never silently set another key. The same for the tools' command lines.
+TEST_F(OptionsTest, AbbreviationsAreRefusedNotGuessed) {
+  const std::string e = errorOf({"--player.num", "3"});
+  EXPECT_NE(e.find("player.num"), std::string::npos) << e;
+  EXPECT_FALSE(errorOf({"--motion.tou", "Null"}).empty());
+  EXPECT_EQ(load({"--player.number", "3"}).get<int>("player.number"), 3);
+
+  po::options_description tool("tool");
+  tool.add_options()("help", "")("count", po::value<int>()->default_value(1), "");
+  const char* abbreviated[] = {"tool", "--cou", "3"};
+  po::variables_map vm;
+  EXPECT_EQ(options::parseToolCommandLine("tool", 3, abbreviated, tool, vm), std::optional<int>(2));
+  const char* whole[] = {"tool", "--count", "3"};
+  po::variables_map vm2;
+  EXPECT_EQ(options::parseToolCommandLine("tool", 3, whole, tool, vm2), std::nullopt);
+  EXPECT_EQ(vm2["count"].as<int>(), 3);
+}
+
+// Issue 20: a --config-dir that is not there was silently ignored (the robot ran on defaults).
+TEST_F(OptionsTest, AnExplicitConfigDirMustExistAndAMissingDefaultOneIsSaid) {
+  const std::string missing = (dir_ / "nowhere").string();
+  std::string e = errorOf({"--config-dir", missing});
+  EXPECT_NE(e.find("--config-dir " + missing + ": no such directory"), std::string::npos) << e;
+  write("afile", "x");
+  e = errorOf({"--config-dir", (dir_ / "afile").string()});
+  EXPECT_NE(e.find("not a directory"), std::string::npos) << e;
+  e = errorOf({"--config-dir", ""});
+  EXPECT_NE(e.find("--config-dir is empty"), std::string::npos) << e;
+
+  EXPECT_TRUE(load({}).notes.empty()) << "the test's own directory exists";
+  std::vector<const char*> argv = {"runswift"};
+  options::LoadSettings s;
+  s.configDir = missing;
+  s.robotName = "testbot";
+  const options::Loaded l = options::load(1, argv.data(), desc_, s);
+  ASSERT_EQ(l.notes.size(), 1u);
+  EXPECT_NE(l.notes[0].find(missing + " (the program's setting) does not exist"), std::string::npos) << l.notes[0];
+}

@@ -79,7 +79,11 @@ TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("[robot]\npose = 1 2\n"), "x.scn:2: pose (x mm, y mm, heading deg) takes 3 numbers, not 2");
   EXPECT_EQ(errorOf("[robot]\nplayer = 5\n"), "x.scn:2: player must be a whole number in 1..4, not '5'");
   EXPECT_EQ(errorOf("[robot]\nteam = green\n"), "x.scn:2: team must be red or blue, not 'green'");
-  EXPECT_EQ(errorOf("[scenario]\nduration = -1\n"), "x.scn:2: duration must be positive (simulated seconds)");
+  EXPECT_EQ(errorOf("[scenario]\nduration = -1\n"),
+            "x.scn:2: duration must be positive and at most 1000000 (simulated seconds)");
+  // Issue 20: 1e300 ran 0 s and exited 0 (the cycle count overflowed).
+  EXPECT_EQ(errorOf("[scenario]\nduration = 1e300\n"),
+            "x.scn:2: duration must be positive and at most 1000000 (simulated seconds)");
   EXPECT_EQ(errorOf("[scenario]\nduration = 3s\n"), "x.scn:2: bad number '3s' for duration");
   EXPECT_EQ(errorOf("[scenario]\nclock = fast\n"), "x.scn:2: clock must be lockstep or realtime, not 'fast'");
   EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events)");

@@ -166,7 +166,10 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
     if (section == "scenario") {
       if (key == "duration") {
         sc.duration = p.number(value, "duration");
-        if (sc.duration <= 0) p.fail("duration must be positive (simulated seconds)");
+        // 1e300 used to become 0 cycles (an overflowed conversion) and "run" for 0 s.
+        if (!(sc.duration > 0 && sc.duration <= kMaxDurationS))
+          p.fail("duration must be positive and at most " + std::to_string(static_cast<long>(kMaxDurationS)) +
+                 " (simulated seconds)");
       } else if (key == "clock") {
         if (value == "lockstep") sc.clock = ClockMode::Lockstep;
         else if (value == "realtime") sc.clock = ClockMode::RealTime;

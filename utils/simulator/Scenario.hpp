@@ -70,6 +70,10 @@ struct ScenarioEvent {
 inline constexpr const char* kNetworkKeys[] = {"transmitter.address", "receiver.address",
                                                "gamecontroller.address", "network.field"};
 
+// The longest run a scenario or --duration may ask for: 11.5 simulated days (its cycle count
+// must fit an int64 with room to spare).
+inline constexpr double kMaxDurationS = 1e6;
+
 struct Scenario {
   std::string path;
   double duration = 10;

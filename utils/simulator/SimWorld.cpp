@@ -241,12 +241,14 @@ void SimWorld::step10ms() {
       const bool pushing = d_->time < r.pushUntil;
       for (int i = 0; i < 3; ++i) f[i] = pushing ? r.pushForce[i] : 0;
     }
+    const double stepStart = d_->time;  // a diverged step resets d_->time with the state
     mj_step(m_, d_);
     // MuJoCo quietly resets a diverged simulation to its initial state; a teleported robot
-    // would poison every test, so divergence is an error here.
+    // would poison every test, so divergence is an error here. (The caller prefixes
+    // "simulator: ", so the message does not.)
     if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
         d_->warning[mjWARN_BADQVEL].number > 0)
-      throw std::runtime_error("simulator: the physics diverged at t = " + std::to_string(d_->time) +
+      throw std::runtime_error("the physics diverged at t = " + std::to_string(stepStart + m_->opt.timestep) +
                                " s (lower physics.substeps' step or stiffen the model)");
     for (auto& r : robots_)
       for (std::size_t j = 0; j < J::NUM; ++j) r->torqueSum[j] += std::fabs(d_->actuator_force[r->actuator[j]]);

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -66,11 +67,37 @@ struct Simulation::Robot {
   bool parked = false;
 };
 
+namespace {
+// Issue 20: a simulator that was killed (SIGKILL, a crash) leaves its blocks in /dev/shm
+// (rs-sim-<pid>-r<i>-memory, sem.rs-sim-<pid>-r<i>-semaphore, rs-sim-<pid>-r<i>-camera), and
+// with the default tag (its pid) no later simulator reuses the names. Each start removes those
+// of simulators that are no longer running; named tags (--tag, tests) are left to their owner.
+void removeStaleBlocks() {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
+    std::string name = e.path().filename().string();
+    const std::string prefix = name.rfind("sem.", 0) == 0 ? "sem.rs-sim-" : "rs-sim-";
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos) continue;
+    const std::string tag = rest.substr(0, dash);
+    if (tag.find_first_not_of("0123456789") != std::string::npos || tag.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(tag));
+    if (pid <= 0 || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::filesystem::remove(e.path(), ec);
+  }
+}
+}  // namespace
+
 Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOptions options)
     : config_(config), scenario_(std::move(scenario)), options_(std::move(options)) {
   config_.sensors.seed = scenario_.seed;
   config_.camera.seed = scenario_.seed;
-  if (options_.tag.empty()) options_.tag = std::to_string(::getpid());
+  if (options_.tag.empty()) {
+    options_.tag = std::to_string(::getpid());
+    removeStaleBlocks();
+  }
   std::vector<RobotSetup> setups;
   for (const ScenarioRobot& r : scenario_.robots) {
     RobotSetup s;

@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
     }
     if (vm.count("duration")) {
       scenario.duration = vm["duration"].as<double>();
-      if (!(scenario.duration > 0)) throw std::invalid_argument("--duration must be positive");
+      if (!(scenario.duration > 0 && scenario.duration <= sim::kMaxDurationS))
+        throw std::invalid_argument("--duration must be positive and at most " +
+                                    std::to_string(static_cast<long>(sim::kMaxDurationS)) + " s");
     }
     if (vm.count("cameras")) {
       const std::string c = vm["cameras"].as<std::string>();
