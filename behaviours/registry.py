@@ -1,0 +1,20 @@
+"""The skills behaviour.skill may name (the top-level skill, §7.3), by name."""
+from roles.game_controller import GameController
+from roles.goalie import Goalie
+from roles.penalty import PenaltyShooter
+from roles.striker import Striker
+from roles.supporter import Supporter
+
+SKILLS = {
+    "GameController": GameController,
+    "Striker": Striker,
+    "Supporter": Supporter,
+    "Goalie": Goalie,
+    "PenaltyShooter": PenaltyShooter,
+}
+
+
+def create(name):
+    if name not in SKILLS:
+        raise ValueError("behaviour.skill '%s' is not a skill; known: %s" % (name, ", ".join(sorted(SKILLS))))
+    return SKILLS[name]()

@@ -1,0 +1,136 @@
+"""Approach Ball and Kick, "line up and kick" (report §7.5.3): walk to the ball, rotate about
+it and kick it towards a target in field coordinates.
+
+Parameters as the report's: can_kick (False walks into the ball: a basic dribble), kick_mask
+(which kicks: "forward", "left", "right"), careful (False: no rotation about the ball, the
+kick that sends it nearest the target from where the robot is), power, accuracy (rad: kick
+when the kick's direction is within it of the target's; 1 deg recommended for accurate
+kicks), foot_mask ("left", "right" or both for the forward kick), certainty (the position sd,
+mm, localisation must be below before shooting).
+
+Further than ~300 mm from the ball the robot approaches along a vector that leaves it ready
+for a forward or a side kick: the goal-centre -> ball vector scaled to 300 mm gives three
+points around the ball (A forward kick, B left side kick, C right side kick, Fig 7.3); it
+walks to the nearest allowed one, then turns to face the ball.
+
+The kick is runswift's KICK action (Appendix A.4): forward/left the ball's robot-relative
+position, turn the direction to kick (0 forward, +-pi/2 sideways), power 0..1; KickGenerator
+wants the ball at (135, +-60) for a forward kick and (40, +-130) for a side kick.
+"""
+import math
+
+from command import Body
+from geometry import clamp, dist, normalise, to_field
+from skills.goto_point import GotoPoint, MAX_FORWARD, MAX_LEFT, MAX_TURN
+
+APPROACH_MM = 300               # §7.5.3
+SPOT = {"forward_left": (135, 60), "forward_right": (135, -60), "left": (40, 130), "right": (40, -130)}
+KICK_TURN = {"forward": 0.0, "left": math.pi / 2, "right": -math.pi / 2}
+SPOT_TOLERANCE_MM = (35, 30)    # how far off the spot the ball may be, (x, y)
+
+
+class ApproachKick:
+    def __init__(self):
+        self.goto = GotoPoint()
+        self.phase = "approach"
+        self.kicking_frames = 0
+        self.kicks = 0
+
+    def tick(self, world, target, can_kick=True, kick_mask=("forward", "left", "right"),
+             careful=True, power=1.0, accuracy=math.radians(10), foot_mask=("left", "right"),
+             certainty=None):
+        ball_rr = world.ball.rr
+        ball = to_field(world.pose, *ball_rr)
+        to_target = math.atan2(target[1] - ball[1], target[0] - ball[0])
+        d_ball = math.hypot(*ball_rr)
+
+        if self.phase == "kick":
+            # Keep asking for the kick until Motion runs it, then let it finish.
+            self.kicking_frames += 1
+            if self.kicking_frames > 45 and world.action != "KICK":
+                self.phase = "approach"
+                self.kicks += 1
+            else:
+                return self._kick_body(world, ball_rr, self.kind, power)
+
+        if not can_kick:
+            return self._dribble(world, ball_rr, to_target)
+
+        kind = self._choose(world, ball, to_target, kick_mask, careful)
+        spot = self._spot(kind, ball_rr, foot_mask)
+        # The robot's heading that points `kind` at the target.
+        want_heading = normalise(to_target - KICK_TURN[kind])
+        if not careful:
+            want_heading = world.pose[2]
+
+        if d_ball > APPROACH_MM + 150 and careful:
+            # §7.5.3: walk to the point of `kind` around the ball, facing the ball on arrival.
+            p = self._point(ball, to_target, kind)
+            face = math.atan2(ball[1] - p[1], ball[0] - p[0])
+            return self.goto.tick(world, (p[0], p[1], face))
+
+        # Close: line the ball up on the kick spot while turning about it.
+        herr = normalise(want_heading - world.pose[2])
+        ex, ey = ball_rr[0] - spot[0], ball_rr[1] - spot[1]
+        aligned = abs(herr) <= accuracy or not careful
+        on_spot = abs(ex) < SPOT_TOLERANCE_MM[0] and abs(ey) < SPOT_TOLERANCE_MM[1]
+        sure = certainty is None or max(world.pose_sd[0], world.pose_sd[1]) <= certainty
+        if aligned and on_spot and sure:
+            self.phase = "kick"
+            self.kind = kind
+            self.kicking_frames = 0
+            return self._kick_body(world, ball_rr, kind, power)
+        # Rotate about the ball: turn towards the wanted heading and side-step the other way so
+        # the ball stays in front, while closing in on the spot.
+        turn = clamp(0.5 * herr, -MAX_TURN * 0.6, MAX_TURN * 0.6)
+        radius = max(150.0, math.hypot(*ball_rr))
+        forward = clamp(0.6 * ex, -25, MAX_FORWARD * 0.6)
+        left = clamp(0.6 * ey - turn * radius * 0.5, -MAX_LEFT, MAX_LEFT)
+        return Body("WALK", forward, left, turn)
+
+    def _choose(self, world, ball, to_target, mask, careful):
+        if careful:
+            # The nearest of the three points whose kick is allowed (§7.5.3).
+            best = min(mask, key=lambda k: dist(world.pose, self._point(ball, to_target, k)))
+            return best
+        # Careless: the kick whose direction from the present heading is nearest the target's.
+        rel = normalise(to_target - world.pose[2])
+        return min(mask, key=lambda k: abs(normalise(rel - KICK_TURN[k])))
+
+    @staticmethod
+    def _point(ball, to_target, kind):
+        ux, uy = math.cos(to_target), math.sin(to_target)
+        if kind == "forward":     # A: behind the ball
+            return (ball[0] - APPROACH_MM * ux, ball[1] - APPROACH_MM * uy)
+        if kind == "left":        # B: the ball on the robot's left, the target on its left
+            return (ball[0] - APPROACH_MM * uy, ball[1] + APPROACH_MM * ux)
+        return (ball[0] + APPROACH_MM * uy, ball[1] - APPROACH_MM * ux)   # C
+
+    @staticmethod
+    def _spot(kind, ball_rr, foot_mask):
+        if kind == "forward":
+            feet = [f for f in ("left", "right") if f in foot_mask] or ["left", "right"]
+            foot = min(feet, key=lambda f: abs(ball_rr[1] - SPOT["forward_" + f][1]))
+            return SPOT["forward_" + foot]
+        return SPOT[kind]
+
+    @staticmethod
+    def _kick_body(world, ball_rr, kind, power):
+        return Body("KICK", ball_rr[0], ball_rr[1], KICK_TURN[kind], clamp(power, 0.0, 1.0))
+
+    def _dribble(self, world, ball_rr, to_target):
+        return dribble(world, ball_rr, to_target)
+
+
+def dribble(world, ball_rr, to_target):
+    """Walk into the ball towards the target (§7.5.3 can_kick=False, §7.6.2 dribble): get
+    behind it on the target line, then walk through it at full speed."""
+    ball = to_field(world.pose, *ball_rr)
+    herr = normalise(to_target - world.pose[2])
+    by = ball_rr[1]
+    if abs(herr) > math.radians(35) or abs(by) > 120 or ball_rr[0] < 0:
+        # Off the line: go round to behind the ball first.
+        behind = (ball[0] - 250 * math.cos(to_target), ball[1] - 250 * math.sin(to_target))
+        g = GotoPoint(force_a=True)
+        return g.tick(world, (behind[0], behind[1], to_target))
+    return Body("WALK", MAX_FORWARD, clamp(0.5 * by, -MAX_LEFT, MAX_LEFT), clamp(0.5 * herr, -0.2, 0.2))

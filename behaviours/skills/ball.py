@@ -1,0 +1,163 @@
+"""The ball skill: FindBall, TrackBall and Localise as one state machine (report §7.5.2,
+Fig 7.2: Scan, LookAtBall, Track, Localise).
+
+Parameters as the report's: localise (how un-localised the robot may be: L_WELL_DONE,
+L_MEDIUM, L_RARE, L_NONE with their target standard deviations), move_body (whether the skill
+may turn the body; it always owns the head), fast_scan (half an infinity sign with a fast body
+turn), full_scan (the goalie's localise: sweep at once), use_team_ball.
+
+The head scans four pitch levels (near the feet, in between, far, and high for distant posts),
+each with its own yaw limits and camera; the high level only when un-localised. A ball unseen
+for BALL_LOST_FRAMES frames (~20, §7.5.2) is lost: LookAtBall first looks at its last known
+place (the ego or team ball, whichever has the lower variance), then the scan starts again.
+"""
+import math
+
+from command import Body, Command, Head
+from geometry import normalise, to_relative
+from skills.head import aim, choose_camera
+
+# §7.5.2 localisation targets, (sd x, sd y) mm.
+L_WELL_DONE = (700, 650)
+L_MEDIUM = (950, 700)
+L_RARE = (1550, 1350)
+L_NONE = None
+
+BALL_LOST_FRAMES = 20      # §7.5.2 "~20"
+LOOK_FRAMES = 30           # LookAtBall's time at the last known place, frames
+LOCALISE_FRAMES = 45       # a look towards the goals before the full sweep
+FRAME_S = 1 / 30.0
+TURN_RATE = 1.6            # rad/s, FastWalk's turn at 0.35 rad/step (walk-turn.scn: 92.6 deg/s)
+
+# (pitch rad, yaw limit rad, camera): near the feet, in between, far, high (posts).
+LEVELS = [(0.45, 1.0, "bottom"), (0.15, 1.6, "bottom"), (0.0, 2.0, "top"), (-0.35, 2.0, "top")]
+SCAN_YAW_SPEED = 0.25      # fraction of HeadYaw's top speed
+
+
+class BallSkill:
+    def __init__(self, localise=L_MEDIUM, move_body=True, fast_scan=False, full_scan=False,
+                 use_team_ball=False):
+        self.localise_level = localise
+        self.move_body = move_body
+        self.fast_scan = fast_scan
+        self.full_scan = full_scan
+        self.use_team_ball = use_team_ball
+        self.state = "scan"
+        self.frames_in_state = 0
+        self.level = 0
+        self.direction = 1          # the scan's yaw direction
+        self.scans_done = 0
+        self.turn_until = 0.0       # a timed body turn (§7.5.2: "turning is performed based on timing")
+        self.turn_sign = 1
+        self.camera = "bottom"
+
+    # -- what the robot knows --------------------------------------------------------------
+    def ball_lost(self, world):
+        return world.ball.frames_since_seen > BALL_LOST_FRAMES
+
+    def localised(self, world):
+        if self.localise_level is None:
+            return True
+        return world.pose_sd[0] <= self.localise_level[0] and world.pose_sd[1] <= self.localise_level[1]
+
+    def last_known(self, world):
+        """Robot-relative (x, y) of the last known ball, or None."""
+        best = None
+        if world.ball.known:
+            best = (world.ball.sd, to_relative(world.pose, *world.ball.pos))
+        if self.use_team_ball and world.team_ball is not None:
+            tx, ty, tsd = world.team_ball
+            if best is None or tsd < best[0]:
+                best = (tsd, to_relative(world.pose, tx, ty))
+        return best[1] if best else None
+
+    def _enter(self, state):
+        if state != self.state:
+            self.state = state
+            self.frames_in_state = 0
+
+    # -- the state machine -----------------------------------------------------------------
+    def tick(self, world):
+        self.frames_in_state += 1
+        if not self.ball_lost(world):
+            if self.state in ("scan", "look"):
+                self._enter("track")
+            if self.state == "track" and not self.localised(world) and world.ball.frames_since_seen == 0 \
+                    and self.frames_in_state > 90:
+                self._enter("localise")       # a glance up now and then (§7.5.2 Localise)
+        elif self.state == "track":
+            self._enter("look")
+        if self.state == "localise" and (self.localised(world) or self.frames_in_state > 2 * LOCALISE_FRAMES):
+            self._enter("look" if self.ball_lost(world) else "track")
+        if self.state == "look" and self.frames_in_state > LOOK_FRAMES:
+            self._enter("scan")
+
+        body = None
+        if self.state == "track":
+            head = self._track(world)
+        elif self.state == "look":
+            head, body = self._look(world)
+        elif self.state == "localise":
+            head = self._localise(world)
+        else:
+            head, body = self._scan(world)
+        cmd = Command(head=head, camera=self.camera)
+        if self.move_body and body is not None:
+            cmd.body = body
+        return cmd
+
+    def _track(self, world):
+        rx, ry = world.ball.rr
+        self.camera = choose_camera(self.camera, rx, ry)
+        yaw, pitch = aim(rx, ry, self.camera)
+        return Head(yaw, pitch, 0.6, 0.6)
+
+    def _look(self, world):
+        where = self.last_known(world)
+        if where is None:
+            self._enter("scan")
+            return self._scan(world)
+        rx, ry = where
+        b = math.atan2(ry, rx)
+        body = None
+        if abs(b) > 1.8:   # behind the shoulders: turn to face it (§7.5.2)
+            body = Body("WALK", 0, 0, 0.35 if b > 0 else -0.35)
+        self.camera = choose_camera(self.camera, rx, ry)
+        yaw, pitch = aim(rx, ry, self.camera)
+        return Head(yaw, pitch, 0.5, 0.5), body
+
+    def _localise(self, world):
+        # Look towards where the opponent goal should be, then sweep high (full_scan: at once).
+        gx = world.field.GOAL_POST_X if world.field else 2975
+        pitch, limit, cam = LEVELS[3]
+        self.camera = cam
+        if not self.full_scan and self.frames_in_state < LOCALISE_FRAMES:
+            yaw = normalise(math.atan2(-world.pose[1], gx - world.pose[0]) - world.pose[2])
+            return Head(max(-limit, min(limit, yaw)), pitch, 0.4, 0.4)
+        phase = (self.frames_in_state * FRAME_S * 0.8) % 4.0   # left-right sweep, 5 s a period
+        yaw = limit * (phase - 1 if phase < 2 else 3 - phase)
+        return Head(yaw, pitch, 0.4, 0.4)
+
+    def _scan(self, world):
+        levels = 4 if (not self.localised(world)) else 3
+        pitch, limit, cam = LEVELS[self.level % levels]
+        self.camera = cam
+        target = self.direction * limit
+        head = Head(target, pitch, 0.6 if self.fast_scan else SCAN_YAW_SPEED, 0.5)
+        body = None
+        # At a yaw limit the scan goes straight up/down to the next level (the shortest way).
+        if abs(world.head[0] - target) < 0.15:
+            self.direction = -self.direction
+            self.level += 1
+            if self.level % levels == 0:
+                self.scans_done += 1
+                # A whole scan without the ball: turn the body half a turn, timed (§7.5.2).
+                self.turn_sign = 1 if world.head[0] >= 0 else -1
+                self.turn_until = world.now_s + (math.pi / 2 if self.fast_scan else math.pi * 0.6) / TURN_RATE
+        if world.now_s < self.turn_until:
+            body = Body("FAST", 0, 0, 0.35 * self.turn_sign)
+        elif self.fast_scan:
+            body = Body("FAST", 0, 0, 0.35 * self.turn_sign)
+        else:
+            body = Body("STAND")
+        return head, body

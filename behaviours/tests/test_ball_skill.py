@@ -1,0 +1,51 @@
+import math
+
+from fake_world import FakeWorld
+from skills.ball import BALL_LOST_FRAMES, LEVELS, BallSkill
+from skills.head import choose_camera
+
+
+def test_ball_lost_after_20_frames_then_look_then_scan():
+    w = FakeWorld(ball=(1000.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    world = w.world_for(r)
+    s.tick(world)
+    assert s.state == "track"
+    w.ball = [-1000.0, 0.0]          # behind the robot: out of view
+    for i in range(BALL_LOST_FRAMES):
+        world = w.world_for(r)
+        s.tick(world)
+    assert s.state == "track"
+    world = w.world_for(r)
+    s.tick(world)
+    assert s.state == "look"
+    for _ in range(40):
+        s.tick(w.world_for(r))
+    assert s.state == "scan"
+
+
+def test_scan_visits_the_pitch_levels_and_finds_the_ball():
+    w = FakeWorld(ball=(-300.0, 2500.0))     # far to the left and behind: needs the body turn
+    s = BallSkill()
+
+    class Skill:
+        def tick(self, world):
+            return s.tick(world)
+
+    w.add(2, (0.0, 0.0, 0.0), Skill())
+    pitches = set()
+    for _ in range(30 * 30):
+        w.step()
+        pitches.add(round(w.robots[0].last.head.pitch, 2))
+        if s.state == "track":
+            break
+    assert s.state == "track"
+    assert len(pitches & {round(p, 2) for p, _, _ in LEVELS}) >= 2
+
+
+def test_camera_switches_with_distance_and_hysteresis():
+    assert choose_camera("top", 500, 0) == "bottom"
+    assert choose_camera("bottom", 1000, 0) == "bottom"   # in the band: no flip
+    assert choose_camera("bottom", 1500, 0) == "top"
+    assert choose_camera("top", 1000, 0) == "top"
