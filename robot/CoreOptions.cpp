@@ -29,6 +29,9 @@ void addCoreOptions(po::options_description& all) {
        "stop after this many seconds (0: run until SIGINT/SIGTERM)")
       ("debug.log.maxkb", po::value<long>()->default_value(static_cast<long>(d.logMaxBytes / 1024)),
        "cap on each module's log file (KiB); a full one becomes <module>.log.1 (0: no cap)")
+      ("debug.crash", po::value<std::string>()->default_value(""),
+       "tests only: MODULE:signal|exception[:N] breaks that thread's module at tick N (default 10), "
+       "once, to test its recovery; comma-separated for several")
       ("debug.perception", po::value<bool>()->default_value(true), "run the Perception thread")
       ("debug.motion", po::value<bool>()->default_value(true), "run the Motion thread")
       ("debug.gamecontroller", po::value<bool>()->default_value(true),
@@ -106,6 +109,12 @@ CoreConfig coreConfig(const options::Loaded& l) {
   const long maxKb = l.get<long>("debug.log.maxkb");
   require(l, "debug.log.maxkb", [&] { return maxKb >= 0 && maxKb <= (1L << 30); }, "must be 0..2^30 KiB");
   c.logMaxBytes = static_cast<std::uintmax_t>(maxKb) * 1024;
+  try {
+    c.crash = parseFaultInjections(l.get<std::string>("debug.crash"),
+                                   {"motion", "perception", "gamecontroller", "naotransmitter", "naoreceiver"});
+  } catch (const std::invalid_argument& e) {
+    throw options::Error(l.describe("debug.crash") + ": " + e.what());
+  }
   c.perception = l.get<bool>("debug.perception");
   c.motion = l.get<bool>("debug.motion");
   c.gameController = l.get<bool>("debug.gamecontroller");

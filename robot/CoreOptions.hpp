@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
+#include "thread/FaultInjection.hpp"
 #include "utils/llog.hpp"
 #include "utils/options.hpp"
 #include "utils/speech.hpp"
@@ -19,6 +21,7 @@ struct CoreConfig {
   std::string logPath = "/var/volatile/runswift";  // a RAM disk on the Nao (§3.2.1)
   double shutdownTime = 0;  // s; 0: run until SIGINT/SIGTERM
   std::uintmax_t logMaxBytes = 1u << 20;  // per module log file, then rotated (llog.hpp)
+  std::map<std::string, FaultInjection> crash;  // debug.crash, by thread name
 
   bool perception = true, motion = true, gameController = true, naoTransmitter = true,
        naoReceiver = true, offnaoTransmitter = true;

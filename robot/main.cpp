@@ -153,6 +153,11 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   {
     ThreadWatcher watcher;
+    // Every thread starts here, so debug.crash reaches whichever it names.
+    const auto startThread = [&](ThreadSpec spec) {
+      if (const auto it = config.crash.find(spec.name); it != config.crash.end()) spec.inject = it->second;
+      watcher.start(std::move(spec));
+    };
     try {
       if (config.motion) {
         // Connect and load once up front, so a missing libagent or a bad script fails at
@@ -161,7 +166,7 @@ int main(int argc, char** argv) {
         makeStandardGenerators(config.posPath, walkConfig);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
-        watcher.start({"motion",
+        startThread({"motion",
                        [&] {
                          return std::make_unique<MotionAdapter>(blackboard, seams->touch(),
                                                                 makeStandardGenerators(config.posPath, walkConfig),
@@ -188,7 +193,7 @@ int main(int argc, char** argv) {
                                                        visionConfig.settings);
         }
         // With a camera its frames clock the thread; without, a 30 Hz period does.
-        watcher.start({"perception",
+        startThread({"perception",
                        [&] {
                          return std::make_unique<PerceptionAdapter>(
                              blackboard, config.defaultBody, kinematicsConfig, camera, colourTable,
@@ -206,21 +211,21 @@ int main(int argc, char** argv) {
     // The network threads (§3.4) block in their sockets for at most ~100 ms a tick. A port
     // that cannot be bound is an exception in the factory: logged, and retried with back-off.
     if (config.gameController)
-      watcher.start({"gamecontroller",
+      startThread({"gamecontroller",
                      [&] {
                        return std::make_unique<gc::GameControllerReceiver>(
                            gameControllerConfig, blackboard.game, &blackboard.buttons, &blackboard.own);
                      },
                      0, 250'000, 0});
     if (config.naoTransmitter)
-      watcher.start({"naotransmitter",
+      startThread({"naotransmitter",
                      [&] {
                        return std::make_unique<teamcomm::TeamTransmitter>(teamCommConfig, blackboard.own,
                                                                           &blackboard.game);
                      },
                      0, 250'000, 0});
     if (config.naoReceiver)
-      watcher.start({"naoreceiver",
+      startThread({"naoreceiver",
                      [&] { return std::make_unique<teamcomm::TeamReceiver>(teamCommConfig, blackboard.team); },
                      0, 250'000, 0});
     if (config.offnaoTransmitter) llog(INFO) << "offnaotransmitter: not part of this build yet";

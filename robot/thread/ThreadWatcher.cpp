@@ -4,12 +4,14 @@
 #include <sched.h>
 #include <setjmp.h>
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 #include "utils/llog.hpp"
 #include "utils/speech.hpp"
@@ -21,8 +23,17 @@ namespace {
 __thread sigjmp_buf* t_recovery __attribute__((tls_model("initial-exec"))) = nullptr;
 __thread volatile sig_atomic_t t_faultSignal __attribute__((tls_model("initial-exec"))) = 0;
 __thread void* volatile t_faultAddress __attribute__((tls_model("initial-exec"))) = nullptr;
+// debug.crash: an injected SIGSEGV is armed on this thread (its timer's si_code is SI_TIMER).
+__thread volatile sig_atomic_t t_injectArmed __attribute__((tls_model("initial-exec"))) = 0;
+__thread volatile sig_atomic_t t_injectLanded __attribute__((tls_model("initial-exec"))) = 0;
 
 void faultHandler(int sig, siginfo_t* info, void*) {
+  if (t_injectArmed && info && (info->si_code == SI_TIMER || info->si_code == SI_TKILL)) {
+    t_injectArmed = 0;
+    // The injected fault came between two ticks: not a fault at all; the next tick gets one.
+    if (t_recovery == nullptr) return;
+    t_injectLanded = 1;
+  }
   if (t_recovery != nullptr) {
     t_faultSignal = sig;
     t_faultAddress = info ? info->si_addr : nullptr;
@@ -72,15 +83,63 @@ const char* signalName(int sig) {
 
 enum class Outcome { Ok, Threw, Crashed };
 
+// A one-shot timer that sends this thread a SIGSEGV (debug.crash=MODULE:signal).
+class InjectionTimer {
+ public:
+  InjectionTimer() {
+    sigevent sev{};
+    sev.sigev_notify = SIGEV_THREAD_ID;
+    sev.sigev_signo = SIGSEGV;
+    sev._sigev_un._tid = static_cast<pid_t>(::gettid());
+    ok_ = ::timer_create(CLOCK_MONOTONIC, &sev, &timer_) == 0;
+  }
+  ~InjectionTimer() {
+    t_injectArmed = 0;
+    if (ok_) ::timer_delete(timer_);
+  }
+  InjectionTimer(const InjectionTimer&) = delete;
+  InjectionTimer& operator=(const InjectionTimer&) = delete;
+  // Arms that did not land in a tick (the tick ended first).
+  int misses() const { return ok_ ? misses_ : 1 << 20; }
+  bool arm(long delayNs) {
+    if (!ok_) return false;
+    if (armed_) ++misses_;  // armed before and not landed: it missed
+    armed_ = true;
+    t_injectArmed = 1;
+    itimerspec its{};
+    its.it_value.tv_nsec = delayNs;
+    return ::timer_settime(timer_, 0, &its, nullptr) == 0;
+  }
+
+ private:
+  timer_t timer_{};
+  bool ok_ = false;
+  bool armed_ = false;
+  int misses_ = 0;
+};
+
 // One tick under a recovery point. Kept in its own small frame (noinline) so that no local of
 // the caller lives across sigsetjmp/siglongjmp.
-__attribute__((noinline)) Outcome runTick(Module* module, std::string* what) {
+__attribute__((noinline)) Outcome runTick(Module* module, std::string* what, FaultInjection::Kind inject,
+                                          InjectionTimer* timer) {
   sigjmp_buf recovery;
   // sigsetjmp saves the signal mask (1) so the mask is restored after a fault.
   if (sigsetjmp(recovery, 1) != 0) return Outcome::Crashed;  // from faultHandler
   t_recovery = &recovery;
   volatile Outcome outcome = Outcome::Ok;
   try {
+    if (inject == FaultInjection::Kind::Exception) throw std::runtime_error("debug.crash: injected exception");
+    // 5 ms in: a module that blocks (sockets, the DCM's semaphore, a camera) is inside its wait.
+    // A module whose ticks are shorter than that never meets the timer: after a few misses the
+    // signal comes at once, from the tick's own thread.
+    if (inject == FaultInjection::Kind::Signal && timer) {
+      if (timer->misses() < 3) {
+        timer->arm(5'000'000);
+      } else {
+        t_injectArmed = 1;
+        ::pthread_kill(::pthread_self(), SIGSEGV);
+      }
+    }
     module->tick();
   } catch (const std::exception& e) {
     outcome = Outcome::Threw;
@@ -100,6 +159,7 @@ struct ThreadWatcher::Watched {
   std::thread thread;
   mutable std::mutex statsMutex;
   ThreadStats stats;
+  bool injected = false;  // debug.crash done (only this thread touches it)
 };
 
 namespace {
@@ -174,6 +234,9 @@ void ThreadWatcher::run(Watched& w) {
   for (int sig : kFaultSignals) sigaddset(&faults, sig);
   pthread_sigmask(SIG_UNBLOCK, &faults, nullptr);
 
+  std::unique_ptr<InjectionTimer> injectionTimer;
+  if (spec.inject.kind == FaultInjection::Kind::Signal) injectionTimer = std::make_unique<InjectionTimer>();
+
   std::unique_ptr<Module> module;
   rstime::Microseconds restartDelay = 0;
   rstime::Microseconds next = rstime::nowUs();
@@ -200,8 +263,18 @@ void ThreadWatcher::run(Watched& w) {
     }
     const rstime::Microseconds start = rstime::nowUs();
     std::string what;
-    const Outcome outcome = runTick(module.get(), &what);
+    const FaultInjection::Kind inject =
+        !w.injected && w.stats.ticks >= spec.inject.afterTicks ? spec.inject.kind : FaultInjection::Kind::None;
+    t_injectLanded = 0;
+    const Outcome outcome = runTick(module.get(), &what, inject, injectionTimer.get());
     const bool threw = outcome == Outcome::Threw, crashed = outcome == Outcome::Crashed;
+    const bool injectedNow = (inject == FaultInjection::Kind::Exception && threw) ||
+                             (inject == FaultInjection::Kind::Signal && crashed && t_injectLanded);
+    if (injectedNow) {
+      w.injected = true;
+      llog(WARNING) << spec.name << ": debug.crash: " << (threw ? "exception" : "SIGSEGV")
+                    << " injected at tick " << w.stats.ticks;
+    }
 
     const rstime::Microseconds elapsed = rstime::nowUs() - start;
     {

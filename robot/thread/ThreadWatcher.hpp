@@ -32,6 +32,7 @@
 #include <thread>
 #include <vector>
 
+#include "thread/FaultInjection.hpp"
 #include "thread/Module.hpp"
 #include "utils/llog.hpp"
 #include "utils/time.hpp"
@@ -43,6 +44,7 @@ struct ThreadSpec {
   rstime::Microseconds expectedMax = 0;  // a tick longer than this is an overrun; 0: unchecked
   int realtimePriority = 0;              // SCHED_FIFO priority if > 0 (Motion on the robot)
   rslog::Level maxLogLevel = rslog::Level::DEBUG3;  // cap on this thread's logging
+  FaultInjection inject{};                          // debug.crash
 };
 
 struct ThreadStats {

@@ -10,6 +10,11 @@ runswift_add_test(NAME core_read_file_test LABEL core SOURCES read_file_test.cpp
                   LIBS rs_vision rs_motion rs_utils)
 runswift_add_test(NAME core_runswift_test LABEL core SOURCES runswift_process_test.cpp LIBS rs_utils
                   DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"")
+# Issue 20: debug.crash breaks each module once in the real process; every one must recover.
+runswift_add_test(NAME core_crash_recovery_test LABEL core TIMEOUT 300 SOURCES crash_recovery_test.cpp
+                  LIBS rs_udp rs_utils
+                  DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\"" "GC_SENDER=\"$<TARGET_FILE:gc_sender>\"")
+add_dependencies(core_crash_recovery_test runswift gc_sender)
 
 # runswift under valgrind: no invalid access and no definite leak over a short offline run.
 find_program(VALGRIND valgrind)

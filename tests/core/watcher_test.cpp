@@ -138,3 +138,60 @@ TEST(ThreadWatcher, ConstructorFailureIsRetried) {
   EXPECT_GE(attempts.load(), 3);
   EXPECT_GT(n.load(), 0);
 }
+
+// debug.crash (issue 20): an injected exception or signal breaks the module once, at the tick
+// asked for; the rebuilt module is left alone.
+namespace {
+class Blocking : public Module {
+ public:
+  explicit Blocking(std::atomic<long>& n) : n_(n) {}
+  void tick() override {
+    rstime::sleepForUs(20'000);  // like a module waiting in its socket or semaphore
+    ++n_;
+  }
+
+ private:
+  std::atomic<long>& n_;
+};
+
+ThreadStats runUntilTicks(ThreadSpec spec, long ticks) {
+  std::atomic<long> n{0};
+  ThreadWatcher w;
+  const std::string name = spec.name;
+  spec.factory = [&] { return std::make_unique<Blocking>(n); };
+  w.start(std::move(spec));
+  for (int i = 0; i < 2000 && n < ticks; ++i) rstime::sleepForUs(5000);
+  w.requestStop();
+  w.join();
+  return statsOf(w, name);
+}
+}  // namespace
+
+TEST(ThreadWatcher, InjectsOneExceptionOrSignalAtTheTickAsked) {
+  ThreadSpec spec{"injected", {}, 0, 0, 0};
+  spec.inject = {FaultInjection::Kind::Exception, 5};
+  ThreadStats s = runUntilTicks(spec, 20);
+  EXPECT_EQ(s.exceptions, 1u);
+  EXPECT_EQ(s.crashes, 0u);
+  EXPECT_GE(s.ticks, 20u);
+
+  spec.inject = {FaultInjection::Kind::Signal, 5};
+  s = runUntilTicks(spec, 20);
+  EXPECT_EQ(s.crashes, 1u);
+  EXPECT_EQ(s.exceptions, 0u);
+  EXPECT_GE(s.ticks, 20u);
+}
+
+TEST(ThreadWatcher, ParsesDebugCrash) {
+  const auto all = {"motion", "gamecontroller"};
+  const auto m = parseFaultInjections("motion:signal:7,gamecontroller:exception", all);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m.at("motion").kind, FaultInjection::Kind::Signal);
+  EXPECT_EQ(m.at("motion").afterTicks, 7u);
+  EXPECT_EQ(m.at("gamecontroller").kind, FaultInjection::Kind::Exception);
+  EXPECT_EQ(m.at("gamecontroller").afterTicks, 10u);
+  EXPECT_TRUE(parseFaultInjections("", all).empty());
+  for (const char* bad : {"vision:signal", "motion", "motion:boom", "motion:signal:-1", "motion:signal:x",
+                          "motion:signal,motion:exception"})
+    EXPECT_THROW(parseFaultInjections(bad, all), std::invalid_argument) << bad;
+}

@@ -1,0 +1,141 @@
+// Issue 20: every module recovers from a crash, tested by the fault-injection option
+// (debug.crash=MODULE:signal|exception:N) in the real runswift process rather than by hand.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../network/NetTestUtil.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A child process with stdout+stderr in a file; SIGKILLed and reaped if still running.
+class Child {
+ public:
+  Child(std::vector<std::string> argv, const fs::path& out) : out_(out) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::vector<char*> args;
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    if (posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&fa);
+  }
+  ~Child() {
+    if (pid_ > 0 && status_ < 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  // Exit code, or 128 + signal; -1 if still running after timeoutMs (a generous bound: the
+  // runs here end themselves by debug.shutdowntime).
+  int wait(int timeoutMs) {
+    nettest::waitFor([&] {
+      int st = 0;
+      if (waitpid(pid_, &st, WNOHANG) == pid_) status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      return status_ >= 0;
+    }, timeoutMs);
+    return status_;
+  }
+  std::string output() const {
+    std::ifstream in(out_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  bool started() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = -1;
+  fs::path out_;
+};
+
+struct Row {
+  unsigned long long ticks = 0, restarts = 0;
+};
+
+// The exit summary's per-thread rows: "  <thread> ticks rate mean max overruns restarts".
+std::map<std::string, Row> threadRows(const std::string& out) {
+  std::map<std::string, Row> rows;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    char name[32] = {};
+    unsigned long long ticks = 0, overruns = 0, restarts = 0;
+    double rate = 0, mean = 0;
+    long long max = 0;
+    if (std::sscanf(line.c_str(), " %31s %llu %lf %lf %lld %llu %llu", name, &ticks, &rate, &mean, &max,
+                    &overruns, &restarts) == 7)
+      rows[name] = {ticks, restarts};
+  }
+  return rows;
+}
+
+class CrashRecovery : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rs-crash-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "config");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::vector<std::string> runswift(const std::string& tag, std::vector<std::string> extra) const {
+    std::vector<std::string> a = {RUNSWIFT_BIN, "--config-dir", (dir_ / "config").string(), "--robot", "testbot",
+                                  "--touch", "Null", "--effector", "Null", "--camera", "none",
+                                  "--debug.logpath", (dir_ / ("log-" + tag)).string(), "--speech.output", "log"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+
+  fs::path dir_;
+};
+
+}  // namespace
+
+// Motion and Perception, each broken once by a signal and once by an exception: rebuilt once,
+// ticking again afterwards, and the process ends normally.
+TEST_F(CrashRecovery, MotionAndPerceptionRecoverFromAnInjectedSignalAndException) {
+  for (const char* kinds : {"motion:signal:30,perception:exception:10", "motion:exception:30,perception:signal:10"}) {
+    SCOPED_TRACE(kinds);
+    Child rs(runswift("mp", {"--debug.crash", kinds, "--debug.shutdowntime", "2.5", "--debug.gamecontroller",
+                             "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false"}),
+             dir_ / "mp.out");
+    ASSERT_TRUE(rs.started());
+    ASSERT_EQ(rs.wait(60'000), 0) << rs.output();
+    const auto rows = threadRows(rs.output());
+    ASSERT_TRUE(rows.count("motion") && rows.count("perception")) << rs.output();
+    EXPECT_EQ(rows.at("motion").restarts, 1u) << rs.output();
+    EXPECT_EQ(rows.at("perception").restarts, 1u) << rs.output();
+    // Motion ticks at 100 Hz and Perception at 30 Hz for ~2.5 s: most of them after the crash.
+    EXPECT_GT(rows.at("motion").ticks, 100u) << rs.output();
+    EXPECT_GT(rows.at("perception").ticks, 30u) << rs.output();
+  }
+}
+
+TEST_F(CrashRecovery, ABadDebugCrashValueIsRefused) {
+  for (const char* bad : {"nosuchthread:signal", "motion:explode", "motion:signal:x", "motion"}) {
+    Child rs(runswift("bad", {"--debug.crash", bad}), dir_ / "bad.out");
+    ASSERT_TRUE(rs.started());
+    EXPECT_EQ(rs.wait(20'000), 2) << bad << "\n" << rs.output();
+    EXPECT_NE(rs.output().find("debug.crash"), std::string::npos) << rs.output();
+  }
+}
