@@ -156,10 +156,16 @@ __attribute__((noinline)) Outcome runTick(Module* module, std::string* what, Fau
 
 struct ThreadWatcher::Watched {
   ThreadSpec spec;
-  std::thread thread;
+  // Every OS thread this module has run on, in order: one, plus one per crash of a module
+  // with freshThreadAfterCrash (a crashed thread starts its successor, then ends).
+  std::mutex threadsMutex;
+  std::vector<std::thread> threads;
   mutable std::mutex statsMutex;
   ThreadStats stats;
-  bool injected = false;  // debug.crash done (only this thread touches it)
+  // Owned by whichever thread runs the module now (one at a time).
+  bool injected = false;  // debug.crash done
+  rstime::Microseconds restartDelay = 0;
+  rstime::Microseconds lastSpoken = -60'000'000;
 };
 
 namespace {
@@ -197,14 +203,26 @@ void ThreadWatcher::start(ThreadSpec spec) {
   w->stats.name = w->spec.name;
   Watched& ref = *w;
   threads_.push_back(std::move(w));
-  ref.thread = std::thread([this, &ref] { run(ref); });
+  std::lock_guard<std::mutex> lock(ref.threadsMutex);
+  ref.threads.emplace_back([this, &ref] { run(ref, false); });
 }
 
 void ThreadWatcher::requestStop() { stop_.store(true); }
 
 void ThreadWatcher::join() {
-  for (auto& w : threads_)
-    if (w->thread.joinable()) w->thread.join();
+  // In order: a thread that crashed has appended its successor before it ends, so when thread
+  // i is joined every thread it started is already in the list.
+  for (auto& w : threads_) {
+    for (std::size_t i = 0;; ++i) {
+      std::thread t;
+      {
+        std::lock_guard<std::mutex> lock(w->threadsMutex);
+        if (i >= w->threads.size()) break;
+        t = std::move(w->threads[i]);
+      }
+      if (t.joinable()) t.join();
+    }
+  }
 }
 
 std::vector<ThreadStats> ThreadWatcher::stats() const {
@@ -216,7 +234,7 @@ std::vector<ThreadStats> ThreadWatcher::stats() const {
   return out;
 }
 
-void ThreadWatcher::run(Watched& w) {
+void ThreadWatcher::run(Watched& w, bool successor) {
   const ThreadSpec& spec = w.spec;
   pthread_setname_np(pthread_self(), spec.name.substr(0, 15).c_str());
   rslog::setThreadMaxLevel(spec.maxLogLevel);
@@ -237,10 +255,12 @@ void ThreadWatcher::run(Watched& w) {
   std::unique_ptr<InjectionTimer> injectionTimer;
   if (spec.inject.kind == FaultInjection::Kind::Signal) injectionTimer = std::make_unique<InjectionTimer>();
 
+  if (successor && spec.handOver) spec.handOver();  // the crashed thread is gone for good
+
   std::unique_ptr<Module> module;
-  rstime::Microseconds restartDelay = 0;
+  rstime::Microseconds& restartDelay = w.restartDelay;
+  rstime::Microseconds& lastSpoken = w.lastSpoken;
   rstime::Microseconds next = rstime::nowUs();
-  rstime::Microseconds lastSpoken = -60'000'000;
   while (!stop_.load()) {
     if (!module) {
       try {
@@ -306,6 +326,22 @@ void ThreadWatcher::run(Watched& w) {
                   << const_cast<void*>(t_faultAddress) << "; abandoning the module and rebuilding it";
       SAY("crash detected in " + spec.name);
       bury(std::move(module));  // see the header: leaked on purpose
+      if (spec.freshThreadAfterCrash) {
+        // This thread's library state (Asio's thread-local call stack, its recycled handler
+        // memory) may point into the stack frames the fault abandoned: it never runs the
+        // module again. A fresh thread builds a fresh module; this one ends.
+        restartDelay = std::min<rstime::Microseconds>(std::max<rstime::Microseconds>(restartDelay * 2, 10'000), 1'000'000);
+        rstime::sleepForUs(restartDelay);
+        if (stop_.load()) break;
+        llog(INFO) << spec.name << ": continuing on a fresh thread";
+        {
+          std::lock_guard<std::mutex> lock(w.statsMutex);
+          ++w.stats.freshThreads;
+        }
+        std::lock_guard<std::mutex> lock(w.threadsMutex);
+        w.threads.emplace_back([this, &w] { run(w, true); });
+        return;  // the AltStack and the injection timer of this thread go with it
+      }
     }
     if (threw || crashed) {
       restartDelay = std::min<rstime::Microseconds>(std::max<rstime::Microseconds>(restartDelay * 2, 10'000), 1'000'000);

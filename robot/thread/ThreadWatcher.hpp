@@ -21,6 +21,18 @@
 // the watcher counts restarts and a module that keeps crashing is rebuilt with a growing delay
 // (up to 1 s) instead of spinning. It is a way to finish a game, not a substitute for fixing
 // the bug: every recovery is logged with the signal and the faulting address.
+//
+// Modules inside a library with thread-local state (ThreadSpec::freshThreadAfterCrash; the
+// network threads, which spend nearly all their time inside Boost.Asio): the siglongjmp leaves
+// that state pointing into the abandoned stack (Asio's per-thread call stack and handler-memory
+// cache), so a module rebuilt on the same thread crashed again at once, for ever, or corrupted
+// the heap (issue 20). For these, the crashed thread never runs the module again: it starts a
+// fresh thread, which builds a fresh module (with its own io_context), and ends. Guaranteed:
+// the new module starts from clean thread-local state, and a crash is recovered like any
+// other. Not guaranteed: the abandoned module's objects (its io_context, its socket, which
+// stays bound and open) are leaked with it, and a lock it held inside the library stays held,
+// which matters only if something else shares that lock (the modules share nothing but the
+// blackboard).
 #pragma once
 
 #include <atomic>
@@ -45,6 +57,12 @@ struct ThreadSpec {
   int realtimePriority = 0;              // SCHED_FIFO priority if > 0 (Motion on the robot)
   rslog::Level maxLogLevel = rslog::Level::DEBUG3;  // cap on this thread's logging
   FaultInjection inject{};                          // debug.crash
+  // After a crash, continue on a fresh OS thread instead of this one (see the header comment:
+  // for modules inside a library with thread-local state, Boost.Asio for the network threads).
+  bool freshThreadAfterCrash = false;
+  // Run on the fresh thread before it builds its module: hands over what the crashed thread
+  // owned (the blackboard sections it writes: Section::releaseWriter()).
+  std::function<void()> handOver{};
 };
 
 struct ThreadStats {
@@ -53,6 +71,7 @@ struct ThreadStats {
   std::uint64_t overruns = 0;
   std::uint64_t exceptions = 0;
   std::uint64_t crashes = 0;
+  std::uint64_t freshThreads = 0;  // crashes after which the module moved to a fresh thread
   rstime::Microseconds totalTickUs = 0;
   rstime::Microseconds maxTickUs = 0;
 };
@@ -77,7 +96,7 @@ class ThreadWatcher {
 
  private:
   struct Watched;
-  void run(Watched& w);
+  void run(Watched& w, bool successor);
 
   std::atomic<bool> stop_{false};
   std::vector<std::unique_ptr<Watched>> threads_;

@@ -1,5 +1,8 @@
 // Issue 20: every module recovers from a crash, tested by the fault-injection option
 // (debug.crash=MODULE:signal|exception:N) in the real runswift process rather than by hand.
+// The network threads are the hard case: a SIGSEGV lands while they wait inside Boost.Asio,
+// and a module rebuilt on that thread crashed again at once, for ever (the game stayed
+// INITIAL); they now go on on a fresh thread.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -137,5 +140,57 @@ TEST_F(CrashRecovery, ABadDebugCrashValueIsRefused) {
     ASSERT_TRUE(rs.started());
     EXPECT_EQ(rs.wait(20'000), 2) << bad << "\n" << rs.output();
     EXPECT_NE(rs.output().find("debug.crash"), std::string::npos) << rs.output();
+  }
+}
+
+// The three network threads crash (a SIGSEGV inside Asio's wait, ~0.5 s in) in two robots;
+// afterwards both still follow the GameController to PLAYING and hear each other.
+TEST_F(CrashRecovery, TheNetworkThreadsRecoverFromASignalInsideAsio) {
+  const std::uint16_t teamPort = nettest::freeUdpPort(), gcPort = nettest::freeUdpPort();
+  {
+    std::ofstream script(dir_ / "game.gcs");
+    script << "teams 19 1\nplayers 3\nstate READY\nat 1.5 state SET\nat 2.0 state PLAYING\nat 30 end\n";
+  }
+  std::vector<std::unique_ptr<Child>> robots;
+  for (int player : {2, 3}) {
+    const std::string p = std::to_string(player);
+    robots.push_back(std::make_unique<Child>(
+        runswift("net" + p, {"--player.number", p, "--transmitter.address",
+                             "127.255.255.255", "--transmitter.port", std::to_string(teamPort),
+                             "--gamecontroller.port", std::to_string(gcPort), "--debug.crash",
+                             "gamecontroller:signal:5,naoreceiver:signal:5,naotransmitter:signal:2",
+                             "--debug.shutdowntime", "4.5", "--debug.perception", "false", "--debug.log", "INFO"}),
+        dir_ / ("robot" + p + ".out")));
+    ASSERT_TRUE(robots.back()->started());
+  }
+  Child sender({GC_SENDER, "--script", (dir_ / "game.gcs").string(), "--address", "127.255.255.255", "--port",
+                std::to_string(gcPort), "--return-port", std::to_string(nettest::freeUdpPort())},
+               dir_ / "sender.out");
+  ASSERT_TRUE(sender.started());
+
+  for (auto& r : robots) {
+    ASSERT_EQ(r->wait(60'000), 0) << r->output();
+    const std::string out = r->output();
+    const auto rows = threadRows(out);
+    for (const char* thread : {"gamecontroller", "naoreceiver", "naotransmitter"}) {
+      ASSERT_TRUE(rows.count(thread)) << thread << "\n" << out;
+      EXPECT_EQ(rows.at(thread).restarts, 1u) << thread << ": rebuilt once, then stays up\n" << out;
+    }
+    std::ifstream log(dir_ / ("log-net" + std::to_string(&r - &robots[0] + 2)) / "thread.log");
+    std::stringstream logText;
+    logText << log.rdbuf();
+    EXPECT_NE(logText.str().find("gamecontroller: continuing on a fresh thread"), std::string::npos) << logText.str();
+    const std::size_t at = out.find("game: ");
+    ASSERT_NE(at, std::string::npos) << out;
+    char state[32] = {}, source[32] = {};
+    unsigned long long gcPackets = 0, teamPackets = 0;
+    ASSERT_EQ(std::sscanf(out.c_str() + at,
+                          "game: %31s (%31[^,], %llu GameController packets accepted); team: %llu packets accepted",
+                          state, source, &gcPackets, &teamPackets),
+              4)
+        << out;
+    EXPECT_STREQ(state, "PLAYING") << "the state changed after the crash\n" << out;
+    // The team-mate sends at 5 Hz for ~4 s; before the crashes (~0.5 s) at most ~3 of them.
+    EXPECT_GE(teamPackets, 8u) << out;
   }
 }

@@ -195,3 +195,49 @@ TEST(ThreadWatcher, ParsesDebugCrash) {
                           "motion:signal,motion:exception"})
     EXPECT_THROW(parseFaultInjections(bad, all), std::invalid_argument) << bad;
 }
+
+// A model of Boost.Asio's thread-local call stack (issue 20 item 1): while "inside the
+// library" a thread_local points at a frame on the stack; the library trusts it to be null
+// when it is entered. A crash in there leaves it dangling, so a module rebuilt on the same
+// thread crashes at once, for ever. freshThreadAfterCrash moves the module to a new thread.
+namespace {
+thread_local int* t_libraryTop = nullptr;
+std::atomic<long> g_libTicks{0};
+class LibraryUser : public Module {
+ public:
+  void tick() override {
+    if (t_libraryTop != nullptr) writeThroughNull();  // the library meets its dangling state
+    int frame = 0;
+    t_libraryTop = &frame;
+    rstime::sleepForUs(20'000);  // inside the library's wait: where the signal lands
+    t_libraryTop = nullptr;
+    ++g_libTicks;
+  }
+};
+
+ThreadStats runLibraryUser(bool fresh, long ticksWanted) {
+  g_libTicks = 0;
+  ThreadWatcher w;
+  ThreadSpec spec{"library", [] { return std::make_unique<LibraryUser>(); }, 0, 0, 0};
+  spec.inject = {FaultInjection::Kind::Signal, 3};
+  spec.freshThreadAfterCrash = fresh;
+  w.start(std::move(spec));
+  for (int i = 0; i < 1000 && g_libTicks < ticksWanted; ++i) rstime::sleepForUs(5000);
+  w.requestStop();
+  w.join();
+  return statsOf(w, "library");
+}
+}  // namespace
+
+TEST(ThreadWatcher, AModuleInALibraryWithThreadLocalStateRecoversOnAFreshThread) {
+  const ThreadStats fresh = runLibraryUser(true, 20);
+  EXPECT_EQ(fresh.crashes, 1u) << "rebuilt on a fresh thread, it stays up";
+  EXPECT_EQ(fresh.freshThreads, 1u);
+  EXPECT_GE(g_libTicks.load(), 20);
+
+  // The same module rebuilt on its own thread: it never ticks again (the issue's bug).
+  const ThreadStats same = runLibraryUser(false, 10);
+  EXPECT_GE(same.crashes, 3u);
+  EXPECT_EQ(same.freshThreads, 0u);
+  EXPECT_LT(g_libTicks.load(), 10);
+}
