@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "CoreOptions.hpp"
 #include "blackboard/Blackboard.hpp"
@@ -38,13 +39,37 @@
 
 namespace {
 
-// The Motion seams. The libagent connection is made once per process and shared by Touch and
-// Effector; a Motion module rebuilt after a crash reuses it (it holds the runswift lock).
+// The Motion seams. The libagent connection is shared by Touch and Effector; a Motion module
+// rebuilt after a crash reuses it (it holds the runswift lock). When libagent restarted (NaoQi
+// or the simulator: its block is gone or replaced), Motion times out, and the rebuild attaches
+// to the new block (issue 20); if another runswift got there first, this one shuts down, so a
+// robot never has two.
 class Seams {
  public:
   Seams(const CoreConfig& c, const options::Loaded& l) : config_(c) {
-    if (c.touch == "Agent" || c.effector == "Agent")
-      agent_ = std::make_shared<agentblock::AgentClient>(agentConnectionConfig(l.values));
+    if (c.touch == "Agent" || c.effector == "Agent") {
+      agentConfig_ = agentConnectionConfig(l.values);
+      agent_ = std::make_shared<agentblock::AgentClient>(*agentConfig_);
+    }
+  }
+  // Called before each Motion module is built (the watcher's factory, one thread).
+  void reconnectIfReplaced() {
+    if (!agentConfig_ || (agent_ && !agent_->replaced())) return;
+    if (agent_) {
+      llog(WARNING) << "libagent's block " << agentConfig_->names.shm
+                    << " is gone or replaced (libagent restarted): attaching to the new one";
+      agent_.reset();
+    }
+    try {
+      agent_ = std::make_shared<agentblock::AgentClient>(*agentConfig_);
+    } catch (const agentblock::AgentBusy& e) {
+      llog(ERROR) << e.what() << ": this runswift is not needed any more, shutting down";
+      SAY("another runswift has the robot");
+      ::kill(::getpid(), SIGTERM);  // main's wait takes it: the normal shutdown
+      throw;
+    }
+    llog(INFO) << "attached to libagent's new block " << agentConfig_->names.shm;
+    SAY("libagent reconnected");
   }
   std::unique_ptr<Touch> touch() const {
     std::unique_ptr<Touch> t;
@@ -61,6 +86,7 @@ class Seams {
 
  private:
   const CoreConfig& config_;
+  std::optional<agentblock::AgentClientConfig> agentConfig_;
   std::shared_ptr<agentblock::AgentClient> agent_;
 };
 
@@ -175,6 +201,7 @@ int main(int argc, char** argv) {
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
         startThread({"motion",
                        [&] {
+                         seams->reconnectIfReplaced();
                          return std::make_unique<MotionAdapter>(blackboard, seams->touch(),
                                                                 makeStandardGenerators(config.posPath, walkConfig),
                                                                 seams->effector());

@@ -65,8 +65,13 @@ AgentClient::AgentClient(const AgentClientConfig& config) : config_(config) {
     throw AgentRefused("shared block " + shm + " is " + std::to_string(size) + " bytes but its header says " +
                        std::to_string(theirs.size));
 
+  // A block whose libagent died (SIGKILL: NaoQi or the simulator killed) stays behind until the
+  // next libagent replaces it; attaching to it would only time out (issue 20).
+  if (!byteLockedByOther(fd_.get(), kAgentLockByte))
+    throw AgentRefused("shared block " + shm +
+                       " is stale: the libagent that made it is not running (stopped, or restarting)");
   if (!tryLockByte(fd_.get(), kRunswiftLockByte))
-    throw AgentRefused("another runswift (pid " + std::to_string(header->ownerPid.load()) +
+    throw AgentBusy("another runswift (pid " + std::to_string(header->ownerPid.load()) +
                        ") is attached to " + shm + "; only one runswift may drive a robot");
   block_ = static_cast<Block*>(map_.get());
   if (!TripleBuffer<SensorFrame>::valid(block_->sensors.state()) ||
@@ -81,6 +86,15 @@ AgentClient::AgentClient(const AgentClientConfig& config) : config_(config) {
 }
 
 AgentClient::~AgentClient() = default;  // closing the descriptor drops the runswift lock
+
+bool AgentClient::replaced() const {
+  if (!byteLockedByOther(fd_.get(), kAgentLockByte)) return true;  // its libagent is gone
+  const UniqueFd now(::shm_open(config_.names.shm.c_str(), O_RDONLY, 0));
+  if (!now) return errno == ENOENT;
+  struct stat ours {}, theirs {};
+  if (::fstat(fd_.get(), &ours) != 0 || ::fstat(now.get(), &theirs) != 0) return false;
+  return ours.st_ino != theirs.st_ino || ours.st_dev != theirs.st_dev;
+}
 
 const SensorFrame& AgentClient::waitForFrame() {
   const std::int64_t deadlineUs = rstime::nowUs() + config_.timeoutMs * 1000;

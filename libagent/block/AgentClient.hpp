@@ -32,6 +32,11 @@ class AgentRefused : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// The block's runswift lock is held by another live runswift.
+class AgentBusy : public AgentRefused {
+ public:
+  using AgentRefused::AgentRefused;
+};
 // No sensor frame within the timeout: libagent stopped (NaoQi died) or replaced the block.
 class AgentTimeout : public std::runtime_error {
  public:
@@ -59,6 +64,12 @@ class AgentClient {
   void publishCommands();
 
   const AgentClientConfig& config() const { return config_; }
+
+  // Whether the libagent this client attached to is gone for good (issue 20: NaoQi or the
+  // simulator restarted): it no longer holds its lock on the block (it died or closed it), or
+  // the name now names another block (a new libagent made one) or none. A new AgentClient then
+  // attaches to the new block. Costs an fcntl() and an shm_open().
+  bool replaced() const;
   std::int32_t agentPid() const { return block_->header.agentPid.load(std::memory_order_relaxed); }
 
  private:

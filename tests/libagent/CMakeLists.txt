@@ -23,3 +23,11 @@ runswift_add_test(NAME libagent_process_test LABEL libagent TIMEOUT 300
   LIBS agent_core dcmhost_lib rs_motion_agent)
 target_compile_definitions(libagent_process_test PRIVATE ${_libagent_defs})
 add_dependencies(libagent_process_test agent fake_runswift)
+
+# Issue 20: the real runswift re-attaches after libagent restarts (unloaded, or its process killed).
+runswift_add_test(NAME libagent_reattach_test LABEL libagent TIMEOUT 300
+  SOURCES reattach_test.cpp
+  LIBS agent_core dcmhost_lib rs_motion_agent)
+target_compile_definitions(libagent_reattach_test PRIVATE ${_libagent_defs}
+  RUNSWIFT_PATH="$<TARGET_FILE:runswift>" DCMHOST_PATH="$<TARGET_FILE:dcmhost>" SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(libagent_reattach_test agent runswift dcmhost)

@@ -1,0 +1,179 @@
+// Issue 20 item 3: runswift re-attaches when libagent restarts. The connection used to be made
+// once per process: after NaoQi (or the simulator) restarted, Motion threw for ever and the
+// robot stayed limp. Two paths, both with the real runswift:
+//   - libagent unloaded and loaded again (NaoQi restarted cleanly; the old block is unlinked);
+//   - libagent's process killed (SIGKILL: the old block stays behind, the next libagent
+//     replaces it), as when the simulator or NaoQi is killed.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "TestSupport.hpp"
+
+namespace fs = std::filesystem;
+using dcmhost::DcmHost;
+using dcmhost::DcmHostConfig;
+using libagent::AgentMode;
+
+namespace {
+
+// A child with stdout and stderr in a file; SIGKILLed and reaped when destroyed.
+class Proc {
+ public:
+  Proc(std::vector<std::string> args, const fs::path& out) : out_(out) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (::posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&fa);
+  }
+  ~Proc() {
+    if (pid_ > 0 && status_ < 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Proc(const Proc&) = delete;
+  Proc& operator=(const Proc&) = delete;
+  pid_t pid() const { return pid_; }
+  void signal(int sig) { ::kill(pid_, sig); }
+  // Waits for the end (exit code or 128 + signal).
+  int wait() {
+    int st = 0;
+    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
+    }
+    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    return status_;
+  }
+  bool running() {
+    if (status_ >= 0) return false;
+    int st = 0;
+    if (::waitpid(pid_, &st, WNOHANG) == 0) return true;
+    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    return false;
+  }
+  std::string output() const {
+    std::ifstream in(out_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = -1;
+  fs::path out_;
+};
+
+class Reattach : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rs-reattach-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "config");
+    names_ = testsupport::uniqueNames("reattach");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::unique_ptr<Proc> startRunswift() {
+    return std::make_unique<Proc>(
+        std::vector<std::string>{RUNSWIFT_PATH, "--config-dir", (dir_ / "config").string(), "--robot", "testbot",
+                                 "--camera", "none", "--debug.perception", "false", "--debug.gamecontroller",
+                                 "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false",
+                                 "--motion.path", std::string(SOURCE_DIR) + "/config/pos", "--agent.shm_name",
+                                 names_.shm, "--agent.sem_name", names_.sem, "--debug.logpath",
+                                 (dir_ / "log").string(), "--debug.log", "INFO", "--debug.log.motion", "true",
+                                 "--speech.output", "log"},
+        dir_ / "runswift.out");
+  }
+
+  DcmHostConfig hostConfig() const {
+    DcmHostConfig c = testsupport::hostConfig("reattach", dcmhost::HostClock::RealTime);
+    c.agent.names = names_;
+    c.record = false;
+    return c;
+  }
+
+  std::string log() const {
+    std::ifstream in(dir_ / "log" / "robot.log");  // llog: one file per source folder
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+  fs::path dir_;
+  agentblock::BlockNames names_;
+};
+
+// Real-time cycles (10 ms each) until `done`, at most `limit` of them.
+template <typename F>
+bool runUntil(DcmHost& h, int limit, F done) {
+  for (int i = 0; i < limit && !done(); ++i) h.cycle();
+  return done();
+}
+
+bool controlledBy(const DcmHost& h, pid_t pid) {
+  const auto s = h.status();
+  return s.mode == AgentMode::Runswift && s.runswiftPid == pid && s.counters.commandsForwarded > 0;
+}
+
+}  // namespace
+
+TEST_F(Reattach, AfterLibagentIsUnloadedAndLoadedAgainRunswiftTakesControlOfTheNewBlock) {
+  auto first = std::make_unique<DcmHost>(hostConfig());
+  auto rs = startRunswift();
+  ASSERT_TRUE(runUntil(*first, 3000, [&] { return controlledBy(*first, rs->pid()); })) << rs->output();
+  first.reset();  // NaoQi stops: libagent unlinks its block and semaphore
+
+  DcmHost second(hostConfig());
+  ASSERT_TRUE(runUntil(second, 3000, [&] { return controlledBy(second, rs->pid()) || !rs->running(); }));
+  EXPECT_TRUE(controlledBy(second, rs->pid())) << rs->output() << log();
+  EXPECT_TRUE(rs->running());
+  rs->signal(SIGTERM);
+  second.run(20);
+  EXPECT_EQ(rs->wait(), 0) << rs->output();
+  // Read after the exit: llog writes its files in the background, all of it by then.
+  EXPECT_NE(log().find("attached to libagent's new block"), std::string::npos) << log();
+}
+
+TEST_F(Reattach, AfterLibagentsProcessIsKilledRunswiftTakesControlOfTheReplacementBlock) {
+  auto dcmhostArgs = [&] {
+    // stdbuf: dcmhost's mode-change lines reach the file as they happen.
+    return std::vector<std::string>{"/usr/bin/stdbuf", "-oL", DCMHOST_PATH, "--agent", LIBAGENT_PATH, "--clock", "realtime",
+                                    "--agent.shm_name", names_.shm, "--agent.sem_name", names_.sem};
+  };
+  auto first = std::make_unique<Proc>(dcmhostArgs(), dir_ / "dcmhost1.out");
+  // The block exists once dcmhost says what it loaded.
+  for (int i = 0; i < 2000 && first->output().find("loaded") == std::string::npos; ++i) ::usleep(5000);
+  auto rs = startRunswift();
+  // dcmhost prints each mode change: "cycle N: NoContact -> Runswift".
+  for (int i = 0; i < 3000 && first->output().find("-> Runswift") == std::string::npos; ++i) ::usleep(10'000);
+  ASSERT_NE(first->output().find("-> Runswift"), std::string::npos) << first->output() << rs->output();
+  first->signal(SIGKILL);  // the block and the semaphore stay behind, unlocked
+  first->wait();
+
+  Proc second(dcmhostArgs(), dir_ / "dcmhost2.out");
+  for (int i = 0; i < 3000 && second.output().find("-> Runswift") == std::string::npos && rs->running(); ++i)
+    ::usleep(10'000);
+  EXPECT_NE(second.output().find("-> Runswift"), std::string::npos) << second.output() << rs->output() << log();
+  EXPECT_TRUE(rs->running()) << rs->output();
+  rs->signal(SIGTERM);
+  EXPECT_EQ(rs->wait(), 0) << rs->output();
+  second.signal(SIGTERM);
+  second.wait();
+}
