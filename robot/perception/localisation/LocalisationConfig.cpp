@@ -44,6 +44,7 @@ constexpr FloatKey FLOAT_KEYS[] = {
     {"localisation.post.angleweight", &C::postAngleWeight, 0, 1e6f, "§5.3.1.2 post choice: mm per rad^2 of heading error"},
     {"localisation.edge.sd", &C::edgeSdMm, 1, 5000, "field-edge distance noise floor, mm"},
     {"localisation.edge.sddeg", &C::edgeSdDeg, 0.1f, 90, "field-edge heading noise floor, deg"},
+    {"localisation.edge.sddegperm", &C::edgeSdDegPerM, 0, 90, "field-edge heading sd added per metre of distance, deg"},
     {"localisation.edge.postmin", &C::edgePostMinMm, 0, 2000, "§5.4.2 edges closer to a post base than this are dropped, mm"},
     {"localisation.twopost.close", &C::closeRangeMm, 100, 10000, "§5.3.2.1 close range below this mean post distance, mm (2500)"},
     {"localisation.twopost.far", &C::farRangeMm, 100, 20000, "§5.3.2.1 far range (x only) above this mean post distance, mm"},

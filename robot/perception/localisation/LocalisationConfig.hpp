@@ -45,6 +45,9 @@ struct LocalisationConfig {
   float postSdDeg = 3;
   float edgeSdMm = 100;
   float edgeSdDeg = 4;
+  // A far edge lies near the horizon, where a pixel of slope turns its ground line by degrees:
+  // in the simulator edges 4-5 m away came out 20 degrees off. Heading sd grows per metre.
+  float edgeSdDegPerM = 4;
   float postAngleWeight = 1000;   // §5.3.1.2 post choice: mm per rad^2 of heading error
   // §5.3.2.1 two-post update.
   float closeRangeMm = 2500;      // average post distance below which the close-range case applies

@@ -66,7 +66,7 @@ int sanitise(const vision::VisionFrame& f, const LocalisationConfig& cfg, FrameO
     o.d = e.rr.distance;
     o.phi = units::normaliseAngle(e.rr.heading);
     o.varD = e.rr.var[0] + sq(cfg.edgeSdMm);
-    o.varH = e.rr.var[3] + sq(units::deg2rad(cfg.edgeSdDeg));
+    o.varH = e.rr.var[3] + sq(units::deg2rad(cfg.edgeSdDeg + cfg.edgeSdDegPerM * e.rr.distance * 1e-3f));
   }
   // Two field edges seen together meet at a corner: their normals are about 90 degrees apart.
   if (out.numEdges == 2) {
