@@ -34,9 +34,19 @@ function(runswift_add_test)
   endif()
 endfunction()
 
-# The sanitizer options for a test made with add_test() (runswift_add_test() sets them itself).
+# runswift_sanitizer_environment(<test>... [PTRACED])
+# The sanitizer options for tests made with add_test() (runswift_add_test() sets them itself).
+# PTRACED: the test runs its processes under strace or gdb, where LeakSanitizer cannot work (it
+# stops the threads with ptrace itself and dies with "LeakSanitizer has encountered a fatal
+# error"), so the leak check is off there; ASan's other checks stay on, and the other tests
+# check the same binaries for leaks.
 function(runswift_sanitizer_environment)
+  cmake_parse_arguments(S "PTRACED" "" "" ${ARGN})
   if(RUNSWIFT_SANITIZER_ENV)
-    set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT ${RUNSWIFT_SANITIZER_ENV})
+    set(env ${RUNSWIFT_SANITIZER_ENV})
+    if(S_PTRACED AND RUNSWIFT_SANITIZE STREQUAL "address")
+      list(APPEND env "ASAN_OPTIONS=detect_leaks=0")
+    endif()
+    set_property(TEST ${S_UNPARSED_ARGUMENTS} APPEND PROPERTY ENVIRONMENT ${env})
   endif()
 endfunction()

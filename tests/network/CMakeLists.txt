@@ -44,3 +44,4 @@ add_test(NAME no_packet_leaves_the_machine
           $<TARGET_FILE:simulator> $<TARGET_FILE:runswift> $<TARGET_FILE:gc_sender>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(no_packet_leaves_the_machine PROPERTIES LABELS network TIMEOUT 300)
+runswift_sanitizer_environment(no_packet_leaves_the_machine PTRACED)  # strace: no LeakSanitizer
