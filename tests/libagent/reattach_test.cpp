@@ -90,16 +90,16 @@ class Reattach : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::unique_ptr<Proc> startRunswift() {
-    return std::make_unique<Proc>(
-        std::vector<std::string>{RUNSWIFT_PATH, "--config-dir", (dir_ / "config").string(), "--robot", "testbot",
+  std::unique_ptr<Proc> startRunswift(const std::vector<std::string>& extra = {}, const std::string& tag = "rs") {
+    std::vector<std::string> args{RUNSWIFT_PATH, "--config-dir", (dir_ / "config").string(), "--robot", "testbot",
                                  "--camera", "none", "--debug.perception", "false", "--debug.gamecontroller",
                                  "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false",
                                  "--motion.path", std::string(SOURCE_DIR) + "/config/pos", "--agent.shm_name",
                                  names_.shm, "--agent.sem_name", names_.sem, "--debug.logpath",
-                                 (dir_ / "log").string(), "--debug.log", "INFO", "--debug.log.motion", "true",
-                                 "--speech.output", "log"},
-        dir_ / "runswift.out");
+                                 (dir_ / ("log-" + tag)).string(), "--debug.log", "INFO", "--debug.log.motion", "true",
+                                 "--speech.output", "log"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return std::make_unique<Proc>(args, dir_ / (tag + ".out"));
   }
 
   DcmHostConfig hostConfig() const {
@@ -109,8 +109,8 @@ class Reattach : public ::testing::Test {
     return c;
   }
 
-  std::string log() const {
-    std::ifstream in(dir_ / "log" / "robot.log");  // llog: one file per source folder
+  std::string log(const std::string& tag = "rs") const {
+    std::ifstream in(dir_ / ("log-" + tag) / "robot.log");  // llog: one file per source folder
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -176,4 +176,27 @@ TEST_F(Reattach, AfterLibagentsProcessIsKilledRunswiftTakesControlOfTheReplaceme
   EXPECT_EQ(rs->wait(), 0) << rs->output();
   second.signal(SIGTERM);
   second.wait();
+}
+
+// The robot's other path: after NaoQi restarted, a chest-button start runs a second runswift
+// before the orphan has noticed (here its timeout is 5 s). The orphan, finding the new block
+// taken, shuts down cleanly instead of running beside the new one.
+TEST_F(Reattach, AnOrphanThatFindsTheNewBlockTakenShutsDown) {
+  auto first = std::make_unique<DcmHost>(hostConfig());
+  auto orphan = startRunswift({"--agent.timeout_ms", "5000"}, "orphan");
+  ASSERT_TRUE(runUntil(*first, 3000, [&] { return controlledBy(*first, orphan->pid()); })) << orphan->output();
+  first.reset();
+
+  DcmHost second(hostConfig());
+  auto fresh = startRunswift({}, "fresh");
+  ASSERT_TRUE(runUntil(second, 3000, [&] { return controlledBy(second, fresh->pid()) || !fresh->running(); }));
+  ASSERT_TRUE(controlledBy(second, fresh->pid())) << fresh->output() << orphan->output();
+  ASSERT_TRUE(runUntil(second, 3000, [&] { return !orphan->running(); })) << "the orphan runs on beside it";
+  EXPECT_EQ(orphan->wait(), 0) << orphan->output();
+  EXPECT_TRUE(controlledBy(second, fresh->pid())) << "the robot stays with the new runswift";
+  EXPECT_TRUE(fresh->running());
+  fresh->signal(SIGTERM);
+  second.run(20);
+  EXPECT_EQ(fresh->wait(), 0) << fresh->output();
+  EXPECT_NE(log("orphan").find("this runswift is not needed any more"), std::string::npos) << log("orphan");
 }
