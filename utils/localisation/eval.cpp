@@ -1,6 +1,9 @@
 // loc_eval: runswift's logged estimates (localisation.logfile) against the simulator's ground
 // truth (simulator --truth), with a picture.
-//   loc_eval --truth T.csv --estimates E.csv [--robot 0] [--png out.png] [--putdown S]
+//   loc_eval --truth T.csv --estimates E.csv [--robot 0] [--png out.png] [--putdown S] [--offset S]
+// The estimates carry the DCM clock, which the simulator starts at 1 s and runs through its
+// start-up cycles (Simulation.hpp: DCM time = 1 s + 10 ms x start-up cycles + scenario time);
+// --offset (default 1.0 s; the simulator prints the start-up cycles) is taken off them.
 // Prints the time to the first convergence (first estimate within 300 mm and 10 deg of the truth
 // with the Kalman filter in charge), then over every later estimate the position RMSE, p95 and
 // max, the heading RMSE; with --putdown S (the simulated second a kidnapped robot was put down)
@@ -76,7 +79,7 @@ double percentile(std::vector<double> v, double p) {
 }
 
 void usage() {
-  std::fprintf(stderr, "usage: loc_eval --truth T.csv --estimates E.csv [--robot N] [--png out.png] [--putdown S]\n");
+  std::fprintf(stderr, "usage: loc_eval --truth T.csv --estimates E.csv [--robot N] [--png out.png] [--putdown S] [--offset S]\n");
 }
 
 }  // namespace
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
   std::string truthPath, estPath, png;
   int robot = 0;
   double putdownS = -1;
+  double offsetS = 1.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -99,6 +103,7 @@ int main(int argc, char** argv) {
     else if (a == "--png") png = next();
     else if (a == "--robot") robot = std::stoi(next());
     else if (a == "--putdown") putdownS = std::stod(next());
+    else if (a == "--offset") offsetS = std::stod(next());
     else {
       std::fprintf(stderr, "loc_eval: unknown option '%s'\n", a.c_str());
       usage();
@@ -111,7 +116,9 @@ int main(int argc, char** argv) {
   }
   try {
     const std::vector<sim::GroundTruthFrame> truth = sim::readGroundTruth(truthPath);
-    const std::vector<Estimate> est = readEstimates(estPath);
+    std::vector<Estimate> est = readEstimates(estPath);
+    const auto offsetUs = static_cast<std::int64_t>(std::llround(offsetS * 1e6));
+    for (Estimate& e : est) e.timeUs -= offsetUs, e.ballSeenUs -= offsetUs;
     if (truth.empty() || est.empty()) throw std::runtime_error("loc_eval: no rows");
     const std::string name = "robot" + std::to_string(robot);
     auto truthAt = [&](std::int64_t t) -> const sim::GroundTruthFrame& {
