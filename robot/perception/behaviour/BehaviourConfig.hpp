@@ -1,0 +1,37 @@
+// Behaviour's configuration (keys behaviour.*), defaults in one place: the struct below.
+// `addBehaviourOptions` declares every key with its default and help; `behaviourConfig` reads
+// them back and checks them, naming the key on error (std::invalid_argument).
+#pragma once
+
+#include <string>
+
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
+
+namespace behaviour {
+
+struct BehaviourConfig {
+  // behaviour.path: the folder of Python behaviours watched for changes (§3.3.1; [C] the 2010
+  // release's /home/nao/data/behaviours, where nao_sync puts them).
+  std::string path = "/home/nao/data/behaviours";
+  // behaviour.skill: the top-level skill run each cycle ([C] GameControllerSkill, §7.3);
+  // "none" runs no Python and publishes the default.* action instead.
+  std::string skill = "GameController";
+  // behaviour.maxtickms: a Python tick longer than this is an overrun, reported as a module's.
+  double maxTickMs = 10;
+  // False when the default behaviour.path is absent (a checkout, not a robot): the default.*
+  // action runs and runswift says so. An explicit path that is not a folder is an error.
+  bool enabled = true;
+  std::string note;  // why it is disabled, for the log and stderr
+};
+
+void addBehaviourOptions(boost::program_options::options_description& desc);
+// Throws std::invalid_argument naming the key (a path that is not a folder, a skill that is
+// not a Python name, a tick limit out of range).
+BehaviourConfig behaviourConfig(const boost::program_options::variables_map& vm);
+// Checks a config built in code (tests, tools); same errors.
+void validate(const BehaviourConfig& c);
+
+}  // namespace behaviour
