@@ -23,6 +23,7 @@
 #include "motion/touch/NullTouch.hpp"
 #include "motion/walk/WalkConfig.hpp"
 #include "perception/PerceptionAdapter.hpp"
+#include "perception/behaviour/BehaviourConfig.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
 #include "perception/localisation/LocalisationConfig.hpp"
 #include "perception/vision/ColourTable.hpp"
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
   walk::addWalkOptions(desc);
   vision::addVisionOptions(desc);
   loc::addLocalisationOptions(desc);
+  behaviour::addBehaviourOptions(desc);
   gc::addGameControllerOptions(desc);
   teamcomm::addTeamCommOptions(desc);
 
@@ -131,6 +133,7 @@ int main(int argc, char** argv) {
   walk::WalkConfig walkConfig;
   vision::VisionConfig visionConfig;
   loc::LocalisationConfig localisationConfig;
+  behaviour::BehaviourConfig behaviourConfig;
   gc::GameControllerConfig gameControllerConfig;
   teamcomm::TeamCommConfig teamCommConfig;
   options::Loaded loaded;
@@ -151,6 +154,7 @@ int main(int argc, char** argv) {
     walkConfig = walk::walkConfig(loaded.values);
     visionConfig = vision::visionConfig(loaded.values);
     localisationConfig = loc::localisationConfig(loaded.values);
+    behaviourConfig = behaviour::behaviourConfig(loaded.values);
     gameControllerConfig = gc::gameControllerConfig(loaded.values);
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
   } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
@@ -166,6 +170,7 @@ int main(int argc, char** argv) {
   llog(INFO) << "runswift starting as " << (loaded.robotName.empty() ? "?" : loaded.robotName)
              << ", player " << config.playerNumber << " of team " << config.teamNumber;
   for (const std::string& f : loaded.filesRead) llog(INFO) << "config file: " << f;
+  if (!behaviourConfig.note.empty()) llog(INFO) << behaviourConfig.note;
   for (const std::string& note : loaded.notes) {  // worth seeing even with logging off
     llog(WARNING) << note;
     std::cerr << "runswift: " << note << '\n';
@@ -231,7 +236,9 @@ int main(int argc, char** argv) {
                        [&] {
                          return std::make_unique<PerceptionAdapter>(
                              blackboard, config.defaultBody, kinematicsConfig, camera, colourTable,
-                             localisationConfig);
+                             localisationConfig,
+                             behaviour::StageSettings{behaviourConfig.enabled, behaviourConfig,
+                                                      config.playerNumber, config.teamNumber});
                        },
                        camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0});
       }

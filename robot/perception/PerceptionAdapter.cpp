@@ -12,7 +12,8 @@ PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& 
                                      const kinematics::KinematicsConfig& kinematicsConfig,
                                      std::shared_ptr<vision::Camera> camera,
                                      std::shared_ptr<const vision::ColourTable> colourTable,
-                                     const loc::LocalisationConfig& localisationConfig)
+                                     const loc::LocalisationConfig& localisationConfig,
+                                     const behaviour::StageSettings& behaviourSettings)
     : bb_(bb),
       defaultBody_(defaultBody),
       kinematics_(kinematicsConfig),
@@ -20,7 +21,8 @@ PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& 
       localiser_(localisationConfig),
       perception_(bb.perception.read()),
       own_(bb.own.read()),
-      out_(bb.behaviour.read()) {
+      out_(bb.behaviour.read()),
+      behaviour_(behaviourSettings, defaultBody) {
   if (camera_ && colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable));
   if (!localisationConfig.logFile.empty())
     localisationLog_ = std::make_unique<loc::LocalisationLog>(localisationConfig.logFile);
@@ -91,7 +93,22 @@ void PerceptionAdapter::tick() {
   }
   bb_.own.write(own_);
 
-  out_.request.body = defaultBody_;
+  // §7.3: the top-level skill on this cycle's snapshot; its command goes to Motion through the
+  // blackboard, its camera choice (§7.5.2) to the camera for the next frame.
+  const gc::GameInfo game = bb_.game.read();
+  const ButtonPresses buttons = bb_.buttons.read();
+  behaviour::SnapshotInputs bin;
+  bin.motion = &motion;
+  bin.perception = &perception_;
+  bin.newFrame = newFrame;
+  bin.localisation = &localisation_;
+  bin.game = &game;
+  bin.team = &team;
+  bin.buttons = &buttons;
+  bin.teamClockNowUs = now;
+  const behaviour::Request request = behaviour_.tick(bin);
+  out_.request = request.command;
   ++out_.cycles;
   bb_.behaviour.write(out_);
+  if (camera_ && behaviour_.python()) camera_->select(request.camera);
 }

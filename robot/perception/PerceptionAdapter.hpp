@@ -6,16 +6,18 @@
 //  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15).
 //  - Localisation (chapter 5) runs every cycle: Motion's odometry, action and feet, the new
 //    frame's detections (if any) and the team's balls in; the localisation section out.
-//  - The Python behaviour comes with its own issue; until then a cycle publishes the
-//    configured default ActionCommand (default.* options: "what Motion does while behaviour
-//    is not running", §3.5).
-// Reads: motion, team. Writes: perception (geometry, detections), localisation (pose, balls,
-// obstacles), own (what the team transmitter sends) and behaviour.
+//  - Behaviour (§3.3, chapter 7) runs last: the embedded Python skill reads a snapshot of this
+//    cycle's sections and returns the ActionCommand Motion executes and the camera streamed
+//    next; without Python (behaviour.skill=none, no behaviour folder) the configured default
+//    ActionCommand (default.* options: "what Motion does while behaviour is not running", §3.5).
+// Reads: motion, team, game, buttons. Writes: perception (geometry, detections), localisation
+// (pose, balls, obstacles), own (what the team transmitter sends) and behaviour.
 #pragma once
 
 #include <memory>
 
 #include "blackboard/Blackboard.hpp"
+#include "perception/behaviour/BehaviourStage.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/localisation/LocalisationLog.hpp"
 #include "perception/localisation/Localiser.hpp"
@@ -31,7 +33,8 @@ class PerceptionAdapter : public Module {
                     const kinematics::KinematicsConfig& kinematicsConfig,
                     std::shared_ptr<vision::Camera> camera,
                     std::shared_ptr<const vision::ColourTable> colourTable,
-                    const loc::LocalisationConfig& localisationConfig = {});
+                    const loc::LocalisationConfig& localisationConfig = {},
+                    const behaviour::StageSettings& behaviourSettings = {});
   void tick() override;
 
  private:
@@ -46,5 +49,6 @@ class PerceptionAdapter : public Module {
   PerceptionBlackboard perception_{};
   OwnState own_{};
   BehaviourBlackboard out_{};
+  behaviour::BehaviourStage behaviour_;
   std::uint64_t lastMotionTicks_ = 0;
 };
