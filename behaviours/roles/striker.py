@@ -48,7 +48,7 @@ class Striker:
 
     def tick(self, world):
         cmd = self.ball.tick(world)      # head (and a search turn while the ball is lost)
-        if self.ball.ball_lost(world):
+        if self.ball.ball_gone(world) or (self.ball.ball_lost(world) and self.ball.state == "scan"):
             return cmd
         ball = to_field(world.pose, *world.ball.rr)
         goal = self.goal(world)

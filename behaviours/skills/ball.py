@@ -24,8 +24,11 @@ L_RARE = (1550, 1350)
 L_NONE = None
 
 BALL_LOST_FRAMES = 20      # §7.5.2 "~20"
+BODY_LOST_FRAMES = 90      # the body keeps going for the ball this long (its filtered position)
 LOOK_FRAMES = 30           # LookAtBall's time at the last known place, frames
-LOCALISE_FRAMES = 45       # a look towards the goals before the full sweep
+LOCALISE_FRAMES = 25       # a look towards the goals before the sweep
+LOCALISE_MAX_FRAMES = 45   # the longest glance away from the ball
+LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
 FRAME_S = 1 / 30.0
 TURN_RATE = 1.6            # rad/s, FastWalk's turn at 0.35 rad/step (walk-turn.scn: 92.6 deg/s)
 
@@ -55,6 +58,11 @@ class BallSkill:
     def ball_lost(self, world):
         return world.ball.frames_since_seen > BALL_LOST_FRAMES
 
+    def ball_gone(self, world):
+        """Lost for the body too: not seen for BODY_LOST_FRAMES (a glance up to localise or a
+        moment out of view leaves the filtered ball good enough to walk on)."""
+        return world.ball.frames_since_seen > BODY_LOST_FRAMES
+
     def localised(self, world):
         if self.localise_level is None:
             return True
@@ -83,11 +91,11 @@ class BallSkill:
             if self.state in ("scan", "look"):
                 self._enter("track")
             if self.state == "track" and not self.localised(world) and world.ball.frames_since_seen == 0 \
-                    and self.frames_in_state > 90:
+                    and self.frames_in_state > LOCALISE_EVERY:
                 self._enter("localise")       # a glance up now and then (§7.5.2 Localise)
         elif self.state == "track":
             self._enter("look")
-        if self.state == "localise" and (self.localised(world) or self.frames_in_state > 2 * LOCALISE_FRAMES):
+        if self.state == "localise" and (self.localised(world) or self.frames_in_state > LOCALISE_MAX_FRAMES):
             self._enter("look" if self.ball_lost(world) else "track")
         if self.state == "look" and self.frames_in_state > LOOK_FRAMES:
             self._enter("scan")

@@ -81,7 +81,7 @@ class FakeWorld:
                 rr = r.ball_rr
                 self.packets[r.player] = Mate(player=r.player, pose=tuple(r.pose), pose_sd=100.0,
                                               ball_distance=math.hypot(*rr), ball_heading=math.atan2(rr[1], rr[0]),
-                                              ball_age_s=0.0 if r.frames_since_seen < 30 else 5.0,
+                                              ball_age_s=min(r.frames_since_seen, 10 ** 4) / 30.0,
                                               ball_pos=tuple(self.ball), action=r.action)
         # The ball rolls and slows (friction ~0.5/s as localisation's model).
         self.ball[0] += self.ball_v[0] * DT
