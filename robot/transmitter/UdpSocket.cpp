@@ -71,7 +71,9 @@ std::optional<Datagram> UdpSocket::receive(rstime::Microseconds timeoutUs) {
   if (m.io.stopped()) m.io.restart();
   const rstime::Microseconds deadline = rstime::nowUs() + std::max<rstime::Microseconds>(timeoutUs, 0);
   // The outstanding receive stays queued across calls, so no datagram is lost between ticks.
-  m.io.run_one_for(std::chrono::microseconds(std::max<rstime::Microseconds>(timeoutUs, 0)));
+  // A zero timeout polls: run_one_for(0) would return before looking at the socket at all.
+  if (timeoutUs <= 0) m.io.poll_one();
+  else m.io.run_one_for(std::chrono::microseconds(timeoutUs));
   std::optional<Datagram> out = std::move(m.ready);
   m.ready.reset();
   if (m.lastError) {

@@ -49,7 +49,8 @@ class UdpSocket {
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
 
-  // Waits at most timeoutUs for one datagram (larger ones than 64 KiB cannot exist in UDP).
+  // Waits at most timeoutUs for one datagram (larger ones than 64 KiB cannot exist in UDP);
+  // timeoutUs <= 0 takes one that has already arrived, without waiting.
   std::optional<Datagram> receive(rstime::Microseconds timeoutUs);
   // True if the datagram was handed to the kernel; on failure `error()` says why. A
   // destination outside loopback without Options::fieldNetwork is refused (never sent).

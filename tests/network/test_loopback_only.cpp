@@ -74,4 +74,22 @@ TEST(LoopbackOnly, LoopbackIsSent) {
   EXPECT_FALSE(net::isLoopback(net::parseIPv4("128.0.0.1", "test")));
 }
 
+// A zero timeout takes a datagram that has already arrived (the simulator's GameController polls
+// its return packets every 10 ms cycle this way) and returns at once when there is none.
+TEST(LoopbackOnly, ZeroTimeoutPolls) {
+  net::UdpSocket::Options ro;
+  ro.bindAddress = "127.0.0.1";
+  net::UdpSocket receiver(ro);
+  EXPECT_FALSE(receiver.receive(0).has_value());
+  net::UdpSocket sender(net::UdpSocket::Options{});
+  ASSERT_TRUE(sender.sendTo(kPayload, net::parseIPv4("127.0.0.1", "test"), receiver.localPort()));
+  std::optional<net::Datagram> d;
+  for (int i = 0; i < 200 && !d; ++i) {  // delivery on loopback is immediate, but be patient
+    d = receiver.receive(0);
+    if (!d) usleep(1000);
+  }
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->bytes, kPayload);
+}
+
 }  // namespace
