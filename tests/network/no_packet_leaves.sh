@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Issue 22: no packet leaves this machine. Runs, under strace (every process and thread they
 # start, -f), what sends packets in this project:
-#   1. bin/play's scenario (config/simulator/scenarios/walk.scn): the simulator, libagent.so and
-#      the real runswift walking;
+#   1. bin/play's scenario (config/simulator/scenarios/match.scn, halves shortened): six robots,
+#      the simulator's GameController and the return packets; and a single robot walking;
 #   2. getup.scn shortened: two robots, two runswifts hearing each other's team packets;
 #   3. runswift as the README runs it by hand (its own defaults) with gc_sender (its defaults)
 #      refereeing it;
@@ -22,8 +22,10 @@ trace() {  # trace NAME COMMAND...
       echo "FAIL: $name exited non-zero:"; tail -n 30 "$work/$name.out"; exit 1; }
 }
 
-trace play "$sim" --scenario "$src/config/simulator/scenarios/walk.scn" \
+trace play "$sim" --scenario "$src/config/simulator/scenarios/match.scn" --half 5 \
   --run-dir "$work/play" --tag "np$$a"
+trace walk "$sim" --scenario "$src/config/simulator/scenarios/walk.scn" --duration 4 \
+  --run-dir "$work/walk" --tag "np$$c"
 trace getup "$sim" --scenario "$src/config/simulator/scenarios/getup.scn" --duration 3 \
   --run-dir "$work/getup" --tag "np$$b"
 cat > "$work/game.gcs" << 'GCS'

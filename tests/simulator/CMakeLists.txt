@@ -7,6 +7,9 @@ runswift_add_test(NAME test_sim_units LABEL simulator
 runswift_add_test(NAME test_sim_physics LABEL simulator TIMEOUT 300
   SOURCES StandTest.cpp SensorsTest.cpp BallTest.cpp DeterminismTest.cpp
   LIBS sim_world)
+runswift_add_test(NAME test_sim_referee LABEL simulator
+  SOURCES RefereeTest.cpp
+  LIBS sim_dcm)
 runswift_add_test(NAME test_sim_camera LABEL simulator TIMEOUT 300
   SOURCES CameraTest.cpp CameraEffectsTest.cpp
   LIBS sim_world)
@@ -27,3 +30,7 @@ runswift_add_test(NAME test_sim_walk LABEL simulator TIMEOUT 120
   SOURCES SimWalkTest.cpp
   LIBS sim_dcm DEFINES ${_sim_loop_defs})
 add_dependencies(test_sim_walk agent runswift)
+runswift_add_test(NAME test_sim_match LABEL simulator TIMEOUT 240
+  SOURCES SimMatchTest.cpp
+  LIBS sim_dcm DEFINES ${_sim_loop_defs})
+add_dependencies(test_sim_match agent runswift)

@@ -56,8 +56,9 @@ std::vector<std::uint8_t> GameModel::encode(int version) {
                     : kicking->colour == gc::TeamColour::Blue ? gc::v7::kTeamBlue
                                                               : gc::v7::kTeamRed;
     d.secondaryState = static_cast<std::uint8_t>(std::min(phase, gc::GamePhase::Overtime));
-    d.dropInTeam = 0;
-    d.dropInTime = 0xFFFF;
+    const TeamModel* dropper = team(dropInTeam);
+    d.dropInTeam = !dropper || dropper->colour == gc::TeamColour::Blue ? gc::v7::kTeamBlue : gc::v7::kTeamRed;
+    d.dropInTime = lastDropInS < 0 ? 0xFFFF : wholeSeconds(elapsedS - lastDropInS);
     d.secsRemaining = static_cast<std::uint32_t>(std::ceil(secsRemaining));
     for (std::size_t i = 0; i < 2; ++i) {
       const TeamModel& t = teams[i];

@@ -60,6 +60,9 @@ struct GameModel {
   // Off: the blue team's goal is blue, the red team's yellow.
   bool bothGoalsYellow = false;
   double elapsedS = 0;  // time advanced so far (return packets are stamped with it)
+  // v7 drop-in: the team (number) that last put the ball out, and when (elapsedS); -1 none.
+  int dropInTeam = -1;
+  double lastDropInS = -1;
   ReturnSlots returns;
 
   GameModel();

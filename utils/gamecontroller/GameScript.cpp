@@ -72,6 +72,9 @@ bool isPenaltyName(std::string_view s, int version) {
   return false;
 }
 
+
+}  // namespace
+
 int penaltyCode(std::string_view s, int version) {
   for (int code = 1; code < 16; ++code)
     if (!equalsNoCase(s, "UNKNOWN") &&
@@ -79,8 +82,6 @@ int penaltyCode(std::string_view s, int version) {
       return code;
   return -1;
 }
-
-}  // namespace
 
 GameScript parseGameScript(std::string_view text, const std::string& source) {
   GameScript script;

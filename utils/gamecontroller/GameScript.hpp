@@ -76,6 +76,8 @@ GameScript loadGameScript(const std::string& path);
 // Turns penalty names into the codes of protocol `version`; throws ScriptError naming the line
 // of a name that version does not have. Needed before apply() when a script names penalties.
 void resolvePenalties(GameScript& script, int version);
+// The code of a penalty name ("REQUEST_FOR_PICKUP", ...) in a protocol version; -1 if it has none.
+int penaltyCode(std::string_view name, int version);
 
 // Applies one command to the game (commands were validated by the parser and resolved).
 void apply(const ScriptCommand& c, GameModel& game);

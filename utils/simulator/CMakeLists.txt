@@ -27,9 +27,13 @@ target_link_libraries(simworld_bench PRIVATE sim_world Boost::program_options ru
 
 # The DCM glue and the scenario runner: libagent.so (dlopen, via utils/dcmhost) over the world,
 # the runswift processes, the cameras' shared memory (layout in SimCamera.hpp, the reader).
-add_library(sim_dcm STATIC SimDcm.cpp Scenario.cpp RunswiftProcess.cpp CameraFeed.cpp Simulation.cpp)
+# Matches (issue 15): the referee and the GameController in the loop.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(sim_dcm STATIC SimDcm.cpp Scenario.cpp RunswiftProcess.cpp CameraFeed.cpp Simulation.cpp
+            Referee.cpp Match.cpp)
 target_include_directories(sim_dcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib PRIVATE runswift_warnings)
+target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib rs_gc_tools rs_udp
+                      PRIVATE nlohmann_json::nlohmann_json runswift_warnings)
 
 add_executable(simulator simulator_main.cpp)
 target_link_libraries(simulator PRIVATE sim_dcm Boost::program_options runswift_warnings)

@@ -113,8 +113,11 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       } else if (section == "scenario") {
         if (sawScenario) p.fail("a second [scenario] section");
         sawScenario = true;
+      } else if (section == "match") {
+        if (sc.match) p.fail("a second [match] section");
+        sc.match.emplace();
       } else if (section != "events") {
-        p.fail("unknown section [" + section + "] (scenario, robot, ball, events)");
+        p.fail("unknown section [" + section + "] (scenario, robot, ball, events, match)");
       }
       continue;
     }
@@ -212,6 +215,31 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       } else {
         unknown();
       }
+    } else if (section == "match") {
+      MatchSetup& m = *sc.match;
+      MatchRules& r = m.rules;
+      auto seconds = [&](double& to, double lo) {
+        to = p.number(value, key);
+        if (!(to >= lo && to <= kMaxDurationS)) p.fail(key + " must be " + std::to_string(lo) + " .. " +
+                                                      std::to_string(kMaxDurationS) + " s");
+      };
+      if (key == "players") r.playersPerTeam = p.integer(value, "players", 1, 5);
+      else if (key == "half") seconds(r.halfS, 1);
+      else if (key == "initial") seconds(r.initialS, 0);
+      else if (key == "ready") seconds(r.readyS, 0);
+      else if (key == "set") seconds(r.setS, 0);
+      else if (key == "halftime") seconds(r.halftimeS, 0);
+      else if (key == "penalty") seconds(r.penaltyS, 0);
+      else if (key == "fallen") seconds(r.fallenS, 1);
+      else if (key == "stuck") seconds(r.stuckS, 0);
+      else if (key == "gc_version") {
+        r.gcVersion = p.integer(value, "gc_version", 7, 18);
+        if (r.gcVersion != 7 && r.gcVersion != 18) p.fail("gc_version must be 7 or 18");
+      } else if (key == "goals_yellow") r.bothGoalsYellow = p.boolean(value, "goals_yellow");
+      else if (key == "gc_port") m.gcPort = static_cast<std::uint16_t>(p.integer(value, "gc_port", 1, 65535));
+      else if (key == "team_port") m.teamPort = static_cast<std::uint16_t>(p.integer(value, "team_port", 1, 65535));
+      else if (key == "args") m.args = words(value);
+      else unknown();
     } else if (section == "ball") {
       if (key == "position") {
         const auto v = p.numbers(value, "ball position (x y mm)", 2, 2);
@@ -226,7 +254,16 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       }
     }
   }
-  if (sc.robots.empty()) throw ScenarioError(path + ": no [robot] section (a scenario needs 1 to 6 robots)");
+  if (sc.match) {
+    sc.match->rules.redTeam = sc.redTeam;
+    sc.match->rules.blueTeam = sc.blueTeam;
+    if (!sc.robots.empty())
+      throw ScenarioError(path + ": a [match] places its own robots (both teams' line-up): no [robot] sections");
+    if (!sc.events.empty())
+      throw ScenarioError(path + ": a [match] has no [events] (the referee decides)");
+  } else if (sc.robots.empty()) {
+    throw ScenarioError(path + ": no [robot] section (a scenario needs 1 to 6 robots)");
+  }
   if (!sc.realNetwork)
     for (const ScenarioRobot& r : sc.robots)
       for (const std::string& a : r.args)

@@ -34,9 +34,11 @@
 #pragma once
 
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "MatchSetup.hpp"
 #include "Pose.hpp"
 #include "RobotXml.hpp"
 #include "SimWorld.hpp"
@@ -84,6 +86,9 @@ struct Scenario {
   // packets and the GameController, and refuses robot args that set them. network = real: the
   // robots' args choose (runswift's own defaults are loopback too, unless network.field=true).
   bool realNetwork = false;
+  // [match]: a whole SPL match refereed by the simulator (Match.hpp); without [robot] sections
+  // its robots are the line-up of both teams (addMatchLineup).
+  std::optional<MatchSetup> match;
   int redTeam = 19, blueTeam = 20;
   std::vector<ScenarioRobot> robots;
   double ballX = 0, ballY = 0, ballVx = 0, ballVy = 0;

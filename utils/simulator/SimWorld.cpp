@@ -72,6 +72,8 @@ struct SimWorld::Robot {
   Vec3 pushForce{0, 0, 0};
   double pushUntil = -1;  // s
   double mass = 0;
+  bool held = false;          // liftRobot(): the torso held in the air, as a referee's hands
+  mjtNum heldRoot[7] = {};    // the free joint's pose while held
 
   explicit Robot(const SimConfig& c) : battery(c.power) {}
 };
@@ -236,6 +238,10 @@ void SimWorld::step10ms() {
       for (std::size_t j = 0; j < J::NUM; ++j) {
         r.setpoint[j] = slew(r.setpoint[j], r.target[j], r.maxVelocity[j], dt);
         d_->ctrl[r.actuator[j]] = r.setpoint[j];
+      }
+      if (r.held) {
+        for (int i = 0; i < 7; ++i) d_->qpos[r.rootQpos + i] = r.heldRoot[i];
+        for (int i = 0; i < 6; ++i) d_->qvel[r.rootDof + i] = 0;
       }
       mjtNum* f = d_->xfrc_applied + 6 * r.torso;
       const bool pushing = d_->time < r.pushUntil;
@@ -469,10 +475,29 @@ void SimWorld::placeRobot(int robot, double x, double y, double theta, const Joi
   for (float& a : stiff.angles) a = NAN;  // angles already set
   command(robot, stiff);
   r.pushUntil = -1;
+  r.held = false;
   mj_forward(m_, d_);
   sampleSonar(robot);
   sampleSensors(robot);
 }
+
+void SimWorld::liftRobot(int robot, double x, double y, double heightMm) {
+  Robot& r = *robots_.at(robot);
+  mjtNum* q = d_->qpos + r.rootQpos;
+  // Upright, facing +x, the soles about heightMm above the carpet.
+  q[0] = x / 1000;
+  q[1] = y / 1000;
+  q[2] = 0.33 + heightMm / 1000;
+  q[3] = 1;
+  q[4] = q[5] = q[6] = 0;
+  for (int i = 0; i < 7; ++i) r.heldRoot[i] = q[i];
+  for (int i = 0; i < 6; ++i) d_->qvel[r.rootDof + i] = 0;
+  r.held = true;
+  r.pushUntil = -1;
+  mj_forward(m_, d_);
+}
+
+bool SimWorld::held(int robot) const { return robots_.at(robot)->held; }
 
 void SimWorld::placeBall(double x, double y, double vx, double vy) {
   mjtNum* q = d_->qpos + ballQpos_;

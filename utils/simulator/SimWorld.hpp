@@ -100,6 +100,11 @@ class SimWorld {
   void placeRobot(int robot, double x, double y, double theta, const JointValues& pose);
   // Puts the ball on the ground at (x, y) mm rolling with (vx, vy) mm/s.
   void placeBall(double x, double y, double vx = 0, double vy = 0);
+  // Lifts a robot as a referee does a penalised one: held upright in the air at (x, y) with its
+  // soles about heightMm above the carpet (the feet leave the ground, as §6.15's pick-up
+  // detection needs) until the next placeRobot(). Its joints keep following its commands.
+  void liftRobot(int robot, double x, double y, double heightMm = 250);
+  bool held(int robot) const;
 
   // Every robot's and the ball's true state now.
   GroundTruthFrame groundTruth() const;

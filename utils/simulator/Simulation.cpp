@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "DcmHost.hpp"
+#include "Match.hpp"
 
 namespace sim {
 
@@ -98,6 +99,7 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
     options_.tag = std::to_string(::getpid());
     removeStaleBlocks();
   }
+  if (scenario_.match && scenario_.robots.empty()) addMatchLineup(scenario_, config_.field);
   std::vector<RobotSetup> setups;
   for (const ScenarioRobot& r : scenario_.robots) {
     RobotSetup s;
@@ -109,6 +111,7 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
   }
   world_ = std::make_unique<SimWorld>(config_, setups);
   world_->placeBall(scenario_.ballX, scenario_.ballY, scenario_.ballVx, scenario_.ballVy);
+  if (scenario_.match) match_ = std::make_unique<Match>(*scenario_.match, config_.field, scenario_);
   library_ = std::make_unique<dcmhost::AgentLibrary>(options_.agentLibrary);
   dcmNowUs_ = options_.dcmStartUs;
   if (scenario_.cameras) frameClock_.emplace(config_.camera.fps);
@@ -168,6 +171,18 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
                                 "--motion.path", options_.sourceDir + "/config/pos",
                                 "--debug.logpath", dir + "/log",
                                 "--speech.output", "log"};
+  if (scenario_.match) {
+    // The match's GameController and team packets on this simulation's own ports, so that two
+    // matches (or tests) on one host do not hear each other.
+    const MatchSetup& m = *scenario_.match;
+    for (const auto& [k, v] : std::vector<std::pair<const char*, int>>{
+             {"--gamecontroller.port", m.gcPort}, {"--gamecontroller.returnport", m.gcPort},
+             {"--gamecontroller.version", m.rules.gcVersion}, {"--transmitter.port", m.teamPort},
+             {"--receiver.players", m.rules.playersPerTeam}}) {
+      a.emplace_back(k);
+      a.push_back(std::to_string(v));
+    }
+  }
   if (!scenario_.realNetwork) {
     // Issue 22: nothing a simulated robot sends may leave this machine, and nothing from the
     // LAN may steer it. 127.255.255.255 reaches every process on this host (as 192.168.0.255
@@ -181,7 +196,7 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
     for (const char* s : {"--camera", "sim", "--vision.sim_shm_name"}) a.emplace_back(s);
     a.push_back(cameraName(robot));
     a.emplace_back("--vision.colour_table");
-    a.push_back(options_.sourceDir + "/config/vision/bhuman2009.ctable");
+    a.push_back(options_.sourceDir + "/config/vision/sim.ctable");
   } else {
     a.emplace_back("--camera");
     a.emplace_back("none");
@@ -314,6 +329,7 @@ void Simulation::dcmCycle(bool stepWorld) {
   if (stepWorld) {
     applyEvents();
     world_->step10ms();
+    if (match_ && started_) match_->cycle(*world_, world_->timeUs() / 1e6);
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
       r.everFallen |= world_->fallen(i);
@@ -388,6 +404,7 @@ SimulationSummary Simulation::run() {
       break;
     }
     cycle();
+    if (match_ && match_->finished()) break;
   }
   wallEndUs_ = rstime::nowUs();
   stop();

@@ -38,6 +38,8 @@
 
 namespace sim {
 
+class Match;
+
 struct SimulationOptions {
   std::string agentLibrary;  // libagent.so
   std::string runswift;      // the runswift binary (RunswiftMode::Start)
@@ -113,6 +115,8 @@ class Simulation {
   std::vector<std::string> runswiftCommand(int robot) const;
   // SIGKILLs robot's runswift now (as the 'kill' event).
   void killRunswift(int robot, int sig);
+  // The match a [match] scenario plays (its referee, GameController and results), else null.
+  const Match* match() const { return match_.get(); }
 
  private:
   struct Robot;
@@ -125,6 +129,7 @@ class Simulation {
   Scenario scenario_;
   SimulationOptions options_;
   std::unique_ptr<SimWorld> world_;
+  std::unique_ptr<Match> match_;
   std::unique_ptr<dcmhost::AgentLibrary> library_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::optional<FrameClock> frameClock_;

@@ -6,11 +6,15 @@
 //   simulator --scenario config/simulator/scenarios/stand.scn [--truth truth.csv] [--attach]
 #include <signal.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
+#include "Match.hpp"
 #include "Simulation.hpp"
 #include "WorldSetup.hpp"
 #include "core/AgentConfig.hpp"
@@ -65,6 +69,11 @@ int main(int argc, char** argv) {
       "source-dir", po::value<std::string>()->default_value(SIM_SOURCE_DIR), "tree holding config/ (for runswift)")(
       "run-dir", po::value<std::string>(), "runswift logs go here (default /tmp/runswift-sim.<pid>)")(
       "truth", po::value<std::string>(), "write the ground truth (CSV, GroundTruth.hpp) to this file")(
+      "results", po::value<std::string>(), "a [match] scenario: write the match's results (JSON) to this file")(
+      "half", po::value<double>(), "a [match] scenario: seconds of PLAYING a half")(
+      "players", po::value<int>(), "a [match] scenario: players a team, 1..5")(
+      "gc-version", po::value<int>(), "a [match] scenario: the GameController's protocol, 7 or 18")(
+      "seed", po::value<int>(), "the scenario's seed (sensor and camera noise)")(
       "clock", po::value<std::string>(), "lockstep | realtime (overrides the scenario)")(
       "duration", po::value<double>(), "simulated seconds (overrides the scenario)")(
       "cameras", po::value<std::string>(), "on | off (overrides the scenario)")(
@@ -104,6 +113,32 @@ int main(int argc, char** argv) {
       if (c != "on" && c != "off") throw std::invalid_argument("--cameras must be on or off, not '" + c + "'");
       scenario.cameras = c == "on";
     }
+    if (vm.count("seed")) {
+      const int seed = vm["seed"].as<int>();
+      if (seed < 0) throw std::invalid_argument("--seed must be >= 0");
+      scenario.seed = static_cast<unsigned>(seed);
+    }
+    for (const char* k : {"half", "players", "gc-version"})
+      if (vm.count(k) && !scenario.match)
+        throw std::invalid_argument(std::string("--") + k + " needs a scenario with a [match] section");
+    if (scenario.match) {
+      sim::MatchRules& rules = scenario.match->rules;
+      if (vm.count("half")) {
+        rules.halfS = vm["half"].as<double>();
+        if (!(rules.halfS > 0 && rules.halfS <= 3600)) throw std::invalid_argument("--half must be in (0, 3600] s");
+        // Long enough for both halves and their READY/SET, whatever the scenario's duration.
+        scenario.duration = std::max(scenario.duration, 2 * (rules.halfS + rules.initialS + rules.readyS + rules.setS) +
+                                                            rules.halftimeS + 10);
+      }
+      if (vm.count("players")) {
+        rules.playersPerTeam = vm["players"].as<int>();
+        if (rules.playersPerTeam < 1 || rules.playersPerTeam > 5) throw std::invalid_argument("--players must be 1..5");
+      }
+      if (vm.count("gc-version")) {
+        rules.gcVersion = vm["gc-version"].as<int>();
+        if (rules.gcVersion != 7 && rules.gcVersion != 18) throw std::invalid_argument("--gc-version must be 7 or 18");
+      }
+    }
     if (vm["attach"].as<bool>())
       for (auto& r : scenario.robots)
         if (r.runswift == sim::RunswiftMode::Start) r.runswift = sim::RunswiftMode::Attach;
@@ -127,6 +162,8 @@ int main(int argc, char** argv) {
     ::signal(SIGINT, onSignal);
     ::signal(SIGTERM, onSignal);
     ::signal(SIGPIPE, SIG_IGN);
+    if (vm.count("results") && !scenario.match)
+      throw std::invalid_argument("--results needs a scenario with a [match] section");
     sim::Simulation simulation(config, scenario, o);
     std::printf("simulator: %s: %d robot(s), %.1f s, %s clock; runswift logs in %s\n", scenario.path.c_str(),
                 simulation.robotCount(), scenario.duration, sim::name(scenario.clock), o.runDir.c_str());
@@ -134,6 +171,21 @@ int main(int argc, char** argv) {
     const sim::SimulationSummary r = simulation.run();
     printSummary(simulation, r);
     if (!o.truthPath.empty()) std::printf("  ground truth: %s\n", o.truthPath.c_str());
+    if (const sim::Match* m = simulation.match()) {
+      std::printf("%s", m->summaryText().c_str());
+      if (vm.count("results")) {
+        const std::string path = vm["results"].as<std::string>();
+        // Written whole to a temporary file, then renamed: a reader never sees half a file.
+        const std::string tmp = path + ".tmp";
+        {
+          std::ofstream out(tmp);
+          out << m->resultsJson(r.simulatedSeconds, r.wallSeconds);
+          if (!out) throw std::runtime_error(tmp + ": cannot write the match results");
+        }
+        std::filesystem::rename(tmp, path);
+        std::printf("  match results: %s\n", path.c_str());
+      }
+    }
   } catch (const std::exception& e) {
     std::cerr << "simulator: " << e.what() << '\n';
     return 1;

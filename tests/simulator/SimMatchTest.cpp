@@ -1,0 +1,90 @@
+// A whole short match (issue 15) with six real runswifts and libagent.so, refereed by the
+// simulator with the GameController in the loop over UDP on loopback: it runs to FINISHED,
+// every runswift ends with exit code 0, every robot is heard by the GameController (its ALIVE
+// return packets, so it heard the GameController's packets), and the same seed in lockstep
+// gives the same match.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "Match.hpp"
+#include "SimLoopSupport.hpp"
+
+namespace {
+
+// A UDP port nobody on this host uses now (the kernel's choice), so that side-by-side tests do not
+// hear each other's GameController.
+std::uint16_t freePort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+sim::Scenario shortMatch() {
+  sim::Scenario sc = simloop::scenario("match.scn");
+  sim::MatchSetup& m = *sc.match;
+  m.rules.halfS = 3;
+  m.rules.initialS = 0.5;
+  m.rules.readyS = 1;
+  m.rules.setS = 1;
+  m.rules.halftimeS = 1;
+  m.gcPort = freePort();
+  m.teamPort = freePort();
+  sc.duration = 60;  // the match ends itself at about 13 s
+  return sc;
+}
+
+struct Played {
+  std::string results;
+  sim::SimulationSummary summary;
+  std::vector<bool> online;
+  std::string runDir;
+};
+
+Played play(const std::string& tag) {
+  sim::SimulationOptions o = simloop::options(tag);
+  o.runswiftArgs.clear();  // the GameController and team threads are the point here
+  sim::Simulation s(simloop::config(), shortMatch(), o);
+  Played p;
+  p.summary = s.run();
+  p.online = s.match()->online();
+  p.results = s.match()->resultsJson(0, 0);
+  p.runDir = o.runDir;
+  return p;
+}
+
+// The parts of the results that must not depend on the wall clock.
+std::string deterministicPart(const std::string& json) {
+  std::string out;
+  std::istringstream in(json);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"returns\"") == std::string::npos && line.find("online_at_end") == std::string::npos)
+      out += line + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST(SimMatch, ShortMatchRunsToFinishedWithTheGameControllerInTheLoop) {
+  const Played a = play("match");
+  ASSERT_EQ(a.summary.robots.size(), 6u);
+  EXPECT_NE(a.results.find("\"finished\": true"), std::string::npos) << a.results;
+  EXPECT_NEAR(a.summary.simulatedSeconds, 13, 1.5);
+  for (std::size_t i = 0; i < a.summary.robots.size(); ++i) {
+    EXPECT_EQ(a.summary.robots[i].runswift, "exit code 0") << "robot" << i << ": " << a.runDir;
+    EXPECT_TRUE(a.online[i]) << "robot" << i << " never reached the GameController";
+  }
+  EXPECT_NE(a.results.find("\"red\": 19"), std::string::npos);
+
+  const Played b = play("match2");
+  EXPECT_EQ(deterministicPart(a.results), deterministicPart(b.results));
+  for (std::size_t i = 0; i < a.summary.robots.size(); ++i)
+    EXPECT_NEAR(a.summary.robots[i].end.x, b.summary.robots[i].end.x, 1.0) << "robot" << i;
+}
