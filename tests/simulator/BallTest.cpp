@@ -49,3 +49,21 @@ TEST(Ball, GroundTruthIsWrittenEveryCycle) {
   EXPECT_LT(ball->y, 500 - 350);  // rolled about 0.45 m towards -y in 0.5 s
   EXPECT_LT(ball->vy, -500);
 }
+
+// Issue 20: the divergence error gave the time after MuJoCo's reset (t = 0) and, printed by the
+// simulator, read "simulator: simulator: ...". A ball thrown at an absurd speed diverges.
+TEST(Physics, ADivergenceSaysWhenItHappenedWithoutAPrefix) {
+  sim::SimWorld w(simtest::config(), {simtest::standingAt(-2500, 1500, 0)});
+  for (int c = 0; c < 50; ++c) w.step10ms();
+  w.placeBall(-2000, 0, 1e30, 1e30);
+  std::string what = "(no divergence)";
+  try {
+    for (int c = 0; c < 100; ++c) w.step10ms();
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  ASSERT_EQ(what.rfind("the physics diverged at t = ", 0), 0u) << what;
+  const double t = std::stod(what.substr(std::string("the physics diverged at t = ").size()));
+  EXPECT_GT(t, 0.49) << what << ": the step's own time, not the reset state's";
+  EXPECT_LT(t, 1.6) << what;
+}
