@@ -86,7 +86,7 @@ TEST(Scenario, ErrorsNameTheFileAndLine) {
             "x.scn:2: duration must be positive and at most 1000000 (simulated seconds)");
   EXPECT_EQ(errorOf("[scenario]\nduration = 3s\n"), "x.scn:2: bad number '3s' for duration");
   EXPECT_EQ(errorOf("[scenario]\nclock = fast\n"), "x.scn:2: clock must be lockstep or realtime, not 'fast'");
-  EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events)");
+  EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events, match)");
   EXPECT_EQ(errorOf("duration = 3\n"), "x.scn:1: 'duration = 3' before any [section]");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 jump 0\n"), "x.scn:3: unknown event 'jump' (press, push, kill, term, limp)");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 press 0 nose 1\n"),
@@ -124,6 +124,37 @@ TEST(Scenario, EveryShippedScenarioLoads) {
     ++n;
   }
   EXPECT_GE(n, 3);
+}
+
+// Issue 22: the simulator gives its robots loopback addresses; a scenario that sets them must say
+// network = real.
+TEST(Scenario, NetworkKeysNeedARealNetwork) {
+  EXPECT_EQ(errorOf("[robot]\nargs = --transmitter.address 192.168.0.255\n"),
+            "x.scn:1: args set transmitter.address, but the simulator gives its robots loopback addresses; "
+            "add 'network = real' to [scenario] to choose them yourself");
+  EXPECT_EQ(errorOf("[scenario]\nnetwork = real\n[robot]\nargs = --receiver.address 127.0.0.1\n"), "(no error)");
+  EXPECT_EQ(errorOf("[scenario]\nnetwork = lan\n"), "x.scn:2: network must be loopback or real, not 'lan'");
+}
+
+// Issue 15: a [match] places its own robots and takes no events; its values are checked.
+TEST(Scenario, MatchSection) {
+  const sim::Scenario sc = sim::parseScenario(
+      "[scenario]\nred_team = 5\n[match]\nplayers = 2\nhalf = 60\ngc_version = 18\ngc_port = 4000\n"
+      "args = --default.body STAND\n",
+      "m.scn");
+  ASSERT_TRUE(sc.match.has_value());
+  EXPECT_EQ(sc.match->rules.playersPerTeam, 2);
+  EXPECT_EQ(sc.match->rules.halfS, 60);
+  EXPECT_EQ(sc.match->rules.gcVersion, 18);
+  EXPECT_EQ(sc.match->rules.redTeam, 5);
+  EXPECT_EQ(sc.match->gcPort, 4000);
+  EXPECT_EQ(sc.match->args, (std::vector<std::string>{"--default.body", "STAND"}));
+  EXPECT_TRUE(sc.robots.empty());
+  EXPECT_EQ(errorOf("[match]\n[robot]\n"),
+            "x.scn: a [match] places its own robots (both teams' line-up): no [robot] sections");
+  EXPECT_EQ(errorOf("[match]\nplayers = 7\n"), "x.scn:2: players must be a whole number in 1..5, not '7'");
+  EXPECT_EQ(errorOf("[match]\ngc_version = 9\n"), "x.scn:2: gc_version must be 7 or 18");
+  EXPECT_EQ(errorOf("[match]\nreferee = strict\n"), "x.scn:2: unknown key 'referee' in [match]");
 }
 
 }  // namespace
