@@ -1,9 +1,11 @@
 #include "gamecontroller/GameControllerConfig.hpp"
 
 #include <stdexcept>
+#include <tuple>
 
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
+#include "transmitter/UdpSocket.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
@@ -34,6 +36,8 @@ void addGameControllerOptions(po::options_description& options) {
        "RoboCupGameControlData version: 7 (2010) or 18 (today's GameController)")
       ("gamecontroller.address", po::value<std::string>()->default_value(d.bindAddress),
        "local address to receive GameController packets on")
+      ("gamecontroller.accept", po::value<std::string>()->default_value("0.0.0.0/0"),
+       "address or subnet (a.b.c.d[/n]) GameController packets are accepted from")
       ("gamecontroller.port", po::value<int>()->default_value(d.port),
        "UDP port of the GameController broadcasts")
       ("gamecontroller.returnport", po::value<int>()->default_value(d.returnPort),
@@ -74,6 +78,8 @@ GameControllerConfig gameControllerConfig(const po::variables_map& vm) {
   c.version = options::valueOr(vm, "gamecontroller.version", c.version);
   c.bindAddress = options::valueOr(vm, "gamecontroller.address", c.bindAddress);
   c.fieldNetwork = options::valueOr(vm, "network.field", c.fieldNetwork);
+  std::tie(c.acceptAddress, c.acceptMask) =
+      parseSubnet(options::valueOr<std::string>(vm, "gamecontroller.accept", "0.0.0.0/0"), "gamecontroller.accept");
   c.port = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.port", int{c.port}), 1, 65535,
                                   "gamecontroller.port");
   c.returnPort = rangeAs<std::uint16_t>(options::valueOr(vm, "gamecontroller.returnport", int{c.returnPort}), 0,
@@ -163,6 +169,25 @@ GameInfo fallbackGameInfo(const GameControllerConfig& c) {
   g.ourScore = c.ourScore;
   g.opponentScore = c.opponentScore;
   return g;
+}
+
+std::pair<std::uint32_t, std::uint32_t> parseSubnet(const std::string& text, const std::string& key) {
+  const auto slash = text.find('/');
+  const std::uint32_t address = net::parseIPv4(text.substr(0, slash), key);
+  int bits = 32;
+  if (slash != std::string::npos) {
+    const std::string b = text.substr(slash + 1);
+    std::size_t used = 0;
+    try {
+      bits = std::stoi(b, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (b.empty() || used != b.size() || bits < 0 || bits > 32)
+      throw std::invalid_argument(key + ": '" + text + "' is not an address or a.b.c.d/n with n 0..32");
+  }
+  const std::uint32_t mask = bits == 0 ? 0 : ~std::uint32_t{0} << (32 - bits);
+  return {address & mask, mask};
 }
 
 GoalColour configuredGoalColour(const GameControllerConfig& c, TeamColour ourColour, bool firstHalf) {

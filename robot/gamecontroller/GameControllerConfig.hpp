@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "gamecontroller/GameInfo.hpp"
 #include "utils/time.hpp"
@@ -19,6 +20,11 @@ struct GameControllerConfig {
   // network.field: the robot is on the field network. Off (every workstation run), packets
   // from outside 127.0.0.0/8 are dropped (OffHost) and nothing is sent beyond loopback.
   bool fieldNetwork = false;
+  // gamecontroller.accept "a.b.c.d[/n]": the GameController protocol has no authentication and
+  // the first GameController heard is latched on (issue 20: a fake one at 2 Hz kept a robot
+  // PLAYING), so a venue can name the address or subnet its GameController sends from. Default
+  // 0.0.0.0/0, every address, as the rules expect.
+  std::uint32_t acceptAddress = 0, acceptMask = 0;  // host order
   std::uint16_t port = 3838;             // RoboCupGameControlData broadcasts
   std::uint16_t returnPort = 0;          // 0: the version's own (v7 3838, v18 3939)
   std::uint8_t teamNumber = 19;          // player.team (digest §3.2: 19)
@@ -59,6 +65,9 @@ void addGameControllerOptions(boost::program_options::options_description& optio
 GameControllerConfig gameControllerConfig(const boost::program_options::variables_map& vm);
 // Checks a config built in code (tests, tools); throws std::invalid_argument naming the field.
 void validate(const GameControllerConfig& c);
+
+// "a.b.c.d" or "a.b.c.d/n" -> {address, mask}; throws std::invalid_argument naming `key`.
+std::pair<std::uint32_t, std::uint32_t> parseSubnet(const std::string& text, const std::string& key);
 
 // The fallback game of a config, from our team's point of view.
 GameInfo fallbackGameInfo(const GameControllerConfig& c);

@@ -43,6 +43,8 @@ std::optional<Rejection> GameControllerCore::onDatagram(std::span<const std::uin
     // A workstation (simulator, tests, a run by hand) answers no GameController but its own
     // host's: a referee on the LAN must not steer it, and its return packets could not go back.
     rejection = Rejection::OffHost;
+  } else if ((fromAddress & config_.acceptMask) != config_.acceptAddress) {
+    rejection = Rejection::NotAccepted;
   } else if (!parsed) {
     rejection = parsed.rejection();
   } else if (latched_ && *latched_ != fromAddress) {

@@ -17,6 +17,7 @@ enum class Rejection : std::uint8_t {
   NotOurTeam,           // neither TeamInfo carries our team number
   OtherGameController,  // valid, but from a second GameController while we are latched on one
   OffHost,              // from outside this machine while network.field is off (a workstation)
+  NotAccepted,          // from outside gamecontroller.accept (a venue's GameController subnet)
   kCount
 };
 
@@ -33,6 +34,7 @@ constexpr std::string_view name(Rejection r) {
     case Rejection::NotOurTeam: return "not_our_team";
     case Rejection::OtherGameController: return "other_gamecontroller";
     case Rejection::OffHost: return "off_host";
+    case Rejection::NotAccepted: return "not_accepted";
     case Rejection::kCount: break;
   }
   return "unknown";

@@ -88,8 +88,8 @@ TEST(GcCore, FallbackUntilAGameControllerIsHeard) {
 TEST(GcCore, EveryMalformedCaseIsCountedAndDropped) {
   gc::GameControllerCore core(config(7));
   const auto good = v7Packet(1);
-  auto shorter = good;
-  shorter.pop_back();
+  // (Built from the range: GCC 12 reports a bogus -Warray-bounds for a copy then pop_back().)
+  const std::vector<std::uint8_t> shorter(good.begin(), good.end() - 1);
   auto longer = good;
   longer.push_back(0);
   auto header = good;
@@ -409,6 +409,20 @@ TEST(GcCore, V7OurGoalFromThePacketOrTheConfig) {
   EXPECT_EQ(ourGoal(c, packet(Y, Y, gc::v7::kTeamRed, true)), G::Yellow);
   EXPECT_EQ(ourGoal(yellow, packet(Y, Y, gc::v7::kTeamBlue, true)), G::Yellow);
   EXPECT_EQ(ourGoal(yellow, packet(Y, Y, gc::v7::kTeamBlue, false)), G::Blue);
+}
+
+// Issue 20: the protocol has no authentication; gamecontroller.accept limits who is heard.
+TEST(GcCore, OnlyTheAcceptedSubnetIsHeard) {
+  auto c = config(7);
+  const auto [address, mask] = gc::parseSubnet("127.0.0.96/28", "gamecontroller.accept");
+  c.acceptAddress = address;
+  c.acceptMask = mask;
+  gc::GameControllerCore core(c);
+  EXPECT_EQ(core.onDatagram(v7Packet(3), kOther, 1000), Rejection::NotAccepted);  // 127.0.0.200
+  EXPECT_FALSE(core.live());
+  EXPECT_EQ(core.onDatagram(v7Packet(3), kGc, 2000), std::nullopt);  // 127.0.0.100
+  EXPECT_TRUE(core.live());
+  EXPECT_EQ(core.info().droppedCount(Rejection::NotAccepted), 1u);
 }
 
 }  // namespace

@@ -82,6 +82,20 @@ TEST(NetworkConfig, OffLoopbackNeedsTheFieldNetwork) {
   EXPECT_TRUE(gc::gameControllerConfig(parse({"--network.field=true"})).fieldNetwork);
 }
 
+TEST(NetworkConfig, AcceptSubnet) {
+  const auto all = gc::gameControllerConfig(parse({}));
+  EXPECT_EQ(all.acceptMask, 0u);  // every address, as the rules expect
+  const auto one = gc::gameControllerConfig(parse({"--gamecontroller.accept=10.0.19.5"}));
+  EXPECT_EQ(one.acceptAddress, 0x0A001305u);
+  EXPECT_EQ(one.acceptMask, 0xFFFFFFFFu);
+  const auto net = gc::gameControllerConfig(parse({"--gamecontroller.accept=10.0.19.77/24"}));
+  EXPECT_EQ(net.acceptAddress, 0x0A001300u);
+  EXPECT_EQ(net.acceptMask, 0xFFFFFF00u);
+  for (const char* bad : {"--gamecontroller.accept=10.0.19/24", "--gamecontroller.accept=10.0.0.1/33",
+                          "--gamecontroller.accept=10.0.0.1/", "--gamecontroller.accept=10.0.0.1/x"})
+    EXPECT_EQ(gcError({bad}).rfind("gamecontroller.accept", 0), 0u) << bad << ": " << gcError({bad});
+}
+
 TEST(NetworkConfig, Version18) {
   const auto c = gc::gameControllerConfig(
       parse({"--gamecontroller.version=18", "--gamecontroller.ourcolour=black"}));
