@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/ChildProcess.hpp"
 #include "../network/NetTestUtil.hpp"
 
 extern char** environ;
@@ -25,51 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A child process with stdout+stderr in a file; SIGKILLed and reaped if still running.
-class Child {
- public:
-  Child(std::vector<std::string> argv, const fs::path& out) : out_(out) {
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Child() {
-    if (pid_ > 0 && status_ < 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  // Exit code, or 128 + signal; -1 if still running after timeoutMs (a generous bound: the
-  // runs here end themselves by debug.shutdowntime).
-  int wait(int timeoutMs) {
-    nettest::waitFor([&] {
-      int st = 0;
-      if (waitpid(pid_, &st, WNOHANG) == pid_) status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      return status_ >= 0;
-    }, timeoutMs);
-    return status_;
-  }
-  std::string output() const {
-    std::ifstream in(out_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = -1;
-  fs::path out_;
-};
+using Child = testsupport::ChildProcess;
 
 struct Row {
   unsigned long long ticks = 0, restarts = 0;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/ChildProcess.hpp"
 #include "TestSupport.hpp"
 
 namespace fs = std::filesystem;
@@ -27,57 +28,7 @@ using libagent::AgentMode;
 
 namespace {
 
-// A child with stdout and stderr in a file; SIGKILLed and reaped when destroyed.
-class Proc {
- public:
-  Proc(std::vector<std::string> args, const fs::path& out) : out_(out) {
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (::posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Proc() {
-    if (pid_ > 0 && status_ < 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  Proc(const Proc&) = delete;
-  Proc& operator=(const Proc&) = delete;
-  pid_t pid() const { return pid_; }
-  void signal(int sig) { ::kill(pid_, sig); }
-  // Waits for the end (exit code or 128 + signal).
-  int wait() {
-    int st = 0;
-    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-    }
-    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    return status_;
-  }
-  bool running() {
-    if (status_ >= 0) return false;
-    int st = 0;
-    if (::waitpid(pid_, &st, WNOHANG) == 0) return true;
-    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    return false;
-  }
-  std::string output() const {
-    std::ifstream in(out_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = -1;
-  fs::path out_;
-};
+using Proc = testsupport::ChildProcess;
 
 class Reattach : public ::testing::Test {
  protected:

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/ChildProcess.hpp"
 #include "NetTestUtil.hpp"
 
 extern char** environ;
@@ -22,49 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A child process with stdout+stderr in a file.
-class Child {
- public:
-  Child(std::vector<std::string> argv, const fs::path& out) : out_(out) {
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) pid_ = -1;
-  }
-  ~Child() {
-    if (pid_ > 0 && status_ < 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  // Exit code after waiting at most timeoutMs (-1: still running, then killed).
-  int wait(int timeoutMs) {
-    nettest::waitFor([&] {
-      int st = 0;
-      if (waitpid(pid_, &st, WNOHANG) == pid_) status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      return status_ >= 0;
-    }, timeoutMs);
-    return status_;
-  }
-  std::string output() const {
-    std::ifstream in(out_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = -1;
-  fs::path out_;
-};
+using Child = testsupport::ChildProcess;
 
 }  // namespace
 
