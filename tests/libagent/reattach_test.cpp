@@ -104,8 +104,9 @@ TEST_F(Reattach, AfterLibagentIsUnloadedAndLoadedAgainRunswiftTakesControlOfTheN
 
 TEST_F(Reattach, AfterLibagentsProcessIsKilledRunswiftTakesControlOfTheReplacementBlock) {
   auto dcmhostArgs = [&] {
-    // stdbuf: dcmhost's mode-change lines reach the file as they happen.
-    return std::vector<std::string>{"/usr/bin/stdbuf", "-oL", DCMHOST_PATH, "--agent", LIBAGENT_PATH, "--clock", "realtime",
+    // dcmhost flushes its mode-change lines as they happen. (Not through stdbuf: its LD_PRELOAD
+    // comes before the ASan runtime, which then refuses to start the sanitizer build's dcmhost.)
+    return std::vector<std::string>{DCMHOST_PATH, "--agent", LIBAGENT_PATH, "--clock", "realtime",
                                     "--agent.shm_name", names_.shm, "--agent.sem_name", names_.sem};
   };
   auto first = std::make_unique<Proc>(dcmhostArgs(), dir_ / "dcmhost1.out");

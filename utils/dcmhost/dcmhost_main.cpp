@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     if (cycles == 0 && script) cycles = script->lastCycle() + 1;
 
     dcmhost::DcmHost host(config);
-    std::cout << "dcmhost: loaded " << config.agentLibrary << ": " << host.entry().buildInfo << "\n";
+    // Flushed as they happen: a test or a person watching the output file sees each line then.
+    std::cout << "dcmhost: loaded " << config.agentLibrary << ": " << host.entry().buildInfo << std::endl;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     libagent::AgentMode lastMode = host.status().mode;
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
       const auto s = host.status();
       if (s.mode != lastMode) {
         std::cout << "cycle " << host.cycles() - 1 << ": " << libagent::name(lastMode) << " -> "
-                  << libagent::name(s.mode) << "\n";
+                  << libagent::name(s.mode) << std::endl;
         lastMode = s.mode;
       }
     }
