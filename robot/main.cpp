@@ -217,13 +217,16 @@ int main(int argc, char** argv) {
       if (config.perception) {
         if (visionConfig.camera == "replay")
           throw options::Error("vision.camera=" + visionConfig.camera +
-                               ": not in this build yet (use nao, sim or none)");
+                               ": not in this build yet (use nao, sim, perfect or none)");
         if (visionConfig.camera == "sim") {  // utils/simulator's rendered frames
           colourTable = std::make_shared<const vision::ColourTable>(
               vision::ColourTable::load(visionConfig.colourTable));
           camera = std::make_shared<vision::SimCamera>(visionConfig.simShmName, visionConfig.simTimeoutMs,
                                                        [&watcher] { return watcher.stopRequested(); });
         }
+        if (visionConfig.camera == "perfect")  // the simulator's detections from ground truth (issue 15)
+          camera = std::make_shared<vision::SimCamera>(visionConfig.simShmName, visionConfig.simTimeoutMs,
+                                                       [&watcher] { return watcher.stopRequested(); }, true);
         if (visionConfig.camera == "nao") {
           colourTable = std::make_shared<const vision::ColourTable>(
               vision::ColourTable::load(visionConfig.colourTable));

@@ -41,7 +41,11 @@ void PerceptionAdapter::tick() {
   kinematics_.update(motion.sensors.jointAngles, kinematics::supportFootFromFsrs(motion.sensors),
                      perception_.geometry);
   bool newFrame = false;
-  if (vision_ && frame.yuyv) {
+  if (frame.detections) {  // perfect perception (vision.camera=perfect): no pixels, no vision
+    perception_.vision = *frame.detections;
+    ++perception_.frames;
+    newFrame = true;
+  } else if (vision_ && frame.yuyv) {
     vision_->process(frame.image(), perception_.geometry.cameraOf(frame.which), perception_.vision);
     ++perception_.frames;
     newFrame = true;
@@ -87,7 +91,7 @@ void PerceptionAdapter::tick() {
     own_.ballAbs.y = b.y;
     own_.ballAbs.var = {b.var[0], b.var[1], 0, b.var[2], b.var[3], 0, 0, 0, 0};
   }
-  if (frame.yuyv && perception_.vision.ballSeen && perception_.vision.ball.rrValid) {
+  if (newFrame && perception_.vision.ballSeen && perception_.vision.ball.rrValid) {
     own_.ballRr = perception_.vision.ball.rr;
     own_.ballSeenUs = rstime::nowUs();
   }

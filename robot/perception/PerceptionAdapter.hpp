@@ -3,7 +3,8 @@
 //  - With a camera, read() blocks until the next frame, so the camera clocks the thread (30 Hz
 //    per camera). Without one (offline, vision.camera=none) the watcher's 30 Hz period does.
 //  - Kinematics runs every cycle from Motion's newest joint angles and foot sensors (§4.3).
-//  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15).
+//  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15); a camera that
+//    delivers detections instead of pixels (the simulator's perfect perception) replaces it.
 //  - Localisation (chapter 5) runs every cycle: Motion's odometry, action and feet, the new
 //    frame's detections (if any) and the team's balls in; the localisation section out.
 //  - Behaviour (§3.3, chapter 7) runs last: the embedded Python skill reads a snapshot of this

@@ -148,6 +148,69 @@ TEST(SimCamera, ErrorsNameTheBlock) {
   EXPECT_THROW(feed.publish(0, frame(32, 48, 0, 0)), std::invalid_argument);
 }
 
+// Selected mode (issue 15: the Nao V3 streams one camera at a time): the reader's choice reaches
+// the writer through the block, and a frame the writer rendered before it saw a switch is still
+// delivered (CameraFrame::which says which camera), so a switch costs no frame.
+TEST(SimCamera, SelectedModeTellsTheSimulatorAndLosesNoFrameOnASwitch) {
+  const std::string name = uniqueName("selected");
+  sim::CameraFeed feed(name, 64, 48, sim::CameraFeed::Mode::Selected);
+  vision::SimCamera cam(name, 2000);
+  EXPECT_EQ(feed.selected(), 0) << "top until the reader says";
+  feed.publish(0, frame(64, 48, 1'000'000, 1));
+  EXPECT_EQ(cam.read().which, kinematics::Camera::Top);
+  cam.select(kinematics::Camera::Bottom);
+  EXPECT_EQ(feed.selected(), 1);
+  feed.publish(0, frame(64, 48, 1'033'333, 2));  // rendered before the writer saw the switch
+  vision::CameraFrame f = cam.read();
+  EXPECT_EQ(f.which, kinematics::Camera::Top);
+  EXPECT_EQ(f.timestampUs, 1'033'333);
+  feed.publish(feed.selected(), frame(64, 48, 1'066'667, 3));
+  f = cam.read();
+  EXPECT_EQ(f.which, kinematics::Camera::Bottom);
+  EXPECT_EQ(f.yuyv[0], 3);
+  // Back to the top camera: its last frame (1.033 s) is older than the last delivered, stale.
+  cam.select(kinematics::Camera::Top);
+  feed.publish(feed.selected(), frame(64, 48, 1'100'000, 4));
+  f = cam.read();
+  EXPECT_EQ(f.which, kinematics::Camera::Top);
+  EXPECT_EQ(f.timestampUs, 1'100'000);
+  EXPECT_EQ(cam.skipped(), 0u);
+}
+
+// Detections mode (perfect perception): a VisionFrame instead of pixels, and a reader of the
+// wrong kind is told which option to use.
+TEST(SimCamera, DetectionsModeDeliversVisionFramesAndRefusesAPixelReader) {
+  const std::string name = uniqueName("detections");
+  sim::CameraFeed feed(name, 640, 480, sim::CameraFeed::Mode::Detections);
+  try {
+    vision::SimCamera wrong(name, 500);
+    ADD_FAILURE() << "a pixel reader opened a detections block";
+  } catch (const vision::CameraError& e) {
+    EXPECT_NE(std::string(e.what()).find("vision.camera=perfect"), std::string::npos) << e.what();
+  }
+  vision::SimCamera cam(name, 2000, {}, true);
+  cam.select(kinematics::Camera::Bottom);
+  EXPECT_EQ(feed.selected(), 1);
+  vision::VisionFrame v;
+  v.camera = kinematics::Camera::Bottom;
+  v.ballSeen = true;
+  v.ball.rrValid = true;
+  v.ball.rr.distance = 812;
+  v.numPosts = 1;
+  v.posts[0].rr.distance = 2500;
+  feed.publishDetections(v, 1'033'333);
+  const vision::CameraFrame f = cam.read();
+  EXPECT_EQ(f.yuyv, nullptr);
+  ASSERT_NE(f.detections, nullptr);
+  EXPECT_EQ(f.which, kinematics::Camera::Bottom);
+  EXPECT_EQ(f.timestampUs, 1'033'333);
+  EXPECT_TRUE(f.detections->ballSeen);
+  EXPECT_FLOAT_EQ(f.detections->ball.rr.distance, 812);
+  EXPECT_EQ(f.detections->numPosts, 1);
+  sim::CameraFeed pixels(name + "-px", 64, 48, sim::CameraFeed::Mode::Selected);
+  EXPECT_THROW(vision::SimCamera(name + "-px", 500, {}, true), vision::CameraError);
+}
+
 // The simulator's own cameras: robot 0 without a runswift (libagent alone), both cameras on; a
 // reader thread takes every top frame as runswift's Perception thread would.
 TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {

@@ -14,7 +14,8 @@ namespace sim {
 
 using vision::simcam::Block;
 
-CameraFeed::CameraFeed(std::string shmName, int width, int height) : name_(std::move(shmName)) {
+CameraFeed::CameraFeed(std::string shmName, int width, int height, Mode mode)
+    : name_(std::move(shmName)), mode_(mode) {
   if (width <= 0 || height <= 0 || width > vision::simcam::kMaxWidth || height > vision::simcam::kMaxHeight ||
       width % 2)
     throw std::runtime_error("camera block " + name_ + ": frames of " + std::to_string(width) + "x" +
@@ -39,6 +40,9 @@ CameraFeed::CameraFeed(std::string shmName, int width, int height) : name_(std::
   block_->width = static_cast<std::uint32_t>(width);
   block_->height = static_cast<std::uint32_t>(height);
   block_->writerPid.store(::getpid());
+  block_->mode = mode == Mode::Both ? vision::simcam::kModeBoth
+                 : mode == Mode::Selected ? vision::simcam::kModeSelected : vision::simcam::kModeDetections;
+  block_->visionFrameBytes = sizeof(vision::VisionFrame);
   std::atomic_thread_fence(std::memory_order_release);
   // The magic last: a reader that sees it sees a complete header.
   reinterpret_cast<std::atomic<std::uint32_t>*>(&block_->magic)->store(vision::simcam::kMagic,
@@ -66,8 +70,26 @@ void CameraFeed::publish(int camera, const YuvFrame& frame) {
   std::memcpy(slot.yuyv, frame.yuyv.data(), frame.yuyv.size());
   slot.sequence.store(std::uint64_t{n} * 2, std::memory_order_release);
   s.latest.store(n, std::memory_order_release);
-  vision::simcam::futexWakeAll(s.latest);
+  block_->published.fetch_add(1, std::memory_order_release);
+  vision::simcam::futexWakeAll(block_->published);
   ++published_;
 }
+
+void CameraFeed::publishDetections(const vision::VisionFrame& frame, std::int64_t timestampUs) {
+  vision::simcam::DetectionStream& s = block_->detections;
+  const std::uint32_t n = s.latest.load(std::memory_order_relaxed) + 1;
+  vision::simcam::DetectionSlot& slot = vision::simcam::slotFor(s, n);
+  slot.sequence.store(std::uint64_t{n} * 2 - 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
+  slot.timestampUs.store(timestampUs, std::memory_order_relaxed);
+  std::memcpy(static_cast<void*>(&slot.frame), static_cast<const void*>(&frame), sizeof(vision::VisionFrame));
+  slot.sequence.store(std::uint64_t{n} * 2, std::memory_order_release);
+  s.latest.store(n, std::memory_order_release);
+  block_->published.fetch_add(1, std::memory_order_release);
+  vision::simcam::futexWakeAll(block_->published);
+  ++published_;
+}
+
+int CameraFeed::selected() const { return block_->selected.load(std::memory_order_relaxed) == 1 ? 1 : 0; }
 
 }  // namespace sim

@@ -34,7 +34,7 @@ const IntKey INT_KEYS[] = {
 void addVisionOptions(po::options_description& desc) {
   const VisionConfig d;
   desc.add_options()
-      ("vision.camera", po::value<std::string>()->default_value(d.camera), "camera seam: nao (V4L2), sim, replay or none (no frames)")
+      ("vision.camera", po::value<std::string>()->default_value(d.camera), "camera seam: nao (V4L2), sim (the simulator's rendered frames), perfect (the simulator's ground-truth detections, no pixels), replay or none (no frames)")
       ("vision.top_device", po::value<std::string>()->default_value(d.topDevice), "V4L2 device of the top camera")
       ("vision.bottom_device", po::value<std::string>()->default_value(d.bottomDevice), "V4L2 device of the bottom camera")
       ("vision.colour_table", po::value<std::string>()->default_value(d.colourTable), "colour table file (.ctable, §4.8)")
@@ -42,7 +42,7 @@ void addVisionOptions(po::options_description& desc) {
        "more V4L2 controls, \"cid:value,...\" with cid counted from V4L2_CID_BASE");
   desc.add_options()
       ("vision.sim_shm_name", po::value<std::string>()->default_value(d.simShmName),
-       "camera=sim: the simulator's camera block of this robot (shared memory)")
+       "camera=sim or perfect: the simulator's camera block of this robot (shared memory)")
       ("vision.sim_timeout_ms", po::value<int>()->default_value(d.simTimeoutMs),
        "camera=sim: no block or no new frame for this long is a camera error (ms)");
   const CameraSettings s;
@@ -52,8 +52,8 @@ void addVisionOptions(po::options_description& desc) {
 VisionConfig visionConfig(const po::variables_map& vm) {
   VisionConfig c;
   c.camera = vm["vision.camera"].as<std::string>();
-  if (c.camera != "nao" && c.camera != "sim" && c.camera != "replay" && c.camera != "none")
-    throw std::invalid_argument("vision.camera: \"" + c.camera + "\" is not nao, sim, replay or none");
+  if (c.camera != "nao" && c.camera != "sim" && c.camera != "perfect" && c.camera != "replay" && c.camera != "none")
+    throw std::invalid_argument("vision.camera: \"" + c.camera + "\" is not nao, sim, perfect, replay or none");
   c.topDevice = vm["vision.top_device"].as<std::string>();
   c.bottomDevice = vm["vision.bottom_device"].as<std::string>();
   c.colourTable = vm["vision.colour_table"].as<std::string>();

@@ -1,7 +1,8 @@
 // Vision's options (§3.5 style: `section.key`, defaults in one place): which Camera seam, the
 // device nodes, the colour table file (§4.8) and the camera controls (§4.8, §4.16).
 //   [vision]
-//   camera=nao                 nao | sim | replay
+//   camera=nao                 nao | sim | perfect | replay | none
+//                              (perfect: the simulator's ground-truth detections, no pixels)
 //   top_device=/dev/video0
 //   bottom_device=/dev/video1
 //   colour_table=config/vision/bhuman2009.ctable

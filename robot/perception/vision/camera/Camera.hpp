@@ -9,6 +9,7 @@
 #include <string>
 
 #include "perception/kinematics/CameraIntrinsics.hpp"
+#include "perception/vision/VisionTypes.hpp"
 #include "perception/vision/YuvImage.hpp"
 
 namespace vision {
@@ -18,6 +19,10 @@ struct CameraFrame {
   int width = 0, height = 0;           // pixels
   std::int64_t timestampUs = 0;        // robot's monotonic clock (utils/time.hpp)
   kinematics::Camera which = kinematics::Camera::Top;
+  // Set instead of the pixels by a camera that delivers detections (the simulator's perfect
+  // perception, SimCamera.hpp): Perception uses them in place of running vision on a frame.
+  // Valid until the next read().
+  const VisionFrame* detections = nullptr;
 
   YuvImage image() const {
     YuvImage im;
