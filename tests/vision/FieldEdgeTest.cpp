@@ -96,6 +96,27 @@ TEST(FIELD_EDGE_SUITE, GreenAboveTheEdgeIsNotASecondEdge) {
   EXPECT_NEAR(sc.rowAt(0, 80), 40, 0.5);
 }
 
+// The head looking down at the carpet: green from the top row in every column, no edge in
+// view. That is no field edge (whole image field), not an edge along the top row: projected,
+// such an edge lay 0.4-1.5 m from the robot and moved its pose metres (the striker in the
+// simulator). A corner's far columns may start green at the top too: they make no points.
+TEST(FIELD_EDGE_SUITE, GreenFromTheTopRowIsNoEdge) {
+  Scene sc;
+  for (int x = 0; x < 160; ++x) sc.column(x, 0);
+  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  EXPECT_EQ(sc.edge.numLines, 0);
+  EXPECT_TRUE(sc.edge.wholeImageIsField);
+  EXPECT_EQ(sc.edge.edgeRow[80], 0);
+}
+
+TEST(FIELD_EDGE_SUITE, AnEdgeInHalfTheColumnsIgnoresTheGreenTopOfTheOthers) {
+  Scene sc;
+  for (int x = 0; x < 160; ++x) sc.column(x, x < 80 ? 0 : 30);
+  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  ASSERT_EQ(sc.edge.numLines, 1);
+  EXPECT_NEAR(sc.rowAt(0, 120), 30, 0.5);
+}
+
 namespace {
 
 // The candidate rule of §4.10 pixel by pixel (how FieldEdge.cpp first did it; it now searches

@@ -114,11 +114,16 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
       break;
     }
     r.candidate[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(cand);
-    if (cand >= 0) {
+    if (cand > top) {
       px[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(x);
       py[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(cand);
       ++n;
-      if (cand <= top) ++greenAtTop;
+    } else if (cand >= 0) {
+      // Green from the first searched row on: the edge is above this column's view, not at
+      // its top. Fitted, such columns make an "edge" along the image's top row whenever the
+      // head looks down at the carpet, which localisation read as a field edge 0.4-1.5 m
+      // away (the striker's pose jumped metres in the simulator).
+      ++greenAtTop;
     }
   }
   r.numCandidates = n;
