@@ -287,7 +287,11 @@ void ThreadWatcher::run(Watched& w, bool successor) {
         !w.injected && w.stats.ticks >= spec.inject.afterTicks ? spec.inject.kind : FaultInjection::Kind::None;
     t_injectLanded = 0;
     const Outcome outcome = runTick(module.get(), &what, inject, injectionTimer.get());
-    const bool threw = outcome == Outcome::Threw, crashed = outcome == Outcome::Crashed;
+    // An exception once the stop has been asked for is the tick giving way to it (a wait that
+    // ends with the stop: SimCamera::read() asks watcher.stopRequested()), not a failure: not
+    // counted, not spoken, nothing rebuilt; the thread ends (issue 23).
+    const bool gaveWay = outcome == Outcome::Threw && inject == FaultInjection::Kind::None && stop_.load();
+    const bool threw = outcome == Outcome::Threw && !gaveWay, crashed = outcome == Outcome::Crashed;
     const bool injectedNow = (inject == FaultInjection::Kind::Exception && threw) ||
                              (inject == FaultInjection::Kind::Signal && crashed && t_injectLanded);
     if (injectedNow) {
@@ -304,6 +308,10 @@ void ThreadWatcher::run(Watched& w, bool successor) {
       w.stats.maxTickUs = std::max(w.stats.maxTickUs, elapsed);
       if (threw) ++w.stats.exceptions;
       if (crashed) ++w.stats.crashes;
+    }
+    if (gaveWay) {
+      llog(INFO) << spec.name << ": the tick gave way to the stop: " << what;
+      break;
     }
     if (spec.expectedMax > 0 && elapsed > spec.expectedMax && !crashed && !threw) {
       {

@@ -2,7 +2,9 @@
 // tick() in a loop under a watcher that
 //   1. times each tick and logs one that overruns its expected maximum (and says so aloud
 //      when it is badly over: more than twice the maximum);
-//   2. catches an exception out of tick(), logs it and rebuilds the module from its factory;
+//   2. catches an exception out of tick(), logs it and rebuilds the module from its factory
+//      (one thrown once the stop has been asked for is the tick giving way to the stop, e.g.
+//      SimCamera::read() asking stopRequested(): logged at INFO, not counted, the thread ends);
 //   3. catches SIGSEGV / SIGFPE / SIGBUS / SIGILL raised inside tick(), logs it, says "crash
 //      detected in <thread>", abandons the module and rebuilds it, while the other threads keep
 //      running.

@@ -99,6 +99,49 @@ TEST(ThreadWatcher, RebuildsAModuleThatThrows) { expectRecovery(Failure::Throw);
 TEST(ThreadWatcher, RebuildsAModuleThatSegfaults) { expectRecovery(Failure::Segfault); }
 TEST(ThreadWatcher, RebuildsAModuleThatDividesByZero) { expectRecovery(Failure::DivideByZero); }
 
+// Issue 23: a module blocked in a wait that gives way to the stop (SimCamera::read() with
+// watcher.stopRequested(), as main.cpp passes it) ends its tick with an exception when the stop
+// comes. That is the thread stopping, not a failure; it was counted as one (runswift's summary
+// showed a perception restart, "exception in perception" was spoken) whenever no camera frame
+// came in the last 100 ms before the stop: SimLoop.RunswiftReadsTheSimulatedCameras... under TSan.
+namespace {
+class GivesWayToTheStop : public Module {
+ public:
+  GivesWayToTheStop(const ThreadWatcher& w, std::atomic<bool>& waiting) : w_(w), waiting_(waiting) {}
+  void tick() override {
+    waiting_ = true;
+    while (!w_.stopRequested()) rstime::sleepForUs(1000);
+    throw std::runtime_error("camera: shutting down");
+  }
+
+ private:
+  const ThreadWatcher& w_;
+  std::atomic<bool>& waiting_;
+};
+}  // namespace
+
+TEST(ThreadWatcher, AnExceptionThatGivesWayToTheStopIsNotAFailure) {
+  std::atomic<bool> waiting{false};
+  std::atomic<int> built{0};
+  ThreadWatcher w;
+  w.start({"waiter",
+           [&] {
+             ++built;
+             return std::make_unique<GivesWayToTheStop>(w, waiting);
+           },
+           0, 1000, 0});
+  for (int i = 0; i < 5000 && !waiting; ++i) rstime::sleepForUs(1000);
+  ASSERT_TRUE(waiting.load());
+  rstime::sleepForUs(5000);  // the tick is over its 1 ms budget: still no overrun
+  w.requestStop();
+  w.join();
+  const ThreadStats s = statsOf(w, "waiter");
+  EXPECT_EQ(s.ticks, 1u);
+  EXPECT_EQ(s.exceptions, 0u);
+  EXPECT_EQ(s.overruns, 0u);
+  EXPECT_EQ(built.load(), 1) << "nothing is rebuilt after the stop";
+}
+
 TEST(ThreadWatcher, CountsOverruns) {
   ThreadWatcher w;
   w.start({"slow", [] { return std::make_unique<Slow>(); }, 0, 1000, 0});

@@ -115,7 +115,8 @@ class SimCamera : public Camera {
   // corrupt block whose newest slot never carries its sequence included: issue 20).
   // `stopRequested`, if given, is asked at least every 100 ms while waiting (in the
   // constructor and in read()); when it says true, the wait ends with a CameraError saying so,
-  // so a shutdown never waits for the timeout.
+  // so a shutdown never waits for the timeout (the thread watcher takes an exception after the
+  // stop as the tick giving way to it, not as a failure of the module).
   // `detections`: this reader wants the simulator's perfect-perception detections (a block in
   // Detections mode) rather than pixels; a block of the other kind is a CameraError naming both.
   explicit SimCamera(std::string shmName, int timeoutMs = 5000, std::function<bool()> stopRequested = {},
