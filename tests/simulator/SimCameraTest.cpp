@@ -7,9 +7,11 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 #include "CameraFeed.hpp"
+#include "PerfectVision.hpp"
 #include "SimLoopSupport.hpp"
 #include "perception/vision/camera/SimCamera.hpp"
 
@@ -216,6 +218,7 @@ TEST(SimCamera, DetectionsModeDeliversVisionFramesAndRefusesAPixelReader) {
 TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
   sim::Scenario sc = simloop::scenario("cameras.scn");
   sc.robots[0].runswift = sim::RunswiftMode::None;
+  sc.cameraMode = sim::CameraMode::Both;  // cameras = both: every frame time renders the two
   sim::SimulationOptions o = simloop::options("cams");
   sim::Simulation s(simloop::config(), sc, o);
   std::vector<std::int64_t> stamps;
@@ -258,6 +261,85 @@ TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
   EXPECT_EQ(frames % 2, 0u);
   EXPECT_GE(frames / 2, stamps.size() + skipped);
   EXPECT_LE(frames / 2, stamps.size() + skipped + 1) << "the reader may stop one frame short";
+}
+
+// Perfect perception (issue 15): without noise the detections are the ground truth's geometry;
+// with it, over many frames, the errors and the dropout are the model's (mean ~0, sd and rate
+// as DetectionNoise says, within sampling error).
+TEST(PerfectVision, DetectionsMatchGroundTruthWithinTheNoiseModel) {
+  const sim::SimConfig config = simloop::config();
+  sim::RobotSetup r;
+  r.x = 0, r.y = 0, r.theta = 0;
+  sim::SimWorld world(config, {r});
+  const JointValues stand = sim::standPose(1.0f);
+  for (int c = 0; c < 30; ++c) {
+    world.command(0, stand);
+    world.step10ms();
+  }
+  const sim::ObjectTruth me = world.robotTruth(0);
+  // The ball 2.5 m ahead, where the top camera sees it.
+  const double bx = me.x + 2500 * std::cos(me.heading), by = me.y + 2500 * std::sin(me.heading);
+  world.placeBall(bx, by);
+  world.step10ms();
+  const sim::ObjectTruth b = world.ballTruth(), robot = world.robotTruth(0);
+  const double dx = b.x - robot.x, dy = b.y - robot.y;
+  const double trueD = std::hypot(dx, dy), trueH = std::remainder(std::atan2(dy, dx) - robot.heading, 2 * M_PI);
+
+  sim::PerfectVisionModel exact;
+  exact.noise = false;
+  sim::PerfectVision clean(config.field, config.ball.radius, exact, 1);
+  vision::VisionFrame f;
+  clean.detect(world, 0, sim::Camera::Top, f);
+  ASSERT_TRUE(f.ballSeen);
+  EXPECT_NEAR(f.ball.rr.distance, trueD, 0.5);
+  EXPECT_NEAR(f.ball.rr.heading, trueH, 1e-4);
+  EXPECT_EQ(f.camera, kinematics::Camera::Top);
+  // Facing the yellow goal (+x) from 3 m: both posts, sides told apart (its left post at +y),
+  // at their true robot-relative places.
+  ASSERT_EQ(f.numPosts, 2);
+  for (int i = 0; i < 2; ++i) {
+    const vision::PostDetection& p = f.posts[static_cast<std::size_t>(i)];
+    EXPECT_EQ(p.colour, vision::Yellow);
+    const double py = p.side == vision::PostSide::Left ? 700 : -700;
+    EXPECT_NE(p.side, vision::PostSide::Either);
+    const double pdx = config.field.goalPostX() - robot.x, pdy = py - robot.y;
+    EXPECT_NEAR(p.rr.distance, std::hypot(pdx, pdy), 0.5);
+    EXPECT_NEAR(p.rr.heading, std::remainder(std::atan2(pdy, pdx) - robot.heading, 2 * M_PI), 1e-4);
+  }
+  EXPECT_GT(f.numLinePoints, 0);
+  for (int i = 0; i < f.numLinePoints; ++i) EXPECT_GT(f.linePoints[static_cast<std::size_t>(i)].rr.var[0], 0);
+
+  // With the calibrated noise: 4000 frames.
+  const sim::PerfectVisionModel model;
+  sim::PerfectVision noisy(config.field, config.ball.radius, model, 7);
+  int seen = 0;
+  double sum = 0, sum2 = 0, sumH2 = 0;
+  for (int n = 0; n < 4000; ++n) {
+    noisy.detect(world, 0, sim::Camera::Top, f);
+    if (!f.ballSeen) continue;
+    ++seen;
+    const double e = f.ball.rr.distance - trueD;
+    sum += e, sum2 += e * e;
+    const double eh = std::remainder(f.ball.rr.heading - trueH, 2 * M_PI);
+    sumH2 += eh * eh;
+  }
+  const double rate = seen / 4000.0, want = model.ball.detect(trueD);
+  EXPECT_NEAR(rate, want, 0.03) << "dropout as the model says at " << trueD << " mm";
+  const double mean = sum / seen, sd = std::sqrt(sum2 / seen - mean * mean), sdWant = model.ball.sd(trueD);
+  EXPECT_NEAR(mean, 0, 4 * sdWant / std::sqrt(seen));
+  EXPECT_NEAR(sd, sdWant, 0.1 * sdWant);
+  EXPECT_NEAR(std::sqrt(sumH2 / seen), model.ball.headingSd, 0.1 * model.ball.headingSd);
+  // Beyond the model's range there is no ball at all.
+  world.placeBall(robot.x + (model.maxBallMm + 300) * std::cos(robot.heading),
+                  robot.y + (model.maxBallMm + 300) * std::sin(robot.heading));
+  world.step10ms();
+  clean.detect(world, 0, sim::Camera::Top, f);
+  int far = 0;
+  for (int n = 0; n < 200; ++n) {
+    noisy.detect(world, 0, sim::Camera::Top, f);
+    far += f.ballSeen;
+  }
+  EXPECT_EQ(far, 0);
 }
 
 }  // namespace

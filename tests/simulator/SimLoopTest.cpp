@@ -217,7 +217,8 @@ TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
 }
 
 // runswift with --camera sim: its Perception thread is clocked by the simulator's frames (one
-// tick per frame of the selected camera), and the robot still stands.
+// tick per frame of the selected camera; cameras = on renders only that one, issue 15: so one
+// frame per frame time, and Perception still cycles at 30 Hz), and the robot still stands.
 TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
   sim::Scenario sc = simloop::scenario("cameras.scn");
   sc.duration = 3;
@@ -230,7 +231,8 @@ TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
     ASSERT_EQ(rs.runswift, "exit code 0") << runLog(o);
     EXPECT_EQ(rs.status.mode, libagent::AgentMode::Runswift);
     EXPECT_FALSE(rs.everFallen);
-    frames = rs.cameraFrames / 2;  // per camera
+    frames = rs.cameraFrames;  // one camera rendered per frame time
+    EXPECT_LE(frames, 3u * 30 + 2) << "only the selected camera is rendered";
     EXPECT_GE(frames, 90u);
   }
   // runswift's own summary (printed when it ends): the perception thread's ticks and restarts.
@@ -244,7 +246,7 @@ TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
   }
   ASSERT_GE(ticks, 0) << "no perception line in " << runLog(o);
   EXPECT_EQ(restarts, 0) << "SimCamera errors restart the perception thread; " << runLog(o);
-  EXPECT_GE(ticks, static_cast<long>(frames * 8 / 10)) << "one tick per top-camera frame";
+  EXPECT_GE(ticks, static_cast<long>(frames * 8 / 10)) << "one tick per frame of the selected camera";
   EXPECT_LE(ticks, static_cast<long>(frames + 3));
 }
 

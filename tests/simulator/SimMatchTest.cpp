@@ -38,6 +38,7 @@ sim::Scenario shortMatch() {
   m.gcPort = freePort();
   m.teamPort = freePort();
   sc.duration = 60;  // the match ends itself at about 13 s
+  sc.cameras = false;  // match.scn renders cameras; the machinery is the point here (and fast)
   return sc;
 }
 
@@ -65,7 +66,10 @@ std::string deterministicPart(const std::string& json) {
   std::string out;
   std::istringstream in(json);
   for (std::string line; std::getline(in, line);)
-    if (line.find("\"returns\"") == std::string::npos && line.find("online_at_end") == std::string::npos)
+    // Also what the robots' team packets tell (when each arrives depends on the wall clock).
+    if (line.find("\"returns\"") == std::string::npos && line.find("online_at_end") == std::string::npos &&
+        line.find("localised_seconds") == std::string::npos && line.find("pose_heard_seconds") == std::string::npos &&
+        line.find("team_packets") == std::string::npos && line.find("mean_error_mm") == std::string::npos)
       out += line + "\n";
   return out;
 }
@@ -83,6 +87,9 @@ TEST(SimMatch, ShortMatchRunsToFinishedWithTheGameControllerInTheLoop) {
   }
   EXPECT_NE(a.results.find("\"red\": 19"), std::string::npos);
 
+  // The same seed in lockstep: the same score, events and paths (the results hold the ball's and
+  // every robot's path, 10 points a second).
+  EXPECT_NE(a.results.find("\"halves\""), std::string::npos);
   const Played b = play("match2");
   EXPECT_EQ(deterministicPart(a.results), deterministicPart(b.results));
   for (std::size_t i = 0; i < a.summary.robots.size(); ++i)

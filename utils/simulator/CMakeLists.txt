@@ -30,9 +30,9 @@ target_link_libraries(simworld_bench PRIVATE sim_world Boost::program_options ru
 # Matches (issue 15): the referee and the GameController in the loop.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(sim_dcm STATIC SimDcm.cpp Scenario.cpp RunswiftProcess.cpp CameraFeed.cpp Simulation.cpp
-            Referee.cpp Match.cpp)
+            Referee.cpp Match.cpp PerfectVision.cpp)
 target_include_directories(sim_dcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib rs_gc_tools rs_udp
+target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib rs_gc_tools rs_udp rs_teampacket
                       PRIVATE nlohmann_json::nlohmann_json runswift_warnings)
 
 add_executable(simulator simulator_main.cpp)
@@ -47,3 +47,17 @@ target_link_libraries(simulator_loop_bench PRIVATE sim_dcm Boost::program_option
 target_compile_definitions(simulator_loop_bench PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
                            SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(simulator_loop_bench agent runswift)
+
+# Perfect perception's calibration (issue 15): the rendered pipeline (runswift's kinematics and
+# vision on the simulator's frames) against ground truth; prints the fitted noise and dropout.
+add_executable(vision_calibrate vision_calibrate.cpp)
+target_link_libraries(vision_calibrate PRIVATE sim_dcm rs_vision rs_kinematics Boost::program_options runswift_warnings)
+target_compile_definitions(vision_calibrate PRIVATE SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The match benchmark (issue 15): a 3 v 3 match's simulated seconds per wall second with one
+# rendered camera per robot and with perfect perception.
+add_executable(match_bench match_bench.cpp)
+target_link_libraries(match_bench PRIVATE sim_dcm Boost::program_options runswift_warnings)
+target_compile_definitions(match_bench PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
+                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(match_bench agent runswift)

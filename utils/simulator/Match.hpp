@@ -3,7 +3,9 @@
 // robots placed at SET), and the GameController in the loop: the referee's game broadcast as the
 // real protocol (v7 or v18) over UDP on loopback, 2 packets per simulated second and at once
 // after every change, with the robots' return packets read back - so each runswift hears
-// exactly what a robot on the field hears.
+// exactly what a robot on the field hears. It also listens to the robots' team packets on
+// loopback (as a team-mate would) to measure how well each runswift is localised, and keeps the
+// ball's and the robots' paths for a picture of each half.
 #pragma once
 
 #include <memory>
@@ -26,7 +28,7 @@ void addMatchLineup(Scenario& scenario, const FieldGeometry& field);
 
 class Match {
  public:
-  Match(const MatchSetup& setup, const FieldGeometry& field, const Scenario& scenario);
+  Match(const MatchSetup& setup, const FieldGeometry& field, double ballRadiusMm, const Scenario& scenario);
   ~Match();
 
   // After a world step at match time tS (simulation seconds since t = 0).
@@ -43,14 +45,47 @@ class Match {
   std::string resultsJson(double simulatedSeconds, double wallSeconds) const;
   // Lines for the simulator's summary.
   std::string summaryText() const;
+  // One PNG per half of the ball's (orange) and the robots' (team colour) true paths on the
+  // field, at `prefix`-half1.png and -half2.png; returns the files written.
+  std::vector<std::string> writePathPngs(const std::string& prefix) const;
+
+  // Localisation quality (kLocalisedMm): from each robot's newest team packet (at most 1 s old)
+  // against the ground truth, over the PLAYING time the robot was on the field.
+  static constexpr double kLocalisedMm = 300;
+  struct LocalisationTally {
+    double countedS = 0;    // PLAYING, not penalised
+    double localisedS = 0;  // of which the newest pose was within kLocalisedMm of the truth
+    double heardS = 0;      // of which a pose (at most 1 s old) was heard at all
+    std::uint64_t packets = 0;
+    double sumErrorMm = 0;  // over the packets heard while counted
+    std::uint64_t errorSamples = 0;
+  };
+  const std::vector<LocalisationTally>& localisation() const { return loc_; }
+  struct PathPoint {
+    float x, y;  // mm, world frame
+  };
+  // Per half (0, 1): every 100 ms of PLAYING, the ball then each robot.
+  const std::vector<std::vector<PathPoint>>& paths(int half) const { return paths_[half]; }
 
  private:
   void send(double tS);
+  void hearTeam(const SimWorld& world, double tS);
 
   MatchSetup setup_;
   Referee referee_;
   std::vector<RobotTruthView> views_;
+  FieldGeometry field_;
   std::unique_ptr<net::UdpSocket> socket_;
+  std::unique_ptr<net::UdpSocket> teamSocket_;  // the robots' team packets, heard on loopback
+  struct Heard {
+    double atS = -1;  // when the newest packet came (-1: none)
+    double x = 0, y = 0, theta = 0;  // its pose, runswift's field frame
+    bool converged = false;
+  };
+  std::vector<Heard> heard_;
+  std::vector<LocalisationTally> loc_;
+  std::vector<std::vector<PathPoint>> paths_[2];
+  std::uint64_t cycles_ = 0;
   std::uint32_t destination_ = 0;
   double nextSendS_ = 0;
   gc::GameState lastState_ = gc::GameState::Initial;

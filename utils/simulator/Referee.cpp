@@ -16,8 +16,9 @@ constexpr double kStuckMm = 100;
 
 const char* name(Team t) { return t == Team::Red ? "red" : "blue"; }
 
-Referee::Referee(const MatchRules& rules, const FieldGeometry& field, std::vector<RobotTruthView> robots)
-    : rules_(rules), field_(field) {
+Referee::Referee(const MatchRules& rules, const FieldGeometry& field, std::vector<RobotTruthView> robots,
+                 double ballRadiusMm)
+    : rules_(rules), field_(field), ballRadiusMm_(ballRadiusMm) {
   if (rules_.gcVersion != 7 && rules_.gcVersion != 18)
     throw std::invalid_argument("match: gc_version must be 7 or 18, not " + std::to_string(rules_.gcVersion));
   if (rules_.playersPerTeam < 1 || rules_.playersPerTeam > 5)
@@ -161,7 +162,7 @@ void Referee::judgeBall(double tS, const BallTruthView& ball, const std::vector<
   }
   if (phase_ != Phase::Playing) return;
 
-  const double r = 28;  // the 2010 ball radius; a larger one would only make "whole ball" later
+  const double r = ballRadiusMm_;  // the whole ball over the line
   const double halfL = field_.length / 2, halfW = field_.width / 2;
   const double postInner = field_.goalWidth / 2 - field_.goalPostDiameter / 2;
   if (std::fabs(ball.x) > halfL + r) {

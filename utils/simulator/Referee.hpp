@@ -84,8 +84,10 @@ struct MatchTally {
 
 class Referee {
  public:
-  // robots: every robot of the match in SimWorld index order.
-  Referee(const MatchRules& rules, const FieldGeometry& field, std::vector<RobotTruthView> robots);
+  // robots: every robot of the match in SimWorld index order. ballRadiusMm: the simulated
+  // ball's (SimConfig's ball.radius): "the whole ball over the line" needs it.
+  Referee(const MatchRules& rules, const FieldGeometry& field, std::vector<RobotTruthView> robots,
+          double ballRadiusMm = BallConfig{}.radius);
 
   // One 10 ms cycle at match time tS: returns what to do to the world before the next step.
   RefereeActions step(double tS, const BallTruthView& ball, const std::vector<RobotTruthView>& robots);
@@ -99,6 +101,7 @@ class Referee {
   bool penalised(int robot) const { return robots_.at(static_cast<std::size_t>(robot)).penalised; }
   // +1 if `team` attacks the +x goal in the current half, else -1.
   int attackSign(Team team) const;
+  bool firstHalf() const { return firstHalf_; }
   // Where a referee puts a robot by hand at SET (indexInTeam counts the team's field players).
   RefereeActions::Placement manualSpot(int robot, int indexInTeam) const;
 
@@ -128,6 +131,7 @@ class Referee {
 
   MatchRules rules_;
   FieldGeometry field_;
+  double ballRadiusMm_;
   gcsim::GameModel game_;
   std::vector<RobotState> robots_;
   Phase phase_ = Phase::Initial;

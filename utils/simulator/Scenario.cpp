@@ -88,6 +88,24 @@ const char* name(RunswiftMode m) {
   return "?";
 }
 
+const char* name(CameraMode m) {
+  switch (m) {
+    case CameraMode::Selected: return "on (the selected camera)";
+    case CameraMode::Both: return "both";
+    case CameraMode::Perfect: return "perfect perception";
+  }
+  return "?";
+}
+
+bool setCameras(Scenario& s, const std::string& word) {
+  if (word == "off" || word == "false" || word == "no" || word == "0") s.cameras = false;
+  else if (word == "on" || word == "true" || word == "yes" || word == "1") s.cameras = true, s.cameraMode = CameraMode::Selected;
+  else if (word == "both") s.cameras = true, s.cameraMode = CameraMode::Both;
+  else if (word == "perfect") s.cameras = true, s.cameraMode = CameraMode::Perfect;
+  else return false;
+  return true;
+}
+
 Scenario parseScenario(const std::string& text, const std::string& path) {
   Scenario sc;
   sc.path = path;
@@ -178,7 +196,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
         else if (value == "realtime") sc.clock = ClockMode::RealTime;
         else p.fail("clock must be lockstep or realtime, not '" + value + "'");
       } else if (key == "cameras") {
-        sc.cameras = p.boolean(value, "cameras");
+        if (!setCameras(sc, value)) p.fail("cameras must be off, on, both or perfect, not '" + value + "'");
       } else if (key == "network") {
         if (value == "loopback") sc.realNetwork = false;
         else if (value == "real") sc.realNetwork = true;

@@ -6,7 +6,10 @@
 //   [scenario]
 //   duration = 10          # simulated seconds (> 0)
 //   clock = lockstep       # lockstep | realtime
-//   cameras = off          # on: render both cameras of every robot at camera.fps into SimCamera
+//   cameras = off          # off | on | both | perfect, into each robot's SimCamera block at camera.fps:
+//                          # on: render only the camera each runswift selected (the Nao V3 streams one);
+//                          # both: render both cameras every frame time;
+//                          # perfect: no rendering; detections from ground truth (PerfectVision.hpp)
 //   seed = 1               # sensor and camera noise
 //   red_team = 19          # team numbers given to runswift (player.team)
 //   blue_team = 20
@@ -47,6 +50,8 @@ namespace sim {
 
 enum class ClockMode { Lockstep, RealTime };
 enum class RunswiftMode { Start, Attach, None };
+// What a robot's camera block carries (cameras = on | both | perfect).
+enum class CameraMode { Selected, Both, Perfect };
 
 struct ScenarioRobot {
   Team team = Team::Red;
@@ -80,7 +85,8 @@ struct Scenario {
   std::string path;
   double duration = 10;
   ClockMode clock = ClockMode::Lockstep;
-  bool cameras = false;
+  bool cameras = false;  // a camera block per robot, of cameraMode
+  CameraMode cameraMode = CameraMode::Selected;
   unsigned seed = 1;
   // network = loopback (default): the simulator gives every runswift loopback addresses for team
   // packets and the GameController, and refuses robot args that set them. network = real: the
@@ -106,5 +112,8 @@ Scenario parseScenario(const std::string& text, const std::string& path);
 
 const char* name(ClockMode c);
 const char* name(RunswiftMode m);
+const char* name(CameraMode m);
+// "off", "on", "both" or "perfect" into the scenario; false for any other word.
+bool setCameras(Scenario& s, const std::string& word);
 
 }  // namespace sim

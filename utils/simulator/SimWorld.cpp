@@ -518,32 +518,43 @@ void SimWorld::placeBall(double x, double y, double vx, double vy) {
   mj_forward(m_, d_);
 }
 
-GroundTruthFrame SimWorld::groundTruth() const {
-  GroundTruthFrame f;
-  f.timeUs = timeUs();
-  for (const auto& rp : robots_) {
-    const Robot& r = *rp;
-    ObjectTruth o;
-    o.object = "robot" + std::to_string(r.index);
-    const mjtNum* l = d_->site_xpos + 3 * r.soleSite[0];
-    const mjtNum* rr = d_->site_xpos + 3 * r.soleSite[1];
-    o.x = (l[0] + rr[0]) / 2 * 1000;
-    o.y = (l[1] + rr[1]) / 2 * 1000;
-    o.z = d_->xpos[3 * r.torso + 2] * 1000;
-    o.heading = heading(r.index);
-    o.vx = d_->qvel[r.rootDof] * 1000;
-    o.vy = d_->qvel[r.rootDof + 1] * 1000;
-    o.fallen = fallen(r.index);
-    f.objects.push_back(o);
-  }
+ObjectTruth SimWorld::robotTruth(int robot) const {
+  const Robot& r = *robots_.at(static_cast<std::size_t>(robot));
+  ObjectTruth o;
+  const mjtNum* l = d_->site_xpos + 3 * r.soleSite[0];
+  const mjtNum* rr = d_->site_xpos + 3 * r.soleSite[1];
+  o.x = (l[0] + rr[0]) / 2 * 1000;
+  o.y = (l[1] + rr[1]) / 2 * 1000;
+  o.z = d_->xpos[3 * r.torso + 2] * 1000;
+  o.heading = heading(r.index);
+  o.vx = d_->qvel[r.rootDof] * 1000;
+  o.vy = d_->qvel[r.rootDof + 1] * 1000;
+  o.fallen = fallen(r.index);
+  return o;
+}
+
+ObjectTruth SimWorld::ballTruth() const {
   ObjectTruth b;
-  b.object = "ball";
   b.x = d_->xpos[3 * ballBody_] * 1000;
   b.y = d_->xpos[3 * ballBody_ + 1] * 1000;
   b.z = d_->xpos[3 * ballBody_ + 2] * 1000;
   b.vx = d_->qvel[ballDof_] * 1000;
   b.vy = d_->qvel[ballDof_ + 1] * 1000;
-  f.objects.push_back(b);
+  return b;
+}
+
+GroundTruthFrame SimWorld::groundTruth() const {
+  GroundTruthFrame f;
+  f.timeUs = timeUs();
+  f.objects.reserve(robots_.size() + 1);
+  for (const auto& rp : robots_) {
+    ObjectTruth o = robotTruth(rp->index);
+    o.object = "robot" + std::to_string(rp->index);
+    f.objects.push_back(std::move(o));
+  }
+  ObjectTruth b = ballTruth();
+  b.object = "ball";
+  f.objects.push_back(std::move(b));
   return f;
 }
 
@@ -560,6 +571,8 @@ bool SimWorld::fallen(int robot) const {
 
 double SimWorld::robotMass(int robot) const { return robots_.at(robot)->mass; }
 double SimWorld::torsoHeight(int robot) const { return d_->xpos[3 * robots_.at(robot)->torso + 2]; }
+
+Team SimWorld::team(int robot) const { return robots_.at(static_cast<std::size_t>(robot))->team; }
 
 double SimWorld::heading(int robot) const {
   const Robot& r = *robots_.at(robot);

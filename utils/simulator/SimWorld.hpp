@@ -108,6 +108,10 @@ class SimWorld {
 
   // Every robot's and the ball's true state now.
   GroundTruthFrame groundTruth() const;
+  // One robot's, or the ball's, true state now as groundTruth() gives it, without building the
+  // whole frame (the per-cycle referee and perfect perception ask this; `object` left empty).
+  ObjectTruth robotTruth(int robot) const;
+  ObjectTruth ballTruth() const;
   // Writes one ground-truth frame per cycle to `path` from now on (GroundTruth.hpp format).
   void recordGroundTruth(const std::string& path);
 
@@ -117,6 +121,7 @@ class SimWorld {
   double torsoHeight(int robot) const;  // m
   double heading(int robot) const;      // rad, the robot-relative frame's (Appendix A.2), as in groundTruth()
 
+  Team team(int robot) const;
   // For tests and tools that need MuJoCo itself, and the generated MJCF text.
   const mjModel_* model() const { return m_; }
   const std::string& mjcf() const { return xml_; }

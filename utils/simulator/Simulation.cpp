@@ -13,6 +13,7 @@
 
 #include "DcmHost.hpp"
 #include "Match.hpp"
+#include "PerfectVision.hpp"
 
 namespace sim {
 
@@ -111,7 +112,9 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
   }
   world_ = std::make_unique<SimWorld>(config_, setups);
   world_->placeBall(scenario_.ballX, scenario_.ballY, scenario_.ballVx, scenario_.ballVy);
-  if (scenario_.match) match_ = std::make_unique<Match>(*scenario_.match, config_.field, scenario_);
+  if (scenario_.match) match_ = std::make_unique<Match>(*scenario_.match, config_.field, config_.ball.radius, scenario_);
+  if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect)
+    perfect_ = std::make_unique<PerfectVision>(config_.field, config_.ball.radius, PerfectVisionModel{}, scenario_.seed);
   library_ = std::make_unique<dcmhost::AgentLibrary>(options_.agentLibrary);
   dcmNowUs_ = options_.dcmStartUs;
   if (scenario_.cameras) frameClock_.emplace(config_.camera.fps);
@@ -135,7 +138,10 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
     ac.names = r->names;
     r->agent = library_->create(r->dcm, r->runner, r->speaker, r->logger, ac);
     if (scenario_.cameras)
-      r->camera = std::make_unique<CameraFeed>(cameraName(i), config_.camera.width, config_.camera.height);
+      r->camera = std::make_unique<CameraFeed>(cameraName(i), config_.camera.width, config_.camera.height,
+                                               scenario_.cameraMode == CameraMode::Both     ? CameraFeed::Mode::Both
+                                               : scenario_.cameraMode == CameraMode::Perfect ? CameraFeed::Mode::Detections
+                                                                                             : CameraFeed::Mode::Selected);
     robots_.push_back(std::move(r));
   }
 }
@@ -192,7 +198,10 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
       a.emplace_back("127.255.255.255");
     }
   }
-  if (scenario_.cameras) {
+  if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect) {
+    for (const char* s : {"--camera", "perfect", "--vision.sim_shm_name"}) a.emplace_back(s);
+    a.push_back(cameraName(robot));
+  } else if (scenario_.cameras) {
     for (const char* s : {"--camera", "sim", "--vision.sim_shm_name"}) a.emplace_back(s);
     a.push_back(cameraName(robot));
     a.emplace_back("--vision.colour_table");
@@ -338,7 +347,7 @@ void Simulation::dcmCycle(bool stepWorld) {
       if (started_) r.turned += std::remainder(heading - r.lastHeading, 2 * M_PI);
       r.lastHeading = heading;
       if (started_ && !r.half && world_->timeUs() * 2 >= static_cast<std::int64_t>(scenario_.duration * 1e6)) {
-        r.half = world_->groundTruth().objects.at(static_cast<std::size_t>(i));  // once
+        r.half = world_->robotTruth(i);  // once
         r.turnedAtHalf = r.turned;
         r.halfUs = world_->timeUs();
       }
@@ -387,7 +396,15 @@ void Simulation::renderCameras() {
   if (!frameClock_ || !frameClock_->due(dcmNowUs_)) return;
   for (int i = 0; i < robotCount(); ++i) {
     Robot& r = *robots_[static_cast<std::size_t>(i)];
+    if (perfect_) {  // no pixels: what vision would report for the selected camera
+      perfect_->detect(*world_, i, r.camera->selected() == 0 ? Camera::Top : Camera::Bottom, detections_);
+      detections_.timestampUs = dcmNowUs_;
+      r.camera->publishDetections(detections_, dcmNowUs_);
+      continue;
+    }
     for (int k = 0; k < 2; ++k) {
+      // Selected: only the camera runswift chose (the V3 streams one at a time).
+      if (r.camera->mode() == CameraFeed::Mode::Selected && k != r.camera->selected()) continue;
       YuvFrame f = world_->render(i, k == 0 ? Camera::Top : Camera::Bottom);
       f.timestampUs = dcmNowUs_;  // the DCM clock runswift's sensor frames carry
       r.camera->publish(k, f);

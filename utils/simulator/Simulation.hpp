@@ -35,10 +35,12 @@
 #include "SimDcm.hpp"
 #include "SimWorld.hpp"
 #include "core/AgentStatus.hpp"
+#include "perception/vision/VisionTypes.hpp"
 
 namespace sim {
 
 class Match;
+class PerfectVision;
 
 struct SimulationOptions {
   std::string agentLibrary;  // libagent.so
@@ -130,6 +132,8 @@ class Simulation {
   SimulationOptions options_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Match> match_;
+  std::unique_ptr<PerfectVision> perfect_;  // cameras = perfect
+  vision::VisionFrame detections_{};
   std::unique_ptr<dcmhost::AgentLibrary> library_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::optional<FrameClock> frameClock_;

@@ -28,7 +28,8 @@ void onSignal(int) { g_interrupted = 1; }
 
 void printSummary(const sim::Simulation& s, const sim::SimulationSummary& r) {
   std::printf("simulator: %s, %d robot(s), %s clock%s\n", s.scenario().path.c_str(), s.robotCount(),
-              sim::name(s.scenario().clock), s.scenario().cameras ? ", cameras on" : "");
+              sim::name(s.scenario().clock),
+              s.scenario().cameras ? (std::string(", cameras ") + sim::name(s.scenario().cameraMode)).c_str() : "");
   std::printf("  %.2f s simulated in %.2f s wall (%.2fx real time); start-up %.2f s wall (%llu cycles)\n",
               r.simulatedSeconds, r.wallSeconds, r.wallSeconds > 0 ? r.simulatedSeconds / r.wallSeconds : 0.0,
               r.startupWallSeconds, static_cast<unsigned long long>(r.startupCycles));
@@ -76,7 +77,10 @@ int main(int argc, char** argv) {
       "seed", po::value<int>(), "the scenario's seed (sensor and camera noise)")(
       "clock", po::value<std::string>(), "lockstep | realtime (overrides the scenario)")(
       "duration", po::value<double>(), "simulated seconds (overrides the scenario)")(
-      "cameras", po::value<std::string>(), "on | off (overrides the scenario)")(
+      "cameras", po::value<std::string>(),
+      "off | on (the camera each runswift selected) | both | perfect (no rendering: detections from ground truth); "
+      "overrides the scenario")(
+      "perfect", po::bool_switch(), "perfect perception: the same as --cameras perfect")(
       "attach", po::bool_switch(), "do not start runswift: wait for ones started by hand (the command is printed)")(
       "tag", po::value<std::string>(), "IPC names /rs-sim-<tag>-r<i>-... (default: the process id)")(
       "lockstep-timeout-ms", po::value<int>()->default_value(2000), "lockstep: longest wait for a runswift's command")(
@@ -110,8 +114,13 @@ int main(int argc, char** argv) {
     }
     if (vm.count("cameras")) {
       const std::string c = vm["cameras"].as<std::string>();
-      if (c != "on" && c != "off") throw std::invalid_argument("--cameras must be on or off, not '" + c + "'");
-      scenario.cameras = c == "on";
+      if (!sim::setCameras(scenario, c))
+        throw std::invalid_argument("--cameras must be off, on, both or perfect, not '" + c + "'");
+    }
+    if (vm["perfect"].as<bool>()) {
+      if (vm.count("cameras") && vm["cameras"].as<std::string>() != "perfect")
+        throw std::invalid_argument("--perfect and --cameras " + vm["cameras"].as<std::string>() + " contradict each other");
+      sim::setCameras(scenario, "perfect");
     }
     if (vm.count("seed")) {
       const int seed = vm["seed"].as<int>();
@@ -184,6 +193,9 @@ int main(int argc, char** argv) {
         }
         std::filesystem::rename(tmp, path);
         std::printf("  match results: %s\n", path.c_str());
+        std::string prefix = path;
+        if (prefix.size() > 5 && prefix.substr(prefix.size() - 5) == ".json") prefix.resize(prefix.size() - 5);
+        for (const std::string& png : m->writePathPngs(prefix)) std::printf("  paths: %s\n", png.c_str());
       }
     }
   } catch (const std::exception& e) {
