@@ -14,14 +14,6 @@
 
 namespace agentblock {
 
-namespace {
-std::uint64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u + static_cast<std::uint64_t>(ts.tv_nsec);
-}
-}  // namespace
-
 AgentClient::AgentClient(const AgentClientConfig& config) : config_(config) {
   checkNames(config_.names);
   if (config_.timeoutMs <= 0)
@@ -123,7 +115,7 @@ void AgentClient::publishCommands() {
   c.basedOnSequence = lastRead_;
   c.flags = config_.requestControl ? kRequestControl : 0u;
   c.writerPid = static_cast<std::int32_t>(::getpid());
-  c.writtenNs = nowNs();
+  c.writtenNs = rstime::nowNs();
   block_->commands.publish();
   futexWakeAll(block_->commands.stateWord());
 }

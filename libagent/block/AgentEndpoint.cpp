@@ -15,12 +15,6 @@
 namespace agentblock {
 
 namespace {
-std::uint64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u + static_cast<std::uint64_t>(ts.tv_nsec);
-}
-
 constexpr mode_t kMode = 0600;  // digest §1.3.1 [C]: shm_open(..., 0600)
 }  // namespace
 
@@ -99,7 +93,7 @@ AgentEndpoint::~AgentEndpoint() {
 }
 
 void AgentEndpoint::publishSensors() {
-  block_->sensors.writeSlot().publishedNs = nowNs();
+  block_->sensors.writeSlot().publishedNs = rstime::nowNs();
   block_->sensors.publish();
   int value = 0;
   if (::sem_getvalue(sem_.get(), &value) == 0 && value > 0) return;  // a post is pending

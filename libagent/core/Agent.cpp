@@ -8,6 +8,7 @@
 #include <string>
 
 #include "block/LayoutCheck.hpp"
+#include "utils/time.hpp"
 
 namespace libagent {
 
@@ -17,12 +18,6 @@ using namespace body;
 // A command counts as "asking" only if it was computed from a recent frame: a runswift that was
 // frozen (SIGSTOP, a debugger) and resumes first sends commands based on what it saw before.
 constexpr std::uint64_t kRecentFrames = 5;
-
-std::uint64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u + static_cast<std::uint64_t>(ts.tv_nsec);
-}
 
 const AgentConfig& validated(const AgentConfig& c) {
   validate(c);
@@ -287,7 +282,7 @@ void Agent::pre() {
       command_ = *c;
       haveCommand_ = true;
       fresh = true;
-      const std::uint64_t now = nowNs();
+      const std::uint64_t now = rstime::nowNs();
       status_.lastCommandLatencyNs = now > c->writtenNs ? now - c->writtenNs : 0;
       // basedOnSequence 0: written before reading any frame, so it cannot have seen "standing".
       if ((c->flags & agentblock::kRequestControl) && c->basedOnSequence != 0 &&

@@ -1,5 +1,7 @@
-// The one clock of the system: CLOCK_MONOTONIC in integer microseconds. Every timestamp in
-// runswift, libagent and the simulator's real-time mode is on this clock.
+// The system's monotonic clock: CLOCK_MONOTONIC in integer microseconds (and nanoseconds). On a
+// robot every timestamp in runswift and libagent is on this clock. runswift's modules do not
+// call it for data times: they ask the rstime::Clock they are given (utils/Clock.hpp says which
+// times are wall time and which the injected clock).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,14 @@ inline Microseconds nowUs() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<Microseconds>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
+}
+
+// The same clock in nanoseconds (latency stamps in the shared block, per-stage timings): the
+// one implementation; nothing else reads CLOCK_MONOTONIC itself.
+inline std::uint64_t nowNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u + static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
 inline timespec toTimespec(Microseconds us) {

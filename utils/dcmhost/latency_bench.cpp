@@ -37,16 +37,11 @@
 #include "motion/effector/AgentEffector.hpp"
 #include "motion/touch/AgentTouch.hpp"
 #include "utils/options.hpp"
+#include "utils/time.hpp"
 
 namespace po = boost::program_options;
 
 namespace {
-
-std::uint64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u + static_cast<std::uint64_t>(ts.tv_nsec);
-}
 
 std::string stats(std::vector<std::uint64_t> v) {
   if (v.empty()) return "no samples";
@@ -90,7 +85,7 @@ int runswiftSide(const agentblock::AgentClientConfig& cc, std::uint64_t frames, 
   ActionCommand::LED leds;
   for (std::uint64_t i = 0; i < warmup + frames; ++i) {
     const TouchFrame f = touch.read();
-    const std::uint64_t lat = nowNs() - client->lastFrame().publishedNs;
+    const std::uint64_t lat = rstime::nowNs() - client->lastFrame().publishedNs;
     if (i >= warmup) {
       wake.push_back(lat);
       missed += f.missedFrames;

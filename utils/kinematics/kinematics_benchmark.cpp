@@ -13,17 +13,14 @@
 #include "perception/kinematics/ForwardKinematics.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/kinematics/LegIK.hpp"
+#include "utils/time.hpp"
 
 using namespace kinematics;
 using J = body::Joints::JointCode;
 
 namespace {
 
-double nowUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) / 1e3;
-}
+double nowUs() { return static_cast<double>(rstime::nowNs()) / 1e3; }
 
 volatile float sink = 0;  // keeps the optimiser from dropping the work
 

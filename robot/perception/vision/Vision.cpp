@@ -1,21 +1,16 @@
 #include "perception/vision/Vision.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "perception/vision/FieldLineDetector.hpp"
 #include "perception/vision/GoalDetector.hpp"
+#include "utils/time.hpp"
 
 namespace vision {
 
 namespace {
-
-std::int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // §4.10 for localisation: the edge line on the ground, as its foot of the perpendicular
 // from the robot (distance, heading).
@@ -58,10 +53,10 @@ void Vision::process(const YuvImage& im, const kinematics::CameraGeometry& g, Vi
     throw std::invalid_argument("vision: frame " + std::to_string(im.width) + "x" + std::to_string(im.height) +
                                 " but camera geometry " + std::to_string(g.intrinsics.width) + "x" +
                                 std::to_string(g.intrinsics.height));
-  std::int64_t t0 = times ? nowNs() : 0;
+  std::int64_t t0 = times ? static_cast<std::int64_t>(rstime::nowNs()) : 0;
   auto lap = [&](Stage s) {
     if (!times) return;
-    const std::int64_t t = nowNs();
+    const auto t = static_cast<std::int64_t>(rstime::nowNs());
     times->ns[s] = t - t0;
     t0 = t;
   };

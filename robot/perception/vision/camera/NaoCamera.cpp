@@ -11,6 +11,8 @@
 #include <cstring>
 #include <ctime>
 
+#include "utils/time.hpp"
+
 namespace vision {
 
 namespace {
@@ -22,12 +24,6 @@ int xioctl(int fd, unsigned long req, void* arg) {
   do r = ioctl(fd, req, arg);
   while (r == -1 && errno == EINTR);
   return r;
-}
-
-std::int64_t monotonicUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
 }
 
 }  // namespace
@@ -172,7 +168,7 @@ CameraFrame NaoCamera::read() {
   // V4L2 stamps frames on CLOCK_MONOTONIC when the driver says so; otherwise use now.
   f.timestampUs = (b.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC
                       ? static_cast<std::int64_t>(b.timestamp.tv_sec) * 1000000 + b.timestamp.tv_usec
-                      : monotonicUs();
+                      : rstime::nowUs();
   f.which = selected_;
   return f;
 }
