@@ -51,6 +51,9 @@ void addCoreOptions(po::options_description& all) {
        "where joint commands go: Agent or Null (dropped)")
       ("motion.priority", po::value<int>()->default_value(d.motionPriority),
        "SCHED_FIFO priority of the Motion thread (0: normal scheduling)")
+      ("motion.clock", po::value<std::string>()->default_value(d.clockSource),
+       "the clock every module runs on (utils/Clock.hpp): monotonic (the robot) or dcm (the newest "
+       "sensor frame's DCM stamp, which the Motion thread passes on: the simulator's time)")
       ("motion.path", po::value<std::string>()->default_value(d.posPath),
        "directory of the .pos keyframe scripts (getupFront.pos, getupBack.pos, goalieSit.pos)")
       ("default.body", po::value<std::string>()->default_value("NONE"),
@@ -124,6 +127,9 @@ CoreConfig coreConfig(const options::Loaded& l) {
 
   c.touch = oneOf(l, "motion.touch", {"Agent", "Null"});
   c.effector = oneOf(l, "motion.effector", {"Agent", "Null"});
+  c.clockSource = oneOf(l, "motion.clock", {"monotonic", "dcm"});
+  require(l, "motion.clock", [&] { return c.clockSource != "dcm" || c.motion; },
+          "dcm needs the Motion thread (debug.motion=true): it is what moves that clock");
   c.motionPriority = l.get<int>("motion.priority");
   c.posPath = l.get<std::string>("motion.path");
   require(l, "motion.priority", [&] { return c.motionPriority >= 0 && c.motionPriority <= 99; },

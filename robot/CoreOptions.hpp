@@ -28,6 +28,7 @@ struct CoreConfig {
 
   std::string touch = "Agent";     // Agent | Null
   std::string effector = "Agent";  // Agent | Null
+  std::string clockSource = "monotonic";  // monotonic | dcm (utils/Clock.hpp)
   int motionPriority = 0;          // SCHED_FIFO priority of the Motion thread; 0: normal
   std::string posPath = "/home/nao/data/pos";  // .pos keyframe scripts (§6.11)
 

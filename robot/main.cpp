@@ -18,6 +18,7 @@
 #include "motion/effector/NullEffector.hpp"
 #include "motion/generator/DistributedGenerator.hpp"
 #include "motion/generator/PosFile.hpp"
+#include "motion/touch/ClockedTouch.hpp"
 #include "motion/touch/AgentTouch.hpp"
 #include "motion/touch/FilteredTouch.hpp"
 #include "motion/touch/NullTouch.hpp"
@@ -34,6 +35,7 @@
 #include "thread/ThreadWatcher.hpp"
 #include "transmitter/TeamCommConfig.hpp"
 #include "transmitter/TeamTransmitter.hpp"
+#include "utils/Clock.hpp"
 #include "utils/llog.hpp"
 #include "utils/speech.hpp"
 #include "utils/time.hpp"
@@ -47,7 +49,9 @@ namespace {
 // robot never has two.
 class Seams {
  public:
-  Seams(const CoreConfig& c, const options::Loaded& l) : config_(c) {
+  // `clock`, if given (motion.clock=dcm), is moved to every sensor frame's stamp.
+  Seams(const CoreConfig& c, const options::Loaded& l, std::shared_ptr<rstime::SensorClock> clock)
+      : config_(c), clock_(std::move(clock)) {
     if (c.touch == "Agent" || c.effector == "Agent") {
       agentConfig_ = agentConnectionConfig(l.values);
       agent_ = std::make_shared<agentblock::AgentClient>(*agentConfig_);
@@ -78,6 +82,7 @@ class Seams {
       t = std::make_unique<NullTouch>();
     else
       t = std::make_unique<AgentTouch>(agent_);
+    if (clock_) t = std::make_unique<ClockedTouch>(std::move(t), clock_);
     return std::make_unique<FilteredTouch>(std::move(t));  // §6.16 sonar filter
   }
   std::unique_ptr<Effector> effector() const {
@@ -89,6 +94,7 @@ class Seams {
   const CoreConfig& config_;
   std::optional<agentblock::AgentClientConfig> agentConfig_;
   std::shared_ptr<agentblock::AgentClient> agent_;
+  std::shared_ptr<rstime::SensorClock> clock_;
 };
 
 void printSummary(const std::vector<ThreadStats>& stats, double seconds) {
@@ -181,6 +187,11 @@ int main(int argc, char** argv) {
   std::shared_ptr<vision::Camera> camera;
   std::shared_ptr<const vision::ColourTable> colourTable;
   const rstime::Microseconds started = rstime::nowUs();
+  // One clock, injected (utils/Clock.hpp): the modules' data times; Motion moves a dcm clock.
+  std::shared_ptr<rstime::SensorClock> sensorClock;
+  std::shared_ptr<const rstime::Clock> clock = std::make_shared<const rstime::MonotonicClock>();
+  if (config.clockSource == "dcm") clock = sensorClock = std::make_shared<rstime::SensorClock>();
+  const rstime::Microseconds clockStarted = clock->nowUs();
   int exitCode = 0;
   {
     ThreadWatcher watcher;
@@ -200,7 +211,7 @@ int main(int argc, char** argv) {
       if (config.motion) {
         // Connect and load once up front, so a missing libagent or a bad script fails at
         // start with a clear message, not inside a thread.
-        seams = std::make_unique<Seams>(config, loaded);
+        seams = std::make_unique<Seams>(config, loaded, sensorClock);
         makeStandardGenerators(config.posPath, walkConfig);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
@@ -234,16 +245,18 @@ int main(int argc, char** argv) {
                                                        visionConfig.bottomDevice,
                                                        visionConfig.settings);
         }
-        // With a camera its frames clock the thread; without, a 30 Hz period does.
-        startThread({"perception",
+        // With a camera its frames clock the thread; without, a 30 Hz period of the injected clock does.
+        ThreadSpec perception{"perception",
                        [&] {
                          return std::make_unique<PerceptionAdapter>(
-                             blackboard, config.defaultBody, kinematicsConfig, camera, colourTable,
+                             blackboard, *clock, config.defaultBody, kinematicsConfig, camera, colourTable,
                              localisationConfig,
                              behaviour::StageSettings{behaviourConfig.enabled, behaviourConfig,
                                                       config.playerNumber, config.teamNumber});
                        },
-                       camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0});
+                       camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0};
+        perception.clock = clock;
+        startThread(std::move(perception));
       }
     } catch (const std::runtime_error& e) {  // options::Error, PosFileError
       std::cerr << "runswift: " << e.what() << '\n';
@@ -258,19 +271,19 @@ int main(int argc, char** argv) {
       startThread({"gamecontroller",
                      [&] {
                        return std::make_unique<gc::GameControllerReceiver>(
-                           gameControllerConfig, blackboard.game, &blackboard.buttons, &blackboard.own);
+                           gameControllerConfig, blackboard.game, &blackboard.buttons, &blackboard.own, *clock);
                      },
                      0, 250'000, 0});
     if (config.naoTransmitter)
       startThread({"naotransmitter",
                      [&] {
                        return std::make_unique<teamcomm::TeamTransmitter>(teamCommConfig, blackboard.own,
-                                                                          &blackboard.game);
+                                                                          &blackboard.game, *clock);
                      },
                      0, 250'000, 0});
     if (config.naoReceiver)
       startThread({"naoreceiver",
-                     [&] { return std::make_unique<teamcomm::TeamReceiver>(teamCommConfig, blackboard.team); },
+                     [&] { return std::make_unique<teamcomm::TeamReceiver>(teamCommConfig, blackboard.team, *clock); },
                      0, 250'000, 0});
     if (config.offnaoTransmitter) llog(INFO) << "offnaotransmitter: not part of this build yet";
     SAY("runswift started");
@@ -291,6 +304,7 @@ int main(int argc, char** argv) {
         break;
       }
     }
+    const rstime::Microseconds clockStopped = clock->nowUs();  // a simulator cycles on while we stop
     watcher.requestStop();
     watcher.join();
     printSummary(watcher.stats(), (rstime::nowUs() - started) / 1e6);
@@ -301,6 +315,19 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(m.ticks),
                 static_cast<unsigned long long>(m.missedFrames),
                 static_cast<unsigned long long>(b.cycles));
+    // Rates on the injected clock: in the simulator (motion.clock=dcm) simulated seconds, up to
+    // the shutdown signal; the "ran for" and rate/Hz above are wall time.
+    // With a dcm clock and no camera, from Perception's first tick (the simulation does not wait
+    // for runswift's start-up: it may be some way on by then), else from the first sensor frame.
+    const rstime::Microseconds clockFrom =
+        !sensorClock ? clockStarted : sensorClock->firstTickUs() ? sensorClock->firstTickUs() : sensorClock->firstUs();
+    const double clockSeconds = clockFrom > 0 ? static_cast<double>(clockStopped - clockFrom) / 1e6 : 0.0;
+    const unsigned long long perceptionCycles = blackboard.perception.read().cycles;
+    std::printf("  clock: %s, %.2f s of it; perception %llu cycles, %.1f per second of it", clock->name(),
+                clockSeconds, perceptionCycles, clockSeconds > 0 ? perceptionCycles / clockSeconds : 0.0);
+    if (sensorClock)
+      std::printf("; lockstep holds given up %llu", static_cast<unsigned long long>(sensorClock->holdTimeouts()));
+    std::printf("\n");
     const gc::GameInfo g = blackboard.game.read();
     const teamcomm::TeamData t = blackboard.team.read();
     std::printf("  game: %s (%s, %llu GameController packets accepted); team: %llu packets accepted\n",

@@ -15,8 +15,8 @@ constexpr rstime::Microseconds kTickUs = 100'000;
 GameControllerReceiver::GameControllerReceiver(const GameControllerConfig& config,
                                                Section<GameInfo>& out,
                                                const Section<ButtonPresses>* buttons,
-                                               const Section<OwnState>* own)
-    : config_(config), out_(out), buttons_(buttons), own_(own), core_(config) {
+                                               const Section<OwnState>* own, const rstime::Clock& clock)
+    : config_(config), out_(out), buttons_(buttons), own_(own), clock_(clock), core_(config) {
   if (config_.connect) {
     net::UdpSocket::Options o;
     o.bindAddress = config_.bindAddress;
@@ -44,17 +44,17 @@ void GameControllerReceiver::tick() {
     const rstime::Microseconds wait = std::min(kSliceUs, end - now);
     if (socket_) {
       if (auto d = socket_->receive(wait)) {
-        if (auto why = core_.onDatagram(d->bytes, d->fromAddress, d->receivedUs))
+        if (auto why = core_.onDatagram(d->bytes, d->fromAddress, clock_.nowUs()))
           llog(DEBUG1) << "dropped " << d->bytes.size() << " bytes from "
                        << net::formatIPv4(d->fromAddress) << ": " << name(*why);
       }
     } else {
       rstime::sleepForUs(wait);
     }
-    pollButtons(rstime::nowUs());
+    pollButtons(clock_.nowUs());
   }
   const OwnState own = own_ ? own_->read() : OwnState{};
-  if (auto o = core_.onTick(rstime::nowUs(), own_ ? &own : nullptr)) send(*o);
+  if (auto o = core_.onTick(clock_.nowUs(), own_ ? &own : nullptr)) send(*o);
   report();
 }
 

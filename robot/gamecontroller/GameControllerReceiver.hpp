@@ -12,6 +12,7 @@
 #include "thread/Module.hpp"
 #include "transmitter/OwnState.hpp"
 #include "types/ButtonPresses.hpp"
+#include "utils/Clock.hpp"
 
 namespace net {
 class UdpSocket;
@@ -23,8 +24,11 @@ class GameControllerReceiver : public Module {
  public:
   // buttons and own may be null (no chest button; no pose for v18 status packets).
   // Throws std::runtime_error if the port cannot be bound.
+  // The core's times (packet arrivals, its timeouts, the return packets' rate and ball age) are
+  // on `clock` (utils/Clock.hpp): the simulator's GameController runs on simulated time.
   GameControllerReceiver(const GameControllerConfig& config, Section<GameInfo>& out,
-                         const Section<ButtonPresses>* buttons, const Section<OwnState>* own);
+                         const Section<ButtonPresses>* buttons, const Section<OwnState>* own,
+                         const rstime::Clock& clock = rstime::monotonicClock());
   ~GameControllerReceiver() override;
 
   void tick() override;
@@ -41,6 +45,7 @@ class GameControllerReceiver : public Module {
   Section<GameInfo>& out_;
   const Section<ButtonPresses>* buttons_;
   const Section<OwnState>* own_;
+  const rstime::Clock& clock_;
   GameControllerCore core_;
   std::unique_ptr<net::UdpSocket> socket_;  // null when gamecontroller.connect=false
   std::uint32_t lastGestures_ = 0;

@@ -69,7 +69,7 @@ struct GameInfo {
 
   // Diagnostics (Off-Nao, tests): the latched GameController and what was dropped.
   std::uint32_t gameControllerAddress = 0;  // IPv4, host order; 0 = none
-  std::int64_t lastPacketUs = 0;            // rstime::nowUs() of the last accepted packet
+  std::int64_t lastPacketUs = 0;            // the last accepted packet, on the injected clock (utils/Clock.hpp)
   std::uint64_t accepted = 0;
   std::array<std::uint64_t, kRejectionCount> dropped{};
   std::uint64_t returnsSent = 0;

@@ -1,20 +1,20 @@
 #include "perception/PerceptionAdapter.hpp"
 
 #include "utils/llog.hpp"
-#include "utils/time.hpp"
 
 namespace {
 constexpr float kUnknownVarMm2 = 9000.0f * 9000.0f;  // anywhere on the field
 constexpr float kUnknownVarRad2 = 4 * 3.15f * 3.15f;  // any heading
 }  // namespace
 
-PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody,
+PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const rstime::Clock& clock, const ActionCommand::Body& defaultBody,
                                      const kinematics::KinematicsConfig& kinematicsConfig,
                                      std::shared_ptr<vision::Camera> camera,
                                      std::shared_ptr<const vision::ColourTable> colourTable,
                                      const loc::LocalisationConfig& localisationConfig,
                                      const behaviour::StageSettings& behaviourSettings)
     : bb_(bb),
+      clock_(clock),
       defaultBody_(defaultBody),
       kinematics_(kinematicsConfig),
       camera_(std::move(camera)),
@@ -54,9 +54,10 @@ void PerceptionAdapter::tick() {
   bb_.perception.write(perception_);
 
   // Chapter 5: odometry, action and feet from Motion, the new frame, the team's balls (§5.6.3)
-  // with their ages carried onto Motion's clock.
+  // with their ages carried onto Motion's clock. The receiver stamps packets with the injected
+  // clock, which is Motion's sensor clock in the simulator and the same monotonic clock on a robot.
   const teamcomm::TeamData team = bb_.team.read();
-  const rstime::Microseconds now = rstime::nowUs();
+  const rstime::Microseconds now = clock_.nowUs();
   std::array<loc::TeamBall, teamcomm::kMaxPlayer + 1> mates{};
   std::size_t numMates = 0;
   for (const teamcomm::Teammate& m : team.mates) {
@@ -93,7 +94,9 @@ void PerceptionAdapter::tick() {
   }
   if (newFrame && perception_.vision.ballSeen && perception_.vision.ball.rrValid) {
     own_.ballRr = perception_.vision.ball.rr;
-    own_.ballSeenUs = rstime::nowUs();
+    // "Seen at" is the frame's stamp (the camera's clock: DCM time in the simulator), not when
+    // this cycle ran; the team transmitter and the GameController compare it with the clock.
+    own_.ballSeenUs = frame.timestampUs > 0 ? frame.timestampUs : now;
   }
   bb_.own.write(own_);
 

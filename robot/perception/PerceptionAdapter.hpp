@@ -1,7 +1,9 @@
 // The Perception thread's module (§3.1.2): camera -> kinematics -> vision -> localisation ->
 // behaviour, once per camera frame.
 //  - With a camera, read() blocks until the next frame, so the camera clocks the thread (30 Hz
-//    per camera). Without one (offline, vision.camera=none) the watcher's 30 Hz period does.
+//    per camera). Without one (offline, vision.camera=none) the watcher's 30 Hz period does,
+//    on the injected clock (utils/Clock.hpp): 30 cycles a second of simulated time in the
+//    simulator, however fast that runs.
 //  - Kinematics runs every cycle from Motion's newest joint angles and foot sensors (§4.3).
 //  - Vision runs on each frame with that frame's camera geometry (§4.8-4.15); a camera that
 //    delivers detections instead of pixels (the simulator's perfect perception) replaces it.
@@ -26,11 +28,14 @@
 #include "perception/vision/camera/Camera.hpp"
 #include "thread/Module.hpp"
 #include "types/ActionCommand.hpp"
+#include "utils/Clock.hpp"
 
 class PerceptionAdapter : public Module {
  public:
   // `camera` and `vision` may be null (no camera); `camera` outlives rebuilt modules.
-  PerceptionAdapter(Blackboard& bb, const ActionCommand::Body& defaultBody,
+  // `clock`: the injected clock (utils/Clock.hpp) the team's ages and the ball's "seen at" are
+  // on; it outlives rebuilt modules.
+  PerceptionAdapter(Blackboard& bb, const rstime::Clock& clock, const ActionCommand::Body& defaultBody,
                     const kinematics::KinematicsConfig& kinematicsConfig,
                     std::shared_ptr<vision::Camera> camera,
                     std::shared_ptr<const vision::ColourTable> colourTable,
@@ -40,6 +45,7 @@ class PerceptionAdapter : public Module {
 
  private:
   Blackboard& bb_;
+  const rstime::Clock& clock_;
   ActionCommand::Body defaultBody_;
   kinematics::Kinematics kinematics_;
   std::shared_ptr<vision::Camera> camera_;

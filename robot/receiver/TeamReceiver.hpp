@@ -9,6 +9,7 @@
 #include "receiver/TeammateTracker.hpp"
 #include "thread/Module.hpp"
 #include "transmitter/TeamCommConfig.hpp"
+#include "utils/Clock.hpp"
 
 namespace net {
 class UdpSocket;
@@ -19,13 +20,16 @@ namespace teamcomm {
 class TeamReceiver : public Module {
  public:
   // Throws std::runtime_error if the port cannot be bound.
-  TeamReceiver(const TeamCommConfig& config, Section<TeamData>& out);
+  // Packets are stamped on `clock` (utils/Clock.hpp) when they arrive; the wait for them is wall time.
+  TeamReceiver(const TeamCommConfig& config, Section<TeamData>& out,
+               const rstime::Clock& clock = rstime::monotonicClock());
   ~TeamReceiver() override;
   void tick() override;
 
  private:
   TeamCommConfig config_;
   Section<TeamData>& out_;
+  const rstime::Clock& clock_;
   TeammateTracker tracker_;
   std::unique_ptr<net::UdpSocket> socket_;
 };

@@ -260,7 +260,8 @@ void ThreadWatcher::run(Watched& w, bool successor) {
   std::unique_ptr<Module> module;
   rstime::Microseconds& restartDelay = w.restartDelay;
   rstime::Microseconds& lastSpoken = w.lastSpoken;
-  rstime::Microseconds next = rstime::nowUs();
+  const rstime::Clock& clock = spec.clock ? *spec.clock : rstime::monotonicClock();
+  rstime::Microseconds next = clock.nowUs();
   while (!stop_.load()) {
     if (!module) {
       try {
@@ -276,9 +277,11 @@ void ThreadWatcher::run(Watched& w, bool successor) {
       }
     }
     if (spec.period > 0) {
-      rstime::sleepUntilUs(next);
+      // In slices, so a stop is seen within 100 ms of wall time even while an injected clock
+      // stands still (the simulator paused or gone).
+      if (!clock.waitForTickUs(next, 100'000)) continue;
       next += spec.period;
-      const rstime::Microseconds now = rstime::nowUs();
+      const rstime::Microseconds now = clock.nowUs();
       if (now > next + spec.period) next = now;  // fell far behind: don't try to catch up
     }
     const rstime::Microseconds start = rstime::nowUs();
@@ -352,12 +355,14 @@ void ThreadWatcher::run(Watched& w, bool successor) {
       }
     }
     if (threw || crashed) {
+      clock.ticksEnded();  // a lockstep clock does not wait for us while the module is rebuilt
       restartDelay = std::min<rstime::Microseconds>(std::max<rstime::Microseconds>(restartDelay * 2, 10'000), 1'000'000);
       rstime::sleepForUs(restartDelay);
     } else {
       restartDelay = 0;
     }
   }
+  clock.ticksEnded();
   module.reset();
   llog(INFO) << spec.name << ": stopped";
 }

@@ -48,6 +48,7 @@
 
 #include "thread/FaultInjection.hpp"
 #include "thread/Module.hpp"
+#include "utils/Clock.hpp"
 #include "utils/llog.hpp"
 #include "utils/time.hpp"
 
@@ -65,6 +66,10 @@ struct ThreadSpec {
   // Run on the fresh thread before it builds its module: hands over what the crashed thread
   // owned (the blackboard sections it writes: Section::releaseWriter()).
   std::function<void()> handOver{};
+  // The clock `period` is measured on (null: the monotonic clock): the injected clock, so that a
+  // thread without a camera ticks at 30 Hz of simulated time in the simulator. A tick's duration
+  // and expectedMax are always wall time (the robot's CPU budget; utils/Clock.hpp).
+  std::shared_ptr<const rstime::Clock> clock{};
 };
 
 struct ThreadStats {

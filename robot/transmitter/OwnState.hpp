@@ -13,7 +13,7 @@ struct OwnState {
   AbsCoord pose{};     // our field pose with its covariance (mm, rad)
   AbsCoord ballAbs{};  // the ball on the field (x, y, covariance; theta unused)
   RRCoord ballRr{};    // the ball relative to us (distance, heading, covariance)
-  rstime::Microseconds ballSeenUs = 0;  // rstime::nowUs() of the last sighting; 0 never seen
+  rstime::Microseconds ballSeenUs = 0;  // the last sighting's frame stamp (the injected clock); 0 never seen
   ActionCommand::Body::ActionType action = ActionCommand::Body::NONE;  // what we are running
   bool fallen = false;
 };

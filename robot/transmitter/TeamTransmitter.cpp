@@ -7,12 +7,12 @@
 
 namespace teamcomm {
 namespace {
-const rstime::Microseconds kProcessStartUs = rstime::nowUs();
 constexpr rstime::Microseconds kMaxSleepUs = 100'000;
 }  // namespace
 
-std::uint32_t processUptimeMs() {
-  return static_cast<std::uint32_t>((rstime::nowUs() - kProcessStartUs) / 1000);
+std::uint32_t processUptimeMs(const rstime::Clock& clock) {
+  static const rstime::Microseconds startUs = clock.nowUs();  // once per process
+  return static_cast<std::uint32_t>(std::max<rstime::Microseconds>(0, clock.nowUs() - startUs) / 1000);
 }
 
 TeamPacket makePacket(const TeamCommConfig& c, const OwnState& own, bool penalised,
@@ -42,8 +42,8 @@ TeamPacket makePacket(const TeamCommConfig& c, const OwnState& own, bool penalis
 }
 
 TeamTransmitter::TeamTransmitter(const TeamCommConfig& config, const Section<OwnState>& own,
-                                 const Section<gc::GameInfo>* game)
-    : config_(config), own_(own), game_(game) {
+                                 const Section<gc::GameInfo>* game, const rstime::Clock& clock)
+    : config_(config), own_(own), game_(game), clock_(clock) {
   validate(config_);
   address_ = net::parseIPv4(config_.address, "transmitter.address");
   net::UdpSocket::Options o;
@@ -51,15 +51,15 @@ TeamTransmitter::TeamTransmitter(const TeamCommConfig& config, const Section<Own
   o.fieldNetwork = config_.fieldNetwork;
   socket_ = std::make_unique<net::UdpSocket>(o);
   periodUs_ = static_cast<rstime::Microseconds>(1e6 / config_.rateHz);
-  nextUs_ = rstime::nowUs();
+  nextUs_ = clock_.nowUs();
 }
 
 TeamTransmitter::~TeamTransmitter() = default;
 
 void TeamTransmitter::tick() {
-  const rstime::Microseconds now = rstime::nowUs();
+  const rstime::Microseconds now = clock_.nowUs();
   if (now < nextUs_) {
-    rstime::sleepUntilUs(std::min(nextUs_, now + kMaxSleepUs));
+    clock_.waitUntilUs(nextUs_, kMaxSleepUs);  // at most 100 ms of wall time: a stop is seen
     return;
   }
   // Absolute deadlines keep the 5 Hz from drifting; after a long stall, skip rather than burst.
@@ -67,7 +67,7 @@ void TeamTransmitter::tick() {
   if (nextUs_ < now) nextUs_ = now + periodUs_;
   const bool penalised = game_ && game_->read().penalised;
   const TeamPacket p =
-      makePacket(config_, own_.read(), penalised, sequence_, processUptimeMs(), rstime::nowUs());
+      makePacket(config_, own_.read(), penalised, sequence_, processUptimeMs(clock_), clock_.nowUs());
   ++sequence_;
   const auto bytes = encode(p);
   if (!socket_->sendTo(bytes, address_, config_.port)) {

@@ -11,6 +11,7 @@
 #include "transmitter/OwnState.hpp"
 #include "transmitter/TeamCommConfig.hpp"
 #include "transmitter/TeamPacket.hpp"
+#include "utils/Clock.hpp"
 
 namespace net {
 class UdpSocket;
@@ -18,9 +19,10 @@ class UdpSocket;
 
 namespace teamcomm {
 
-// Milliseconds since this process started (the packet's uptime, which orders a sender's
-// packets across restarts of its transmitter module).
-std::uint32_t processUptimeMs();
+// Milliseconds on `clock` since this process first asked (the packet's uptime, which orders a
+// sender's packets across restarts of its transmitter module). On the injected clock, like the
+// receivers' arrival stamps, so a simulation at 20x real time does not look like late packets.
+std::uint32_t processUptimeMs(const rstime::Clock& clock);
 
 // The packet describing `own` at time `now` (pure; the tests and tools build packets with it).
 TeamPacket makePacket(const TeamCommConfig& c, const OwnState& own, bool penalised,
@@ -29,8 +31,9 @@ TeamPacket makePacket(const TeamCommConfig& c, const OwnState& own, bool penalis
 class TeamTransmitter : public Module {
  public:
   // game may be null (the penalised flag is then never set).
+  // `clock` (utils/Clock.hpp): the 5 Hz, the uptime and the ball's age are on it.
   TeamTransmitter(const TeamCommConfig& config, const Section<OwnState>& own,
-                  const Section<gc::GameInfo>* game);
+                  const Section<gc::GameInfo>* game, const rstime::Clock& clock = rstime::monotonicClock());
   ~TeamTransmitter() override;
   void tick() override;
 
@@ -41,6 +44,7 @@ class TeamTransmitter : public Module {
   TeamCommConfig config_;
   const Section<OwnState>& own_;
   const Section<gc::GameInfo>* game_;
+  const rstime::Clock& clock_;
   std::unique_ptr<net::UdpSocket> socket_;
   std::uint32_t address_ = 0;
   rstime::Microseconds periodUs_;

@@ -5,6 +5,7 @@ runswift_add_test(NAME core_speech_test LABEL core SOURCES speech_test.cpp LIBS 
 runswift_add_test(NAME core_blackboard_test LABEL core SOURCES blackboard_test.cpp
                   LIBS rs_section rs_utils)
 runswift_add_test(NAME core_watcher_test LABEL core SOURCES watcher_test.cpp LIBS rs_thread)
+runswift_add_test(NAME core_clock_test LABEL core SOURCES clock_test.cpp LIBS rs_thread)
 runswift_add_test(NAME core_touch_test LABEL core SOURCES null_touch_test.cpp LIBS rs_motion)
 runswift_add_test(NAME core_read_file_test LABEL core SOURCES read_file_test.cpp
                   LIBS rs_vision rs_motion rs_utils)

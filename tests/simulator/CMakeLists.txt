@@ -26,6 +26,10 @@ runswift_add_test(NAME test_sim_loop LABEL simulator TIMEOUT 180
   SOURCES SimLoopTest.cpp
   LIBS sim_dcm DEFINES ${_sim_loop_defs})
 add_dependencies(test_sim_loop agent runswift)
+runswift_add_test(NAME test_sim_clock LABEL simulator TIMEOUT 120
+  SOURCES SimClockTest.cpp
+  LIBS sim_dcm DEFINES ${_sim_loop_defs})
+add_dependencies(test_sim_clock agent runswift)
 runswift_add_test(NAME test_sim_walk LABEL simulator TIMEOUT 120
   SOURCES SimWalkTest.cpp
   LIBS sim_dcm DEFINES ${_sim_loop_defs})

@@ -172,6 +172,8 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
                                 "--agent.shm_name", n.shm, "--agent.sem_name", n.sem,
                                 // a lockstep simulator may be slower than real time (cameras)
                                 "--agent.timeout_ms", "30000",
+                                // runswift runs on the DCM clock, the simulation's (utils/Clock.hpp)
+                                "--motion.clock", "dcm",
                                 "--player.number", std::to_string(r.player),
                                 "--player.team", std::to_string(r.team == Team::Red ? scenario_.redTeam : scenario_.blueTeam),
                                 "--motion.path", options_.sourceDir + "/config/pos",

@@ -17,7 +17,7 @@ struct SnapshotInputs {
   const ButtonPresses* buttons = nullptr;
   const ActionCommand::All* lastCommand = nullptr;
   int playerNumber = 0, teamNumber = 0;
-  rstime::Microseconds teamClockNowUs = 0;  // rstime::nowUs(): the receiver stamps with it
+  rstime::Microseconds teamClockNowUs = 0;  // the injected clock (utils/Clock.hpp): the receiver stamps with it
 };
 
 // Fills `out` in place (a Snapshot is a few kB; Perception keeps one).

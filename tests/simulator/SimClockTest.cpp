@@ -1,0 +1,67 @@
+// One clock, injected (issues 12 and 13): runswift in the simulator runs on the DCM clock
+// (motion.clock=dcm), so Perception without cameras ticks 30 times a second of simulated time
+// whether the simulation runs at real time or many times faster (lockstep, no cameras: ~20x).
+// The figures come from runswift's exit summary ("clock: dcm, S s of it; perception N cycles,
+// R per second of it"). How fast the lockstep run went is printed, never asserted.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "SimLoopSupport.hpp"
+
+namespace {
+
+struct ClockFigures {
+  double clockSeconds = 0, perSecond = 0;
+  long cycles = 0, holdsGivenUp = -1;
+  double wallSeconds = 0, simulatedSeconds = 0;
+};
+
+ClockFigures runStand(sim::ClockMode clock, double seconds, const std::string& tag) {
+  sim::Scenario sc = simloop::scenario("stand.scn");  // no cameras
+  sc.duration = seconds;
+  sc.clock = clock;
+  const sim::SimulationOptions o = simloop::options(tag);
+  sim::Simulation s(simloop::config(), sc, o);
+  const sim::SimulationSummary r = s.run();
+  ClockFigures f;
+  f.wallSeconds = r.wallSeconds;
+  f.simulatedSeconds = r.simulatedSeconds;
+  std::ifstream in(o.runDir + "/robot0/runswift.out");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string out = text.str();
+  const std::regex line(R"(clock: dcm, ([0-9.]+) s of it; perception ([0-9]+) cycles, ([0-9.]+) per second of it; lockstep holds given up ([0-9]+))");
+  if (std::regex_search(out, m, line)) {
+    f.clockSeconds = std::stod(m[1]);
+    f.cycles = std::stol(m[2]);
+    f.perSecond = std::stod(m[3]);
+    f.holdsGivenUp = std::stol(m[4]);
+  } else {
+    ADD_FAILURE() << "no clock line in " << o.runDir << "/robot0/runswift.out:\n" << out;
+  }
+  return f;
+}
+
+TEST(SimClock, PerceptionTicksThirtyTimesASimulatedSecondInLockstepAsInRealTime) {
+  const ClockFigures fast = runStand(sim::ClockMode::Lockstep, 20, "clockls");
+  const ClockFigures real = runStand(sim::ClockMode::RealTime, 4, "clockrt");
+  std::printf("lockstep: %.1f s simulated in %.2f s wall (%.1fx real time): perception %ld cycles in %.2f s "
+              "of the DCM clock, %.2f a second, %ld holds given up\n",
+              fast.simulatedSeconds, fast.wallSeconds, fast.simulatedSeconds / std::max(fast.wallSeconds, 1e-6),
+              fast.cycles, fast.clockSeconds, fast.perSecond, fast.holdsGivenUp);
+  std::printf("real time: %.1f s simulated in %.2f s wall: perception %ld cycles in %.2f s, %.2f a second\n",
+              real.simulatedSeconds, real.wallSeconds, real.cycles, real.clockSeconds, real.perSecond);
+  // Lockstep holds the simulation for every tick: exactly one tick per 33.3 ms of DCM time.
+  EXPECT_NEAR(fast.cycles / fast.clockSeconds, 30.0, 0.3);
+  EXPECT_EQ(fast.holdsGivenUp, 0);
+  // Real time: the same 30 a second (a loaded machine may cost it a few).
+  EXPECT_NEAR(real.cycles / real.clockSeconds, 30.0, 1.5);
+  EXPECT_NEAR(fast.perSecond, real.perSecond, 1.5);
+}
+
+}  // namespace
