@@ -8,8 +8,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <iterator>
+
+#include "gamecontroller/GameControlV7.hpp"
 #include "Match.hpp"
 #include "SimLoopSupport.hpp"
+#include "transmitter/UdpSocket.hpp"
 
 namespace {
 
@@ -94,4 +99,58 @@ TEST(SimMatch, ShortMatchRunsToFinishedWithTheGameControllerInTheLoop) {
   EXPECT_EQ(deterministicPart(a.results), deterministicPart(b.results));
   for (std::size_t i = 0; i < a.summary.robots.size(); ++i)
     EXPECT_NEAR(a.summary.robots[i].end.x, b.summary.robots[i].end.x, 1.0) << "robot" << i;
+}
+
+// A scripted ball rolled over the goal line during PLAYING: a goal, then READY with the other
+// team's kick-off, in the GameController packets runswift receives (a socket bound as runswift
+// binds it: the loopback broadcast address, the match's GameController port), and runswift's own
+// GameController thread goes to READY again.
+TEST(SimMatch, ABallOverTheGoalLineIsAGoalThenReadyWithTheOtherTeamsKickOff) {
+  sim::Scenario sc = shortMatch();
+  sc.match->rules.playersPerTeam = 1;
+  sc.match->rules.halfS = 20;
+  sim::SimulationOptions o = simloop::options("goal");
+  o.runswiftArgs = {"--debug.log", "INFO"};
+  sim::Simulation s(simloop::config(), sc, o);
+  net::UdpSocket::Options lo;
+  lo.bindAddress = "127.255.255.255";
+  lo.port = sc.match->gcPort;
+  net::UdpSocket asRunswift(lo);
+  s.start();
+  const gcsim::GameModel& game = s.match()->referee().game();
+  for (int c = 0; c < 2000 && game.state != gc::GameState::Playing; ++c) s.cycle();
+  ASSERT_EQ(game.state, gc::GameState::Playing);
+  while (asRunswift.receive(0)) {
+  }
+  // Just short of the +x goal line between the posts (beside the goalie standing on it), rolling in.
+  const sim::FieldGeometry field = simloop::config().field;
+  s.world().placeBall(field.length / 2 - 100, 450, 1500, 0);
+  const int scorer = s.match()->referee().attackSign(sim::Team::Red) > 0 ? gc::v7::kTeamRed : gc::v7::kTeamBlue;
+  const int other = scorer == gc::v7::kTeamRed ? gc::v7::kTeamBlue : gc::v7::kTeamRed;
+  bool goalSeen = false;
+  for (int c = 0; c < 300 && !goalSeen; ++c) {
+    s.cycle();
+    while (auto d = asRunswift.receive(0)) {
+      const auto p = gc::v7::decode(d->bytes);
+      if (!p) continue;
+      int score = 0;
+      for (const auto& t : p->teams) score += t.teamColour == scorer ? t.score : 0;
+      if (score == 1 && p->state == 1 /* READY */) {
+        EXPECT_EQ(p->kickOffTeam, other) << "the team scored against kicks off";
+        goalSeen = true;
+      }
+    }
+  }
+  ASSERT_TRUE(goalSeen) << "no READY packet with the goal in it";
+  // runswift heard it: its GameController thread logged READY a second time.
+  for (int c = 0; c < 100; ++c) s.cycle();
+  s.stop();
+  std::ifstream log(o.runDir + "/robot0/log/gamecontroller.log");
+  std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::size_t playing = text.find("game state: playing");
+  ASSERT_NE(playing, std::string::npos) << text;
+  EXPECT_NE(text.find("game state: ready", playing), std::string::npos) << text;
+  bool goalEvent = false;
+  for (const sim::MatchEvent& e : s.match()->referee().events()) goalEvent |= e.kind == "goal";
+  EXPECT_TRUE(goalEvent);
 }
