@@ -38,6 +38,16 @@ TEST(GroundTruth, WritesAndReadsBack) {
   EXPECT_NEAR(frames[1].find("ball")->vy, -250, 0.1);
 }
 
+TEST(GroundTruth, TheDcmOffsetLineReadsBack) {  // DCM time = time_us + dcm_offset_us, exactly
+  const std::string path = tempPath("off");
+  { sim::GroundTruthWriter w(path, 1'030'000); }
+  EXPECT_EQ(sim::readDcmOffsetUs(path), std::optional<std::int64_t>(1'030'000));
+  EXPECT_TRUE(sim::readGroundTruth(path).empty());
+  { sim::GroundTruthWriter w(path); }  // an old file: no line
+  EXPECT_EQ(sim::readDcmOffsetUs(path), std::nullopt);
+  std::remove(path.c_str());
+}
+
 TEST(GroundTruth, MalformedFilesNameTheLine) {
   const std::string path = tempPath("bad");
   std::ofstream(path) << "# comment\n" << sim::GROUND_TRUTH_HEADER << "\n10000,ball,1,2,3,0,0,0,0\n10000,ball,1,x,3,0,0,0,0\n";

@@ -3,7 +3,8 @@
 //   loc_eval --truth T.csv --estimates E.csv [--robot 0] [--png out.png] [--putdown S] [--offset S]
 // The estimates carry the DCM clock, which the simulator starts at 1 s and runs through its
 // start-up cycles (Simulation.hpp: DCM time = 1 s + 10 ms x start-up cycles + scenario time);
-// --offset (default 1.0 s; the simulator prints the start-up cycles) is taken off them.
+// That offset is taken off them: the truth file's dcm_offset_us line (GroundTruth.hpp) says it
+// exactly; --offset S overrides it (default 1.0 s for files without the line).
 // Prints the time to the first convergence (first estimate within 300 mm and 10 deg of the truth
 // with the Kalman filter in charge), then over every later estimate the position RMSE, p95 and
 // max, the heading RMSE; with --putdown S (the simulated second a kidnapped robot was put down)
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
   std::string truthPath, estPath, png;
   int robot = 0;
   double putdownS = -1;
-  double offsetS = 1.0;
+  std::optional<double> offsetS;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -117,7 +119,11 @@ int main(int argc, char** argv) {
   try {
     const std::vector<sim::GroundTruthFrame> truth = sim::readGroundTruth(truthPath);
     std::vector<Estimate> est = readEstimates(estPath);
-    const auto offsetUs = static_cast<std::int64_t>(std::llround(offsetS * 1e6));
+    const std::optional<std::int64_t> fileOffsetUs = sim::readDcmOffsetUs(truthPath);
+    const std::int64_t offsetUs = offsetS ? static_cast<std::int64_t>(std::llround(*offsetS * 1e6))
+                                          : fileOffsetUs.value_or(1'000'000);
+    std::printf("DCM clock offset: %.3f s (%s)\n", offsetUs / 1e6,
+                offsetS ? "--offset" : fileOffsetUs ? "the truth file's dcm_offset_us" : "default, no dcm_offset_us line");
     for (Estimate& e : est) e.timeUs -= offsetUs, e.ballSeenUs -= offsetUs;
     if (truth.empty() || est.empty()) throw std::runtime_error("loc_eval: no rows");
     const std::string name = "robot" + std::to_string(robot);

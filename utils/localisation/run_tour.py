@@ -4,13 +4,14 @@
   utils/localisation/run_tour.py [--scenario S.scn] [--duration S] [--out DIR] [--filter Full|Diagonal]
                                  [--putdown S] [-- extra simulator args]
 
-The simulator starts runswift with config/vision/bhuman2009.ctable (the real robots' colours);
-on rendered frames that table gives posts and field edges several metres too far. So the
-simulator is run with --attach and runswift started here with config/vision/sim.ctable (trained
-on simulated frames), the localisation log and the chosen filter. Writes DIR/truth.csv,
-DIR/estimates.csv, DIR/tour.png and prints loc_eval's figures.
+The simulator is run with --attach and every robot's runswift started here, with the
+localisation log and the chosen filter (config/vision/sim.ctable, as the simulator gives it).
+Writes DIR/truth.csv, DIR/estimates.csv (robot 0; DIR/estimates-r<i>.csv for robot i > 0),
+DIR/tour.png (tour-r<i>.png) and prints loc_eval's figures for each robot. loc_eval takes the
+DCM clock's offset from the truth file (its dcm_offset_us line), so the estimates compare with
+the ground truth exactly.
 """
-import argparse, os, re, shlex, subprocess, sys, time
+import argparse, os, shlex, subprocess, sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.environ.get("RUNSWIFT_BUILD_DIR", os.path.join(ROOT, "build"))
@@ -26,46 +27,51 @@ def main():
     ap.add_argument("rest", nargs="*", help="more simulator arguments (after --)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    truth, est, png = (os.path.join(a.out, f) for f in ("truth.csv", "estimates.csv", "tour.png"))
-    if os.path.exists(est):
-        os.remove(est)
+    truth = os.path.join(a.out, "truth.csv")
+    def est(i):
+        return os.path.join(a.out, "estimates.csv" if i == 0 else "estimates-r%d.csv" % i)
+    def png(i):
+        return os.path.join(a.out, "tour.png" if i == 0 else "tour-r%d.png" % i)
+    for i in range(8):
+        if os.path.exists(est(i)):
+            os.remove(est(i))
     cmd = [os.path.join(BUILD, "utils/simulator/simulator"), "--scenario", a.scenario, "--attach", "--truth", truth]
     if a.duration:
         cmd += ["--duration", str(a.duration)]
     cmd += a.rest
     sim = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    runswift = None
+    runswifts = []
     out = []
     for line in sim.stdout:
         out.append(line)
-        if runswift is None and "/robot/runswift " in line:
+        if "/robot/runswift " in line:  # one command per robot, in robot order
+            i = len(runswifts)
             args = shlex.split(line.strip())
             args = [x.replace("bhuman2009.ctable", "sim.ctable") for x in args]
-            args += ["--localisation.logfile", est, "--localisation.filter", a.filter]
-            runswift = subprocess.Popen(args, cwd=ROOT, stdout=open(os.path.join(a.out, "runswift.out"), "w"),
-                                        stderr=subprocess.STDOUT)
+            args += ["--localisation.logfile", est(i), "--localisation.filter", a.filter]
+            log = os.path.join(a.out, "runswift.out" if i == 0 else "runswift-r%d.out" % i)
+            runswifts.append(subprocess.Popen(args, cwd=ROOT, stdout=open(log, "w"), stderr=subprocess.STDOUT))
     sim.wait()
-    if runswift:
+    for r in runswifts:
         try:
-            runswift.wait(timeout=20)
+            r.wait(timeout=20)
         except subprocess.TimeoutExpired:
-            runswift.terminate()
-            runswift.wait()
+            r.terminate()
+            r.wait()
     sys.stdout.write("".join(out[-8:]))
-    # The DCM clock starts at 1 s and runs through the start-up cycles (Simulation.hpp).
-    cycles = 0
-    for line in out:
-        m = re.search(r"after (\d+) start-up cycles", line)
-        if m:
-            cycles = int(m.group(1))
-    ev = [os.path.join(BUILD, "utils/localisation/loc_eval"), "--truth", truth, "--estimates", est, "--png", png,
-          "--offset", str(1.0 + 0.01 * cycles)]
-    if a.putdown is not None:
-        ev += ["--putdown", str(a.putdown)]
-    if a.no_eval:
-        print(" ".join(ev))
-        return 0
-    return subprocess.call(ev)
+    status = 0
+    for i in range(len(runswifts)):
+        ev = [os.path.join(BUILD, "utils/localisation/loc_eval"), "--truth", truth, "--estimates", est(i),
+              "--png", png(i), "--robot", str(i)]
+        if a.putdown is not None:
+            ev += ["--putdown", str(a.putdown)]
+        if a.no_eval:
+            print(" ".join(ev))
+            continue
+        if len(runswifts) > 1:
+            print("robot%d:" % i, flush=True)
+        status |= subprocess.call(ev)
+    return status
 
 if __name__ == "__main__":
     sys.exit(main())

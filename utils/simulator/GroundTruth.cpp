@@ -24,11 +24,14 @@ ObjectTruth GroundTruthFrame::at(const std::string& object) const&& {
   return static_cast<const GroundTruthFrame&>(*this).at(object);
 }
 
-GroundTruthWriter::GroundTruthWriter(const std::string& path) : path_(path), out_(path) {
+GroundTruthWriter::GroundTruthWriter(const std::string& path, std::optional<std::int64_t> dcmOffsetUs)
+    : path_(path), out_(path) {
   if (!out_) throw std::runtime_error(path + ": cannot write ground truth: " + std::strerror(errno));
   out_ << "# runswift simulator ground truth, format version 1 (utils/simulator/GroundTruth.hpp)\n"
-       << "# field frame: mm, rad, x towards the yellow goal; one row per object per 10 ms cycle\n"
-       << GROUND_TRUTH_HEADER << '\n';
+       << "# field frame: mm, rad, x towards the yellow goal; one row per object per 10 ms cycle\n";
+  if (dcmOffsetUs)
+    out_ << "# dcm_offset_us=" << *dcmOffsetUs << " (runswift's DCM-clock stamps = time_us + this)\n";
+  out_ << GROUND_TRUTH_HEADER << '\n';
 }
 
 void GroundTruthWriter::write(const GroundTruthFrame& f) {
@@ -42,6 +45,25 @@ void GroundTruthWriter::write(const GroundTruthFrame& f) {
 }
 
 void GroundTruthWriter::flush() { out_.flush(); }
+
+std::optional<std::int64_t> readDcmOffsetUs(const std::string& path) {
+  std::istringstream in;
+  try {
+    in = rsfile::openFile(path, 1u << 30, "ground truth");
+  } catch (const rsfile::FileError& e) {
+    throw GroundTruthError(e.what());
+  }
+  const std::string key = "# dcm_offset_us=";
+  for (std::string line; std::getline(in, line) && (line.empty() || line[0] == '#');) {
+    if (line.rfind(key, 0) != 0) continue;
+    try {
+      return std::stoll(line.substr(key.size()));
+    } catch (const std::exception&) {
+      throw GroundTruthError(path + ": bad dcm_offset_us line '" + line + "'");
+    }
+  }
+  return std::nullopt;
+}
 
 std::vector<GroundTruthFrame> readGroundTruth(const std::string& path) {
   std::istringstream in;

@@ -16,10 +16,16 @@
 //    the ground (Appendix A.2's robot-relative frame); 0 for the ball;
 //  - vx_mm_s, vy_mm_s: velocity over the ground (the torso's for a robot, the ball's centre);
 //  - fallen: 1 if the robot is down (SimWorld::fallen), else 0; always 0 for the ball.
+//
+// A comment line "# dcm_offset_us=N" (written by the simulator) says how the DCM clock, which
+// stamps runswift's sensor frames, camera frames and so its estimates, relates to time_us:
+// DCM time = time_us + N exactly (N = 1 s + 10 ms x the start-up cycles, Simulation.hpp), so an
+// estimate stamped d belongs with the row time_us = d - N.
 #pragma once
 
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,7 +59,9 @@ inline constexpr const char* GROUND_TRUTH_HEADER = "time_us,object,x_mm,y_mm,z_m
 
 class GroundTruthWriter {
  public:
-  explicit GroundTruthWriter(const std::string& path);  // throws std::runtime_error if unwritable
+  // Throws std::runtime_error if unwritable. `dcmOffsetUs`, if given, goes in as the
+  // "# dcm_offset_us=N" line.
+  explicit GroundTruthWriter(const std::string& path, std::optional<std::int64_t> dcmOffsetUs = {});
   void write(const GroundTruthFrame& frame);
   void flush();
 
@@ -69,5 +77,7 @@ class GroundTruthError : public std::runtime_error {
 
 // Reads a whole file back into frames; throws GroundTruthError naming the file and line.
 std::vector<GroundTruthFrame> readGroundTruth(const std::string& path);
+// The file's "# dcm_offset_us=N" line, if it has one (files from before it was written do not).
+std::optional<std::int64_t> readDcmOffsetUs(const std::string& path);
 
 }  // namespace sim

@@ -558,8 +558,8 @@ GroundTruthFrame SimWorld::groundTruth() const {
   return f;
 }
 
-void SimWorld::recordGroundTruth(const std::string& path) {
-  truthWriter_ = std::make_unique<GroundTruthWriter>(path);
+void SimWorld::recordGroundTruth(const std::string& path, std::optional<std::int64_t> dcmOffsetUs) {
+  truthWriter_ = std::make_unique<GroundTruthWriter>(path, dcmOffsetUs);
   truthWriter_->write(groundTruth());
 }
 

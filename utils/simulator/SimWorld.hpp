@@ -113,7 +113,8 @@ class SimWorld {
   ObjectTruth robotTruth(int robot) const;
   ObjectTruth ballTruth() const;
   // Writes one ground-truth frame per cycle to `path` from now on (GroundTruth.hpp format).
-  void recordGroundTruth(const std::string& path);
+  // `dcmOffsetUs`: the file's dcm_offset_us line (GroundTruth.hpp), if the caller knows it.
+  void recordGroundTruth(const std::string& path, std::optional<std::int64_t> dcmOffsetUs = {});
 
   // Fallen: the torso's up axis more than 50 degrees from vertical, or the torso below 15 cm.
   bool fallen(int robot) const;

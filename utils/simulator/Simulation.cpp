@@ -290,7 +290,9 @@ void Simulation::start() {
     r->dcm.setFrozen(false);
     r->parked = false;
   }
-  if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath);
+  // The DCM clock is dcmNowUs_ now and world time 0, and both go on 10 ms a cycle: the file
+  // says by how much they differ, so estimates compare with ground truth exactly.
+  if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath, dcmNowUs_ - world_->timeUs());
   {
     const GroundTruthFrame f = world_->groundTruth();
     for (int i = 0; i < robotCount(); ++i) {
