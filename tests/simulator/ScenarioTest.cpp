@@ -74,6 +74,18 @@ velocity = -300 0
   EXPECT_EQ(s.events[3].line, 24);
 }
 
+TEST(Scenario, LiftAndPlaceEvents) {  // a kidnap (issue 13): picked up, carried, put down
+  const sim::Scenario s = sim::parseScenario("[robot]\n[events]\n20 lift 0 -2294 398\n22 place 0 -294 398 -25\n", "k.scn");
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].kind, sim::ScenarioEvent::Kind::Lift);
+  EXPECT_EQ(s.events[0].x, -2294);
+  EXPECT_EQ(s.events[0].y, 398);
+  EXPECT_EQ(s.events[1].kind, sim::ScenarioEvent::Kind::Place);
+  EXPECT_EQ(s.events[1].at, 22);
+  EXPECT_EQ(s.events[1].x, -294);
+  EXPECT_EQ(s.events[1].headingDeg, -25);
+}
+
 TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("[scenario]\nduraton = 3\n[robot]\n"), "x.scn:2: unknown key 'duraton' in [scenario]");
   EXPECT_EQ(errorOf("[robot]\npose = 1 2\n"), "x.scn:2: pose (x mm, y mm, heading deg) takes 3 numbers, not 2");
@@ -88,7 +100,9 @@ TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("[scenario]\nclock = fast\n"), "x.scn:2: clock must be lockstep or realtime, not 'fast'");
   EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events, match)");
   EXPECT_EQ(errorOf("duration = 3\n"), "x.scn:1: 'duration = 3' before any [section]");
-  EXPECT_EQ(errorOf("[robot]\n[events]\n1 jump 0\n"), "x.scn:3: unknown event 'jump' (press, push, kill, term, limp)");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 jump 0\n"),
+            "x.scn:3: unknown event 'jump' (press, push, kill, term, limp, lift, place)");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 place 0 1 2\n"), "x.scn:3: 'place' takes 3 value(s) after the robot, not 2");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 press 0 nose 1\n"),
             "x.scn:3: unknown button 'nose' (chest, lfoot_left, lfoot_right, rfoot_left, rfoot_right)");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 push 0 4\n"), "x.scn:3: 'push' takes 2..3 value(s) after the robot, not 1");

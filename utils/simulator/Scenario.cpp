@@ -170,8 +170,19 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
         e.kind = what == "kill" ? ScenarioEvent::Kind::Kill
                  : what == "term" ? ScenarioEvent::Kind::Term
                                   : ScenarioEvent::Kind::Limp;
+      } else if (what == "lift") {
+        args(2, 2);
+        e.kind = ScenarioEvent::Kind::Lift;
+        e.x = p.number(w[3], "the lift's x");
+        e.y = p.number(w[4], "the lift's y");
+      } else if (what == "place") {
+        args(3, 3);
+        e.kind = ScenarioEvent::Kind::Place;
+        e.x = p.number(w[3], "the place's x");
+        e.y = p.number(w[4], "the place's y");
+        e.headingDeg = p.number(w[5], "the place's heading");
       } else {
-        p.fail("unknown event '" + what + "' (press, push, kill, term, limp)");
+        p.fail("unknown event '" + what + "' (press, push, kill, term, limp, lift, place)");
       }
       sc.events.push_back(e);
       continue;

@@ -32,6 +32,8 @@
 //   5.0 kill 0             # SIGKILL robot 0's runswift (libagent's safety sit takes over)
 //   5.0 term 0             # SIGTERM it (runswift shuts down cleanly)
 //   6.0 limp 0             # every joint of the robot to stiffness 0 from now on (as if hardware failed)
+//   4.0 lift 0 -1000 500   # pick the robot up and hold it in the air at X Y mm (a referee, a kidnap)
+//   6.0 place 0 1000 500 90   # put it down standing at X Y mm, heading degrees
 //
 // Every error names the file and line: "stand.scn:7: unknown key 'duraton' in [scenario]".
 #pragma once
@@ -63,13 +65,14 @@ struct ScenarioRobot {
 };
 
 struct ScenarioEvent {
-  enum class Kind { Press, Push, Kill, Term, Limp };
+  enum class Kind { Press, Push, Kill, Term, Limp, Lift, Place };
   double at = 0;  // s of simulated time
   Kind kind = Kind::Press;
   int robot = 0;
   Button button = Button::Chest;
   double seconds = 0;  // press
   Vec3 impulse{};      // push
+  double x = 0, y = 0, headingDeg = 0;  // lift (x, y), place (x, y, heading): mm, degrees
   int line = 0;
 };
 

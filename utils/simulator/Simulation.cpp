@@ -382,6 +382,10 @@ void Simulation::applyEvents() {
       case ScenarioEvent::Kind::Push: world_->push(e.robot, e.impulse); break;
       case ScenarioEvent::Kind::Kill: killRunswift(e.robot, SIGKILL); break;
       case ScenarioEvent::Kind::Term: killRunswift(e.robot, SIGTERM); break;
+      case ScenarioEvent::Kind::Lift: world_->liftRobot(e.robot, e.x, e.y); break;
+      case ScenarioEvent::Kind::Place:
+        world_->placeRobot(e.robot, e.x, e.y, e.headingDeg * M_PI / 180.0, standPose(1.0f));
+        break;
       case ScenarioEvent::Kind::Limp: {
         r.dcm.setLimp(true);
         JointValues limp;
