@@ -215,6 +215,11 @@ TEST(SimCamera, DetectionsModeDeliversVisionFramesAndRefusesAPixelReader) {
 
 // The simulator's own cameras: robot 0 without a runswift (libagent alone), both cameras on; a
 // reader thread takes every top frame as runswift's Perception thread would.
+// Issue 23: the reader used to end at its first CameraError, a 3 s read deadline taken for "the
+// simulator stopped"; under TSan on a loaded machine the start-up and the first render (Mesa's
+// llvmpipe) took longer than that, and the reader gave up before the first frame (0 frames). It
+// now ends when the test says (stopRequested), and the camera is opened before the simulation
+// starts, so that no frame comes before the reader's baseline.
 TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
   sim::Scenario sc = simloop::scenario("cameras.scn");
   sc.robots[0].runswift = sim::RunswiftMode::None;
@@ -222,16 +227,18 @@ TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
   sim::SimulationOptions o = simloop::options("cams");
   sim::Simulation s(simloop::config(), sc, o);
   std::vector<std::int64_t> stamps;
-  std::uint64_t skipped = 0;
+  std::uint64_t skipped = 0, skippedBeforeFirst = 0;
   std::atomic<bool> done{false};
+  // 60 s: only a simulator that hangs ends a read; the end of the test ends it at once.
+  vision::SimCamera cam(s.cameraName(0), 60'000, [&] { return done.load(); });
   std::thread reader([&] {
-    vision::SimCamera cam(s.cameraName(0), 3000);
     try {
       while (!done) {
         stamps.push_back(cam.read().timestampUs);
         skipped = cam.skipped();
+        if (stamps.size() == 1) skippedBeforeFirst = skipped;  // the thread came late to its first read
       }
-    } catch (const vision::CameraError&) {  // the simulator stopped
+    } catch (const vision::CameraError&) {  // done, or the simulator hung (then too few frames below)
     }
   });
   s.start();
@@ -252,7 +259,7 @@ TEST(SimCamera, TheSimulatorStreamsBothCamerasAt30FramesPerSimulatedSecond) {
   }
   // Stamped with the DCM clock (from dcmStartUs), not the wall clock.
   EXPECT_GT(stamps.front(), o.dcmStartUs);
-  EXPECT_LE(stamps.front(), o.dcmStartUs + 40'000);
+  EXPECT_LE(stamps.front(), o.dcmStartUs + 40'000 * static_cast<std::int64_t>(skippedBeforeFirst + 1));
   EXPECT_LE(stamps.back(), end);
   EXPECT_EQ(b.which, kinematics::Camera::Bottom);
   EXPECT_GE(b.timestampUs, stamps.back());
