@@ -212,6 +212,13 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
     a.emplace_back("--camera");
     a.emplace_back("none");
   }
+  if (scenario_.cameras) {
+    // As agent.timeout_ms above: a lockstep simulator may go seconds without a frame (a loaded
+    // machine, a sanitizer build: issue 23), which is not the simulator gone. Shutdown does not
+    // wait for it (SimCamera asks the thread watcher's stop).
+    a.emplace_back("--vision.sim_timeout_ms");
+    a.emplace_back("30000");
+  }
   a.insert(a.end(), r.args.begin(), r.args.end());
   a.insert(a.end(), options_.runswiftArgs.begin(), options_.runswiftArgs.end());
   return a;
