@@ -121,8 +121,8 @@ class SimWorld {
   double robotMass(int robot) const;  // kg
   double torsoHeight(int robot) const;  // m
   double heading(int robot) const;      // rad, the robot-relative frame's (Appendix A.2), as in groundTruth()
-
   Team team(int robot) const;
+
   // For tests and tools that need MuJoCo itself, and the generated MJCF text.
   const mjModel_* model() const { return m_; }
   const std::string& mjcf() const { return xml_; }
