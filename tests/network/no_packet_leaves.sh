@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 22: no packet leaves this machine. Runs, under strace (every process and thread they
 # start, -f), what sends packets in this project:
-#   1. bin/play's scenario (config/simulator/scenarios/match.scn, halves shortened): six robots,
+#   1. bin/play's scenario (config/simulator/scenarios/match.scn, halves shortened, cameras off): six robots,
 #      the simulator's GameController and the return packets; and a single robot walking;
 #   2. getup.scn shortened: two robots, two runswifts hearing each other's team packets;
 #   3. runswift as the README runs it by hand (its own defaults) with gc_sender (its defaults)
@@ -22,7 +22,9 @@ trace() {  # trace NAME COMMAND...
       echo "FAIL: $name exited non-zero:"; tail -n 30 "$work/$name.out"; exit 1; }
 }
 
-trace play "$sim" --scenario "$src/config/simulator/scenarios/match.scn" --half 5 \
+# Cameras off: rendering sends nothing, and six robots' cameras (match.scn renders them since
+# issue 15) under strace took this test past its 5 minutes in the TSan build (issue 23).
+trace play "$sim" --scenario "$src/config/simulator/scenarios/match.scn" --half 5 --cameras off \
   --run-dir "$work/play" --tag "np$$a"
 trace walk "$sim" --scenario "$src/config/simulator/scenarios/walk.scn" --duration 4 \
   --run-dir "$work/walk" --tag "np$$c"
