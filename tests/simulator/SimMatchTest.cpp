@@ -74,6 +74,7 @@ std::string deterministicPart(const std::string& json) {
     // Also what the robots' team packets tell (when each arrives depends on the wall clock).
     if (line.find("\"returns\"") == std::string::npos && line.find("online_at_end") == std::string::npos &&
         line.find("localised_seconds") == std::string::npos && line.find("pose_heard_seconds") == std::string::npos &&
+        line.find("mirrored_seconds") == std::string::npos &&
         line.find("team_packets") == std::string::npos && line.find("mean_error_mm") == std::string::npos)
       out += line + "\n";
   return out;

@@ -137,8 +137,13 @@ void Match::cycle(SimWorld& world, double tS) {
     if (h.atS < 0 || tS - h.atS > kHeardForS) continue;
     l.heardS += 0.01;
     const double sign = referee_.attackSign(views_[i].team);
-    if (h.converged && std::hypot(sign * h.x - views_[i].x, sign * h.y - views_[i].y) <= kLocalisedMm)
+    if (!h.converged) continue;
+    if (std::hypot(sign * h.x - views_[i].x, sign * h.y - views_[i].y) <= kLocalisedMm) {
       l.localisedS += 0.01;
+      l.localisedHalfS[half] += 0.01;
+    } else if (std::hypot(sign * h.x + views_[i].x, sign * h.y + views_[i].y) <= kLocalisedMm) {
+      l.mirroredS += 0.01;
+    }
   }
   if (cycles_++ % 10 == 0) {  // every 100 ms of PLAYING
     std::vector<PathPoint> row;
@@ -264,6 +269,9 @@ std::string Match::resultsJson(double simulatedSeconds, double wallSeconds) cons
                        {{"within_mm", kLocalisedMm},
                         {"playing_on_field_seconds", loc_[i].countedS},
                         {"localised_seconds", loc_[i].localisedS},
+                        {"localised_seconds_first_half", loc_[i].localisedHalfS[0]},
+                        {"localised_seconds_second_half", loc_[i].localisedHalfS[1]},
+                        {"mirrored_seconds", loc_[i].mirroredS},
                         {"pose_heard_seconds", loc_[i].heardS},
                         {"team_packets", loc_[i].packets},
                         {"mean_error_mm", loc_[i].errorSamples ? loc_[i].sumErrorMm / loc_[i].errorSamples : -1.0}}}});
@@ -302,7 +310,8 @@ std::string Match::summaryText() const {
       << " s on the field"
       << (loc_[i].countedS > 0 ? " (" + std::to_string(std::lround(100 * loc_[i].localisedS / loc_[i].countedS)) + "%)"
                                : std::string())
-      << ", " << loc_[i].packets << " team packets\n";
+      << " (halves " << std::lround(loc_[i].localisedHalfS[0]) << " + " << std::lround(loc_[i].localisedHalfS[1])
+      << " s), in the mirrored spot " << std::lround(loc_[i].mirroredS) << " s, " << loc_[i].packets << " team packets\n";
   return s.str();
 }
 

@@ -56,6 +56,9 @@ class Match {
     double countedS = 0;    // PLAYING, not penalised
     double localisedS = 0;  // of which the newest pose was within kLocalisedMm of the truth
     double heardS = 0;      // of which a pose (at most 1 s old) was heard at all
+    double mirroredS = 0;   // of which the pose was within kLocalisedMm of the truth turned by pi
+                            // (the field's symmetry: the wrong half), not of the truth
+    double localisedHalfS[2] = {0, 0};  // localisedS in the first and the second half
     std::uint64_t packets = 0;
     double sumErrorMm = 0;  // over the packets heard while counted
     std::uint64_t errorSamples = 0;
