@@ -109,6 +109,26 @@ TEST(FIELD_EDGE_SUITE, GreenFromTheTopRowIsNoEdge) {
   EXPECT_EQ(sc.edge.edgeRow[80], 0);
 }
 
+// The halfway line 300 mm ahead of a robot in the centre circle looking at its feet: white
+// in the top 6 rows, carpet below; the horizon is above the image. A line, not the edge.
+TEST(FIELD_EDGE_SUITE, ALineAcrossTheTopOfADownwardViewIsNoEdge) {
+  Scene sc;
+  for (int x = 0; x < 160; ++x) sc.column(x, 6);
+  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  EXPECT_EQ(sc.edge.numLines, 0);
+  EXPECT_TRUE(sc.edge.wholeImageIsField);
+}
+
+// The same white over green with the horizon in view, just above it: a far edge under a wall.
+TEST(FIELD_EDGE_SUITE, WhiteOverGreenJustBelowAHorizonInViewIsAnEdge) {
+  Scene sc;
+  sc.geo.horizon.fill(2);
+  for (int x = 0; x < 160; ++x) sc.column(x, 8);
+  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  ASSERT_EQ(sc.edge.numLines, 1);
+  EXPECT_NEAR(sc.rowAt(0, 80), 8, 0.5);
+}
+
 TEST(FIELD_EDGE_SUITE, AnEdgeInHalfTheColumnsIgnoresTheGreenTopOfTheOthers) {
   Scene sc;
   for (int x = 0; x < 160; ++x) sc.column(x, x < 80 ? 0 : 30);

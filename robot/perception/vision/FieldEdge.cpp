@@ -113,8 +113,16 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
       cand = y;
       break;
     }
+    // White (or unclassified) from the top of the view down to a near candidate: a field line
+    // crossing the top of the image, with carpet beyond it out of view, e.g. the halfway line
+    // 300 mm ahead of a robot in the centre circle looking at its feet. Fitted, those columns
+    // made a "field edge" 0.3 m away. A real edge under a white wall at the very top is lost
+    // for those frames: no edge is better than a false one. Only with the horizon above the
+    // image: below a horizon in view, white over green near it is a far edge under a wall.
+    bool lineAtTop = top == 0 && cand > 0 && cand <= p.lineAtTopRows;
+    for (int y = top; lineAtTop && y < cand; ++y) lineAtTop = col[y] == White || col[y] == Unclassified;
     r.candidate[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(cand);
-    if (cand > top) {
+    if (cand > top && !lineAtTop) {
       px[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(x);
       py[static_cast<std::size_t>(n)] = static_cast<std::int16_t>(cand);
       ++n;

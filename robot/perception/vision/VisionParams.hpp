@@ -1,7 +1,7 @@
 // Every threshold of the pipeline, with its default in one place. [C] marks a value taken from
 // the 2010 code release where the report gives none (digest §1.4, V7-V13); [T] a value tuned
 // on the real B-Human frames here (see config/vision/README.md), where the report names a
-// threshold without its value. Saliency pixels are 4x4 camera pixels (§4.9).
+// threshold without its value; [S] a value chosen on the simulator's frames. Saliency pixels are 4x4 camera pixels (§4.9).
 #pragma once
 
 namespace vision {
@@ -15,6 +15,9 @@ struct VisionParams {
   int ransacMinInliers = 12;       // [T] fewer: no line
   int greenRunToAccept = 2;        // [T] a candidate needs this many greens in a row (JPEG noise)
   int blackLookahead = 8;          // [T] rows below a green run searched for the black border
+  int lineAtTopRows = 12;          // [S] green under no more than this many rows of white from
+                                   // the top of the view: a field line crossing the top of the
+                                   // image (the head looking down), not the field's edge
 
   // §4.11 region builder.
   int edgeMargin = 2;              // [T] rows above the fitted field edge still scanned: a
