@@ -96,14 +96,67 @@ def request_from(cmd):
     return req
 
 
+def describe(obj, depth=0):
+    """A skill's state for the trace: its `trace()` if it has one, else its state-like
+    attributes (state, phase, play, level) and those of the skills it holds, one level down."""
+    if hasattr(obj, "trace"):
+        return obj.trace()
+    parts = []
+    for name in ("state", "phase", "play", "role"):
+        v = getattr(obj, name, None)
+        if isinstance(v, (str, int, float)):
+            parts.append("%s=%s" % (name, v))
+    if depth == 0:
+        for name, v in sorted(vars(obj).items()):
+            if hasattr(v, "tick") and not isinstance(v, type):
+                inner = describe(v, depth + 1)
+                if inner:
+                    parts.append("%s[%s]" % (name, inner))
+    return " ".join(parts)
+
+
+class Trace:
+    """behaviour.trace: one line per tick, what the skill saw and chose; closed at max_bytes."""
+
+    def __init__(self, path, max_bytes):
+        self.file = open(path, "a", buffering=1) if path else None
+        # Appended to across reloads (each reload imports this module afresh): the cap counts
+        # what the file holds already.
+        self.left = max_bytes - (self.file.tell() if self.file else 0)
+
+    def write(self, world, skill, cmd):
+        if self.file is None:
+            return
+        b, h = cmd.body, cmd.head
+        line = ("%.2f pose %.0f %.0f %.0f sd %.0f ball %s %.0f %.0f seen-%d game %s %s | %s | %s %.0f %.0f %.2f "
+                "head %.2f %.2f %s\n" % (
+                    world.now_s, world.pose[0], world.pose[1], math.degrees(world.pose[2]),
+                    max(world.pose_sd[0], world.pose_sd[1]), "v" if world.ball.visible else "-",
+                    world.ball.rr[0], world.ball.rr[1], min(world.ball.frames_since_seen, 9999),
+                    world.game.state, world.action, describe(skill), b.action, b.forward, b.left, b.turn,
+                    h.yaw, h.pitch, cmd.camera))
+        self.left -= len(line)
+        if self.left < 0:
+            self.file.write("trace: behaviour.tracemaxkb reached, trace ends here\n")
+            self.file.close()
+            self.file = None
+            return
+        self.file.write(line)
+
+
 class Bridge:
-    def __init__(self, skill):
+    def __init__(self, skill, trace=None):
         self.skill = skill
+        self.trace = trace or Trace("", 0)
 
     def tick(self, snap):
-        return request_from(self.skill.tick(world_from(snap)))
+        world = world_from(snap)
+        cmd = self.skill.tick(world)
+        self.trace.write(world, self.skill, cmd)
+        return request_from(cmd)
 
 
-def make(skill_name, player, team):
-    """Called by runswift after each (re)load: the top-level skill named by behaviour.skill."""
-    return Bridge(registry.create(skill_name))
+def make(skill_name, player, team, trace="", trace_max_bytes=0):
+    """Called by runswift after each (re)load: the top-level skill named by behaviour.skill;
+    `trace` is behaviour.trace (empty: none)."""
+    return Bridge(registry.create(skill_name), Trace(trace, trace_max_bytes) if trace else None)

@@ -97,6 +97,7 @@ TEST(BehaviourConfig, DefaultsAndErrorsNameTheKey) {
   EXPECT_NE(errorOf({"--behaviour.path", "/nonexistent/behaviours"}).find("behaviour.path"), std::string::npos);
   EXPECT_NE(errorOf({"--behaviour.skill", "Game Controller"}).find("behaviour.skill"), std::string::npos);
   EXPECT_NE(errorOf({"--behaviour.maxtickms", "0"}).find("behaviour.maxtickms"), std::string::npos);
+  EXPECT_NE(errorOf({"--behaviour.tracemaxkb", "0"}).find("behaviour.tracemaxkb"), std::string::npos);
   const fs::path dir = tempDir("cfg");
   const BehaviourConfig c = behaviour::behaviourConfig(parse({"--behaviour.path", dir.string(), "--behaviour.skill", "Striker"}));
   EXPECT_TRUE(c.enabled);
@@ -232,6 +233,39 @@ TEST(PythonBehaviour, TheRealBehavioursPlayTheGameStates) {
   EXPECT_EQ(r.command.body.actionType, ActionCommand::Body::STAND);
   EXPECT_TRUE(r.command.head.isRelative);
   EXPECT_EQ(stage.pythonBehaviour()->stats().errors, 0u);
+}
+
+// behaviour.trace: a line per tick naming the skill's states and the chosen command, and a
+// cap (behaviour.tracemaxkb) after which the file ends with a note and grows no more.
+TEST(PythonBehaviour, TheTraceNamesStatesAndCommandsAndStopsAtItsCap) {
+  const fs::path dir = tempDir("trace");
+  BehaviourConfig c;
+  c.path = BEHAVIOURS_DIR;
+  c.skill = "Striker";
+  c.trace = (dir / "trace.txt").string();
+  c.traceMaxKb = 4;
+  behaviour::StageSettings settings{true, c, 2, 19};
+  behaviour::BehaviourStage stage(settings, {});
+  ASSERT_TRUE(stage.pythonBehaviour()->healthy()) << stage.pythonBehaviour()->lastError();
+  MotionBlackboard motion;
+  loc::LocalisationState loc;
+  gc::GameInfo game;
+  game.state = gc::GameState::Playing;
+  behaviour::SnapshotInputs in;
+  in.motion = &motion;
+  in.localisation = &loc;
+  in.game = &game;
+  for (int i = 0; i < 200; ++i) stage.tick(in);
+  EXPECT_EQ(stage.pythonBehaviour()->stats().errors, 0u) << stage.pythonBehaviour()->lastError();
+  std::ifstream f(c.trace);
+  std::string first, line, last;
+  std::getline(f, first);
+  while (std::getline(f, line)) last = line;
+  EXPECT_NE(first.find("ball[state=scan]"), std::string::npos) << first;
+  EXPECT_NE(first.find("PLAYING"), std::string::npos) << first;
+  EXPECT_NE(last.find("tracemaxkb"), std::string::npos) << last;
+  EXPECT_LE(fs::file_size(c.trace), 4u * 1024 + 200);
+  fs::remove_all(dir);
 }
 
 TEST(BehaviourStage, WithoutPythonPublishesTheDefaultAction) {

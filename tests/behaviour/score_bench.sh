@@ -4,7 +4,8 @@
 # localisation in the loop), starting in the centre circle facing the opponent goal, the ball
 # placed at random (seeded) in the field, an empty goal. A trial scores when the ball's centre
 # crosses the opponent goal line between the posts (ground truth); prints each trial's time
-# and the count and median.
+# and the count and median. Each trial leaves its localisation log (est<seed>.csv, for
+# utils/localisation/loc_eval) and behaviour trace (trace<seed>.txt) in the work folder.
 #   tests/behaviour/score_bench.sh [TRIALS (20)] [DURATION s (60)] [FIRST_SEED (1)]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -28,7 +29,7 @@ team = red
 player = 2
 pose = -300 0 0
 runswift = start
-args = --behaviour.path $root/behaviours --behaviour.skill Striker --localisation.edge.widthoffset 675 --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO
+args = --behaviour.path $root/behaviours --behaviour.skill Striker --localisation.edge.widthoffset 675 --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
 
 [ball]
 position = $bx $by

@@ -31,7 +31,11 @@ void addBehaviourOptions(po::options_description& all) {
        "top-level skill run each Perception cycle (a name the behaviours' registry knows, e.g. "
        "GameController, Striker, Goalie); none: no Python, the default.* action")
       ("behaviour.maxtickms", po::value<double>()->default_value(d.maxTickMs),
-       "a Python tick longer than this (ms) is logged as an overrun");
+       "a Python tick longer than this (ms) is logged as an overrun")
+      ("behaviour.trace", po::value<std::string>()->default_value(d.trace),
+       "file the top-level skill writes a line per tick to (states, chosen command); empty: off")
+      ("behaviour.tracemaxkb", po::value<int>()->default_value(d.traceMaxKb),
+       "the trace stops at this size (KiB)");
   all.add(b);
 }
 
@@ -41,6 +45,8 @@ void validate(const BehaviourConfig& c) {
                                 "' is not a skill name (letters, digits and _, or none)");
   if (!(c.maxTickMs > 0 && c.maxTickMs <= 10'000))
     throw std::invalid_argument("behaviour.maxtickms: must be in (0, 10000] ms");
+  if (!(c.traceMaxKb > 0 && c.traceMaxKb <= 1024 * 1024))
+    throw std::invalid_argument("behaviour.tracemaxkb: must be in (0, 1048576] KiB");
   if (c.enabled && c.skill != "none") {
     std::error_code ec;
     if (!std::filesystem::is_directory(c.path, ec))
@@ -53,6 +59,8 @@ BehaviourConfig behaviourConfig(const po::variables_map& vm) {
   c.path = vm["behaviour.path"].as<std::string>();
   c.skill = vm["behaviour.skill"].as<std::string>();
   c.maxTickMs = vm["behaviour.maxtickms"].as<double>();
+  c.trace = vm["behaviour.trace"].as<std::string>();
+  c.traceMaxKb = vm["behaviour.tracemaxkb"].as<int>();
   if (c.skill == "none") {
     c.enabled = false;
     c.note = "behaviour.skill=none: no Python behaviour, Motion runs the default.* action";

@@ -21,6 +21,11 @@ struct BehaviourConfig {
   std::string skill = "GameController";
   // behaviour.maxtickms: a Python tick longer than this is an overrun, reported as a module's.
   double maxTickMs = 10;
+  // behaviour.trace: a file the top-level skill writes one line per tick to (its states and the
+  // command it chose), for debugging a behaviour after a run; empty: off. Python writes it
+  // (bridge.py) and stops at behaviour.tracemaxkb, so a forgotten trace cannot fill the disk.
+  std::string trace;
+  int traceMaxKb = 20 * 1024;
   // False when the default behaviour.path is absent (a checkout, not a robot): the default.*
   // action runs and runswift says so. An explicit path that is not a folder is an error.
   bool enabled = true;

@@ -385,7 +385,14 @@ void PythonBehaviour::load() {
     forgetBehaviourModules(root);
     py::module_::import("importlib").attr("invalidate_caches")();
     py::module_ bridge = py::module_::import("bridge");
-    py_->set(bridge.attr("make")(config_.skill, playerNumber_, teamNumber_));
+    // behaviour.trace goes as keywords, only when asked for: a folder's bridge that knows
+    // nothing of traces (make(skill, player, team)) loads as before.
+    py::object make = bridge.attr("make");
+    if (config_.trace.empty())
+      py_->set(make(config_.skill, playerNumber_, teamNumber_));
+    else
+      py_->set(make(config_.skill, playerNumber_, teamNumber_, py::arg("trace") = config_.trace,
+                    py::arg("trace_max_bytes") = config_.traceMaxKb * 1024));
   } catch (py::error_already_set& e) {
     py_->reset();
     fail("cannot load " + config_.skill + " from " + root, describe(e));
