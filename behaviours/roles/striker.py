@@ -1,7 +1,9 @@
 """The striker (report §7.6.2): a wrapper round Approach Ball and Kick whose playbook picks the
 skill's parameters for the situation:
- - Defensive and Quick: in our half with a heading within +-70 deg: careful=False, 40% power
-   (only -90, 0 and 90 deg kicks exist, so 70 leaves a 20 deg buffer against kicking it out);
+ - Defensive and Quick: in our half with a heading within +-70 deg: careful=False (only -90, 0
+   and 90 deg kicks exist, so 70 leaves a 20 deg buffer against kicking it out). 2010 kicked
+   at 40% power here; runswift's kick sends the ball ~0.3 m at 0.4 and 0.5 m at 0.5
+   (utils/motion/README.md), which cleared nothing in the simulator, so it kicks at full power;
  - Defensive and Slow: in our half facing further round: the default line-up with low
    accuracy and certainty, so it is quick;
  - Close to Enemy Goal: within 0.75 m of the goal and facing it: dribble ("scored us 4 goals");
@@ -21,6 +23,7 @@ DEFENSIVE_HEADING = math.radians(70)
 CLOSE_TO_GOAL_MM = 750
 FACING_GOAL = math.radians(45)
 ENEMY_CLOSE_MM = 350
+DEFENSIVE_POWER = 1.0
 
 
 class Striker:
@@ -57,7 +60,7 @@ class Striker:
         if self.play.startswith("dribble"):
             body = dribble(world, world.ball.rr, to_goal)
         elif self.play == "defensive_quick":
-            body = self.kick.tick(world, goal, careful=False, power=0.4)
+            body = self.kick.tick(world, goal, careful=False, power=DEFENSIVE_POWER)
         elif self.play == "defensive_slow":
             body = self.kick.tick(world, goal, accuracy=math.radians(25), certainty=1500)
         else:

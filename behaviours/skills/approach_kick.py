@@ -26,7 +26,11 @@ from skills.goto_point import GotoPoint, MAX_FORWARD, MAX_LEFT, MAX_TURN
 APPROACH_MM = 300               # §7.5.3
 SPOT = {"forward_left": (135, 60), "forward_right": (135, -60), "left": (40, 130), "right": (40, -130)}
 KICK_TURN = {"forward": 0.0, "left": math.pi / 2, "right": -math.pi / 2}
-SPOT_TOLERANCE_MM = (35, 30)    # how far off the spot the ball may be, (x, y)
+SPOT_TOLERANCE_MM = (25, 25)    # how far off the spot the ball may be, (x, y): the kick's
+                                # 2.2 m is measured with the ball within 15 mm of it
+KICK_FRAMES = 105               # a whole kick, frames: KickConfig's rock, lift, draw, kick and
+                                # back again, 2 x (0.9 + 0.35 + 0.14) s + the swing, at 30 Hz
+SEEN_TO_KICK = 3                # frames: a kick starts only on a ball seen this recently
 
 
 class ApproachKick:
@@ -47,7 +51,9 @@ class ApproachKick:
         if self.phase == "kick":
             # Keep asking for the kick until Motion runs it, then let it finish.
             self.kicking_frames += 1
-            if self.kicking_frames > 45 and world.action != "KICK":
+            # KickGenerator holds its last pose while KICK is still asked for, so Motion goes on
+            # reporting KICK: after the whole kick's time the skill lets go whatever Motion says.
+            if (self.kicking_frames > 45 and world.action != "KICK") or self.kicking_frames > KICK_FRAMES:
                 self.phase = "approach"
                 self.kicks += 1
             else:
@@ -63,9 +69,15 @@ class ApproachKick:
         if not careful:
             want_heading = world.pose[2]
 
-        if d_ball > APPROACH_MM + 150 and careful:
+        if d_ball > APPROACH_MM + 150:
             # §7.5.3: walk to the point of `kind` around the ball, facing the ball on arrival.
-            p = self._point(ball, to_target, kind)
+            # Careless, there is no rotation about the ball: the point is on the line from the
+            # robot to the ball, so the robot walks straight at it.
+            if careful:
+                p = self._point(ball, to_target, kind)
+            else:
+                k = APPROACH_MM / d_ball
+                p = (ball[0] + (world.pose[0] - ball[0]) * k, ball[1] + (world.pose[1] - ball[1]) * k)
             face = math.atan2(ball[1] - p[1], ball[0] - p[0])
             return self.goto.tick(world, (p[0], p[1], face))
 
@@ -75,7 +87,8 @@ class ApproachKick:
         aligned = abs(herr) <= accuracy or not careful
         on_spot = abs(ex) < SPOT_TOLERANCE_MM[0] and abs(ey) < SPOT_TOLERANCE_MM[1]
         sure = certainty is None or max(world.pose_sd[0], world.pose_sd[1]) <= certainty
-        if aligned and on_spot and sure:
+        seen = world.ball.frames_since_seen <= SEEN_TO_KICK
+        if aligned and on_spot and sure and seen:
             self.phase = "kick"
             self.kind = kind
             self.kicking_frames = 0

@@ -26,6 +26,7 @@ L_NONE = None
 BALL_LOST_FRAMES = 20      # §7.5.2 "~20"
 BODY_LOST_FRAMES = 90      # the body keeps going for the ball this long (its filtered position)
 LOOK_FRAMES = 30           # LookAtBall's time at the last known place, frames
+AT_FEET_MM = 220           # a ball lost closer than this is under the robot's chest
 LOCALISE_FRAMES = 25       # a look towards the goals before the sweep
 LOCALISE_MAX_FRAMES = 45   # the longest glance away from the ball
 LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
@@ -130,6 +131,12 @@ class BallSkill:
         body = None
         if abs(b) > 1.8:   # behind the shoulders: turn to face it (§7.5.2)
             body = Body("WALK", 0, 0, 0.35 if b > 0 else -0.35)
+        elif math.hypot(rx, ry) < AT_FEET_MM:
+            # Lost at the feet: the chest and the feet hide a ball this close from both cameras
+            # (head.NEAR_HIDDEN_MM); step back until it shows below the lens again.
+            body = Body("WALK", -25, 0, 0)
+            self.camera = "bottom"
+            return Head(max(-1.0, min(1.0, b)), 0.5, 0.6, 0.6), body
         self.camera = choose_camera(self.camera, rx, ry)
         yaw, pitch = aim(rx, ry, self.camera)
         return Head(yaw, pitch, 0.5, 0.5), body

@@ -18,6 +18,8 @@ STEPS_PER_S = 4.66
 DT = 1 / 30.0
 HEAD_SPEED = 3.0          # rad/s
 FOV_HALF = 0.6            # rad either side of the head's yaw in which the ball is seen
+BODY_HIDES_MM = 100       # a ball centred closer is under the chest, between the feet: unseen
+                          # (a dribbled ball rolls against the toes at ~110 mm and stays seen)
 
 
 class SimRobot:
@@ -55,7 +57,8 @@ class FakeWorld:
         if self.noise_mm:
             rr = (rr[0] + self.rng.gauss(0, self.noise_mm), rr[1] + self.rng.gauss(0, self.noise_mm))
         bearing = math.atan2(rr[1], rr[0])
-        visible = abs(normalise(bearing - r.head[0])) < FOV_HALF and math.hypot(*rr) < 5000
+        # Seen when the head points near it, not too far, and not under the chest and feet.
+        visible = abs(normalise(bearing - r.head[0])) < FOV_HALF and BODY_HIDES_MM < math.hypot(*rr) < 5000
         r.frames_since_seen = 0 if visible else r.frames_since_seen + 1
         r.ball_rr = rr
         mates = [m for p, m in self.packets.items() if p != r.player]

@@ -60,3 +60,46 @@ def test_playbook_defensive_in_our_half():
     w.add(2, (-1000.0, 0.0, math.pi), s)
     w.run(0.1)
     assert s.play == "defensive_slow"
+
+
+def test_defensive_quick_walks_to_a_ball_beside_it():
+    """Careless (our half, facing the goal) the striker still walks to a far ball; in the
+    simulator it side-stepped at 30 mm a step towards a ball 2 m to its left."""
+    w = FakeWorld(ball=(-300.0, 1900.0))
+    s = Striker()
+    r = w.add(2, (-300.0, 0.0, 0.0), s)
+    w.run(20, until=first_kick)
+    assert s.play in ("defensive_quick", "defensive_slow", "default")
+    assert w.kicks or math.hypot(r.pose[0] + 300.0, r.pose[1] - 1900.0) < 400, r.pose
+
+
+def test_a_ball_lost_at_the_feet_makes_the_robot_step_back():
+    from skills.ball import BallSkill
+    w = FakeWorld(ball=(400.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    s.tick(w.world_for(r))
+    w.ball = [80.0, 10.0]            # under the chest: hidden
+    world = None
+    for _ in range(30):
+        world = w.world_for(r)
+        # the filtered ball still knows where it went
+        world.ball.rr = (80.0, 10.0)
+        cmd = s.tick(world)
+    assert s.state == "look"
+    assert cmd.body is not None and cmd.body.action == "WALK" and cmd.body.forward < 0
+
+
+def test_the_kick_phase_ends_while_motion_still_reports_kick():
+    """KickGenerator holds its end pose while KICK is asked for, so Motion reports KICK as long
+    as the skill asks: the skill must let go by itself (it froze for 40 s in the simulator)."""
+    from skills.approach_kick import KICK_FRAMES, ApproachKick
+    w = FakeWorld(ball=(150.0, 60.0))
+    k = ApproachKick()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    k.phase, k.kind, k.kicking_frames = "kick", "forward", 0
+    for _ in range(KICK_FRAMES + 2):
+        world = w.world_for(r)
+        world.action = "KICK"
+        k.tick(world, (FIELD.GOAL_LINE_X, 0.0))
+    assert k.kicks == 1   # let go once (and, the ball still on the spot, asked for the next kick)
