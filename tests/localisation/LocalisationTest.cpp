@@ -278,6 +278,39 @@ TEST_P(BothFilters, AKidnapSwitchesToTheParticleFilterAndCollapsesBack) {
   EXPECT_LT(headingError(out.pose.theta, b.theta), 5 * DEG);
 }
 
+// A run of bad observations (here field lines seen as from 1.5 m away: they give no
+// particles, and neither do the right ones after them) raises the kidnap factor and starts the particle filter although the robot was
+// not moved; once the frames agree with the Kalman filter again the factor falls and the
+// particle filter is called off, the pose where it was (it collapsed onto a wrong hypothesis
+// 3.5 m away in the simulator instead).
+TEST_P(BothFilters, BadObservationsThatPassAreNoKidnap) {
+  if (!GetParam()) GTEST_SKIP() << "the Diagonal filter (the report's) does not outlier-test line fixes";
+  const LocalisationConfig cfg = config(GetParam());
+  const FieldModel field(cfg);
+  synth::Scene scene(field, 5);
+  synth::View v;
+  Localiser l(cfg);
+  const Pose a{-800, 400, 0.3f};
+  l.setPose(a.x, a.y, a.theta, 100, 5 * DEG);
+  LocalisationState out;
+  std::int64_t t = 0;
+  run(l, scene, a, v, 30, out, t);
+  ASSERT_EQ(out.mode, Mode::Kalman);
+  synth::View linesOnly = v;
+  linesOnly.posts = linesOnly.edges = false;
+  const Pose wrong{700, -300, 1.2f};
+  int frames = 0;
+  for (; frames < 200 && out.mode == Mode::Kalman; ++frames) run(l, scene, wrong, linesOnly, 1, out, t);
+  ASSERT_EQ(out.mode, Mode::Particle) << "the factor never passed the threshold";
+  // Right again, still only lines: nothing the particle filter could be made from, so only
+  // calling it off brings the (right) Kalman estimate back.
+  run(l, scene, a, linesOnly, 90, out, t, true);
+  EXPECT_EQ(out.mode, Mode::Kalman);
+  EXPECT_TRUE(out.converged);
+  EXPECT_LT(std::hypot(out.pose.x - a.x, out.pose.y - a.y), 150);
+  EXPECT_LT(headingError(out.pose.theta, a.theta), 5 * DEG);
+}
+
 TEST_P(BothFilters, APickupStartsTheParticleFilterWhichFindsTheRobot) {
   const LocalisationConfig cfg = config(GetParam());
   const FieldModel field(cfg);
@@ -395,7 +428,11 @@ TEST(ParticleFilter, GenerationFollowsTheReportsPriorities) {
   pf.start();
   pf.update(obs, out);
   EXPECT_LE(pf.particles().size(), 72u);
-  EXPECT_GT(pf.particles().size(), 18u);  // both circles, clipped to the carpet
+  EXPECT_GT(pf.particles().size(), 18u);  // both circles, clipped to where a robot can be
+  for (const auto& q : pf.particles()) {   // the field and localisation.playmargin beyond it
+    EXPECT_LE(std::abs(q.x), field::LENGTH / 2 + cfg.playMarginMm);
+    EXPECT_LE(std::abs(q.y), field::WIDTH / 2 + cfg.playMarginMm);
+  }
   // Two posts: one particle, collapsed at once.
   const Pose p{1500, 300, 0.1f};
   obs.numPosts = 2;
@@ -516,4 +553,11 @@ TEST(LocalisationConfig, BadValuesNameTheKey) {
   }
   EXPECT_THROW(parse({"--localisation.opponentgoal=Red"}), std::invalid_argument);
   EXPECT_THROW(parse({"--localisation.twopost.far=1000"}), std::invalid_argument);
+  try {
+    parse({"--localisation.kidnapresume=3.5"});  // above the threshold: it would never start
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("localisation.kidnapresume"), std::string::npos);
+  }
+  EXPECT_EQ(parse({"--localisation.playmargin=0"}).playMarginMm, 0);
 }

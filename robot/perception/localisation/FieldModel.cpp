@@ -1,5 +1,6 @@
 #include "perception/localisation/FieldModel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace loc {
@@ -7,7 +8,9 @@ namespace loc {
 FieldModel::FieldModel(const LocalisationConfig& cfg)
     : opponent_(cfg.opponentGoal),
       halfX_(field::LENGTH / 2 + cfg.edgeLengthOffsetMm),
-      halfY_(field::WIDTH / 2 + cfg.edgeWidthOffsetMm) {
+      halfY_(field::WIDTH / 2 + cfg.edgeWidthOffsetMm),
+      playX_(std::min(halfX_, field::LENGTH / 2 + cfg.playMarginMm)),
+      playY_(std::min(halfY_, field::WIDTH / 2 + cfg.playMarginMm)) {
   const float pi = units::PI;
   edges_ = {{{0, 1, 0, halfX_, true},
              {pi, -1, 0, halfX_, true},
@@ -39,6 +42,8 @@ int FieldModel::candidates(vision::Colour colour, vision::PostSide side, std::ar
   out[0] = post(colour, side);
   return 1;
 }
+
+bool FieldModel::inPlay(float x, float y) const { return std::abs(x) <= playX_ && std::abs(y) <= playY_; }
 
 bool FieldModel::onCarpet(float x, float y, float margin) const {
   return std::abs(x) <= halfX_ + margin && std::abs(y) <= halfY_ + margin;

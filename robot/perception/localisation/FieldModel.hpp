@@ -35,12 +35,17 @@ class FieldModel {
   const std::array<EdgeLine, 4>& edges() const { return edges_; }
   // Inside the carpet, with a margin (mm) that may be negative to shrink it.
   bool onCarpet(float x, float y, float margin = 0) const;
+  // Where a robot may be: inside the field lines and localisation.playmargin beyond them.
+  bool inPlay(float x, float y) const;
+  float halfPlayX() const { return playX_; }
+  float halfPlayY() const { return playY_; }
   float halfCarpetX() const { return halfX_; }
   float halfCarpetY() const { return halfY_; }
 
  private:
   vision::Colour opponent_;
   float halfX_, halfY_;
+  float playX_, playY_;
   std::array<EdgeLine, 4> edges_;
 };
 

@@ -64,7 +64,7 @@ bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const Po
     float best = std::numeric_limits<float>::max();
     for (int i = 0; i < k; ++i) {
       const Eigen::Vector2f& p = pts[i];
-      if (!field.onCarpet(p.x(), p.y()) || (p - G).dot(n) <= 0) continue;
+      if (!field.inPlay(p.x(), p.y()) || (p - G).dot(n) <= 0) continue;
       if ((p - Pn).norm() > (p - Pf).norm()) continue;
       const float miss = std::abs((p - Pf).norm() - std::max(L.d, R.d));
       if (miss < best) best = miss, q = p, found = true;
@@ -85,7 +85,7 @@ bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const Po
     const float t = -B + std::sqrt(disc);
     if (!(t > 0)) return false;
     q = G + t * v;
-    if (!field.onCarpet(q.x(), q.y(), 200)) return false;
+    if (!field.inPlay(q.x(), q.y())) return false;
   }
   const float thL = std::atan2(PL.y() - q.y(), PL.x() - q.x()) - L.h;
   const float thR = std::atan2(PR.y() - q.y(), PR.x() - q.x()) - R.h;
@@ -110,7 +110,7 @@ int postEdgeHypotheses(const LocalisationConfig& cfg, const FieldModel& field, c
       const float bearing = theta + post.h;
       const float x = cands[static_cast<std::size_t>(c)].x - post.d * std::cos(bearing);
       const float y = cands[static_cast<std::size_t>(c)].y - post.d * std::sin(bearing);
-      if (!field.onCarpet(x, y, -50)) continue;
+      if (!field.inPlay(x, y)) continue;
       const float tol = 300 + 0.3f * edge.d;
       if (std::abs(line.distance(x, y) - edge.d) > tol) continue;
       if (extraEdge) {

@@ -28,9 +28,11 @@ using C = LocalisationConfig;
 constexpr FloatKey FLOAT_KEYS[] = {
     {"localisation.edge.lengthoffset", &C::edgeLengthOffsetMm, 0, 2000, "carpet behind each goal line, mm (field edge, §5.3.1.1)"},
     {"localisation.edge.widthoffset", &C::edgeWidthOffsetMm, 0, 2000, "carpet beside each side line, mm"},
+    {"localisation.playmargin", &C::playMarginMm, 0, 2000, "how far beyond the field lines a pose may be, mm"},
     {"localisation.outliergate", &C::outlierGate, 0.5f, 20, "§5.4 observation error above which it is an outlier (report 2.0)"},
     {"localisation.kidnapthreshold", &C::kidnapThreshold, 0.5f, 20, "§5.4 kidnap factor that hands over to the particle filter"},
     {"localisation.kidnapclip", &C::kidnapClip, 0.5f, 100, "most one observation's error counts in the kidnap factor"},
+    {"localisation.kidnapresume", &C::kidnapResume, 0, 20, "kidnap factor below which a particle filter the factor started is called off"},
     {"localisation.local.priorsd", &C::localPriorSdMm, 1, 5000, "Diagonal filter: fixed local-update gain's prior sd, mm ([C] 100)"},
     {"localisation.local.priorsddeg", &C::localPriorSdDeg, 0.1f, 180, "Diagonal filter: fixed local-update gain's prior sd, deg"},
     {"localisation.process.odomfrac", &C::odomFrac, 0, 2, "process noise: sd per mm walked ([C] 1/4)"},
@@ -127,6 +129,9 @@ LocalisationConfig localisationConfig(const po::variables_map& vm) {
   if (c.farRangeMm < c.closeRangeMm)
     throw std::invalid_argument("localisation.twopost.far = " + std::to_string(c.farRangeMm) +
                                 ": must not be below localisation.twopost.close = " + std::to_string(c.closeRangeMm));
+  if (c.kidnapResume >= c.kidnapThreshold)
+    throw std::invalid_argument("localisation.kidnapresume = " + std::to_string(c.kidnapResume) +
+                                ": must be below localisation.kidnapthreshold = " + std::to_string(c.kidnapThreshold));
   return c;
 }
 

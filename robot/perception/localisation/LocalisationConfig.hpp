@@ -24,11 +24,25 @@ struct LocalisationConfig {
   // Carpet beyond the lines: the field edge of §5.3.1.1 is the end of the green.
   float edgeLengthOffsetMm = field::LENGTH_OFFSET;  // behind each goal line (the SPL spec)
   float edgeWidthOffsetMm = field::WIDTH_OFFSET;    // beside each side line (the simulator: 675)
+  // Where a robot can be: the field inside its lines and this far beyond them. A robot that
+  // leaves the field is penalised (SPL 2010 rules), so no pose further out is believed: particles
+  // are not made there, global fixes there are refused and the estimate is held inside. In the
+  // simulator a single-post particle set collapsed 0.8 m behind the goal line.
+  float playMarginMm = 400;
 
   // §5.4 outlier test and kidnap factor.
   float outlierGate = 2.0f;       // normalised observation error above which it is an outlier
-  float kidnapThreshold = 2.5f;   // kidnap factor above which the particle filter takes over
-  float kidnapClip = 5.0f;        // most one observation adds to the factor's average
+  // Chosen in the simulator's striker runs (tests/behaviour/score_bench.sh, 5 runs, 6525
+  // frames with the pose within 200 mm): the factor's p50 0.83, p90 1.84, p99 3.94, so 2.5
+  // started the particle filter on ~5 % of the frames of a robot that knew where it was. 4
+  // missed the kidnap of LocalisationTest (carried 2 m, turned, no odometry: a few
+  // observations still fit by chance); 3.0 with a clip of 6 catches it. The false starts
+  // left are called off by kidnapResume below; pick-ups start it at once (REF_PICKUP).
+  float kidnapThreshold = 3.0f;   // kidnap factor above which the particle filter takes over
+  float kidnapClip = 6.0f;        // most one observation adds to the factor's average
+  // Below this the Kalman filter is trusted again and a particle filter the factor started is
+  // called off (hysteresis: the report's filter never went back).
+  float kidnapResume = 1.0f;
   // Report-mode local updates: fixed gain k = prior / (prior + obsvar) ([C] prior sd 100 mm).
   float localPriorSdMm = 100;
   float localPriorSdDeg = 10;

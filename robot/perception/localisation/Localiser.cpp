@@ -31,6 +31,7 @@ void Localiser::kidnapped(float factor) {
   kf_.setKidnapFactor(factor);
   if (!pf_.active()) pf_.start();
   converged_ = false;
+  pfFromFactor_ = false;
 }
 
 void Localiser::updatePose(const FrameObs& obs) {
@@ -135,13 +136,25 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
     if (!skip) {
       updatePose(obs_);
       poseUs_ = std::max(poseUs_, in.frame->timestampUs);
-      if (!pf_.active() && kf_.kidnapFactor() > cfg_.kidnapThreshold) kidnapped(kf_.kidnapFactor());
+      if (!pf_.active() && kf_.kidnapFactor() > cfg_.kidnapThreshold) {
+        kidnapped(kf_.kidnapFactor());
+        pfFromFactor_ = true;
+      }
       Eigen::Vector3f p;
-      if (pf_.active() && pf_.update(obs_, p)) {
+      if (pf_.active() && pfFromFactor_ && kf_.kidnapFactor() < cfg_.kidnapResume) {
+        // The kidnap factor fell back: the frames since agree with the Kalman filter again, so
+        // a run of bad observations, not a kidnap, raised it. The particle filter is called
+        // off rather than left to collapse onto whichever hypothesis the next frames favour:
+        // in the simulator such collapses moved a pose that was within 30 mm 3.5 m away.
+        pf_.stop();
+        pfFromFactor_ = false;
+        converged_ = true;
+      } else if (pf_.active() && pf_.update(obs_, p)) {
         // §5.5.6: the one particle left is the Kalman filter's new state.
         kf_.reset(p[0], p[1], p[2], cfg_.handoverSdMm, units::deg2rad(cfg_.handoverSdDeg));
         kf_.setKidnapFactor(KIDNAP_RESUME);
         converged_ = true;
+        pfFromFactor_ = false;
       }
     }
     const vision::VisionFrame& f = *in.frame;
@@ -178,7 +191,7 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   }
   ball_.fuseTeam(in.nowUs, in.teamBalls);
 
-  kf_.clampTo(field_.halfCarpetX() + 500, field_.halfCarpetY() + 500);
+  kf_.clampTo(field_.halfPlayX(), field_.halfPlayY());
   const Eigen::Vector3f& m = kf_.mean();
   const Eigen::Matrix3f& P = kf_.cov();
   out.pose.x = m[0], out.pose.y = m[1], out.pose.theta = m[2];

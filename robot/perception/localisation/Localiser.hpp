@@ -64,6 +64,9 @@ class Localiser {
   std::int64_t offGroundSinceUs_ = -1;
   bool pickedUp_ = false;
   bool converged_ = false;
+  // The particle filter was started by the kidnap factor (not a pick-up or the start): the
+  // Kalman filter may prove itself right again and call it off.
+  bool pfFromFactor_ = false;
   std::int64_t poseUs_ = 0;
   std::uint64_t updates_ = 0, outliers_ = 0, rejected_ = 0;
 };

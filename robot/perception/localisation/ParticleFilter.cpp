@@ -42,7 +42,7 @@ void ParticleFilter::predict(const Odometry& d) {
 }
 
 void ParticleFilter::add(float x, float y, float theta) {
-  if (particles_.size() >= MAX_PARTICLES || !field_.onCarpet(x, y) || !std::isfinite(theta)) return;
+  if (particles_.size() >= MAX_PARTICLES || !field_.inPlay(x, y) || !std::isfinite(theta)) return;
   particles_.push_back({x, y, units::normaliseAngle(theta), 1, 1, 1});
 }
 
