@@ -24,10 +24,12 @@ from geometry import clamp, dist, normalise, to_field
 from skills.goto_point import GotoPoint, MAX_FORWARD, MAX_LEFT, MAX_TURN
 
 APPROACH_MM = 300               # §7.5.3
-SPOT = {"forward_left": (135, 60), "forward_right": (135, -60), "left": (40, 130), "right": (40, -130)}
+# KickGenerator wants the ball at (135, +-60) for a forward kick; in the simulator's striker runs
+# a ball at 138-140 mm went 1.7-1.8 m and one at 146-158 mm 0.2-0.3 m (the foot meets it past
+# the swing's fastest point), so the spot is a little nearer and its tolerance tight.
+SPOT = {"forward_left": (130, 60), "forward_right": (130, -60), "left": (40, 130), "right": (40, -130)}
 KICK_TURN = {"forward": 0.0, "left": math.pi / 2, "right": -math.pi / 2}
-SPOT_TOLERANCE_MM = (25, 25)    # how far off the spot the ball may be, (x, y): the kick's
-                                # 2.2 m is measured with the ball within 15 mm of it
+SPOT_TOLERANCE_MM = (10, 20)    # how far off the spot the ball may be, (x, y)
 KICK_FRAMES = 105               # a whole kick, frames: KickConfig's rock, lift, draw, kick and
                                 # back again, 2 x (0.9 + 0.35 + 0.14) s + the swing, at 30 Hz
 SEEN_TO_KICK = 3                # frames: a kick starts only on a ball seen this recently

@@ -35,7 +35,7 @@ TURN_RATE = 1.6            # rad/s, FastWalk's turn at 0.35 rad/step (walk-turn.
 
 # (pitch rad, yaw limit rad, camera): near the feet, in between, far, high (posts).
 LEVELS = [(0.45, 1.0, "bottom"), (0.15, 1.6, "bottom"), (0.0, 2.0, "top"), (-0.35, 2.0, "top")]
-SCAN_YAW_SPEED = 0.25      # fraction of HeadYaw's top speed
+SCAN_YAW_SPEED = 0.4       # fraction of HeadYaw's top speed (0.25 took 8 s a scan: 20 s to find a ball behind)
 
 
 class BallSkill:
