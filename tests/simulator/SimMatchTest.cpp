@@ -54,10 +54,12 @@ struct Played {
   std::string runDir;
 };
 
-Played play(const std::string& tag) {
+Played play(const std::string& tag, const std::string& cameras = "off") {
   sim::SimulationOptions o = simloop::options(tag);
   o.runswiftArgs.clear();  // the GameController and team threads are the point here
-  sim::Simulation s(simloop::config(), shortMatch(), o);
+  sim::Scenario sc = shortMatch();
+  if (!sim::setCameras(sc, cameras)) throw std::invalid_argument("cameras " + cameras);
+  sim::Simulation s(simloop::config(), sc, o);
   Played p;
   p.summary = s.run();
   p.online = s.match()->online();
@@ -154,4 +156,15 @@ TEST(SimMatch, ABallOverTheGoalLineIsAGoalThenReadyWithTheOtherTeamsKickOff) {
   bool goalEvent = false;
   for (const sim::MatchEvent& e : s.match()->referee().events()) goalEvent |= e.kind == "goal";
   EXPECT_TRUE(goalEvent);
+}
+
+// Perfect perception in lockstep: the same seed gives the same score, events and paths again
+// (its noise is drawn in robot order each frame time from the scenario's seed).
+TEST(SimMatch, PerfectPerceptionMatchesRepeatWithTheSameSeed) {
+  const Played a = play("perfect1", "perfect");
+  for (std::size_t i = 0; i < a.summary.robots.size(); ++i)
+    EXPECT_EQ(a.summary.robots[i].runswift, "exit code 0") << "robot" << i << ": " << a.runDir;
+  EXPECT_GT(a.summary.robots[0].cameraFrames, 300u) << "detections at 30 a simulated second";
+  const Played b = play("perfect2", "perfect");
+  EXPECT_EQ(deterministicPart(a.results), deterministicPart(b.results));
 }
