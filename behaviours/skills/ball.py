@@ -27,6 +27,7 @@ BALL_LOST_FRAMES = 20      # §7.5.2 "~20"
 BODY_LOST_FRAMES = 90      # the body keeps going for the ball this long (its filtered position)
 LOOK_FRAMES = 30           # LookAtBall's time at the last known place, frames
 AT_FEET_MM = 220           # a ball lost closer than this is under the robot's chest
+AT_FEET_FRAMES = 120       # LookAtBall steps back from a ball lost at the feet this long
 LOCALISE_FRAMES = 25       # a look towards the goals before the sweep
 LOCALISE_MAX_FRAMES = 45   # the longest glance away from the ball
 LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
@@ -54,6 +55,7 @@ class BallSkill:
         self.turn_until = 0.0       # a timed body turn (§7.5.2: "turning is performed based on timing")
         self.turn_sign = 1
         self.camera = "bottom"
+        self.turning_to_look = False
 
     # -- what the robot knows --------------------------------------------------------------
     def ball_lost(self, world):
@@ -80,8 +82,18 @@ class BallSkill:
                 best = (tsd, to_relative(world.pose, tx, ty))
         return best[1] if best else None
 
+    def _behind(self, world):
+        where = self.last_known(world)
+        return where is not None and (abs(math.atan2(where[1], where[0])) > 1.8 or
+                                      (self.turning_to_look and abs(math.atan2(where[1], where[0])) > 0.6))
+
+    def _at_feet(self, world):
+        where = self.last_known(world)
+        return where is not None and math.hypot(*where) < AT_FEET_MM
+
     def _enter(self, state):
         if state != self.state:
+            self.turning_to_look = False
             self.state = state
             self.frames_in_state = 0
 
@@ -98,7 +110,8 @@ class BallSkill:
             self._enter("look")
         if self.state == "localise" and (self.localised(world) or self.frames_in_state > LOCALISE_MAX_FRAMES):
             self._enter("look" if self.ball_lost(world) else "track")
-        if self.state == "look" and self.frames_in_state > LOOK_FRAMES:
+        if self.state == "look" and self.frames_in_state > LOOK_FRAMES and \
+                not ((self._at_feet(world) or self._behind(world)) and self.frames_in_state < AT_FEET_FRAMES):
             self._enter("scan")
 
         body = None
@@ -129,12 +142,18 @@ class BallSkill:
         rx, ry = where
         b = math.atan2(ry, rx)
         body = None
-        if abs(b) > 1.8:   # behind the shoulders: turn to face it (§7.5.2)
+        if abs(b) > 1.8 or (self.turning_to_look and abs(b) > 0.6):
+            # Behind the shoulders: turn to face it (§7.5.2), until it is well in front: a
+            # one-second turn left a ball 0.8 m behind the robot behind it, and the scans from
+            # there never found it.
+            self.turning_to_look = True
             body = Body("WALK", 0, 0, 0.35 if b > 0 else -0.35)
         elif math.hypot(rx, ry) < AT_FEET_MM:
-            # Lost at the feet: the chest and the feet hide a ball this close from both cameras
-            # (head.NEAR_HIDDEN_MM); step back until it shows below the lens again.
-            body = Body("WALK", -25, 0, 0)
+            # Lost at the feet: the chest, the legs and the feet hide a ball this close from
+            # both cameras; step back and away from it until it shows below the lens again (a
+            # scan from there never finds it: in the simulator a ball 130 mm beside the right
+            # foot stayed lost for 30 s while the robot scanned and turned on the spot).
+            body = Body("WALK", -25, -20 if ry > 0 else 20, 0)
             self.camera = "bottom"
             return Head(max(-1.0, min(1.0, b)), 0.5, 0.6, 0.6), body
         self.camera = choose_camera(self.camera, rx, ry)
@@ -167,7 +186,12 @@ class BallSkill:
             if self.level % levels == 0:
                 self.scans_done += 1
                 # A whole scan without the ball: turn the body half a turn, timed (§7.5.2).
-                self.turn_sign = 1 if world.head[0] >= 0 else -1
+                # Towards where the ball was last known; without one, on round the same way
+                # (choosing by the head's side turned the robot back and forth over the same
+                # half of the field, never facing a ball behind it).
+                where = self.last_known(world)
+                if where is not None:
+                    self.turn_sign = 1 if math.atan2(where[1], where[0]) >= 0 else -1
                 self.turn_until = world.now_s + (math.pi / 2 if self.fast_scan else math.pi * 0.6) / TURN_RATE
         if world.now_s < self.turn_until:
             body = Body("FAST", 0, 0, 0.35 * self.turn_sign)

@@ -12,7 +12,7 @@ def test_ball_lost_after_20_frames_then_look_then_scan():
     world = w.world_for(r)
     s.tick(world)
     assert s.state == "track"
-    w.ball = [-1000.0, 0.0]          # behind the robot: out of view
+    w.ball = [800.0, 1400.0]         # to the left, out of the head's view (not behind)
     for i in range(BALL_LOST_FRAMES):
         world = w.world_for(r)
         s.tick(world)
@@ -49,3 +49,21 @@ def test_camera_switches_with_distance_and_hysteresis():
     assert choose_camera("bottom", 1000, 0) == "bottom"   # in the band: no flip
     assert choose_camera("bottom", 1500, 0) == "top"
     assert choose_camera("top", 1000, 0) == "top"
+
+
+def test_a_ball_lost_behind_is_turned_to_before_any_scan():
+    """LookAtBall turns the body towards a ball last known behind until it is in front; a
+    one-second turn and then a scan from there never found a ball 0.8 m behind the robot."""
+    w = FakeWorld(ball=(1000.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    s.tick(w.world_for(r))
+    w.ball = [-800.0, 100.0]
+    turns = 0
+    for _ in range(BALL_LOST_FRAMES + 80):
+        world = w.world_for(r)
+        world.ball.rr = (-800.0, 100.0)      # the filtered ball, behind (the robot does not move)
+        cmd = s.tick(world)
+        turns += cmd.body is not None and cmd.body.turn > 0
+    assert s.state == "look"
+    assert turns > 60

@@ -88,6 +88,12 @@ def test_a_ball_lost_at_the_feet_makes_the_robot_step_back():
         cmd = s.tick(world)
     assert s.state == "look"
     assert cmd.body is not None and cmd.body.action == "WALK" and cmd.body.forward < 0
+    # ... and goes on stepping back rather than scanning from where it cannot be seen.
+    for _ in range(60):
+        world = w.world_for(r)
+        world.ball.rr = (80.0, 10.0)
+        cmd = s.tick(world)
+    assert s.state == "look" and cmd.body.forward < 0
 
 
 def test_the_kick_phase_ends_while_motion_still_reports_kick():
