@@ -29,7 +29,7 @@ team = red
 player = 2
 pose = -300 0 0
 runswift = start
-args = --behaviour.path $root/behaviours --behaviour.skill Striker --localisation.edge.widthoffset 675 --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
+args = --behaviour.path $root/behaviours --behaviour.skill Striker --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
 
 [ball]
 position = $bx $by

@@ -44,6 +44,9 @@ sim::Scenario shortMatch() {
   m.teamPort = freePort();
   sc.duration = 60;  // the match ends itself at about 13 s
   sc.cameras = false;  // match.scn renders cameras; the machinery is the point here (and fast)
+  // match.scn's robots play the Python behaviours; these tests are about the referee, the
+  // GameController and the results, so the robots walk the default action, as before.
+  m.args = {"--default.body", "WALK", "--default.forward", "40"};
   return sc;
 }
 

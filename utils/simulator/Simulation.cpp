@@ -200,6 +200,13 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
       a.emplace_back("127.255.255.255");
     }
   }
+  // Localisation's field edge is the carpet's end: the simulated carpet's borders, not the
+  // robot's defaults (the 2010 lab's 80 mm beside the side lines), or every field-edge
+  // observation of a simulated robot is 600 mm off. A robot's own args may still override.
+  a.emplace_back("--localisation.edge.lengthoffset");
+  a.push_back(std::to_string(config_.field.borderLength));
+  a.emplace_back("--localisation.edge.widthoffset");
+  a.push_back(std::to_string(config_.field.borderWidth));
   if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect) {
     for (const char* s : {"--camera", "perfect", "--vision.sim_shm_name"}) a.emplace_back(s);
     a.push_back(cameraName(robot));
@@ -219,8 +226,14 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
     a.emplace_back("--vision.sim_timeout_ms");
     a.emplace_back("30000");
   }
-  a.insert(a.end(), r.args.begin(), r.args.end());
-  a.insert(a.end(), options_.runswiftArgs.begin(), options_.runswiftArgs.end());
+  // "{source}" in a scenario's args is the checkout the simulator runs from (--source-dir),
+  // so a scenario can name the repository's behaviours/ or config/ wherever it is cloned.
+  auto expand = [&](std::string s) {
+    for (std::size_t at; (at = s.find("{source}")) != std::string::npos;) s.replace(at, 8, options_.sourceDir);
+    return s;
+  };
+  for (const std::string& s : r.args) a.push_back(expand(s));
+  for (const std::string& s : options_.runswiftArgs) a.push_back(expand(s));
   return a;
 }
 
