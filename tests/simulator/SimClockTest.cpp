@@ -2,7 +2,8 @@
 // (motion.clock=dcm), so Perception without cameras ticks 30 times a second of simulated time
 // whether the simulation runs at real time or many times faster (lockstep, no cameras: ~20x).
 // The figures come from runswift's exit summary ("clock: dcm, S s of it; perception N cycles,
-// R per second of it"). How fast the lockstep run went is printed, never asserted.
+// R per second of it"). How fast the lockstep run went is printed, never asserted; so is the exact
+// real-time rate, which depends on the machine's speed (only loosely bounded).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -59,9 +60,15 @@ TEST(SimClock, PerceptionTicksThirtyTimesASimulatedSecondInLockstepAsInRealTime)
   // Lockstep holds the simulation for every tick: exactly one tick per 33.3 ms of DCM time.
   EXPECT_NEAR(fast.cycles / fast.clockSeconds, 30.0, 0.3);
   EXPECT_EQ(fast.holdsGivenUp, 0);
-  // Real time: the same 30 a second (a loaded machine may cost it a few).
-  EXPECT_NEAR(real.cycles / real.clockSeconds, 30.0, 1.5);
-  EXPECT_NEAR(fast.perSecond, real.perSecond, 1.5);
+  // Real time: the simulation is paced by the wall clock and Perception ticks on its own 30 Hz
+  // period of the DCM clock, so how many ticks it gets depends on how fast the machine is (27.7 a
+  // second under TSan, 30.3 on an idle machine): printed above, and only bounded here. Not much
+  // more than 30 a second (one tick per 33.3 ms of the clock; the first ticks and the edges of the
+  // count give a few tenths more), and at least a loose fraction of it, so a Perception that does
+  // not follow the DCM clock still fails.
+  ASSERT_GT(real.clockSeconds, 3.0) << "the DCM clock should have run about 4 s";
+  EXPECT_LE(real.cycles / real.clockSeconds, 32.0);
+  EXPECT_GE(real.cycles / real.clockSeconds, 15.0);
 }
 
 }  // namespace

@@ -162,18 +162,23 @@ TEST(SimLoop, ALockstepRunRepeatedGivesTheSameTrajectory) {
 }
 
 // Two robots, two runswifts: each may get control at a different start-up cycle, yet the runs
-// repeat bit for bit (a robot whose runswift is ready waits for the other, not cycled).
+// repeat bit for bit from t = 0, when every runswift has control (a robot whose runswift is ready
+// waits for the other, not cycled).
 TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
   sim::Scenario sc = simloop::scenario("push.scn");  // red pushed at 3 s; blue stands
   sc.duration = 1.5;
   sc.events[0].at = 0.5;
-  // Robot 1's runswift is "started by hand" (attach) 0.1 s and 0.6 s after the simulator: robot
-  // 0's runswift gets control many more start-up cycles before it in the second run.
+  // Robot 1's runswift is "started by hand" (attach) some wall time after the simulator, so robot
+  // 0's runswift gets control a number of start-up cycles before it. How many depends on how fast
+  // the machine is (a slow start-up, e.g. under TSan, can take longer than a short delay), so the
+  // later runs start it later and later until their start-up is clearly longer than the first
+  // run's: each of them must repeat the first run bit for bit.
   sc.robots[1].runswift = sim::RunswiftMode::Attach;
-  const int delayMs[2] = {100, 600};
-  std::uint64_t startupCycles[2] = {0, 0};
-  std::vector<std::vector<double>> states[2];
-  for (int k = 0; k < 2; ++k) {
+  struct Run {
+    std::uint64_t startupCycles = 0;
+    std::vector<std::vector<double>> states;
+  };
+  auto runOnce = [&](int delayMs, Run& run) {
     const sim::SimulationOptions o = simloop::options("two");
     sim::Simulation s(simloop::config(), sc, o);
     // The "hand" is a thread that lives until the run is over (the child dies with the thread
@@ -181,7 +186,7 @@ TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
     std::unique_ptr<sim::RunswiftProcess> byHand;
     std::atomic<bool> started{false}, over{false};
     std::thread hand([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(delayMs[k]));
+      std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
       byHand = std::make_unique<sim::RunswiftProcess>(s.runswiftCommand(1), o.runDir + "/robot1.out");
       started = true;
       while (!over) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -198,12 +203,12 @@ TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
     s.start();
     ::testing::internal::GetCapturedStdout();
     ASSERT_TRUE(started);
-    startupCycles[k] = s.summary().startupCycles;
+    run.startupCycles = s.summary().startupCycles;
     const mjModel* m = s.world().model();
     for (int c = 0; c < 150; ++c) {
       s.cycle();
       const mjData* d = s.world().data();
-      states[k].emplace_back(d->qpos, d->qpos + m->nq);
+      run.states.emplace_back(d->qpos, d->qpos + m->nq);
     }
     s.stop();
     for (const auto& rs : s.summary().robots) {
@@ -211,11 +216,33 @@ TEST(SimLoop, TwoRobotsInLockstepRepeatBitForBit) {
       ASSERT_EQ(rs.status.mode, libagent::AgentMode::Runswift);
     }
     ASSERT_TRUE(byHand->waitFor(5000)) << "the attached runswift is stopped with the others";
+  };
+  auto sameStates = [](const Run& a, const Run& b) {
+    ASSERT_EQ(a.states.size(), 150u);
+    ASSERT_EQ(b.states.size(), a.states.size());
+    for (std::size_t c = 0; c < a.states.size(); ++c) {
+      ASSERT_EQ(a.states[c].size(), b.states[c].size());
+      for (std::size_t i = 0; i < a.states[c].size(); ++i)
+        ASSERT_EQ(a.states[c][i], b.states[c][i]) << "qpos " << i << " differs at cycle " << c;
+    }
+  };
+  Run first;
+  runOnce(100, first);
+  if (HasFatalFailure()) return;
+  std::uint64_t longest = 0;
+  for (const int delayMs : {600, 1500, 3500}) {
+    Run later;
+    runOnce(delayMs, later);
+    if (HasFatalFailure()) return;
+    std::printf("  [two] start-up cycles: %llu with robot 1 started after 100 ms, %llu after %d ms\n",
+                static_cast<unsigned long long>(first.startupCycles),
+                static_cast<unsigned long long>(later.startupCycles), delayMs);
+    sameStates(first, later);
+    if (HasFatalFailure()) return;
+    longest = std::max(longest, later.startupCycles);
+    if (later.startupCycles > first.startupCycles + 10) break;
   }
-  EXPECT_GT(startupCycles[1], startupCycles[0] + 10) << "the second run's start-up should be longer";
-  for (std::size_t c = 0; c < states[0].size(); ++c)
-    for (std::size_t i = 0; i < states[0][c].size(); ++i)
-      ASSERT_EQ(states[0][c][i], states[1][c][i]) << "qpos " << i << " differs at cycle " << c;
+  EXPECT_GT(longest, first.startupCycles + 10) << "no later run had a clearly longer start-up to compare with";
 }
 
 // runswift with --camera sim: its Perception thread is clocked by the simulator's frames (one
@@ -252,8 +279,8 @@ TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
 }
 
 // Perfect perception (cameras = perfect, runswift --camera perfect): nothing is rendered, the
-// simulator's detections clock runswift's Perception thread at 30 per simulated second and go
-// through to localisation; runswift ends cleanly.
+// simulator's detections clock runswift's Perception thread (up to 30 per simulated second: at
+// most one tick per frame) and go through to localisation; runswift ends cleanly.
 TEST(SimLoop, PerfectPerceptionFeedsRunswiftsPerceptionWithoutRendering) {
   sim::Scenario sc = simloop::scenario("cameras.scn");
   sc.duration = 3;
@@ -279,8 +306,15 @@ TEST(SimLoop, PerfectPerceptionFeedsRunswiftsPerceptionWithoutRendering) {
   }
   ASSERT_GE(ticks, 0) << "no perception line in " << runLog(o);
   EXPECT_EQ(restarts, 0) << runLog(o);
-  EXPECT_GE(ticks, static_cast<long>(frames * 8 / 10)) << "one tick per detections frame";
-  EXPECT_LE(ticks, static_cast<long>(frames + 3));
+  // Each tick takes a newer detections frame than the one before (SimCamera never hands the same
+  // frame twice), so there are never more ticks than frames. Fewer is timing, not a defect: the
+  // lockstep clock waits for Motion only, so a Perception slower than the simulation (under TSan,
+  // about 55 ticks for 95 frames) misses frames; a loose floor still catches a Perception that is
+  // not fed.
+  std::printf("  [perfect] %ld perception ticks for %llu detections frames\n", ticks,
+              static_cast<unsigned long long>(frames));
+  EXPECT_GE(ticks, static_cast<long>(frames / 4)) << "Perception is hardly clocked by the detections; " << runLog(o);
+  EXPECT_LE(ticks, static_cast<long>(frames + 3)) << "at most one tick per detections frame";
 }
 
 }  // namespace
