@@ -33,6 +33,7 @@ SPOT_TOLERANCE_MM = (10, 20)    # how far off the spot the ball may be, (x, y)
 KICK_FRAMES = 105               # a whole kick, frames: KickConfig's rock, lift, draw, kick and
                                 # back again, 2 x (0.9 + 0.35 + 0.14) s + the swing, at 30 Hz
 SEEN_TO_KICK = 3                # frames: a kick starts only on a ball seen this recently
+SETTLE_FRAMES = 30              # the longest wait for Motion to stand before a kick
 
 
 class ApproachKick:
@@ -41,6 +42,8 @@ class ApproachKick:
         self.phase = "approach"
         self.kicking_frames = 0
         self.kicks = 0
+        self.settle_frames = 0
+        self.settled = False     # stood still at the spot: the next on-spot frame kicks
 
     def tick(self, world, target, can_kick=True, kick_mask=("forward", "left", "right"),
              careful=True, power=1.0, accuracy=math.radians(10), foot_mask=("left", "right"),
@@ -60,6 +63,17 @@ class ApproachKick:
                 self.kicks += 1
             else:
                 return self._kick_body(world, ball_rr, self.kind, power)
+
+        if self.phase == "settle":
+            # Stop before the kick: a KICK asked for mid-stride starts after the walk's last
+            # steps, which move the feet past the spot (in the simulator a ball asked for at
+            # 131-137 mm went 0.2-0.3 m in most kicks). Stand until Motion stands, then look
+            # again: still on the spot, kick; moved, approach again.
+            self.settle_frames += 1
+            if world.action != "STAND" and self.settle_frames < SETTLE_FRAMES:
+                return Body("STAND")
+            self.phase = "approach"
+            self.settled = True
 
         if not can_kick:
             return self._dribble(world, ball_rr, to_target)
@@ -90,7 +104,14 @@ class ApproachKick:
         on_spot = abs(ex) < SPOT_TOLERANCE_MM[0] and abs(ey) < SPOT_TOLERANCE_MM[1]
         sure = certainty is None or max(world.pose_sd[0], world.pose_sd[1]) <= certainty
         seen = world.ball.frames_since_seen <= SEEN_TO_KICK
+        if not (aligned and on_spot):
+            self.settled = False    # off the spot again: the next kick settles first too
+        if aligned and on_spot and sure and seen and not self.settled:
+            self.phase = "settle"
+            self.settle_frames = 0
+            return Body("STAND")
         if aligned and on_spot and sure and seen:
+            self.settled = False
             self.phase = "kick"
             self.kind = kind
             self.kicking_frames = 0

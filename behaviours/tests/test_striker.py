@@ -109,3 +109,19 @@ def test_the_kick_phase_ends_while_motion_still_reports_kick():
         world.action = "KICK"
         k.tick(world, (FIELD.GOAL_LINE_X, 0.0))
     assert k.kicks == 1   # let go once (and, the ball still on the spot, asked for the next kick)
+
+
+def test_the_robot_stands_before_it_kicks():
+    """A KICK asked for mid-stride starts after the walk's last steps, which carry the feet past
+    the spot: on the spot while walking, the skill stands first and kicks once Motion stands."""
+    from skills.approach_kick import ApproachKick
+    w = FakeWorld(ball=(130.0, 60.0))
+    k = ApproachKick()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    world = w.world_for(r)
+    world.action = "WALK"
+    goal = (FIELD.GOAL_LINE_X, 0.0)
+    assert k.tick(world, goal).action == "STAND" and k.phase == "settle"
+    assert k.tick(world, goal).action == "STAND"        # Motion still walking
+    world.action = "STAND"
+    assert k.tick(world, goal).action == "KICK"
