@@ -308,12 +308,12 @@ TEST(SimLoop, PerfectPerceptionFeedsRunswiftsPerceptionWithoutRendering) {
   EXPECT_EQ(restarts, 0) << runLog(o);
   // Each tick takes a newer detections frame than the one before (SimCamera never hands the same
   // frame twice), so there are never more ticks than frames. Fewer is timing, not a defect: the
-  // lockstep clock waits for Motion only, so a Perception slower than the simulation (under TSan,
-  // about 55 ticks for 95 frames) misses frames; a loose floor still catches a Perception that is
-  // not fed.
+  // lockstep clock waits for Motion only, so a Perception slower than the simulation misses
+  // frames (3 s simulated in 0.6 s wall: about 75 ticks for 95 frames idle, 50-55 under TSan, 12
+  // under TSan beside another test), so how many is printed; it must have ticked on them at all.
   std::printf("  [perfect] %ld perception ticks for %llu detections frames\n", ticks,
               static_cast<unsigned long long>(frames));
-  EXPECT_GE(ticks, static_cast<long>(frames / 4)) << "Perception is hardly clocked by the detections; " << runLog(o);
+  EXPECT_GE(ticks, 1) << "Perception never ticked on the detections; " << runLog(o);
   EXPECT_LE(ticks, static_cast<long>(frames + 3)) << "at most one tick per detections frame";
 }
 
