@@ -8,7 +8,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "SimLoopSupport.hpp"
@@ -34,15 +33,12 @@ ClockFigures runStand(sim::ClockMode clock, double seconds, const std::string& t
   std::ifstream in(o.runDir + "/robot0/runswift.out");
   std::stringstream text;
   text << in.rdbuf();
-  std::smatch m;
   const std::string out = text.str();
-  const std::regex line(R"(clock: dcm, ([0-9.]+) s of it; perception ([0-9]+) cycles, ([0-9.]+) per second of it; lockstep holds given up ([0-9]+))");
-  if (std::regex_search(out, m, line)) {
-    f.clockSeconds = std::stod(m[1]);
-    f.cycles = std::stol(m[2]);
-    f.perSecond = std::stod(m[3]);
-    f.holdsGivenUp = std::stol(m[4]);
-  } else {
+  // sscanf, not std::regex: GCC 12's <regex> trips -Werror=maybe-uninitialized in the ASan build.
+  const std::size_t at = out.find("clock: dcm, ");
+  if (at == std::string::npos ||
+      std::sscanf(out.c_str() + at, "clock: dcm, %lf s of it; perception %ld cycles, %lf per second of it; lockstep holds given up %ld",
+                  &f.clockSeconds, &f.cycles, &f.perSecond, &f.holdsGivenUp) != 4) {
     ADD_FAILURE() << "no clock line in " << o.runDir << "/robot0/runswift.out:\n" << out;
   }
   return f;
