@@ -82,10 +82,14 @@ class BallSkill:
                 best = (tsd, to_relative(world.pose, tx, ty))
         return best[1] if best else None
 
+    def _turn_to(self, bearing):
+        """Whether LookAtBall turns the body to a ball at this bearing: behind the shoulders,
+        or, once turning, until it is well in front."""
+        return abs(bearing) > 1.8 or (self.turning_to_look and abs(bearing) > 0.6)
+
     def _behind(self, world):
         where = self.last_known(world)
-        return where is not None and (abs(math.atan2(where[1], where[0])) > 1.8 or
-                                      (self.turning_to_look and abs(math.atan2(where[1], where[0])) > 0.6))
+        return where is not None and self._turn_to(math.atan2(where[1], where[0]))
 
     def _at_feet(self, world):
         where = self.last_known(world)
@@ -142,7 +146,7 @@ class BallSkill:
         rx, ry = where
         b = math.atan2(ry, rx)
         body = None
-        if abs(b) > 1.8 or (self.turning_to_look and abs(b) > 0.6):
+        if self._turn_to(b):
             # Behind the shoulders: turn to face it (§7.5.2), until it is well in front: a
             # one-second turn left a ball 0.8 m behind the robot behind it, and the scans from
             # there never found it.
