@@ -24,6 +24,12 @@ set(RUNSWIFT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 enable_testing()
 include(RunswiftTest)      # runswift_add_test(): gtest + ctest LABEL per subsystem
 
+# The robot build (cmake/toolchain-nao-v3.cmake): runswift, libagent.so and their unit tests only.
+if(RUNSWIFT_ROBOT)
+  include(RobotBuild)
+  return()
+endif()
+
 add_subdirectory(robot)
 add_subdirectory(libagent)
 add_subdirectory(utils)
