@@ -11,7 +11,7 @@ set(RUNSWIFT_SUBSYSTEMS
   perception/kinematics perception/vision perception/localisation perception/behaviour
   perception
   motion/sensors motion/walk
-  motion gamecontroller transmitter receiver offnao)
+  motion gamecontroller transmitter receiver offnao recording)
 foreach(dir IN LISTS RUNSWIFT_SUBSYSTEMS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -12,7 +12,8 @@ PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const rstime::Clock& clock,
                                      std::shared_ptr<vision::Camera> camera,
                                      std::shared_ptr<const vision::ColourTable> colourTable,
                                      const loc::LocalisationConfig& localisationConfig,
-                                     const behaviour::StageSettings& behaviourSettings)
+                                     const behaviour::StageSettings& behaviourSettings,
+                                     std::shared_ptr<recording::PerceptionTap> tap)
     : bb_(bb),
       clock_(clock),
       defaultBody_(defaultBody),
@@ -22,7 +23,8 @@ PerceptionAdapter::PerceptionAdapter(Blackboard& bb, const rstime::Clock& clock,
       perception_(bb.perception.read()),
       own_(bb.own.read()),
       out_(bb.behaviour.read()),
-      behaviour_(behaviourSettings, defaultBody) {
+      behaviour_(behaviourSettings, defaultBody),
+      tap_(std::move(tap)) {
   if (camera_ && colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable));
   if (!localisationConfig.logFile.empty())
     localisationLog_ = std::make_unique<loc::LocalisationLog>(localisationConfig.logFile);
@@ -117,5 +119,6 @@ void PerceptionAdapter::tick() {
   out_.request = request.command;
   ++out_.cycles;
   bb_.behaviour.write(out_);
+  if (tap_) tap_->perceptionTick({frame, newFrame, motion, perception_, localisation_, out_.request, game});
   if (camera_ && behaviour_.python()) camera_->select(request.camera);
 }

@@ -13,6 +13,8 @@
 //    cycle's sections and returns the ActionCommand Motion executes and the camera streamed
 //    next; without Python (behaviour.skill=none, no behaviour folder) the configured default
 //    ActionCommand (default.* options: "what Motion does while behaviour is not running", §3.5).
+//  - Taps (recording/PerceptionTap.hpp: the recorder, the Off-Nao stream) get the cycle's frame
+//    and sections last; they copy or drop, never block (issue 18).
 // Reads: motion, team, game, buttons. Writes: perception (geometry, detections), localisation
 // (pose, balls, obstacles), own (what the team transmitter sends) and behaviour.
 #pragma once
@@ -26,6 +28,7 @@
 #include "perception/localisation/Localiser.hpp"
 #include "perception/vision/Vision.hpp"
 #include "perception/vision/camera/Camera.hpp"
+#include "recording/PerceptionTap.hpp"
 #include "thread/Module.hpp"
 #include "types/ActionCommand.hpp"
 #include "utils/Clock.hpp"
@@ -40,7 +43,8 @@ class PerceptionAdapter : public Module {
                     std::shared_ptr<vision::Camera> camera,
                     std::shared_ptr<const vision::ColourTable> colourTable,
                     const loc::LocalisationConfig& localisationConfig = {},
-                    const behaviour::StageSettings& behaviourSettings = {});
+                    const behaviour::StageSettings& behaviourSettings = {},
+                    std::shared_ptr<recording::PerceptionTap> tap = nullptr);
   void tick() override;
 
  private:
@@ -58,4 +62,5 @@ class PerceptionAdapter : public Module {
   BehaviourBlackboard out_{};
   behaviour::BehaviourStage behaviour_;
   std::uint64_t lastMotionTicks_ = 0;
+  std::shared_ptr<recording::PerceptionTap> tap_;  // may be null
 };

@@ -1,0 +1,45 @@
+// What Perception hands out at the end of every cycle, for whoever records or streams it (the
+// Recorder, the Off-Nao transmitter's frame slot). A tap runs on the Perception thread, so it
+// must never block: it copies what it wants or drops it and counts (issue 18).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "blackboard/Blackboard.hpp"
+#include "perception/vision/camera/Camera.hpp"
+
+namespace recording {
+
+struct PerceptionTick {
+  const vision::CameraFrame& frame;  // pixels valid during the call (none without a camera)
+  bool newFrame;                     // vision (or perfect perception) ran on it
+  const MotionBlackboard& motion;    // Motion's section as this cycle read it
+  const PerceptionBlackboard& perception;
+  const loc::LocalisationState& localisation;
+  const ActionCommand::All& action;  // behaviour's request this cycle
+  const gc::GameInfo& game;
+};
+
+class PerceptionTap {
+ public:
+  virtual ~PerceptionTap() = default;
+  virtual void perceptionTick(const PerceptionTick& t) = 0;
+};
+
+// Several taps as one.
+class TapList final : public PerceptionTap {
+ public:
+  void add(std::shared_ptr<PerceptionTap> t) {
+    if (t) taps_.push_back(std::move(t));
+  }
+  bool empty() const { return taps_.empty(); }
+  void perceptionTick(const PerceptionTick& t) override {
+    for (const auto& tap : taps_) tap->perceptionTick(t);
+  }
+
+ private:
+  std::vector<std::shared_ptr<PerceptionTap>> taps_;
+};
+
+}  // namespace recording
