@@ -46,7 +46,8 @@ void addCoreOptions(po::options_description& all) {
   po::options_description motion("Motion");
   motion.add_options()
       ("motion.touch", po::value<std::string>()->default_value(d.touch),
-       "where sensors come from: Agent (libagent's shared memory) or Null (offline, 100 Hz)")
+       "where sensors come from: Agent (libagent's shared memory), Null (offline, 100 Hz) or Replay "
+       "(replay.path's sensor frames, on their clock)")
       ("motion.effector", po::value<std::string>()->default_value(d.effector),
        "where joint commands go: Agent or Null (dropped)")
       ("motion.priority", po::value<int>()->default_value(d.motionPriority),
@@ -125,7 +126,7 @@ CoreConfig coreConfig(const options::Loaded& l) {
   c.naoReceiver = l.get<bool>("debug.naoreceiver");
   c.offnaoTransmitter = l.get<bool>("debug.offnaotransmitter");
 
-  c.touch = oneOf(l, "motion.touch", {"Agent", "Null"});
+  c.touch = oneOf(l, "motion.touch", {"Agent", "Null", "Replay"});
   c.effector = oneOf(l, "motion.effector", {"Agent", "Null"});
   c.clockSource = oneOf(l, "motion.clock", {"monotonic", "dcm"});
   require(l, "motion.clock", [&] { return c.clockSource != "dcm" || c.motion; },

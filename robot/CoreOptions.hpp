@@ -26,7 +26,7 @@ struct CoreConfig {
   bool perception = true, motion = true, gameController = true, naoTransmitter = true,
        naoReceiver = true, offnaoTransmitter = true;
 
-  std::string touch = "Agent";     // Agent | Null
+  std::string touch = "Agent";     // Agent | Null | Replay (recording/ReplaySource.hpp)
   std::string effector = "Agent";  // Agent | Null
   std::string clockSource = "monotonic";  // monotonic | dcm (utils/Clock.hpp)
   int motionPriority = 0;          // SCHED_FIFO priority of the Motion thread; 0: normal

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -31,7 +32,13 @@
 #include "perception/vision/VisionConfig.hpp"
 #include "perception/vision/camera/NaoCamera.hpp"
 #include "perception/vision/camera/SimCamera.hpp"
+#include "motion/touch/ReplayTouch.hpp"
 #include "receiver/TeamReceiver.hpp"
+#include "recording/Recorder.hpp"
+#include "recording/RecordingConfig.hpp"
+#include "recording/RecordingTouch.hpp"
+#include "recording/ReplayCamera.hpp"
+#include "recording/ReplaySource.hpp"
 #include "thread/ThreadWatcher.hpp"
 #include "transmitter/TeamCommConfig.hpp"
 #include "transmitter/TeamTransmitter.hpp"
@@ -49,9 +56,14 @@ namespace {
 // robot never has two.
 class Seams {
  public:
-  // `clock`, if given (motion.clock=dcm), is moved to every sensor frame's stamp.
-  Seams(const CoreConfig& c, const options::Loaded& l, std::shared_ptr<rstime::SensorClock> clock)
-      : config_(c), clock_(std::move(clock)) {
+  // `clock`, if given (motion.clock=dcm, or a replay), is moved to every sensor frame's stamp.
+  // `recorder` gets every sensor frame (it records only while started); `replay` is Touch=Replay's
+  // recording, `stop` the watcher's stop (what a replay's wait asks).
+  Seams(const CoreConfig& c, const options::Loaded& l, std::shared_ptr<rstime::SensorClock> clock,
+        std::shared_ptr<recording::Recorder> recorder, std::shared_ptr<recording::ReplaySource> replay,
+        std::function<bool()> stop)
+      : config_(c), clock_(std::move(clock)), recorder_(std::move(recorder)), replay_(std::move(replay)),
+        stop_(std::move(stop)) {
     if (c.touch == "Agent" || c.effector == "Agent") {
       agentConfig_ = agentConnectionConfig(l.values);
       agent_ = std::make_shared<agentblock::AgentClient>(*agentConfig_);
@@ -80,8 +92,11 @@ class Seams {
     std::unique_ptr<Touch> t;
     if (config_.touch == "Null")
       t = std::make_unique<NullTouch>();
+    else if (config_.touch == "Replay")
+      t = std::make_unique<ReplayTouch>(replay_, stop_);
     else
       t = std::make_unique<AgentTouch>(agent_);
+    if (recorder_) t = std::make_unique<recording::RecordingTouch>(std::move(t), recorder_);  // raw, unfiltered
     if (clock_) t = std::make_unique<ClockedTouch>(std::move(t), clock_);
     return std::make_unique<FilteredTouch>(std::move(t));  // §6.16 sonar filter
   }
@@ -95,6 +110,9 @@ class Seams {
   std::optional<agentblock::AgentClientConfig> agentConfig_;
   std::shared_ptr<agentblock::AgentClient> agent_;
   std::shared_ptr<rstime::SensorClock> clock_;
+  std::shared_ptr<recording::Recorder> recorder_;
+  std::shared_ptr<recording::ReplaySource> replay_;
+  std::function<bool()> stop_;
 };
 
 void printSummary(const std::vector<ThreadStats>& stats, double seconds) {
@@ -133,6 +151,7 @@ int main(int argc, char** argv) {
   behaviour::addBehaviourOptions(desc);
   gc::addGameControllerOptions(desc);
   teamcomm::addTeamCommOptions(desc);
+  recording::addRecordingOptions(desc);
 
   CoreConfig config;
   kinematics::KinematicsConfig kinematicsConfig;
@@ -142,6 +161,7 @@ int main(int argc, char** argv) {
   behaviour::BehaviourConfig behaviourConfig;
   gc::GameControllerConfig gameControllerConfig;
   teamcomm::TeamCommConfig teamCommConfig;
+  recording::RecordingConfig recordingConfig;
   options::Loaded loaded;
   try {
     options::LoadSettings settings;
@@ -163,6 +183,9 @@ int main(int argc, char** argv) {
     behaviourConfig = behaviour::behaviourConfig(loaded.values);
     gameControllerConfig = gc::gameControllerConfig(loaded.values);
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
+    recordingConfig = recording::recordingConfig(loaded.values);
+    if ((visionConfig.camera == "replay" || config.touch == "Replay") && recordingConfig.replayPath.empty())
+      throw options::Error("vision.camera=replay and motion.touch=Replay play replay.path, which is not set");
   } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
     std::cerr << "runswift: " << e.what() << '\n';
     return 2;
@@ -190,9 +213,16 @@ int main(int argc, char** argv) {
   // One clock, injected (utils/Clock.hpp): the modules' data times; Motion moves a dcm clock.
   std::shared_ptr<rstime::SensorClock> sensorClock;
   std::shared_ptr<const rstime::Clock> clock = std::make_shared<const rstime::MonotonicClock>();
-  if (config.clockSource == "dcm") clock = sensorClock = std::make_shared<rstime::SensorClock>();
+  // A replay's Touch moves it to the recorded stamps: the recording's clock (issue 18).
+  if (config.clockSource == "dcm" || config.touch == "Replay")
+    clock = sensorClock = std::make_shared<rstime::SensorClock>();
   const rstime::Microseconds clockStarted = clock->nowUs();
   int exitCode = 0;
+  // Recording (issue 18): always there, so an Off-Nao command can start it; record.path starts it now.
+  auto recorder = std::make_shared<recording::Recorder>(recordingConfig, loaded.robotName);
+  std::shared_ptr<recording::ReplaySource> replay;
+  auto taps = std::make_shared<recording::TapList>();
+  taps->add(recorder);
   {
     ThreadWatcher watcher;
     // Every thread starts here, so debug.crash reaches whichever it names.
@@ -208,10 +238,22 @@ int main(int argc, char** argv) {
       watcher.start(std::move(spec));
     };
     try {
+      if (!recordingConfig.path.empty()) recorder->start();
+      if (visionConfig.camera == "replay" || config.touch == "Replay") {
+        recording::ReplaySource::Settings rs;
+        rs.path = recordingConfig.replayPath;
+        rs.realTime = recordingConfig.replayRealTime;
+        rs.sensors = config.touch == "Replay" && config.motion;
+        rs.frames = visionConfig.camera == "replay" && config.perception;
+        rs.onEnd = [] { ::kill(::getpid(), SIGTERM); };  // main's wait takes it: the normal shutdown
+        replay = std::make_shared<recording::ReplaySource>(rs);
+        llog(INFO) << "replaying " << rs.path << (rs.realTime ? " at its pace" : " as fast as it goes");
+      }
       if (config.motion) {
         // Connect and load once up front, so a missing libagent or a bad script fails at
         // start with a clear message, not inside a thread.
-        seams = std::make_unique<Seams>(config, loaded, sensorClock);
+        seams = std::make_unique<Seams>(config, loaded, sensorClock, recorder, replay,
+                                        [&watcher] { return watcher.stopRequested(); });
         makeStandardGenerators(config.posPath, walkConfig);
         if (!config.logMotion)
           llog(INFO) << "Motion thread logs errors only (debug.log.motion=false)";
@@ -226,9 +268,11 @@ int main(int argc, char** argv) {
                        config.logMotion ? rslog::Level::DEBUG3 : rslog::Level::ERROR});
       }
       if (config.perception) {
-        if (visionConfig.camera == "replay")
-          throw options::Error("vision.camera=" + visionConfig.camera +
-                               ": not in this build yet (use nao, sim, perfect or none)");
+        if (visionConfig.camera == "replay") {  // a recording's frames (recording/ReplaySource.hpp)
+          colourTable = std::make_shared<const vision::ColourTable>(
+              vision::ColourTable::load(visionConfig.colourTable));
+          camera = std::make_shared<recording::ReplayCamera>(replay, [&watcher] { return watcher.stopRequested(); });
+        }
         if (visionConfig.camera == "sim") {  // utils/simulator's rendered frames
           colourTable = std::make_shared<const vision::ColourTable>(
               vision::ColourTable::load(visionConfig.colourTable));
@@ -252,16 +296,18 @@ int main(int argc, char** argv) {
                              blackboard, *clock, config.defaultBody, kinematicsConfig, camera, colourTable,
                              localisationConfig,
                              behaviour::StageSettings{behaviourConfig.enabled, behaviourConfig,
-                                                      config.playerNumber, config.teamNumber});
+                                                      config.playerNumber, config.teamNumber},
+                             taps);
                        },
                        camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0};
         perception.clock = clock;
         startThread(std::move(perception));
       }
-    } catch (const std::runtime_error& e) {  // options::Error, PosFileError
+    } catch (const std::runtime_error& e) {  // options::Error, PosFileError, RecordingError
       std::cerr << "runswift: " << e.what() << '\n';
       watcher.requestStop();
       watcher.join();
+      recorder->stop();
       rslog::shutdown();
       return 2;
     }
@@ -308,6 +354,19 @@ int main(int argc, char** argv) {
     watcher.requestStop();
     watcher.join();
     printSummary(watcher.stats(), (rstime::nowUs() - started) / 1e6);
+    recorder->stop();
+    if (const recording::RecorderStats r = recorder->stats(); !r.path.empty())
+      std::printf("  recording: %s, %llu records (%llu camera frames), %llu bytes; %llu dropped (queue full), "
+                  "%llu over the size cap%s%s\n",
+                  r.path.c_str(), static_cast<unsigned long long>(r.records), static_cast<unsigned long long>(r.frames),
+                  static_cast<unsigned long long>(r.bytes), static_cast<unsigned long long>(r.dropped),
+                  static_cast<unsigned long long>(r.capped), r.error.empty() ? "" : "; stopped: ", r.error.c_str());
+    if (replay) {
+      const recording::ReplaySource::Stats r = replay->stats();
+      std::printf("  replay: %s, %llu sensor frames and %llu camera frames played%s%s\n", replay->path().c_str(),
+                  static_cast<unsigned long long>(r.sensors), static_cast<unsigned long long>(r.frames),
+                  r.ended ? "; " : "", r.endReason.c_str());
+    }
     const MotionBlackboard m = blackboard.motion.read();
     const BehaviourBlackboard b = blackboard.behaviour.read();
     std::printf("  blackboard: motion published %llu sensor frames (%llu DCM cycles missed), "
