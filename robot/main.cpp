@@ -40,6 +40,8 @@
 #include "recording/ReplayCamera.hpp"
 #include "recording/ReplaySource.hpp"
 #include "thread/ThreadWatcher.hpp"
+#include "transmitter/OffNaoConfig.hpp"
+#include "transmitter/OffNaoTransmitter.hpp"
 #include "transmitter/TeamCommConfig.hpp"
 #include "transmitter/TeamTransmitter.hpp"
 #include "utils/Clock.hpp"
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
   gc::addGameControllerOptions(desc);
   teamcomm::addTeamCommOptions(desc);
   recording::addRecordingOptions(desc);
+  offnao::addOffNaoOptions(desc);
 
   CoreConfig config;
   kinematics::KinematicsConfig kinematicsConfig;
@@ -162,6 +165,7 @@ int main(int argc, char** argv) {
   gc::GameControllerConfig gameControllerConfig;
   teamcomm::TeamCommConfig teamCommConfig;
   recording::RecordingConfig recordingConfig;
+  offnao::OffNaoConfig offNaoConfig;
   options::Loaded loaded;
   try {
     options::LoadSettings settings;
@@ -184,6 +188,7 @@ int main(int argc, char** argv) {
     gameControllerConfig = gc::gameControllerConfig(loaded.values);
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
     recordingConfig = recording::recordingConfig(loaded.values);
+    offNaoConfig = offnao::offNaoConfig(loaded.values);
     if ((visionConfig.camera == "replay" || config.touch == "Replay") && recordingConfig.replayPath.empty())
       throw options::Error("vision.camera=replay and motion.touch=Replay play replay.path, which is not set");
   } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
@@ -223,6 +228,9 @@ int main(int argc, char** argv) {
   std::shared_ptr<recording::ReplaySource> replay;
   auto taps = std::make_shared<recording::TapList>();
   taps->add(recorder);
+  auto offNaoFrames = std::make_shared<offnao::OffNaoFrameSlot>();
+  auto offNaoStats = std::make_shared<offnao::OffNaoStats>();
+  if (config.offnaoTransmitter) taps->add(offNaoFrames);
   {
     ThreadWatcher watcher;
     // Every thread starts here, so debug.crash reaches whichever it names.
@@ -331,7 +339,13 @@ int main(int argc, char** argv) {
       startThread({"naoreceiver",
                      [&] { return std::make_unique<teamcomm::TeamReceiver>(teamCommConfig, blackboard.team, *clock); },
                      0, 250'000, 0});
-    if (config.offnaoTransmitter) llog(INFO) << "offnaotransmitter: not part of this build yet";
+    if (config.offnaoTransmitter)  // §3.4.3: the desktop tool's stream and commands (issue 18)
+      startThread({"offnaotransmitter",
+                   [&] {
+                     return std::make_unique<offnao::OffNaoTransmitter>(offNaoConfig, blackboard, offNaoFrames,
+                                                                        recorder, offNaoStats, loaded.robotName);
+                   },
+                   0, 250'000, 0});
     SAY("runswift started");
 
     // Wait for a shutdown signal or the configured run time.
@@ -361,6 +375,21 @@ int main(int argc, char** argv) {
                   r.path.c_str(), static_cast<unsigned long long>(r.records), static_cast<unsigned long long>(r.frames),
                   static_cast<unsigned long long>(r.bytes), static_cast<unsigned long long>(r.dropped),
                   static_cast<unsigned long long>(r.capped), r.error.empty() ? "" : "; stopped: ", r.error.c_str());
+    if (config.offnaoTransmitter) {
+      const offnao::OffNaoStats& o = *offNaoStats;
+      std::string refused;
+      for (std::size_t i = 0; i < offnao::kRejectionCount; ++i)
+        if (const std::uint64_t n = o.refused[i].load())
+          refused += std::string(refused.empty() ? " (" : ", ") + std::string(offnao::name(static_cast<offnao::Rejection>(i))) +
+                     " " + std::to_string(n);
+      if (!refused.empty()) refused += ")";
+      std::printf("  offnao: %llu clients, %llu messages sent (%llu bytes), %llu dropped for slow clients, %llu frames "
+                  "Perception could not hand over, %llu commands; %llu refused%s\n",
+                  static_cast<unsigned long long>(o.connections.load()), static_cast<unsigned long long>(o.messagesOut.load()),
+                  static_cast<unsigned long long>(o.bytesOut.load()), static_cast<unsigned long long>(o.dropped.load()),
+                  static_cast<unsigned long long>(offNaoFrames->busy()), static_cast<unsigned long long>(o.commands.load()),
+                  static_cast<unsigned long long>(o.refusedTotal()), refused.c_str());
+    }
     if (replay) {
       const recording::ReplaySource::Stats r = replay->stats();
       std::printf("  replay: %s, %llu sensor frames and %llu camera frames played%s%s\n", replay->path().c_str(),
