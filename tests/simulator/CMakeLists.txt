@@ -38,3 +38,9 @@ runswift_add_test(NAME test_sim_match LABEL simulator TIMEOUT 240
   SOURCES SimMatchTest.cpp
   LIBS sim_dcm DEFINES ${_sim_loop_defs})
 add_dependencies(test_sim_match agent runswift)
+
+# Issue 16: the simulator a robot would recognise: latencies, real motors and sensors,
+# robot-to-robot variation, the realistic profile.
+runswift_add_test(NAME test_sim_realism LABEL simulator TIMEOUT 120
+  SOURCES RealismUnitsTest.cpp RealismTest.cpp
+  LIBS sim_dcm)

@@ -21,6 +21,8 @@ int getupScenario(const boost::program_options::variables_map& vm, RigOptions o)
   TrialOptions t;
   t.timeout = vm.count("timeout") ? vm["timeout"].as<double>() : 20;
   t.sensorNoise = o.sensorNoise;
+  t.config = o.config;
+  t.robotSeed = o.robotSeed;
   const bool front = side == "front";
   const GetupScripts scripts = loadGetupScripts(o.posDir.empty() ? defaultPosDir() : o.posDir);
   int stood = 0, landedRight = 0;

@@ -162,14 +162,15 @@ void describe(const mjModel* m, const mjData* d, int torso, int keyframe, double
 }  // namespace
 
 TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, const TrialOptions& o) {
-  sim::SimConfig config = sim::loadSimulatorConfig(sim::defaultConfigPath());
+  sim::SimConfig config = o.config ? *o.config : sim::loadSimulatorConfig(sim::defaultConfigPath());
   config.sensors.seed = c.sensorSeed;
   if (o.sensorNoise) {
-    config.sensors.accelNoise = 0.01f;
-    config.sensors.gyroNoise = 0.05f;
-    config.sensors.fsrNoise = 0.2f;
+    config.sensors.accelNoise = std::max(config.sensors.accelNoise, 0.01f);
+    config.sensors.gyroNoise = std::max(config.sensors.gyroNoise, 0.05f);
+    config.sensors.fsrNoise = std::max(config.sensors.fsrNoise, 0.2f);
   }
   sim::RobotSetup r;
+  r.variationSeed = o.robotSeed;
   r.pose.angles = poses::stand();
   r.pose.stiffnesses.fill(1.0f);
   sim::SimWorld w(config, {r});

@@ -7,9 +7,11 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "SimConfig.hpp"
 #include "motion/generator/PosFile.hpp"
 #include "types/body.hpp"
 
@@ -37,6 +39,10 @@ struct TrialOptions {
   bool sensorNoise = true;   // §6.14
   bool verbose = false;      // print each keyframe's end (getup_tool play)
   int onlySide = 0;          // +1/-1: stop early (failed) if it lands on the other side (search)
+  // Issue 16: the simulator (profile, latencies, models; default config/simulator/spl2010.cfg)
+  // and the robot's variation seed (0 nominal).
+  std::optional<sim::SimConfig> config;
+  unsigned robotSeed = 0;
 };
 
 struct TrialResult {

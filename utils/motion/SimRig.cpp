@@ -1,5 +1,6 @@
 #include "SimRig.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 
 namespace motiontools {
 
+namespace po = boost::program_options;
 using Body = ActionCommand::Body;
 
 std::string defaultPosDir() { return std::string(RUNSWIFT_SOURCE_DIR) + "/config/pos"; }
@@ -53,15 +55,36 @@ std::unique_ptr<Generator> makeTree(const std::string& posDir, const walk::WalkC
 
 }  // namespace
 
-SimRig::SimRig(const RigOptions& o) {
-  sim::SimConfig config = sim::loadSimulatorConfig(o.simConfig.empty() ? sim::defaultConfigPath() : o.simConfig);
+void addRigOptions(po::options_description& desc) {
+  desc.add_options()("sim-config", po::value<std::string>(), "the simulator's INI (default config/simulator/spl2010.cfg)")(
+      "robot-seed", po::value<unsigned>()->default_value(0),
+      "the simulated robot's variation seed (issue 16: mass, motor strength, friction, sensor biases), 0 nominal");
+  sim::addSimulatorOptions(desc);
+}
+
+void readRigOptions(const po::variables_map& vm, RigOptions& o) {
+  if (vm.count("sim-config")) o.simConfig = vm["sim-config"].as<std::string>();
+  o.config = sim::simulatorConfig(vm, sim::loadSimulatorConfig(o.simConfig.empty() ? sim::defaultConfigPath() : o.simConfig));
+  if (vm.count("robot-seed")) o.robotSeed = vm["robot-seed"].as<unsigned>();
+}
+
+sim::SimConfig rigConfig(const RigOptions& o) {
+  sim::SimConfig config =
+      o.config ? *o.config : sim::loadSimulatorConfig(o.simConfig.empty() ? sim::defaultConfigPath() : o.simConfig);
   config.sensors.seed = o.seed;
   if (o.sensorNoise) {
-    config.sensors.accelNoise = 0.01f;
-    config.sensors.gyroNoise = 0.05f;
-    config.sensors.fsrNoise = 0.2f;
+    // §6.14's accuracies (the realistic profile has them too).
+    config.sensors.accelNoise = std::max(config.sensors.accelNoise, 0.01f);
+    config.sensors.gyroNoise = std::max(config.sensors.gyroNoise, 0.05f);
+    config.sensors.fsrNoise = std::max(config.sensors.fsrNoise, 0.2f);
   }
+  return config;
+}
+
+SimRig::SimRig(const RigOptions& o) {
+  const sim::SimConfig config = rigConfig(o);
   sim::RobotSetup r;
+  r.variationSeed = o.robotSeed;
   r.x = o.x;
   r.y = o.y;
   r.theta = o.theta;

@@ -4,9 +4,12 @@
 // This is the development and measuring rig of the motion scenarios (utils/motion).
 #pragma once
 
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/variables_map.hpp>
+#include <cmath>
 #include <functional>
 #include <memory>
-#include <cmath>
+#include <optional>
 #include <string>
 
 #include "SimWorld.hpp"
@@ -19,6 +22,10 @@ namespace motiontools {
 
 struct RigOptions {
   std::string simConfig;  // INI; empty: config/simulator/spl2010.cfg
+  // The whole simulator config (issue 16: the profile, latencies, motor and sensor models);
+  // when set, used instead of loading simConfig.
+  std::optional<sim::SimConfig> config;
+  unsigned robotSeed = 0;  // the robot's variation seed (issue 16), 0: the config's (nominal)
   std::string posDir;     // .pos scripts; empty: config/pos of the source tree
   unsigned seed = 1;      // sensor noise seed
   bool sensorNoise = true;  // §6.14 accuracies: accelerometer 1%, gyro 5%, FSR 20%
@@ -27,6 +34,15 @@ struct RigOptions {
   double ballX = 3500, ballY = 2500;  // mm: a corner of the carpet, out of the way
   walk::WalkConfig walk;
 };
+
+// The simulator's options for the motion tools (issue 16): --sim-config FILE, --robot-seed N
+// and every SimConfig key (--sim.profile realistic, --latency.command_ms 40, ...).
+void addRigOptions(boost::program_options::options_description& desc);
+// o.config and o.robotSeed from those options (the file, then the keys given over it).
+void readRigOptions(const boost::program_options::variables_map& vm, RigOptions& o);
+// The config a rig with these options simulates (o.config, else the file), with o.seed and
+// o.sensorNoise applied.
+sim::SimConfig rigConfig(const RigOptions& o);
 
 // The source tree's config/pos, where getupFront.pos etc. live.
 std::string defaultPosDir();

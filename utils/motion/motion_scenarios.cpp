@@ -413,6 +413,7 @@ int main(int argc, char** argv) {
       "ball-error", po::value<double>()->default_value(15), "kick: the ball within +- this of its spot, mm")(
       "side", po::value<std::string>()->default_value("front"), "getup: fall onto the front or back");
   walk::addWalkOptions(desc);
+  addRigOptions(desc);
   po::positional_options_description pos;
   pos.add("scenario", 1);
   Context c;
@@ -426,6 +427,7 @@ int main(int argc, char** argv) {
     c.rig.walk = walk::walkConfig(c.vm);
     c.rig.seed = c.vm["seed"].as<unsigned>();
     c.rig.sensorNoise = !c.vm["no-noise"].as<bool>();
+    readRigOptions(c.vm, c.rig);
     const std::string walkName = c.vm["walk"].as<std::string>();
     if (walkName != "fast" && walkName != "slow")
       throw std::invalid_argument("--walk '" + walkName + "': must be fast or slow");

@@ -19,6 +19,14 @@ struct FsrLayout {
 // contact's (clamped to the pads' rectangle).
 std::array<double, 4> shareAmongFsrs(const FsrLayout& layout, double x, double y, double force);
 
+// Issue 16: an FSR pad's reading (kg) from the load it carries: real pads differ in gain and
+// offset (Aldebaran ships them uncalibrated; the spreads are the simulator's estimates, see
+// SensorConfig), and never read below zero.
+inline double fsrReading(double trueKg, double gain, double offsetKg) {
+  const double v = trueKg * gain + offsetKg;
+  return v > 0 ? v : 0;
+}
+
 // The 2010 sonar report (§6.15) from the distances (m) at which the rays of one sensor's cone
 // hit something: hits within 5 cm of each other are one echo at the nearest of them; echoes
 // come nearest first, at most `echoes` of them; anything nearer than minRange reads minRange;

@@ -15,6 +15,25 @@ double slew(double setpoint, double target, double maxVelocity, double dt) {
   return setpoint + std::clamp(target - setpoint, -step, step);
 }
 
+TorqueRange torqueSpeedRange(double limit, double stall, double omega, double noLoadSpeed) {
+  const double r = noLoadSpeed > 0 ? omega / noLoadSpeed : 0;
+  TorqueRange t{std::max(-limit, -stall * (1 + r)), std::min(limit, stall * (1 - r))};
+  // Beyond twice the no-load speed the two lines cross; the motor then brakes at its limit.
+  if (t.upper < t.lower) t.upper = t.lower = omega > 0 ? t.lower : t.upper;
+  return t;
+}
+
+double deadBand(double error, double band) {
+  const double half = band / 2;
+  return error > half ? error - half : error < -half ? error + half : 0;
+}
+
+double quantiseAngle(double angle, int bits) {
+  if (bits <= 0) return angle;
+  const double step = 2 * M_PI / static_cast<double>(1L << bits);
+  return std::round(angle / step) * step;
+}
+
 double thermalTorqueLimit(double temperature, const MotorConfig& m) {
   return std::clamp((m.currentCutoffTemperature - temperature) / (m.currentCutoffTemperature - m.currentLimitTemperature),
                     0.0, 1.0);

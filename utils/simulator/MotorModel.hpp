@@ -23,6 +23,25 @@ ServoGains scaledGains(double kp, double kd, double effort, double stiffness);
 // target faster than its no-load speed (URDF velocity limit).
 double slew(double setpoint, double target, double maxVelocity, double dt);
 
+// Issue 16: the torque a DC motor can give at joint speed `omega` (rad/s). Its current limit
+// caps it at `limit` (the stall torque scaled by stiffness and temperature); its supply
+// voltage caps it on the line from `stall` at rest to zero at `noLoadSpeed` (the URDF velocity
+// limit: Aldebaran's no-load speed) when driving, and the back-EMF helps when braking:
+//   lower = max(-limit, -stall (1 + omega / noLoadSpeed)), upper = min(limit, stall (1 - omega / noLoadSpeed)).
+// So a joint cannot be driven faster than its no-load speed, and near it the servo is weak.
+struct TorqueRange {
+  double lower = 0, upper = 0;  // N m
+};
+TorqueRange torqueSpeedRange(double limit, double stall, double omega, double noLoadSpeed);
+
+// Issue 16: backlash as a dead band: the servo feels no error within +-band/2 of its target
+// (the gears' play), and the error beyond it less the half band.
+double deadBand(double error, double band);
+
+// Issue 16: a V3 joint encoder's reading: the angle rounded to one of 2^bits steps per turn
+// (bits 0: exact).
+double quantiseAngle(double angle, int bits);
+
 // The fraction of its torque a motor at this temperature may still produce: 1 up to
 // currentLimitTemperature, falling linearly to 0 at currentCutoffTemperature (§3.1.1).
 double thermalTorqueLimit(double temperature, const MotorConfig& m);

@@ -2,7 +2,9 @@
 
 #include <boost/program_options/parsers.hpp>
 #include <boost/program_options/value_semantic.hpp>
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <variant>
 #include <vector>
@@ -32,6 +34,7 @@ std::vector<Setting> settings(SimConfig& c) {
   FieldGeometry& f = c.field;
   Colours& k = c.colours;
   return {
+      {"sim.profile", &c.profile, "ideal | realistic (issue 16: delays, real motors and sensors); later settings override it"},
       {"field.line_width", &f.lineWidth, "mm, white line width"},
       {"field.length", &f.length, "mm, goal line to goal line, outer edges"},
       {"field.width", &f.width, "mm, side line to side line, outer edges"},
@@ -104,6 +107,30 @@ std::vector<Setting> settings(SimConfig& c) {
       {"physics.substeps", &c.physics.substeps, "MuJoCo steps per 10 ms DCM cycle"},
       {"physics.solver_iterations", &c.physics.solverIterations, "constraint solver iterations"},
       {"physics.integrator", &c.physics.integrator, "euler or implicit"},
+      {"latency.command_ms", &c.latency.commandMs, "ms (a multiple of 10) from a pre-cycle's command to its effect"},
+      {"latency.sensor_ms", &c.latency.sensorMs, "ms (a multiple of 10) from a sensor sample to the post-cycle reading it"},
+      {"motor.torque_speed", &c.motor.torqueSpeed, "torque falls linearly to 0 at the no-load speed (URDF velocity)"},
+      {"motor.backlash", &c.motor.backlash, "rad, the gears' dead band (whole width)"},
+      {"motor.gear_friction", &c.motor.gearFriction, "fraction of the stall torque lost as dry gear friction"},
+      {"motor.target_slew", &c.motor.targetSlew, "the servo target slews at the no-load speed"},
+      {"sensors.joint_encoder_bits", &c.sensors.jointEncoderBits, "joint encoder resolution in bits per turn, 0 exact (V3: 12)"},
+      {"sensors.joint_noise", &c.sensors.jointNoise, "rad, 1 sigma of joint angle noise"},
+      {"sensors.gyro_bias", &c.sensors.gyroBias, "rad/s, 1 sigma of each robot's gyro bias"},
+      {"sensors.gyro_drift", &c.sensors.gyroDrift, "rad/s per sqrt(s), random walk of the gyro bias"},
+      {"sensors.accel_bias", &c.sensors.accelBias, "m/s^2, 1 sigma of each robot's accelerometer bias"},
+      {"sensors.fsr_gain", &c.sensors.fsrGain, "fraction, 1 sigma of each FSR pad's gain error"},
+      {"sensors.fsr_offset", &c.sensors.fsrOffset, "kg, 1 sigma of each FSR pad's offset"},
+      {"sensors.angle_from_filter", &c.sensors.angleFromFilter, "torso angles from the IMU filter, not the exact state"},
+      {"sensors.angle_filter_time", &c.sensors.angleFilterTime, "s, the IMU filter's accelerometer time constant"},
+      {"contact.carpet_friction", &c.contact.carpetFriction, "the carpet's friction coefficient"},
+      {"contact.time_constant", &c.contact.timeConstant, "s, feet/carpet contact softness (solref), 0: MuJoCo's"},
+      {"contact.damping_ratio", &c.contact.dampingRatio, "feet/carpet contact damping ratio (solref)"},
+      {"variation.seed", &c.variation.seed, "robot-to-robot variation: robot i gets seed + i (0: nominal robots)"},
+      {"variation.seeds", &c.variation.seeds, "per-robot variation seeds, comma-separated (robot 0 first; 0 nominal)"},
+      {"variation.mass", &c.variation.mass, "+- fraction of a robot's link masses"},
+      {"variation.strength", &c.variation.strength, "+- fraction of each motor's strength"},
+      {"variation.friction_min", &c.variation.frictionMin, "lowest sole friction of a varied robot"},
+      {"variation.friction_max", &c.variation.frictionMax, "highest sole friction of a varied robot"},
   };
 }
 
@@ -169,6 +196,14 @@ SimConfig simulatorConfig(const po::variables_map& vm) { return simulatorConfig(
 
 SimConfig simulatorConfig(const po::variables_map& vm, const SimConfig& base) {
   SimConfig c = base;
+  // The profile first, so that every other option given overrides it.
+  if (vm.count("sim.profile") && !vm["sim.profile"].defaulted()) {
+    try {
+      applyProfile(c, vm["sim.profile"].as<std::string>());
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string("simulator options: --sim.profile: ") + e.what());
+    }
+  }
   for (const Setting& s : settings(c)) readOne(vm, s, "");
   if (c.robot.urdf.empty()) c.robot.urdf = defaultModelPath();
   validate(c, "simulator options");
@@ -183,6 +218,15 @@ SimConfig loadSimulatorConfig(const std::string& path, const SimConfig& base) {
     throw ConfigError(e.what());
   }
   SimConfig c = base;
+  // The profile first, wherever it stands in the file, so that the file's other keys override it.
+  for (const options::FileEntry& e : entries)
+    if (e.key == "sim.profile") {
+      try {
+        applyProfile(c, e.value);
+      } catch (const ConfigError& err) {
+        throw ConfigError(path + ":" + std::to_string(e.line) + ": sim.profile: " + err.what());
+      }
+    }
   std::vector<Setting> table = settings(c);
   for (const options::FileEntry& e : entries) {
     const std::string where = path + ":" + std::to_string(e.line) + ": ";
@@ -217,6 +261,73 @@ SimConfig loadSimulatorConfig(const std::string& path, const SimConfig& base) {
   if (c.robot.urdf.empty()) c.robot.urdf = defaultModelPath();
   validate(c, path);
   return c;
+}
+
+void applyProfile(SimConfig& c, const std::string& profile) {
+  const SimConfig ideal;
+  if (profile == "ideal") {
+    c.latency = ideal.latency;
+    c.motor.torqueSpeed = ideal.motor.torqueSpeed;
+    c.motor.backlash = ideal.motor.backlash;
+    c.motor.gearFriction = ideal.motor.gearFriction;
+    c.motor.targetSlew = ideal.motor.targetSlew;
+    const unsigned seed = c.sensors.seed;
+    const float sonar = c.sensors.sonarHalfAngle;
+    c.sensors = ideal.sensors;
+    c.sensors.seed = seed;
+    c.sensors.sonarHalfAngle = sonar;
+  } else if (profile == "realistic") {
+    // §3.1.1 / issue 16: 40 ms from the Motion thread's command to reading its effect: 20 ms
+    // to the motors, 10 ms back from the sensors and the 10 ms cycle between.
+    c.latency.commandMs = 20;
+    c.latency.sensorMs = 10;
+    c.motor.torqueSpeed = true;
+    c.motor.backlash = 0.01f;       // estimate: 0.6 deg
+    c.motor.gearFriction = 0.03f;   // estimate
+    c.motor.targetSlew = false;
+    c.sensors.accelNoise = 0.01f;   // §6.14
+    c.sensors.gyroNoise = 0.05f;    // §6.14
+    c.sensors.fsrNoise = 0.2f;      // §6.14
+    c.sensors.jointEncoderBits = 12;  // Aldebaran: the V3's magnetic rotary encoders
+    c.sensors.jointNoise = 0.0008f;   // estimate: about half a step
+    c.sensors.gyroBias = 0.01f;       // estimates from here on
+    c.sensors.gyroDrift = 0.001f;
+    c.sensors.accelBias = 0.1f;
+    c.sensors.fsrGain = 0.1f;
+    c.sensors.fsrOffset = 0.05f;
+    c.sensors.angleFromFilter = true;
+  } else {
+    throw ConfigError("unknown profile '" + profile + "' (ideal or realistic)");
+  }
+  c.profile = profile;
+}
+
+unsigned variationSeed(const VariationConfig& v, int index) {
+  if (!v.seeds.empty()) {
+    // The whole list is checked, whichever robot asks.
+    std::optional<unsigned> found;
+    int i = 0;
+    std::size_t at = 0;
+    while (at <= v.seeds.size()) {
+      const std::size_t comma = std::min(v.seeds.find(',', at), v.seeds.size());
+      const std::string item = v.seeds.substr(at, comma - at);
+      std::size_t used = 0;
+      unsigned long seed = 0;
+      try {
+        seed = std::stoul(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != item.size() || item.find('-') != std::string::npos || seed > 0xffffffffUL)
+        throw ConfigError("variation.seeds: '" + item + "' (item " + std::to_string(i + 1) + " of '" + v.seeds +
+                          "') is not a seed (a whole number >= 0)");
+      if (i == index) found = static_cast<unsigned>(seed);
+      ++i;
+      at = comma + 1;
+    }
+    if (found) return *found;
+  }
+  return v.seed == 0 ? 0 : v.seed + static_cast<unsigned>(index);
 }
 
 void validate(const SimConfig& c, const std::string& where) {
@@ -282,6 +393,34 @@ void validate(const SimConfig& c, const std::string& where) {
   if (c.physics.solverIterations < 1) fail("physics.solver_iterations must be >= 1");
   if (c.physics.integrator != "euler" && c.physics.integrator != "implicit")
     fail("physics.integrator must be 'euler' or 'implicit', not '" + c.physics.integrator + "'");
+  if (c.profile != "ideal" && c.profile != "realistic")
+    fail("sim.profile must be 'ideal' or 'realistic', not '" + c.profile + "'");
+  for (const auto& [ms, key] : {std::pair{c.latency.commandMs, "latency.command_ms"}, {c.latency.sensorMs, "latency.sensor_ms"}})
+    if (ms < 0 || ms > 500 || ms % 10)
+      fail(std::string(key) + " must be a multiple of 10 ms (the DCM cycle), 0..500, is " + std::to_string(ms));
+  if (c.motor.backlash < 0 || c.motor.backlash > 0.2f) fail("motor.backlash must be 0..0.2 rad");
+  if (c.motor.gearFriction < 0 || c.motor.gearFriction >= 1) fail("motor.gear_friction must be 0..1 (a fraction of the stall torque)");
+  if (c.sensors.jointEncoderBits != 0 && (c.sensors.jointEncoderBits < 4 || c.sensors.jointEncoderBits > 24))
+    fail("sensors.joint_encoder_bits must be 0 (exact) or 4..24, is " + std::to_string(c.sensors.jointEncoderBits));
+  if (c.sensors.jointNoise < 0 || c.sensors.gyroBias < 0 || c.sensors.gyroDrift < 0 || c.sensors.accelBias < 0 ||
+      c.sensors.fsrGain < 0 || c.sensors.fsrOffset < 0)
+    fail("sensors.joint_noise, gyro_bias, gyro_drift, accel_bias, fsr_gain and fsr_offset must be >= 0");
+  positive(c.sensors.angleFilterTime, "sensors.angle_filter_time");
+  positive(c.contact.carpetFriction, "contact.carpet_friction");
+  if (c.contact.timeConstant < 0) fail("contact.time_constant must be >= 0 (0: MuJoCo's default)");
+  positive(c.contact.dampingRatio, "contact.damping_ratio");
+  if (c.contact.timeConstant > 0 && c.contact.timeConstant < 2 * 0.01f / static_cast<float>(c.physics.substeps))
+    fail("contact.time_constant must be at least two physics steps (" +
+         std::to_string(2 * 0.01 / c.physics.substeps) + " s), or MuJoCo's contacts go unstable");
+  if (c.variation.mass < 0 || c.variation.mass >= 0.5f) fail("variation.mass must be 0..0.5");
+  if (c.variation.strength < 0 || c.variation.strength >= 0.5f) fail("variation.strength must be 0..0.5");
+  if (!(c.variation.frictionMin > 0 && c.variation.frictionMax >= c.variation.frictionMin))
+    fail("variation.friction_min must be > 0 and at most variation.friction_max");
+  try {
+    (void)variationSeed(c.variation, 0);
+  } catch (const ConfigError& e) {
+    fail(e.what());
+  }
 }
 
 }  // namespace sim

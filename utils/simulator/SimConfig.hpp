@@ -95,6 +95,32 @@ struct MotorConfig {
   // linearly to nothing at the cut-off (an assumption: the report gives only the onset).
   float currentLimitTemperature = 75.0f;   // deg C
   float currentCutoffTemperature = 95.0f;  // deg C
+  // Issue 16, the real motor (all off by default: the ideal servo above). Sources:
+  //  - no-load speed: the URDF's joint velocity limits are Aldebaran's datasheet no-load
+  //    speeds at the output (e.g. 4.16 rad/s for the leg pitch joints); the stall torque is
+  //    the URDF's effort (Aldebaran's figure, the motor's stall torque through the gears).
+  //  - backlash and gear friction: ESTIMATES (Aldebaran publishes neither; ~0.5 deg of play
+  //    and a few percent of the stall torque lost in the gears are typical of small
+  //    plastic/metal spur gearboxes of this ratio).
+  // The DC motor's torque falls linearly from stall at rest to zero at the no-load speed
+  // (the voltage limit); braking keeps the full stall torque (the current limit).
+  bool torqueSpeed = false;
+  float backlash = 0;      // rad, the whole dead band the gears' play gives (+- half of it)
+  float gearFriction = 0;  // fraction of the stall torque lost as dry friction in the gears
+  // The target slews at the no-load speed (the ideal servo's stand-in for the motor's speed
+  // limit); with torqueSpeed the physics limits the speed, so the realistic profile turns it off.
+  bool targetSlew = true;
+};
+
+// Issue 16: the time between the Motion thread's command and its effect. On a Nao the DCM
+// sends the pre-cycle's commands to the motor boards over the chest board's bus, and the
+// sensors come back the same way; B-Human's walking engine assumes 40 ms from setting a joint
+// to measuring it. Here a command acts commandMs after the pre-cycle that sent it and a
+// sensor frame is read sensorMs after it was sampled, each in whole 10 ms DCM cycles; the
+// 10 ms cycle itself comes on top (at 0/0 a command shows in the very next post-cycle).
+struct LatencyConfig {
+  int commandMs = 0;
+  int sensorMs = 0;
 };
 
 struct PowerConfig {
@@ -109,6 +135,41 @@ struct SensorConfig {
   float fsrNoise = 0;    // fraction (§6.14: +-20%)
   float sonarHalfAngle = 25;  // deg, half-width of the cone the ray fan covers
   unsigned seed = 1;
+  // Issue 16, the real sensors (all off by default). The V3's joints have 12-bit magnetic
+  // rotary encoders (Aldebaran's datasheet): 2 pi / 4096 = 0.0015 rad a step. The noise,
+  // biases, drift and FSR calibration spreads are ESTIMATES (not published), drawn per robot
+  // from its variation seed (or from `seed` and its index when it has none).
+  int jointEncoderBits = 0;  // 0: exact angles
+  float jointNoise = 0;      // rad, 1 sigma, after quantisation
+  float gyroBias = 0;        // rad/s, 1 sigma of each robot's constant bias per axis
+  float gyroDrift = 0;       // rad/s per sqrt(s): the bias's random walk
+  float accelBias = 0;       // m/s^2, 1 sigma of each robot's bias per axis
+  float fsrGain = 0;         // fraction, 1 sigma of each pad's gain error
+  float fsrOffset = 0;       // kg, 1 sigma of each pad's offset
+  // Torso roll and pitch (InertialAngleX/Y) from a complementary filter of the (biased, noisy)
+  // gyroscope and accelerometer, as the chest board computes them, instead of the exact state.
+  bool angleFromFilter = false;
+  float angleFilterTime = 1.0f;  // s: the time constant of the accelerometer's correction
+};
+
+// Issue 16: the feet on the carpet. MuJoCo takes the larger of two touching geoms' friction,
+// and mixes their contact softness (solref: time constant and damping ratio).
+struct ContactConfig {
+  float carpetFriction = 0.5f;  // the carpet's own coefficient (was hard-coded)
+  float timeConstant = 0;       // s, the feet's and carpet's solref time constant; 0: MuJoCo's 0.02
+  float dampingRatio = 1;       // the solref damping ratio (used when timeConstant > 0)
+};
+
+// Issue 16: robot-to-robot variation. A robot with a seed (not 0) gets its own mass, motor
+// strengths, foot friction and sensor biases drawn from it: one seed is the same robot
+// every time, two seeds two robots. Ranges: the issue's (mass +-5 %, each motor's strength
+// +-10 %, friction 0.5-1.0), uniform.
+struct VariationConfig {
+  unsigned seed = 0;  // robot i's seed is seed + i (0: every robot nominal)
+  std::string seeds;  // "3,7,9": robot 0 seed 3, robot 1 seed 7, ... (overrides `seed` for those)
+  float mass = 0.05f;       // +- fraction of every link's mass (and inertia), one factor per robot
+  float strength = 0.10f;   // +- fraction of each motor's stall torque and gain
+  float frictionMin = 0.5f, frictionMax = 1.0f;  // the soles' friction coefficient
 };
 
 struct CameraConfig {
@@ -141,6 +202,9 @@ struct PhysicsConfig {
 };
 
 struct SimConfig {
+  // "ideal" (the defaults: no delays, ideal servos and sensors) or "realistic"
+  // (applyProfile says what it sets). Settings given after it override it.
+  std::string profile = "ideal";
   FieldGeometry field;
   Colours colours;
   BallConfig ball;
@@ -150,6 +214,9 @@ struct SimConfig {
   SensorConfig sensors;
   CameraConfig camera;
   PhysicsConfig physics;
+  LatencyConfig latency;
+  ContactConfig contact;
+  VariationConfig variation;
 };
 
 class ConfigError : public std::runtime_error {
@@ -171,6 +238,19 @@ SimConfig simulatorConfig(const boost::program_options::variables_map& vm, const
 // Reads an INI file of the keys above over `base`. An unknown key, a malformed value or a
 // value out of range throws ConfigError naming the file, line and key.
 SimConfig loadSimulatorConfig(const std::string& path, const SimConfig& base = SimConfig{});
+
+// Sets the profile's settings (issue 16). "ideal": the built-in defaults of every setting the
+// realistic profile touches. "realistic": command 20 ms + sensor 10 ms of latency (with the
+// cycle, 40 ms from a command to reading its effect), the torque-speed curve, 0.6 deg of
+// backlash, 3 % gear friction, no target slew; 12-bit encoders with 0.0008 rad of noise, the
+// §6.14 noise (accelerometer 1 %, gyro 5 %, FSR 20 %), gyro bias 0.01 rad/s drifting
+// 0.001 rad/s/sqrt(s), accelerometer bias 0.1 m/s^2, FSR gain 10 % and offset 0.05 kg, the
+// torso angle from the IMU filter. Throws ConfigError for another name.
+void applyProfile(SimConfig& c, const std::string& profile);
+
+// Robot `index`'s variation seed (0: nominal) under c.variation; throws ConfigError if
+// variation.seeds is malformed.
+unsigned variationSeed(const VariationConfig& v, int index);
 
 // Throws ConfigError if a value is out of its range (negative lengths, a goal wider than the
 // field, ...); `where` prefixes the message.

@@ -21,9 +21,10 @@ class SimDcm final : public libagent::Dcm {
   void setNowUs(rstime::Microseconds t) { nowUs_ = t; }
 
   void readSensors(SensorValues& out) override { out = world_.sensors(robot_); }
-  // The frame's joints become the world's servo targets for the coming cycle. NaoQi would
-  // interpolate to `atUs`; one 10 ms cycle ahead that is the cycle itself, and the simulated
-  // servo already slews at the joint's velocity limit.
+  // The frame's joints become the world's servo targets, reached at the frame's `atUs` as
+  // NaoQi's DCM interpolates timed commands (a time not in the future: at once), after the
+  // world's command latency (issue 16: SimConfig latency.command_ms; the sensor latency is
+  // the world's too, so readSensors gets the frame sampled latency.sensor_ms ago).
   void actuate(const libagent::ActuatorFrame& frame) override;
 
   // While `frozen`, commands are remembered but not given to the world (the world is not being

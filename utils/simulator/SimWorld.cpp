@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <random>
 #include <stdexcept>
 
@@ -56,6 +57,23 @@ struct SimWorld::Robot {
   int coupledQpos = -1, coupledDof = -1;
   std::array<double, J::NUM> kp{}, kd{}, effort{}, maxVelocity{}, lower{}, upper{};
   std::array<double, J::NUM> target{}, setpoint{}, stiffness{}, torqueSum{}, current{};
+  std::array<double, J::NUM> torqueLimit{};  // N m now: stiffness and temperature (applyStiffness)
+  // Issue 16. Commands on their way to the motors (command latency), and timed targets.
+  struct Pending {
+    std::int64_t arriveUs;  // world time at which it acts
+    JointValues joints;
+    std::int64_t reachUs;   // world time its angles are reached
+  };
+  std::deque<Pending> pending;
+  std::array<double, J::NUM> rampFrom{}, rampTo{};
+  std::array<std::int64_t, J::NUM> rampStartUs{}, rampEndUs{};  // end <= start: no ramp
+  // Sensor samples on their way back (sensor latency): front() is what is read, back() the newest.
+  std::deque<SensorValues> history;
+  RobotVariation variation;
+  std::mt19937 sensorRng;  // this robot's own draws (encoder noise, gyro drift)
+  std::array<double, 2> gyroDrift{};  // rad/s, the bias's random walk so far
+  std::array<double, 2> angle{};      // rad, the IMU filter's roll and pitch
+  bool angleStarted = false;
   std::vector<ThermalModel> thermal;
   BatteryModel battery;
   int accAdr = -1, gyroAdr = -1, imuSite = -1;
@@ -175,12 +193,28 @@ SimWorld::SimWorld(const SimConfig& config, const std::vector<RobotSetup>& setup
       r->fsr[side] = {(pos[0][0] + pos[1][0]) / 2, (pos[2][0] + pos[3][0]) / 2, (pos[0][1] + pos[2][1]) / 2,
                       (pos[1][1] + pos[3][1]) / 2};
     }
+    setupVariation(*r, setups[i].variationSeed ? setups[i].variationSeed : variationSeed(config_.variation, r->index));
     for (int b = 0; b < m_->nbody; ++b)
       if (m_->body_rootid[b] == r->torso) r->mass += m_->body_mass[b];
     robots_.push_back(std::move(r));
     // Limp until commanded, as a Nao whose DCM has not set any stiffness yet.
     for (std::size_t j = 0; j < J::NUM; ++j) applyStiffness(static_cast<int>(i), static_cast<int>(j));
   }
+  // Issue 16: the carpet's friction and the feet's contact softness.
+  const int carpet = mj_name2id(m_, mjOBJ_GEOM, "carpet");
+  if (carpet < 0) throw std::runtime_error("simulator model: no geom 'carpet'");
+  m_->geom_friction[3 * carpet] = config_.contact.carpetFriction;
+  if (config_.contact.timeConstant > 0) {
+    std::vector<int> soft = {carpet};
+    for (const auto& r : robots_) soft.insert(soft.end(), {r->footGeom[0], r->footGeom[1]});
+    for (int g : soft) {
+      m_->geom_solref[mjNREF * g] = config_.contact.timeConstant;
+      m_->geom_solref[mjNREF * g + 1] = config_.contact.dampingRatio;
+    }
+  }
+  bool varied = false;
+  for (const auto& r : robots_) varied |= r->variation.massScale != 1;
+  if (varied) mj_setConst(m_, d_);  // the derived masses and inertias after the scaling
   geomRobot_.assign(m_->ngeom, -1);
   for (int g = 0; g < m_->ngeom; ++g) {
     const int root = m_->body_rootid[m_->geom_bodyid[g]];
@@ -200,7 +234,53 @@ SimWorld::~SimWorld() {
   if (m_) mj_deleteModel(m_);
 }
 
-const SensorValues& SimWorld::sensors(int robot) const { return robots_.at(robot)->sensors; }
+const SensorValues& SimWorld::sensors(int robot) const { return robots_.at(robot)->history.front(); }
+const SensorValues& SimWorld::sensorsNow(int robot) const { return robots_.at(robot)->sensors; }
+const RobotVariation& SimWorld::variation(int robot) const { return robots_.at(robot)->variation; }
+
+void SimWorld::setupVariation(Robot& r, unsigned seed) {
+  RobotVariation& v = r.variation;
+  v.seed = seed;
+  v.strength.fill(1.0);
+  v.fsrGain.fill(1.0);
+  v.footFriction = config_.robot.footFriction;
+  std::normal_distribution<double> normal(0, 1);
+  if (seed != 0) {
+    // The robot: one seed, the same robot (issue 16).
+    std::seed_seq seq{seed, 16u};
+    std::mt19937 rng(seq);
+    const VariationConfig& c = config_.variation;
+    std::uniform_real_distribution<double> u(-1, 1);
+    v.massScale = 1 + c.mass * u(rng);
+    for (double& s : v.strength) s = 1 + c.strength * u(rng);
+    v.footFriction = std::uniform_real_distribution<double>(c.frictionMin, c.frictionMax)(rng);
+  }
+  // Its sensors' biases: from its seed, else from the sensor seed and its index.
+  std::seed_seq sseq{seed != 0 ? seed : config_.sensors.seed, seed != 0 ? 0u : static_cast<unsigned>(r.index + 1), 3u};
+  r.sensorRng.seed(sseq);
+  const SensorConfig& sc = config_.sensors;
+  for (double& b : v.gyroBias) b = sc.gyroBias * normal(r.sensorRng);
+  for (double& b : v.accelBias) b = sc.accelBias * normal(r.sensorRng);
+  for (double& g : v.fsrGain) g = std::max(0.0, 1 + sc.fsrGain * normal(r.sensorRng));
+  for (double& o : v.fsrOffset) o = sc.fsrOffset * normal(r.sensorRng);
+
+  if (v.massScale != 1)
+    for (int b = 0; b < m_->nbody; ++b)
+      if (m_->body_rootid[b] == r.torso) {
+        m_->body_mass[b] *= v.massScale;
+        for (int k = 0; k < 3; ++k) m_->body_inertia[3 * b + k] *= v.massScale;
+      }
+  for (std::size_t j = 0; j < J::NUM; ++j) {
+    r.effort[j] *= v.strength[j];
+    r.kp[j] = servoKp(config_.motor, r.effort[j]);
+    r.kd[j] = r.kp[j] * config_.motor.dampingRatio;
+    // Gear friction (an estimate, SimConfig.hpp) on top of the model's own dry friction.
+    if (config_.motor.gearFriction > 0)
+      m_->dof_frictionloss[r.dof[j]] = config_.robot.frictionLoss + config_.motor.gearFriction * r.effort[j];
+  }
+  if (seed != 0)
+    for (int g : r.footGeom) m_->geom_friction[3 * g] = v.footFriction;
+}
 
 void SimWorld::applyStiffness(int robot, int j) {
   Robot& r = *robots_[robot];
@@ -213,17 +293,43 @@ void SimWorld::applyStiffness(int robot, int j) {
   const double limit = g.maxTorque * thermalTorqueLimit(r.thermal[j].temperature(), config_.motor);
   m_->actuator_forcerange[2 * a] = -limit;
   m_->actuator_forcerange[2 * a + 1] = limit;
+  r.torqueLimit[j] = limit;
 }
 
-void SimWorld::command(int robot, const JointValues& joints) {
+void SimWorld::command(int robot, const JointValues& joints, std::optional<std::int64_t> reachUs) {
   Robot& r = *robots_.at(robot);
+  const std::int64_t now = timeUs();
+  const std::int64_t reach = reachUs.value_or(now);
+  const std::int64_t delay = config_.latency.commandMs * 1000LL;
+  if (delay == 0 && r.pending.empty()) {
+    applyCommand(r, joints, reach);
+    return;
+  }
+  // On its way to the motor boards: it acts `delay` later, and its timed target moves with it.
+  r.pending.push_back({now + delay, joints, std::max(reach, now) + delay});
+}
+
+void SimWorld::applyCommand(Robot& r, const JointValues& joints, std::int64_t reachUs) {
+  const std::int64_t now = timeUs();
   for (std::size_t j = 0; j < J::NUM; ++j) {
     const double a = joints.angles[j];
-    if (std::isfinite(a)) r.target[j] = std::clamp(a, r.lower[j], r.upper[j]);
+    if (std::isfinite(a)) {
+      const double to = std::clamp(a, r.lower[j], r.upper[j]);
+      if (reachUs > now) {
+        // The DCM's interpolation: from where the target is now to `to` at reachUs.
+        r.rampFrom[j] = r.target[j];
+        r.rampTo[j] = to;
+        r.rampStartUs[j] = now;
+        r.rampEndUs[j] = reachUs;
+      } else {
+        r.target[j] = to;
+        r.rampEndUs[j] = r.rampStartUs[j];
+      }
+    }
     const float s = joints.stiffnesses[j];
     if (s >= 0 && std::isfinite(s) && s != r.stiffness[j]) {
       r.stiffness[j] = std::min(1.0f, s);
-      applyStiffness(robot, static_cast<int>(j));
+      applyStiffness(r.index, static_cast<int>(j));
     }
   }
 }
@@ -231,13 +337,41 @@ void SimWorld::command(int robot, const JointValues& joints) {
 void SimWorld::step10ms() {
   const int n = config_.physics.substeps;
   const double dt = m_->opt.timestep;
-  for (auto& r : robots_) r->torqueSum.fill(0);
+  const MotorConfig& motor = config_.motor;
+  for (auto& rp : robots_) {
+    Robot& r = *rp;
+    r.torqueSum.fill(0);
+    // Commands whose latency has passed reach the motors now (issue 16).
+    while (!r.pending.empty() && r.pending.front().arriveUs <= timeUs()) {
+      const Robot::Pending p = r.pending.front();
+      r.pending.pop_front();
+      applyCommand(r, p.joints, p.reachUs);
+    }
+  }
   for (int k = 0; k < n; ++k) {
+    const double tUs = static_cast<double>(timeUs()) + (k + 1) * dt * 1e6;  // this step's end
     for (auto& rp : robots_) {
       Robot& r = *rp;
       for (std::size_t j = 0; j < J::NUM; ++j) {
-        r.setpoint[j] = slew(r.setpoint[j], r.target[j], r.maxVelocity[j], dt);
-        d_->ctrl[r.actuator[j]] = r.setpoint[j];
+        if (r.rampEndUs[j] > r.rampStartUs[j]) {
+          const double f = std::min(1.0, (tUs - static_cast<double>(r.rampStartUs[j])) /
+                                             static_cast<double>(r.rampEndUs[j] - r.rampStartUs[j]));
+          r.target[j] = r.rampFrom[j] + (r.rampTo[j] - r.rampFrom[j]) * f;
+          if (f >= 1) r.rampEndUs[j] = r.rampStartUs[j];
+        }
+        r.setpoint[j] = motor.targetSlew ? slew(r.setpoint[j], r.target[j], r.maxVelocity[j], dt) : r.target[j];
+        double ctrl = r.setpoint[j];
+        if (motor.backlash > 0) {
+          // The gears' play: the servo feels no error within it (a dead band, issue 16).
+          const double q = d_->qpos[r.qpos[j]];
+          ctrl = q + deadBand(r.setpoint[j] - q, motor.backlash);
+        }
+        d_->ctrl[r.actuator[j]] = ctrl;
+        if (motor.torqueSpeed) {
+          const TorqueRange t = torqueSpeedRange(r.torqueLimit[j], r.effort[j], d_->qvel[r.dof[j]], r.maxVelocity[j]);
+          m_->actuator_forcerange[2 * r.actuator[j]] = t.lower;
+          m_->actuator_forcerange[2 * r.actuator[j] + 1] = t.upper;
+        }
       }
       if (r.held) {
         for (int i = 0; i < 7; ++i) d_->qpos[r.rootQpos + i] = r.heldRoot[i];
@@ -279,13 +413,22 @@ void SimWorld::step10ms() {
   }
   for (int i = 0; i < robotCount(); ++i) {
     if (cycle_ % 10 == 0) sampleSonar(i);  // §6.15: every 100 ms
-    sampleSensors(i);
+    sampleSensors(i, true);
+    publishSample(*robots_[i], true);
   }
   if (truthWriter_) truthWriter_->write(groundTruth());
 }
 
-void SimWorld::sampleSensors(int robot) {
+void SimWorld::publishSample(Robot& r, bool newCycle) {
+  if (newCycle || r.history.empty()) r.history.push_back(r.sensors);
+  else r.history.back() = r.sensors;
+  const std::size_t keep = static_cast<std::size_t>(config_.latency.sensorMs / 10) + 1;
+  while (r.history.size() > keep) r.history.pop_front();
+}
+
+void SimWorld::sampleSensors(int robot, bool newCycle) {
   Robot& r = *robots_[robot];
+  const SensorConfig& sc = config_.sensors;
   SensorValues& s = r.sensors;
   std::mt19937& rng = rng_;
   auto noisy = [&](double v, float fraction) {
@@ -307,10 +450,52 @@ void SimWorld::sampleSensors(int robot) {
   const mjtNum* gyr = d_->sensordata + r.gyroAdr;
   s.sensors[S::InertialGyrX] = static_cast<float>(noisy(gyr[0], config_.sensors.gyroNoise));
   s.sensors[S::InertialGyrY] = static_cast<float>(noisy(gyr[1], config_.sensors.gyroNoise));
-  // Torso roll and pitch from the IMU's orientation: Aldebaran's filter is exact at rest.
-  const mjtNum* R = d_->site_xmat + 9 * r.imuSite;
-  s.sensors[S::InertialAngleX] = static_cast<float>(std::atan2(R[7], R[8]));
-  s.sensors[S::InertialAngleY] = static_cast<float>(std::atan2(-R[6], std::hypot(R[7], R[8])));
+  // Issue 16: the real sensors. Each joint's 12-bit encoder and its noise; the IMU's biases
+  // (the gyro's drifting by a random walk each cycle).
+  if (sc.jointEncoderBits > 0 || sc.jointNoise > 0) {
+    std::normal_distribution<double> normal(0, 1);
+    for (std::size_t j = 0; j < J::NUM; ++j) {
+      double q = quantiseAngle(d_->qpos[r.qpos[j]], sc.jointEncoderBits);
+      if (sc.jointNoise > 0) q += sc.jointNoise * normal(r.sensorRng);
+      s.jointAngles[j] = static_cast<float>(q);
+    }
+  }
+  if (newCycle && sc.gyroDrift > 0) {
+    std::normal_distribution<double> normal(0, 1);
+    for (double& g : r.gyroDrift) g += sc.gyroDrift * std::sqrt(0.01) * normal(r.sensorRng);
+  }
+  const RobotVariation& v = r.variation;
+  s.sensors[S::InertialGyrX] += static_cast<float>(v.gyroBias[0] + r.gyroDrift[0]);
+  s.sensors[S::InertialGyrY] += static_cast<float>(v.gyroBias[1] + r.gyroDrift[1]);
+  s.sensors[S::InertialAccX] += static_cast<float>(v.accelBias[0]);
+  s.sensors[S::InertialAccY] += static_cast<float>(v.accelBias[1]);
+  s.sensors[S::InertialAccZ] += static_cast<float>(v.accelBias[2]);
+  if (sc.angleFromFilter) {
+    // The chest board's angles: the gyro integrated, pulled towards the accelerometer's
+    // gravity direction with time constant angleFilterTime (a complementary filter), so they
+    // lag and err while the torso accelerates, as the real ones do. The Nao's accelerometer
+    // reads -g (R6, R7, R8) at rest (SimWorld.hpp), so roll = atan2(-AccY, -AccZ) and
+    // pitch = atan2(AccX, hypot(AccY, AccZ)).
+    const double ax = s.sensors[S::InertialAccX], ay = s.sensors[S::InertialAccY], az = s.sensors[S::InertialAccZ];
+    const double accRoll = std::atan2(-ay, -az), accPitch = std::atan2(ax, std::hypot(ay, az));
+    if (!newCycle || !r.angleStarted) {
+      r.angle = {accRoll, accPitch};
+      r.angleStarted = true;
+    } else {
+      const double dt = 0.01, k = std::min(1.0, dt / sc.angleFilterTime);
+      r.angle[0] += s.sensors[S::InertialGyrX] * dt;
+      r.angle[1] += s.sensors[S::InertialGyrY] * dt;
+      r.angle[0] += k * std::remainder(accRoll - r.angle[0], 2 * M_PI);
+      r.angle[1] += k * std::remainder(accPitch - r.angle[1], 2 * M_PI);
+    }
+    s.sensors[S::InertialAngleX] = static_cast<float>(r.angle[0]);
+    s.sensors[S::InertialAngleY] = static_cast<float>(r.angle[1]);
+  } else {
+    // Torso roll and pitch from the IMU's orientation: Aldebaran's filter is exact at rest.
+    const mjtNum* R = d_->site_xmat + 9 * r.imuSite;
+    s.sensors[S::InertialAngleX] = static_cast<float>(std::atan2(R[7], R[8]));
+    s.sensors[S::InertialAngleY] = static_cast<float>(std::atan2(-R[6], std::hypot(R[7], R[8])));
+  }
 
   // FSRs (§6.14): each sole contact's force along the sole normal, shared among the pads.
   std::array<double, 8> fsr{};
@@ -339,7 +524,8 @@ void SimWorld::sampleSensors(int robot) {
     }
   }
   for (int k = 0; k < 8; ++k)
-    s.sensors[S::LFootFsrFrontLeft + k] = static_cast<float>(std::max(0.0, noisy(fsr[k] / g, config_.sensors.fsrNoise)));
+    s.sensors[S::LFootFsrFrontLeft + k] = static_cast<float>(
+        std::max(0.0, noisy(fsrReading(fsr[k] / g, v.fsrGain[k], v.fsrOffset[k]), config_.sensors.fsrNoise)));
 
   for (int b = 0; b < BUTTONS; ++b) s.sensors[BUTTON_SENSOR[b]] = r.buttons[b] ? 1.0f : 0.0f;
   s.sensors[S::BatteryCharge] = static_cast<float>(r.battery.charge());
@@ -421,6 +607,7 @@ void SimWorld::setButton(int robot, Button button, bool pressed) {
   r.buttons[b] = pressed;
   r.releaseAt[b] = -1;
   r.sensors.sensors[BUTTON_SENSOR[b]] = pressed ? 1.0f : 0.0f;
+  publishSample(r, false);
 }
 
 void SimWorld::pressButton(int robot, Button button, double seconds) {
@@ -432,6 +619,7 @@ void SimWorld::setSonarFailed(int robot, bool failed) {
   robots_.at(robot)->sonarFailed = failed;
   sampleSonar(robot);
   robots_[robot]->sensors.sonar = robots_[robot]->sonar;
+  publishSample(*robots_[robot], false);
 }
 
 void SimWorld::setJointTemperature(int robot, int joint, double celsius) {
@@ -439,6 +627,7 @@ void SimWorld::setJointTemperature(int robot, int joint, double celsius) {
   r.thermal.at(static_cast<std::size_t>(joint)).setTemperature(celsius);
   applyStiffness(robot, joint);
   r.sensors.jointTemperatures[joint] = static_cast<float>(celsius);
+  publishSample(r, false);
 }
 
 void SimWorld::placeRobot(int robot, double x, double y, double theta, const JointValues& pose) {
@@ -473,12 +662,17 @@ void SimWorld::placeRobot(int robot, double x, double y, double theta, const Joi
   q[2] -= lowest;
   JointValues stiff = pose;
   for (float& a : stiff.angles) a = NAN;  // angles already set
-  command(robot, stiff);
+  // A teleport: nothing still on its way to the motors or back from the sensors survives it.
+  r.pending.clear();
+  for (std::size_t j = 0; j < J::NUM; ++j) r.rampEndUs[j] = r.rampStartUs[j];
+  applyCommand(r, stiff, timeUs());
   r.pushUntil = -1;
   r.held = false;
   mj_forward(m_, d_);
   sampleSonar(robot);
-  sampleSensors(robot);
+  sampleSensors(robot, false);
+  r.history.clear();
+  publishSample(r, false);
 }
 
 void SimWorld::liftRobot(int robot, double x, double y, double heightMm) {

@@ -13,8 +13,10 @@
 // Not thread-safe: one thread owns a SimWorld (rendering binds an OSMesa context to it).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -46,6 +48,19 @@ struct RobotSetup {
   double x = 0, y = 0;  // mm, field frame
   double theta = 0;     // rad, heading
   JointValues pose = standPose(1.0f);  // initial joint angles and stiffnesses
+  // Issue 16: this robot's variation seed (0: the one config.variation gives robot i).
+  unsigned variationSeed = 0;
+};
+
+// What a robot's variation seed made of it (issue 16), for tests and benchmarks.
+struct RobotVariation {
+  unsigned seed = 0;  // 0: nominal
+  double massScale = 1;
+  std::array<double, body::Joints::NUM> strength{};  // stall torque factor per motor
+  double footFriction = 0;
+  std::array<double, 2> gyroBias{};   // rad/s, x and y
+  std::array<double, 3> accelBias{};  // m/s^2
+  std::array<double, 8> fsrGain{}, fsrOffset{};  // per pad (left foot's four, then the right's)
 };
 
 // A camera's pose as MuJoCo holds it: position (m) and rotation whose columns are the
@@ -75,12 +90,21 @@ class SimWorld {
   std::int64_t timeUs() const { return cycle_ * 10'000; }
   std::uint64_t cycle() const { return cycle_; }
 
-  // The sensors sampled at the end of the last cycle (or at placement).
+  // The sensors sampled at the end of the last cycle (or at placement); with
+  // config.latency.sensorMs, the ones sampled that long before (issue 16).
   const SensorValues& sensors(int robot) const;
+  // The newest sample whatever the sensor latency.
+  const SensorValues& sensorsNow(int robot) const;
 
   // The joint targets for the coming cycles: angles in rad (clamped to the joint limits),
-  // stiffness 0..1; a stiffness < 0 leaves that joint's stiffness as it is.
-  void command(int robot, const JointValues& joints);
+  // stiffness 0..1; a stiffness < 0 leaves that joint's stiffness as it is. With
+  // config.latency.commandMs they act that much later (issue 16). `reachUs` (world time, as
+  // timeUs()): the DCM's timed command, the angles reached then by linear interpolation from
+  // the targets of the moment the command acts (NaoQi's "ClearAll"); a time not in the future
+  // is reached at once, as the DCM does with a command for the past.
+  void command(int robot, const JointValues& joints, std::optional<std::int64_t> reachUs = {});
+
+  const RobotVariation& variation(int robot) const;
 
   // Renders one camera now, as YUV422 (YUYV) stamped with the simulation time.
   YuvFrame render(int robot, Camera camera);
@@ -130,7 +154,10 @@ class SimWorld {
 
  private:
   struct Robot;
-  void sampleSensors(int robot);
+  void sampleSensors(int robot, bool newCycle);
+  void publishSample(Robot& r, bool newCycle);
+  void applyCommand(Robot& r, const JointValues& joints, std::int64_t reachUs);
+  void setupVariation(Robot& r, unsigned seed);
   void sampleSonar(int robot);
   void applyStiffness(int robot, int joint);
   int siteId(const std::string& name) const;
