@@ -16,3 +16,8 @@ target_link_libraries(motion_bench PRIVATE rs_motion_sim Boost::program_options 
 # Designs and checks the get-up scripts (§6.11): static set-downs, per-keyframe play, search.
 add_executable(getup_tool getup_tool.cpp)
 target_link_libraries(getup_tool PRIVATE rs_motion_sim Boost::program_options runswift_warnings)
+
+# Issue 16: walk, get-ups and kicks over a population of varied robots, ideal and realistic
+# simulator profiles; prints median and worst.
+add_executable(variation_bench variation_bench.cpp)
+target_link_libraries(variation_bench PRIVATE rs_motion_sim Boost::program_options runswift_warnings)
