@@ -190,7 +190,8 @@ void OffNaoTransmitter::handle(const std::shared_ptr<Client>& c, const std::vect
 
 void OffNaoTransmitter::send(const std::shared_ptr<Client>& c, Message_ m) {
   if (c->closed) return;
-  if (c->queuedBytes + m->size() > static_cast<std::size_t>(config_.queueKb) * 1024) {
+  // One message always fits (a frame is larger than a small queue); behind it, the cap holds.
+  if (!c->queue.empty() && c->queuedBytes + m->size() > static_cast<std::size_t>(config_.queueKb) * 1024) {
     stats_->dropped.fetch_add(1);  // a slow client loses messages; nobody waits for it
     return;
   }

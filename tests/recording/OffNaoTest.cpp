@@ -1,0 +1,350 @@
+// The Off-Nao transmitter (issue 18; robot/transmitter/OffNaoTransmitter.hpp) with a loopback
+// client: the stream the client asks for at its rate, camera frames through the frame slot,
+// commands behind the secret and the game state, and hostile input refused and counted.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <thread>
+
+#include "recording/RecordingFormat.hpp"
+#include "transmitter/OffNaoTransmitter.hpp"
+
+namespace {
+
+using namespace offnao;
+using json = nlohmann::json;
+
+// A blocking loopback client with a receive timeout.
+class Client {
+ public:
+  explicit Client(std::uint16_t port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    timeval tv{3, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~Client() { ::close(fd_); }
+  bool connected() const { return connected_; }
+  void sendRaw(const std::vector<std::uint8_t>& b) { ASSERT_EQ(::send(fd_, b.data(), b.size(), MSG_NOSIGNAL), static_cast<ssize_t>(b.size())); }
+  void send(const json& j) { sendRaw(frame(j)); }
+  // The next message; null on a timeout or when the robot closed the connection.
+  json receive() {
+    std::uint8_t len[4];
+    if (!readAll(len, 4)) return nullptr;
+    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
+    std::vector<std::uint8_t> p(n);
+    if (!readAll(p.data(), n)) return nullptr;
+    return json::from_cbor(p);
+  }
+  // The next message of `type`, skipping stream records.
+  json receiveType(const std::string& type) {
+    for (int i = 0; i < 500; ++i) {
+      json j = receive();
+      if (j.is_null() || j.value("type", "") == type) return j;
+    }
+    return nullptr;
+  }
+  // True if the robot closed the connection (read returns 0) within the timeout.
+  bool closedByPeer() {
+    std::uint8_t b[4096];
+    while (true) {
+      const ssize_t n = ::recv(fd_, b, sizeof b, 0);
+      if (n == 0) return true;
+      if (n < 0) return false;
+    }
+  }
+
+ private:
+  bool readAll(std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      const ssize_t k = ::recv(fd_, p, n, 0);
+      if (k <= 0) return false;
+      p += k;
+      n -= static_cast<std::size_t>(k);
+    }
+    return true;
+  }
+  int fd_ = -1;
+  bool connected_ = false;
+};
+
+struct Robot {
+  Blackboard bb;
+  std::shared_ptr<OffNaoFrameSlot> slot = std::make_shared<OffNaoFrameSlot>();
+  std::shared_ptr<OffNaoStats> stats = std::make_shared<OffNaoStats>();
+  std::shared_ptr<recording::Recorder> recorder;
+  std::unique_ptr<OffNaoTransmitter> tx;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  std::string recordPath;
+
+  explicit Robot(OffNaoConfig c) {
+    c.port = 0;
+    recording::RecordingConfig rc;
+    recordPath = (std::filesystem::temp_directory_path() / ("rs-offnao-" + std::to_string(::getpid()) + ".rsrec")).string();
+    rc.path = recordPath;
+    recorder = std::make_shared<recording::Recorder>(rc, "test");
+    tx = std::make_unique<OffNaoTransmitter>(c, bb, slot, recorder, stats, "test");
+    thread = std::thread([this] {
+      while (!stop) tx->tick();
+    });
+  }
+  ~Robot() {
+    stop = true;
+    thread.join();
+    tx.reset();
+    recorder->stop();
+    std::filesystem::remove(recordPath);
+  }
+  std::uint16_t port() const { return tx->port(); }
+};
+
+OffNaoConfig withSecret() {
+  OffNaoConfig c;
+  c.secret = "s3cret";
+  return c;
+}
+
+TEST(OffNao, StreamsWhatTheClientAsksForAtItsRate) {
+  Robot robot(withSecret());
+  loc::LocalisationState l;
+  l.pose.x = 1234;
+  robot.bb.localisation.write(l);
+  MotionBlackboard m;
+  m.sensors.sonar[0] = 0.55f;
+  robot.bb.motion.write(m);
+  Client c(robot.port());
+  ASSERT_TRUE(c.connected());
+  const json hello = c.receive();
+  ASSERT_EQ(hello.value("type", ""), "hello");
+  EXPECT_EQ(hello.value("major", 0), recording::kMajorVersion);
+  c.send({{"type", "subscribe"}, {"parts", {"perception", "sensors"}}, {"rateHz", 10}});
+  EXPECT_TRUE(c.receiveType("reply").value("ok", false));
+  int perception = 0, sensors = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1000);
+  while (std::chrono::steady_clock::now() < until) {
+    const json j = c.receive();
+    ASSERT_FALSE(j.is_null());
+    if (j["type"] == "perception") {
+      ++perception;
+      EXPECT_FLOAT_EQ(recording::decodePerception(j).localisation.pose.x, 1234);
+    }
+    if (j["type"] == "sensors") {
+      ++sensors;
+      EXPECT_FLOAT_EQ(recording::decodeSensors(j).sensors.sonar[0], 0.55f);
+    }
+    EXPECT_NE(j["type"], "camera");  // not asked for
+  }
+  std::printf("10 Hz asked: %d perception and %d sensor records in 1 s\n", perception, sensors);
+  EXPECT_GE(perception, 5);   // loosely: 10 a second asked, not 1, not 50
+  EXPECT_LE(perception, 12);
+  EXPECT_NEAR(perception, sensors, 1);  // sent together; the second may fall past the window
+  // Rate 0 stops the stream.
+  c.send({{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 0}});
+  c.receiveType("reply");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(robot.stats->refusedTotal(), 0u);
+}
+
+TEST(OffNao, CameraFramesComeThroughTheSlotWithoutHoldingPerception) {
+  Robot robot(withSecret());
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> cycles{0};
+  std::thread perception([&] {  // Perception's side: a frame every 10 ms, through the tap
+    std::vector<std::uint8_t> pixels(320 * 240 * 2, 0x55);
+    vision::CameraFrame f;
+    f.yuyv = pixels.data();
+    f.width = 320;
+    f.height = 240;
+    MotionBlackboard m;
+    PerceptionBlackboard p;
+    loc::LocalisationState l;
+    ActionCommand::All a;
+    gc::GameInfo g;
+    while (!stop) {
+      f.timestampUs = static_cast<std::int64_t>(++cycles);
+      robot.slot->perceptionTick({f, true, m, p, l, a, g});
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  Client c(robot.port());
+  c.receive();
+  c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 5}});
+  int frames = 0;
+  for (int i = 0; i < 50 && frames < 3; ++i) {
+    const json j = c.receive();
+    ASSERT_FALSE(j.is_null());
+    if (j["type"] != "camera") continue;
+    const recording::CameraRecord r = recording::decodeCamera(j);
+    EXPECT_EQ(r.width, 320);
+    EXPECT_EQ(r.yuyv.size(), 320u * 240 * 2);
+    EXPECT_EQ(r.yuyv[100], 0x55);
+    ++frames;
+  }
+  stop = true;
+  perception.join();
+  EXPECT_EQ(frames, 3);
+  std::printf("Perception cycles %llu, frames it could not hand over (slot busy) %llu\n",
+              static_cast<unsigned long long>(cycles.load()), static_cast<unsigned long long>(robot.slot->busy()));
+}
+
+TEST(OffNao, CommandsNeedTheSecretAndAreRefusedWhileTheGameIsOn) {
+  Robot robot(withSecret());
+  Client c(robot.port());
+  c.receive();
+  const auto command = [&](const std::string& secret, const std::string& cmd, const json& args) {
+    c.send({{"type", "command"}, {"secret", secret}, {"command", cmd}, {"args", args}});
+    return c.receiveType("reply");
+  };
+  json r = command("wrong", "record", {{"action", "start"}});
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::BadSecret), 1u);
+  EXPECT_FALSE(robot.recorder->active());
+
+  r = command("s3cret", "record", {{"action", "start"}});
+  EXPECT_TRUE(r.value("ok", false)) << r.dump();
+  EXPECT_TRUE(robot.recorder->active());
+  r = command("s3cret", "record", {{"action", "stop"}});
+  EXPECT_TRUE(r.value("ok", false));
+  EXPECT_FALSE(robot.recorder->active());
+  EXPECT_TRUE(std::filesystem::exists(robot.recordPath));
+
+  gc::GameInfo g;
+  g.source = gc::Source::GameController;
+  g.state = gc::GameState::Playing;
+  robot.bb.game.write(g);
+  r = command("s3cret", "record", {{"action", "start"}});
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_NE(r.value("reason", "").find("game on"), std::string::npos) << r.dump();
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::GameOn), 1u);
+  EXPECT_FALSE(robot.recorder->active());
+  g.state = gc::GameState::Finished;
+  robot.bb.game.write(g);
+
+  EXPECT_FALSE(command("s3cret", "selfdestruct", json::object()).value("ok", true));
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::UnknownCommand), 1u);
+  EXPECT_FALSE(command("s3cret", "remote", {{"forward", 100}}).value("ok", true));
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::Unsupported), 1u);
+  EXPECT_EQ(robot.stats->commands.load(), 2u);
+}
+
+TEST(OffNao, WithoutASecretConfiguredNoCommandIsTaken) {
+  Robot robot(OffNaoConfig{});
+  Client c(robot.port());
+  c.receive();
+  c.send({{"type", "command"}, {"secret", ""}, {"command", "record"}, {"args", {{"action", "start"}}}});
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  EXPECT_FALSE(robot.recorder->active());
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::BadSecret), 1u);
+}
+
+TEST(OffNao, HostileInputIsRefusedAndCounted) {
+  OffNaoConfig cfg = withSecret();
+  cfg.maxClients = 2;
+  Robot robot(cfg);
+  Client c(robot.port());
+  ASSERT_EQ(c.receive().value("type", ""), "hello");
+  c.send({{"type", "teleport"}});
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  c.sendRaw(frame(std::vector<std::uint8_t>{0xFF, 0x00, 0x13}));  // not CBOR
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  c.send({{"type", "subscribe"}, {"parts", {"everything"}}});
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  c.send({{"type", "subscribe"}, {"rateHz", 1e9}});
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  c.send(json::array({1, 2}));
+  EXPECT_FALSE(c.receiveType("reply").value("ok", true));
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::UnknownType), 1u);
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::BadCbor), 2u);
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::UnknownPart), 1u);
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::BadField), 1u);
+  // The connection still works after all that.
+  c.send({{"type", "ping"}});
+  EXPECT_TRUE(c.receiveType("reply").value("ok", false));
+
+  // A flood of connections: beyond maxclients each is closed at once; the client stays served.
+  {
+    Client second(robot.port());
+    ASSERT_EQ(second.receive().value("type", ""), "hello");
+    std::vector<std::unique_ptr<Client>> flood;
+    for (int i = 0; i < 8; ++i) flood.push_back(std::make_unique<Client>(robot.port()));
+    for (auto& f : flood) EXPECT_TRUE(f->closedByPeer());
+    EXPECT_EQ(robot.stats->refusedCount(Rejection::TooManyClients), 8u);
+    c.send({{"type", "ping"}});
+    EXPECT_TRUE(c.receiveType("reply").value("ok", false));
+  }
+
+  // A half-sent message, then the client goes: nothing taken, nothing crashes.
+  {
+    Client cut(robot.port());
+    cut.receive();
+    std::vector<std::uint8_t> m = frame(json{{"type", "ping"}});
+    m.resize(m.size() - 2);
+    cut.sendRaw(m);
+  }
+  // A huge length ends the connection.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  Client huge(robot.port());
+  ASSERT_EQ(huge.receive().value("type", ""), "hello");
+  huge.sendRaw({0xFF, 0xFF, 0xFF, 0x7F, 1, 2, 3});
+  EXPECT_TRUE(huge.closedByPeer());
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::TooLong), 1u);
+  c.send({{"type", "ping"}});
+  EXPECT_TRUE(c.receiveType("reply").value("ok", false));
+}
+
+TEST(OffNao, ConnectionsFromOutsideTheAllowedNetworksAreClosed) {
+  OffNaoConfig cfg = withSecret();
+  cfg.allow = parseNetworks("10.0.0.0/8, 192.168.7.0/24", "offnao.allow");
+  Robot robot(cfg);
+  Client c(robot.port());
+  EXPECT_TRUE(c.closedByPeer());
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::NotAllowed), 1u);
+  EXPECT_THROW(parseNetworks("10.0.0.0/33", "offnao.allow"), std::invalid_argument);
+  EXPECT_THROW(parseNetworks("ten.0.0.1", "offnao.allow"), std::invalid_argument);
+}
+
+TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
+  OffNaoConfig cfg = withSecret();
+  cfg.queueKb = 64;
+  Robot robot(cfg);
+  std::atomic<bool> stop{false};
+  std::thread perception([&] {
+    std::vector<std::uint8_t> pixels(640 * 480 * 2, 0x10);
+    vision::CameraFrame f;
+    f.yuyv = pixels.data();
+    f.width = 640;
+    f.height = 480;
+    MotionBlackboard m;
+    PerceptionBlackboard p;
+    loc::LocalisationState l;
+    ActionCommand::All a;
+    gc::GameInfo g;
+    while (!stop) {
+      robot.slot->perceptionTick({f, true, m, p, l, a, g});
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  {
+    Client c(robot.port());
+    c.receive();
+    c.send({{"type", "subscribe"}, {"parts", {"frames", "perception"}}, {"rateHz", 30}});
+    // ...and never reads again.
+    for (int i = 0; i < 40 && robot.stats->dropped.load() == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  stop = true;
+  perception.join();
+  EXPECT_GT(robot.stats->dropped.load(), 0u);
+}
+
+}  // namespace
