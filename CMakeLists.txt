@@ -32,5 +32,6 @@ endif()
 
 add_subdirectory(robot)
 add_subdirectory(libagent)
+include(BuildInfo)         # the commit in runswift --version and libagent's build info
 add_subdirectory(utils)
 add_subdirectory(tests)

@@ -13,6 +13,7 @@ message(STATUS "Robot build for the ${RUNSWIFT_ROBOT} (${CMAKE_CXX_FLAGS})")
 
 add_subdirectory(robot)
 add_subdirectory(libagent)
+include(BuildInfo)         # the commit in runswift --version and libagent's build info
 # Workstation tools the unit tests start (the DCM host, the GameController sender and listener);
 # none needs OpenCV.
 add_subdirectory(utils/dcmhost)

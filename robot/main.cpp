@@ -9,9 +9,11 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "CoreOptions.hpp"
 #include "blackboard/Blackboard.hpp"
+#include "core/BuildInfo.hpp"  // libagent/core: commit and block layout (--version)
 #include "gamecontroller/GameControllerConfig.hpp"
 #include "gamecontroller/GameControllerReceiver.hpp"
 #include "motion/MotionAdapter.hpp"
@@ -134,6 +136,22 @@ void printSummary(const std::vector<ThreadStats>& stats, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --version (issue 19): the commit, whether the tree was dirty and the shared block's layout,
+  // which libagent's build info and nao_sync compare (libagent/core/BuildInfo.hpp).
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--version") {
+      std::cout << "runswift " << buildinfo::commit() << ", " << buildinfo::layoutStamp()
+#if defined(__x86_64__)
+                << ", x86_64"
+#elif defined(__i386__) && !defined(__SSE2__)
+                << ", i386 without SSE2 (the Nao's Geode)"
+#elif defined(__i386__)
+                << ", i386"
+#endif
+                << '\n';
+      return 0;
+    }
+  }
   // Block the shutdown signals in every thread; main waits for them with sigtimedwait.
   sigset_t shutdownSignals;
   sigemptyset(&shutdownSignals);
