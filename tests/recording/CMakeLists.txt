@@ -5,3 +5,11 @@ runswift_add_test(NAME test_recording_format LABEL recording
 runswift_add_test(NAME test_offnao LABEL recording
   SOURCES OffNaoTest.cpp
   LIBS rs_offnao)
+# A run recorded in the simulator (the real runswift and libagent.so) and replayed by runswift.
+runswift_add_test(NAME test_replay LABEL recording TIMEOUT 180
+  SOURCES ReplayTest.cpp
+  LIBS sim_dcm rs_recording
+  DEFINES LIBAGENT_PATH="$<TARGET_FILE:agent>" RUNSWIFT_PATH="$<TARGET_FILE:runswift>"
+          SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_replay PRIVATE ${PROJECT_SOURCE_DIR}/tests/simulator)
+add_dependencies(test_replay agent runswift)
