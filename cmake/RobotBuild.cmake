@@ -139,6 +139,17 @@ function(set_tests_properties)
   _set_tests_properties(${ARGV})
 endfunction()
 
+# Where this machine's kernel cannot run i386 programs itself (ia32 emulation off: "Exec format
+# error"), bin/setup --robot has binfmt_misc run them with QEMU's user-mode emulator. Its CPU is
+# then a Pentium II with 3DNow!, no SSE at all, like the Geode LX: an SSE or SSE2 instruction
+# anywhere, in our code or a library's, stops the test with SIGILL. ctest sets it for the tests
+# and the processes they start (a QEMU_CPU in ctest's own environment wins); a kernel that runs
+# i386 natively ignores it.
+set(_env ${CMAKE_BINARY_DIR}/robot-test-env.cmake)
+file(WRITE ${_env} "# Written by cmake/RobotBuild.cmake: the emulated CPU of the robot tests.\n"
+  "if(NOT DEFINED ENV{QEMU_CPU})\n  set(ENV{QEMU_CPU} \"pentium2,+3dnow,+3dnowext\")\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_env})
+
 # The unit tests of the subsystems on the robot (issue 19), and deploy's own checks of this
 # build (no SSE2 in the binaries).
 foreach(dir core libagent kinematics vision motion network deploy)
