@@ -13,6 +13,9 @@ build="${RUNSWIFT_BUILD_DIR:-$root/build}"
 trials="${1:-20}"; duration="${2:-60}"; first="${3:-1}"
 work="$(mktemp -d /tmp/rs-score.XXXXXX)"
 echo "score_bench: $trials trials of $duration s, seeds $first.., work in $work"
+# A snapshot of the behaviours: runswift reloads them when a file changes (§3.3), so an edit
+# in the checkout during a run would otherwise change the trials still to come.
+cp -r "$root/behaviours" "$work/behaviours"
 for ((i = first; i < first + trials; i++)); do
   read -r bx by < <(/usr/bin/python3 -c "
 import random; r = random.Random($i)
@@ -29,12 +32,15 @@ team = red
 player = 2
 pose = -300 0 0
 runswift = start
-args = --behaviour.path $root/behaviours --behaviour.skill Striker --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
+args = --behaviour.path $work/behaviours --behaviour.skill Striker --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
 
 [ball]
 position = $bx $by
 SCN
+  # The build's own runswift and libagent.so (the simulator's compiled-in defaults name the
+  # tree it was built in), so a copy of a build can be measured while the tree is rebuilt.
   "$build/utils/simulator/simulator" --scenario "$work/t$i.scn" --truth "$work/t$i.csv" \
+      --agent "$build/libagent/core/libagent.so" --runswift "$build/robot/runswift" \
       --run-dir "$work/run$i" > "$work/t$i.out" 2>&1 || true
   /usr/bin/python3 - "$work/t$i.csv" "$i" "$bx" "$by" <<'PY'
 import sys
