@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -215,11 +216,18 @@ std::optional<Record> RecordingReader::readFrame() {
   if (length > kMaxRecordBytes)
     throw RecordingError(name_, at, "record length " + std::to_string(length) + " exceeds " +
                                         std::to_string(kMaxRecordBytes) + " bytes (damaged)");
-  buffer_.resize(length);
-  in_->read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(length));
-  if (in_->gcount() != static_cast<std::streamsize>(length))
-    throw TruncatedRecording(name_, at, "record cut short (" + std::to_string(in_->gcount()) + " of " +
-                                            std::to_string(length) + " bytes)");
+  // Grown as the bytes arrive, so a damaged length in a short file never allocates megabytes.
+  buffer_.clear();
+  while (buffer_.size() < length) {
+    const std::size_t have = buffer_.size();
+    const std::size_t want = std::min<std::size_t>(length - have, std::size_t{1} << 20);
+    buffer_.resize(have + want);
+    in_->read(reinterpret_cast<char*>(buffer_.data() + have), static_cast<std::streamsize>(want));
+    const auto arrived = static_cast<std::size_t>(in_->gcount());
+    if (arrived != want)
+      throw TruncatedRecording(name_, at, "record cut short (" + std::to_string(have + arrived) + " of " +
+                                              std::to_string(length) + " bytes)");
+  }
   if (crc32(buffer_.data(), buffer_.size()) != crc) throw RecordingError(name_, at, "record checksum mismatch (damaged)");
   Record r;
   r.offset = at;

@@ -69,6 +69,29 @@ fuzz_target(fuzz_pcap pcap 4096 ${RUNSWIFT_FUZZ_RUNS}
 fuzz_target(fuzz_game_script game_script 1024 ${fuzz_runs_slow}
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_game_script.cpp ${tools}/GameScript.cpp ${tools}/GameModel.cpp
   ${tools}/GcJson.cpp ${gc_codec})
+# Issue 18: the recording reader and the Off-Nao message parser. Their seeds come from their own
+# generator (runswift's record and message encoders), beside the ones above.
+add_executable(make_recording_fuzz_seeds make_recording_fuzz_seeds.cpp)
+target_link_libraries(make_recording_fuzz_seeds PRIVATE rs_offnao_protocol rs_recording runswift_warnings)
+set(recording_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds_recording)
+add_custom_command(
+  OUTPUT ${recording_seeds}/stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${recording_seeds}
+  COMMAND make_recording_fuzz_seeds ${recording_seeds}
+  COMMAND ${CMAKE_COMMAND} -E touch ${recording_seeds}/stamp
+  DEPENDS make_recording_fuzz_seeds
+  COMMENT "Fuzz seed corpora (recording, Off-Nao)")
+file(GLOB_RECURSE recording_fuzz_headers ${robot}/*.hpp)
+list(APPEND fuzz_headers ${recording_fuzz_headers})
+math(EXPR fuzz_runs_quarter "${RUNSWIFT_FUZZ_RUNS} / 4")
+# A recording record is CBOR of up to 16 KiB here (a perception record is ~3.5 KiB): ~5000 a second.
+fuzz_target(fuzz_recording ../seeds_recording/recording 16384 ${fuzz_runs_quarter}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_recording.cpp ${robot}/recording/RecordCodec.cpp
+  ${robot}/recording/RecordingFile.cpp)
+fuzz_target(fuzz_offnao_message ../seeds_recording/offnao 8192 ${fuzz_runs_slow}
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_offnao_message.cpp ${robot}/transmitter/OffNaoProtocol.cpp
+  ${robot}/recording/RecordingFile.cpp)
+
 # The harness must fail on a sanitizer report; this target has one on purpose. Its test passes
 # only if the report is there and run_fuzz.sh exited non-zero.
 set(out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_selfcheck)
@@ -87,4 +110,4 @@ set_tests_properties(fuzz_selfcheck PROPERTIES LABELS network TIMEOUT 120
   PASS_REGULAR_EXPRESSION "ERROR: AddressSanitizer: heap-buffer-overflow"
   FAIL_REGULAR_EXPRESSION "run_fuzz.sh exit=0")
 
-add_custom_target(runswift_fuzzers ALL DEPENDS ${fuzz_binaries} ${fuzz_seeds}/stamp)
+add_custom_target(runswift_fuzzers ALL DEPENDS ${fuzz_binaries} ${fuzz_seeds}/stamp ${recording_seeds}/stamp)
