@@ -119,6 +119,8 @@ TEST(Realism, BadSettingsAreNamed) {
   EXPECT_NE(e.find("contact.time_constant"), std::string::npos) << e;
   e = loadError("[variation]\nfriction_min = 0.9\nfriction_max = 0.6\n");
   EXPECT_NE(e.find("variation.friction_min"), std::string::npos) << e;
+  e = loadError("[motor]\nstall_torque_factor = 0.5\n");
+  EXPECT_NE(e.find("motor.stall_torque_factor"), std::string::npos) << e;
   e = loadError("[contact]\ncarpet_friction = 0\n");
   EXPECT_NE(e.find("contact.carpet_friction"), std::string::npos) << e;
   try {

@@ -110,6 +110,7 @@ std::vector<Setting> settings(SimConfig& c) {
       {"latency.command_ms", &c.latency.commandMs, "ms (a multiple of 10) from a pre-cycle's command to its effect"},
       {"latency.sensor_ms", &c.latency.sensorMs, "ms (a multiple of 10) from a sensor sample to the post-cycle reading it"},
       {"motor.torque_speed", &c.motor.torqueSpeed, "torque falls linearly to 0 at the no-load speed (URDF velocity)"},
+      {"motor.stall_torque_factor", &c.motor.stallTorqueFactor, "the torque-speed line's stall torque, times the URDF effort"},
       {"motor.backlash", &c.motor.backlash, "rad, the gears' dead band (whole width)"},
       {"motor.gear_friction", &c.motor.gearFriction, "fraction of the stall torque lost as dry gear friction"},
       {"motor.target_slew", &c.motor.targetSlew, "the servo target slews at the no-load speed"},
@@ -268,6 +269,7 @@ void applyProfile(SimConfig& c, const std::string& profile) {
   if (profile == "ideal") {
     c.latency = ideal.latency;
     c.motor.torqueSpeed = ideal.motor.torqueSpeed;
+    c.motor.stallTorqueFactor = ideal.motor.stallTorqueFactor;
     c.motor.backlash = ideal.motor.backlash;
     c.motor.gearFriction = ideal.motor.gearFriction;
     c.motor.targetSlew = ideal.motor.targetSlew;
@@ -399,6 +401,8 @@ void validate(const SimConfig& c, const std::string& where) {
     if (ms < 0 || ms > 500 || ms % 10)
       fail(std::string(key) + " must be a multiple of 10 ms (the DCM cycle), 0..500, is " + std::to_string(ms));
   if (c.motor.backlash < 0 || c.motor.backlash > 0.2f) fail("motor.backlash must be 0..0.2 rad");
+  if (!(c.motor.stallTorqueFactor >= 1 && c.motor.stallTorqueFactor <= 20))
+    fail("motor.stall_torque_factor must be 1..20 (the stall torque is at least the URDF effort)");
   if (c.motor.gearFriction < 0 || c.motor.gearFriction >= 1) fail("motor.gear_friction must be 0..1 (a fraction of the stall torque)");
   if (c.sensors.jointEncoderBits != 0 && (c.sensors.jointEncoderBits < 4 || c.sensors.jointEncoderBits > 24))
     fail("sensors.joint_encoder_bits must be 0 (exact) or 4..24, is " + std::to_string(c.sensors.jointEncoderBits));

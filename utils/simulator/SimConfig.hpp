@@ -105,6 +105,12 @@ struct MotorConfig {
   // The DC motor's torque falls linearly from stall at rest to zero at the no-load speed
   // (the voltage limit); braking keeps the full stall torque (the current limit).
   bool torqueSpeed = false;
+  // The motor's stall torque as a multiple of the URDF effort, for the torque-speed line (the
+  // current limit stays the effort). 1: the effort is the stall torque, the harshest reading.
+  // The model does not say whether Aldebaran's effort figure is the stall torque or a
+  // continuous (nominal) one; if the latter, the real line starts several times higher and
+  // only the fastest movements are limited (utils/motion/README.md measures both).
+  float stallTorqueFactor = 1.0f;
   float backlash = 0;      // rad, the whole dead band the gears' play gives (+- half of it)
   float gearFriction = 0;  // fraction of the stall torque lost as dry friction in the gears
   // The target slews at the no-load speed (the ideal servo's stand-in for the motor's speed

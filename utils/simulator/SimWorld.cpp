@@ -368,7 +368,8 @@ void SimWorld::step10ms() {
         }
         d_->ctrl[r.actuator[j]] = ctrl;
         if (motor.torqueSpeed) {
-          const TorqueRange t = torqueSpeedRange(r.torqueLimit[j], r.effort[j], d_->qvel[r.dof[j]], r.maxVelocity[j]);
+          const TorqueRange t = torqueSpeedRange(r.torqueLimit[j], r.effort[j] * motor.stallTorqueFactor,
+                                                   d_->qvel[r.dof[j]], r.maxVelocity[j]);
           m_->actuator_forcerange[2 * r.actuator[j]] = t.lower;
           m_->actuator_forcerange[2 * r.actuator[j] + 1] = t.upper;
         }
