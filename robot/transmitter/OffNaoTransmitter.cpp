@@ -53,14 +53,33 @@ OffNaoTransmitter::OffNaoTransmitter(const OffNaoConfig& config, const Blackboar
       stats_(stats ? std::move(stats) : std::make_shared<OffNaoStats>()),
       robot_(std::move(robotName)),
       io_(std::make_unique<Io>()) {
-  const tcp::endpoint at(asio::ip::address_v4(net::parseIPv4(config_.address, "offnao.address")), config_.port);
-  io_->acceptor.open(at.protocol());
-  io_->acceptor.set_option(tcp::acceptor::reuse_address(true));
-  io_->acceptor.bind(at);  // throws boost::system::system_error naming the cause
-  io_->acceptor.listen(16);
   stats_->clients = 0;
+  listen();
+}
+
+bool OffNaoTransmitter::listen() {
+  const tcp::endpoint at(asio::ip::address_v4(net::parseIPv4(config_.address, "offnao.address")), config_.port);
+  boost::system::error_code ec;
+  io_->acceptor.open(at.protocol(), ec);
+  if (!ec) io_->acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec) io_->acceptor.bind(at, ec);
+  if (!ec) io_->acceptor.listen(16, ec);
+  if (ec) {
+    // Several runswifts on one workstation (a simulated match) share the port: the first has the
+    // stream, the others say so once and try again now and then, without restarting the thread.
+    boost::system::error_code ignored;
+    io_->acceptor.close(ignored);
+    if (!warned_)
+      llog(WARNING) << "Off-Nao transmitter cannot listen on " << config_.address << ":" << config_.port << ": "
+                    << ec.message() << " (trying again every 5 s)";
+    warned_ = true;
+    retryUs_ = rstime::nowUs() + 5'000'000;
+    return false;
+  }
+  listening_ = true;
   llog(INFO) << "Off-Nao transmitter listening on " << config_.address << ":" << port();
   accept();
+  return true;
 }
 
 OffNaoTransmitter::~OffNaoTransmitter() {
@@ -70,7 +89,10 @@ OffNaoTransmitter::~OffNaoTransmitter() {
   stats_->clients = 0;
 }
 
-std::uint16_t OffNaoTransmitter::port() const { return io_->acceptor.local_endpoint().port(); }
+std::uint16_t OffNaoTransmitter::port() const {
+  boost::system::error_code ec;
+  return listening_ ? io_->acceptor.local_endpoint(ec).port() : 0;
+}
 
 void OffNaoTransmitter::accept() {
   auto c = std::make_shared<Client>(io_->context);
@@ -284,6 +306,12 @@ void OffNaoTransmitter::stream() {
 }
 
 void OffNaoTransmitter::tick() {
+  if (!listening_) {
+    if (rstime::nowUs() < retryUs_ || !listen()) {
+      rstime::sleepForUs(100'000);
+      return;
+    }
+  }
   io_->context.restart();
   io_->context.run_for(std::chrono::milliseconds(20));
   stream();

@@ -27,6 +27,7 @@
 #include "transmitter/OffNaoConfig.hpp"
 #include "transmitter/OffNaoFrameSlot.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
+#include "utils/time.hpp"
 
 namespace offnao {
 
@@ -48,7 +49,8 @@ struct OffNaoStats {
 
 class OffNaoTransmitter : public Module {
  public:
-  // Binds offnao.address:port (an exception if it cannot: the watcher retries with back-off).
+  // Listens on offnao.address:port; a port another process holds is said once (WARNING) and
+  // tried again every 5 s, the thread idling meanwhile (port() is then 0).
   // `recorder` may be null (the record command is then unsupported).
   OffNaoTransmitter(const OffNaoConfig& config, const Blackboard& bb, std::shared_ptr<OffNaoFrameSlot> frames,
                     std::shared_ptr<recording::Recorder> recorder, std::shared_ptr<OffNaoStats> stats,
@@ -61,6 +63,7 @@ class OffNaoTransmitter : public Module {
   struct Client;
 
  private:
+  bool listen();
   void accept();
   void read(const std::shared_ptr<Client>& c);
   void handle(const std::shared_ptr<Client>& c, const std::vector<std::uint8_t>& payload);
@@ -80,6 +83,8 @@ class OffNaoTransmitter : public Module {
   std::string robot_;
   std::unique_ptr<Io> io_;
   std::vector<std::shared_ptr<Client>> clients_;
+  bool listening_ = false, warned_ = false;
+  rstime::Microseconds retryUs_ = 0;
 };
 
 }  // namespace offnao

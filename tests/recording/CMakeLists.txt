@@ -13,3 +13,6 @@ runswift_add_test(NAME test_replay LABEL recording TIMEOUT 180
           SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(test_replay PRIVATE ${PROJECT_SOURCE_DIR}/tests/simulator)
 add_dependencies(test_replay agent runswift)
+# A minimal Off-Nao client for the measurements (README: Perception with and without a client).
+add_executable(offnao_probe offnao_probe.cpp)
+target_link_libraries(offnao_probe PRIVATE rs_offnao_protocol runswift_warnings)

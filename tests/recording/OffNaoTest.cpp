@@ -348,3 +348,20 @@ TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(OffNao, APortAnotherProcessHoldsIsToldAndTriedAgainWithoutAThrow) {
+  Robot first(withSecret());
+  OffNaoConfig c = withSecret();
+  c.port = first.port();
+  Blackboard bb;
+  auto stats = std::make_shared<OffNaoStats>();
+  offnao::OffNaoTransmitter second(c, bb, nullptr, nullptr, stats, "second");
+  EXPECT_EQ(second.port(), 0);
+  second.tick();  // idles, does not throw
+  Client client(first.port());
+  EXPECT_EQ(client.receive().value("robot", ""), "test");  // the first one still serves
+}
+
+}  // namespace

@@ -1,0 +1,81 @@
+// offnao_probe: a minimal Off-Nao client for measurements (issue 18): connects to a runswift's
+// Off-Nao transmitter on loopback, subscribes to the given parts at the given rate and reports
+// what arrived (messages and bytes a second, by type). Loopback only: the address is 127.0.0.1.
+//   offnao_probe PORT SECONDS RATE_HZ PART...   (parts: frames sensors perception)
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+#include "transmitter/OffNaoProtocol.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: offnao_probe PORT SECONDS RATE_HZ PART...\n");
+    return 2;
+  }
+  const int port = std::atoi(argv[1]);
+  const double seconds = std::atof(argv[2]), rate = std::atof(argv[3]);
+  if (port <= 0 || port > 65535 || !(seconds > 0) || !(rate >= 0)) {
+    std::fprintf(stderr, "offnao_probe: bad PORT, SECONDS or RATE_HZ\n");
+    return 2;
+  }
+  nlohmann::json parts = nlohmann::json::array();
+  for (int i = 4; i < argc; ++i) parts.push_back(argv[i]);
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bool connected = false;
+  for (int i = 0; i < 100 && !connected; ++i) {  // runswift may still be starting
+    connected = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    if (!connected) ::usleep(100'000);
+  }
+  if (!connected) {
+    std::fprintf(stderr, "offnao_probe: cannot connect to 127.0.0.1:%d\n", port);
+    return 1;
+  }
+  timeval tv{1, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  const auto m = offnao::frame(nlohmann::json{{"type", "subscribe"}, {"parts", parts}, {"rateHz", rate}});
+  if (::send(fd, m.data(), m.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(m.size())) return 1;
+  const auto readAll = [&](std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      const ssize_t k = ::recv(fd, p, n, 0);
+      if (k <= 0) return false;
+      p += k;
+      n -= static_cast<std::size_t>(k);
+    }
+    return true;
+  };
+  std::map<std::string, std::pair<long, long>> byType;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  while ((elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) < seconds) {
+    std::uint8_t len[4];
+    if (!readAll(len, 4)) continue;
+    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
+    std::vector<std::uint8_t> p(n);
+    if (!readAll(p.data(), n)) break;
+    const nlohmann::json j = nlohmann::json::from_cbor(p, true, false);
+    auto& e = byType[j.is_object() ? j.value("type", "?") : "?"];
+    ++e.first;
+    e.second += 4 + n;
+  }
+  long bytes = 0;
+  for (const auto& [type, e] : byType) {
+    std::printf("%-11s %6ld messages %10ld bytes: %.1f a second, %.2f MB/s\n", type.c_str(), e.first, e.second,
+                e.first / elapsed, e.second / elapsed / 1e6);
+    bytes += e.second;
+  }
+  std::printf("total %.2f MB/s over %.1f s\n", bytes / elapsed / 1e6, elapsed);
+  ::close(fd);
+  return 0;
+}
