@@ -23,3 +23,10 @@ foreach(case push reload image refuse)
   set_tests_properties(deploy_nao_sync_${case} PROPERTIES LABELS deploy TIMEOUT 180 SKIP_RETURN_CODE 77)
   runswift_sanitizer_environment(deploy_nao_sync_${case})
 endforeach()
+
+# The chest-button start in the simulator (runswift = button, chest_start.scn): three clicks,
+# libagent's SystemCommandRunner, image/home/nao/bin/start-runswift, runswift in control.
+add_test(NAME deploy_chest_start
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chest_start.sh $<TARGET_FILE:simulator> ${PROJECT_SOURCE_DIR})
+set_tests_properties(deploy_chest_start PROPERTIES LABELS deploy TIMEOUT 120)
+runswift_sanitizer_environment(deploy_chest_start)

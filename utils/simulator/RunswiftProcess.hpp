@@ -11,6 +11,28 @@
 
 namespace sim {
 
+// A robot's `runswift = button` start (issue 19, §3.1.1): the shell line libagent's
+// SystemCommandRunner runs on three chest clicks, as the robot's libagent.cfg names
+// /home/nao/bin/start-runswift; here the checkout's image script with the simulator's binary,
+// this robot's arguments, its pid file and its output in the robot's run folder. Detached
+// (setsid ... &) as on the robot, so the runswift is not the simulator's child: the simulator
+// finds it by libagent's status and stops it by pid.
+// `s` quoted for /bin/sh: 'it'\''s'.
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+inline std::string buttonStartLine(const std::string& script, const std::vector<std::string>& argv,
+                                   const std::string& pidFile, const std::string& logPath) {
+  std::string line = "RUNSWIFT=" + shellQuote(argv.at(0)) + " RUNSWIFT_PIDFILE=" + shellQuote(pidFile) +
+                     " RUNSWIFT_LOG=" + shellQuote(logPath) + " setsid " + shellQuote(script);
+  for (std::size_t i = 1; i < argv.size(); ++i) line += " " + shellQuote(argv[i]);
+  // The script's own messages ("already running", "no runswift at ...") beside the log.
+  return line + " >/dev/null 2>>" + shellQuote(logPath + ".start") + " </dev/null &";
+}
+
 class RunswiftProcess {
  public:
   // Starts argv[0] with the arguments, stdout and stderr to `logPath`. Throws std::runtime_error.

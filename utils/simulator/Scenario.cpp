@@ -84,6 +84,7 @@ const char* name(RunswiftMode m) {
     case RunswiftMode::Start: return "start";
     case RunswiftMode::Attach: return "attach";
     case RunswiftMode::None: return "none";
+    case RunswiftMode::Button: return "button";
   }
   return "?";
 }
@@ -238,7 +239,8 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
         if (value == "start") r.runswift = RunswiftMode::Start;
         else if (value == "attach") r.runswift = RunswiftMode::Attach;
         else if (value == "none") r.runswift = RunswiftMode::None;
-        else p.fail("runswift must be start, attach or none, not '" + value + "'");
+        else if (value == "button") r.runswift = RunswiftMode::Button;
+        else p.fail("runswift must be start, attach, none or button, not '" + value + "'");
       } else if (key == "args") {
         r.args = words(value);
       } else {

@@ -19,7 +19,9 @@
 //   player = 2             # 1..4 (§3.5: player.number)
 //   pose = -1500 0 0       # x mm, y mm, heading degrees (field frame, +x to the yellow goal)
 //   runswift = start       # start: the simulator runs build/robot/runswift; attach: one started
-//                          # by hand (see `simulator --help`); none: libagent alone, limp
+//                          # by hand (see `simulator --help`); none: libagent alone, limp;
+//                          # button: not started: three chest clicks make libagent start it
+//                          # through the robot image's script (§3.1.1, §6.13; issue 19)
 //   args = --default.body STAND    # extra runswift arguments (start only), split at spaces
 //
 //   [ball]
@@ -51,7 +53,11 @@
 namespace sim {
 
 enum class ClockMode { Lockstep, RealTime };
-enum class RunswiftMode { Start, Attach, None };
+// Button: libagent starts runswift on three chest clicks as on the robot, through its real
+// SystemCommandRunner and image/home/nao/bin/start-runswift (Simulation.cpp). Until that runswift
+// has control the simulator holds the robot in its placed stand, as it holds every robot during
+// start-up, so a scenario shows the start, not a limp robot falling.
+enum class RunswiftMode { Start, Attach, None, Button };
 // What a robot's camera block carries (cameras = on | both | perfect).
 enum class CameraMode { Selected, Both, Perfect };
 

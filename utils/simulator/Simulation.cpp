@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "DcmHost.hpp"
+#include "core/SystemCommandRunner.hpp"
 #include "Match.hpp"
 #include "PerfectVision.hpp"
 
@@ -34,6 +35,14 @@ bool alive(pid_t pid) {
   return close == std::string::npos || close + 2 >= text.size() || text[close + 2] != 'Z';
 }
 
+// The pid a `runswift = button` robot's start script recorded (0: none yet).
+pid_t pidInFile(const std::string& path) {
+  if (path.empty()) return 0;
+  std::ifstream in(path);
+  long pid = 0;
+  return in >> pid && pid > 0 ? static_cast<pid_t>(pid) : 0;
+}
+
 std::string lastLines(const std::string& path, int n) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -50,6 +59,10 @@ struct Simulation::Robot {
   ScenarioRobot setup;
   SimDcm dcm;
   dcmhost::RecordingRunner runner;
+  // runswift = button: libagent's own runner, the robot's, starting the image's script (§3.1.1).
+  std::unique_ptr<libagent::SystemCommandRunner> systemRunner;
+  bool held = false;  // button: held standing by the simulator until its runswift has control
+  std::string pidFile;  // button: where the image's start-runswift records its runswift's pid
   libagent::Speaker speaker;
   libagent::Logger logger;
   dcmhost::AgentLibrary::AgentPtr agent;
@@ -136,7 +149,20 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
     };
     libagent::AgentConfig ac = options_.agent;
     ac.names = r->names;
-    r->agent = library_->create(r->dcm, r->runner, r->speaker, r->logger, ac);
+    libagent::CommandRunner* runner = &r->runner;
+    if (r->setup.runswift == RunswiftMode::Button) {
+      // Issue 19: the robot's way. Three clicks with no runswift attached run start_runswift;
+      // the other gestures' commands (NaoQi, init levels, halt) are the robot's, not this host's.
+      const std::string dir = options_.runDir + "/robot" + std::to_string(i);
+      r->pidFile = dir + "/runswift.pid";
+      libagent::SystemCommandConfig c;
+      c.startRunswift = buttonStartLine(options_.sourceDir + "/image/home/nao/bin/start-runswift",
+                                        runswiftCommand(i), r->pidFile, dir + "/runswift.out");
+      c.restartNaoqi = c.restartNetworking = c.flashChestBoard = c.halt = c.flashAll = "";
+      r->systemRunner = std::make_unique<libagent::SystemCommandRunner>(c);
+      runner = r->systemRunner.get();
+    }
+    r->agent = library_->create(r->dcm, *runner, r->speaker, r->logger, ac);
     if (scenario_.cameras)
       r->camera = std::make_unique<CameraFeed>(cameraName(i), config_.camera.width, config_.camera.height,
                                                scenario_.cameraMode == CameraMode::Both     ? CameraFeed::Mode::Both
@@ -283,7 +309,7 @@ void Simulation::start() {
     bool ready = true;
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
-      if (r.setup.runswift == RunswiftMode::None) continue;
+      if (r.setup.runswift == RunswiftMode::None || r.setup.runswift == RunswiftMode::Button) continue;
       if (r.process && !r.process->running())
         throw std::runtime_error("robot" + std::to_string(i) + ": runswift ended during start-up (" +
                                  r.process->describeStatus() + "); the end of " + r.process->logPath() + ":\n" +
@@ -298,7 +324,8 @@ void Simulation::start() {
       std::string who;
       for (int i = 0; i < robotCount(); ++i)
         if (robots_[static_cast<std::size_t>(i)]->agent->status().counters.commandsForwarded == 0 &&
-            robots_[static_cast<std::size_t>(i)]->setup.runswift != RunswiftMode::None)
+            robots_[static_cast<std::size_t>(i)]->setup.runswift != RunswiftMode::None &&
+            robots_[static_cast<std::size_t>(i)]->setup.runswift != RunswiftMode::Button)
           who += " robot" + std::to_string(i);
       throw std::runtime_error("start-up: no command from the runswift of" + who + " after " +
                                std::to_string(limit) + " s (see the logs in " + options_.runDir + ")");
@@ -309,6 +336,7 @@ void Simulation::start() {
   for (auto& r : robots_) {
     r->dcm.setFrozen(false);
     r->parked = false;
+    r->held = r->setup.runswift == RunswiftMode::Button;
   }
   // The DCM clock is dcmNowUs_ now and world time 0, and both go on 10 ms a cycle: the file
   // says by how much they differ, so estimates compare with ground truth exactly.
@@ -348,11 +376,34 @@ void Simulation::dcmCycle(bool stepWorld) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
       if (r.setup.runswift == RunswiftMode::None || r.parked) continue;
       if (r.process && !r.process->running()) continue;  // nobody to wait for
+      // A button robot is waited for from the moment its start script has run (the clicks).
+      if (r.setup.runswift == RunswiftMode::Button && !alive(r.agent->status().runswiftPid) &&
+          !alive(pidInFile(r.pidFile)))
+        continue;
       const libagent::AgentStatus s = r.agent->status();
       const bool inControl = s.mode == libagent::AgentMode::Runswift && s.runswiftPid > 0 &&
                              (r.process || alive(s.runswiftPid));
       r.agent->waitForCommands(inControl && !stopped_ ? options_.lockstepTimeoutUs : kStartupWaitUs);
     }
+  }
+  // A `runswift = button` robot has no runswift until its chest is clicked, and libagent keeps
+  // a robot without one limp (§3.1.1): the simulator holds it in its placed stand meanwhile, its
+  // DCM frozen, as every robot is held during start-up, until its runswift is in control and
+  // its commands are through (issue 19).
+  for (int i = 0; i < robotCount(); ++i) {
+    Robot& r = *robots_[static_cast<std::size_t>(i)];
+    if (!r.held) continue;
+    const libagent::AgentStatus s = r.agent->status();
+    if (s.mode == libagent::AgentMode::Runswift && alive(s.runswiftPid) && s.counters.commandsForwarded > 0) {
+      r.held = false;
+      r.dcm.setFrozen(false);
+      if (options_.verbose)
+        std::printf("  t = %.2f s: robot%d's runswift (pid %d, started by libagent) has control\n",
+                    world_->timeUs() / 1e6, i, s.runswiftPid);
+      continue;
+    }
+    r.dcm.setFrozen(true);
+    world_->command(i, standPose(1.0f));
   }
   for (auto& r : robots_) {
     if (r->parked) continue;
@@ -468,9 +519,11 @@ void Simulation::stop() {
     if (r.process && r.process->running()) {
       r.process->signal(SIGTERM);
       any = true;
-    } else if (r.setup.runswift == RunswiftMode::Attach) {
-      // Started by hand, but ours to stop too (issue 4: "stops them all when it ends").
-      const pid_t pid = r.agent->status().runswiftPid;
+    } else if (r.setup.runswift == RunswiftMode::Attach || r.setup.runswift == RunswiftMode::Button) {
+      // Started by hand (or by libagent on the chest button), but ours to stop too (issue 4:
+      // "stops them all when it ends").
+      pid_t pid = r.agent->status().runswiftPid;
+      if (!alive(pid)) pid = pidInFile(r.pidFile);  // started by the button, not attached (yet)
       if (alive(pid) && ::kill(pid, SIGTERM) == 0) {
         attached[i] = pid;
         any = true;
@@ -532,6 +585,10 @@ SimulationSummary Simulation::summary() const {
     rs.cameraFrames = r.camera ? r.camera->published() : 0;
     if (r.process) rs.runswift = r.process->describeStatus();
     else if (r.setup.runswift == RunswiftMode::Attach) rs.runswift = "attached";
+    else if (r.setup.runswift == RunswiftMode::Button)
+      rs.runswift = rs.status.runswiftPid > 0 ? "started by libagent (chest button), pid " +
+                                                    std::to_string(rs.status.runswiftPid)
+                                              : "never started (no three clicks)";
     else rs.runswift = "none";
     s.robots.push_back(rs);
   }

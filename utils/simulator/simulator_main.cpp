@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
       "overrides the scenario")(
       "perfect", po::bool_switch(), "perfect perception: the same as --cameras perfect")(
       "attach", po::bool_switch(), "do not start runswift: wait for ones started by hand (the command is printed)")(
+      "button-start", po::bool_switch(),
+      "do not start runswift: libagent starts it on three chest clicks through the image's start-runswift, "
+      "as on the robot (the scenario's runswift = start robots become runswift = button)")(
       "tag", po::value<std::string>(), "IPC names /rs-sim-<tag>-r<i>-... (default: the process id)")(
       "lockstep-timeout-ms", po::value<int>()->default_value(2000), "lockstep: longest wait for a runswift's command")(
       "startup-timeout", po::value<double>()->default_value(60), "s of wall time for every runswift to take control")(
@@ -151,6 +154,11 @@ int main(int argc, char** argv) {
     if (vm["attach"].as<bool>())
       for (auto& r : scenario.robots)
         if (r.runswift == sim::RunswiftMode::Start) r.runswift = sim::RunswiftMode::Attach;
+    if (vm["button-start"].as<bool>()) {
+      if (vm["attach"].as<bool>()) throw std::invalid_argument("--attach and --button-start contradict each other");
+      for (auto& r : scenario.robots)
+        if (r.runswift == sim::RunswiftMode::Start) r.runswift = sim::RunswiftMode::Button;
+    }
 
     sim::SimulationOptions o;
     o.agentLibrary = vm["agent"].as<std::string>();
