@@ -256,8 +256,8 @@ int main(int argc, char** argv) {
       if (const auto it = config.crash.find(spec.name); it != config.crash.end()) spec.inject = it->second;
       // The network threads live inside Boost.Asio: after a crash they go on on a fresh
       // thread (ThreadWatcher.hpp says why and what that guarantees).
-      spec.freshThreadAfterCrash =
-          spec.name == "gamecontroller" || spec.name == "naotransmitter" || spec.name == "naoreceiver";
+      spec.freshThreadAfterCrash = spec.name == "gamecontroller" || spec.name == "naotransmitter" ||
+                                   spec.name == "naoreceiver" || spec.name == "offnaotransmitter";
       // The blackboard sections those threads write, which the fresh thread takes over.
       if (spec.name == "gamecontroller") spec.handOver = [&] { blackboard.game.releaseWriter(); };
       if (spec.name == "naoreceiver") spec.handOver = [&] { blackboard.team.releaseWriter(); };
