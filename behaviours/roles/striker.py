@@ -24,6 +24,8 @@ CLOSE_TO_GOAL_MM = 750
 FACING_GOAL = math.radians(45)
 ENEMY_CLOSE_MM = 350
 DEFENSIVE_POWER = 1.0
+DRIBBLE_NEAR_MM = 500       # the dribble at the goal starts with the robot this near the ball
+DRIBBLE_KEEP_MM = 300       # and goes on until the ball is this much further out
 
 
 class Striker:
@@ -40,7 +42,14 @@ class Striker:
         goal = self.goal(world)
         to_goal = math.atan2(goal[1] - world.pose[1], goal[0] - world.pose[0])
         facing_goal = abs(math.remainder(to_goal - heading, 2 * math.pi)) < FACING_GOAL
-        if dist(ball, goal) < CLOSE_TO_GOAL_MM and facing_goal:
+        d_ball = math.hypot(*world.ball.rr)
+        if dist(ball, goal) < CLOSE_TO_GOAL_MM and facing_goal and d_ball < DRIBBLE_NEAR_MM:
+            return "dribble_goal"
+        # Hysteresis: dribble() turns the robot round behind the ball, which takes it off
+        # "facing the goal"; without this the play flipped between dribble and line-up every
+        # second (seeds 15 and 19: 30 s near a ball that had stopped in front of the goal).
+        if self.play == "dribble_goal" and dist(ball, goal) < CLOSE_TO_GOAL_MM + DRIBBLE_KEEP_MM \
+                and d_ball < DRIBBLE_NEAR_MM + DRIBBLE_KEEP_MM:
             return "dribble_goal"
         ahead = robot_ahead(world, within_mm=ENEMY_CLOSE_MM)
         if ahead is not None and math.hypot(*world.ball.rr) < 500:

@@ -33,7 +33,13 @@ SPOT_TOLERANCE_MM = (10, 20)    # how far off the spot the ball may be, (x, y)
 KICK_FRAMES = 105               # a whole kick, frames: KickConfig's rock, lift, draw, kick and
                                 # back again, 2 x (0.9 + 0.35 + 0.14) s + the swing, at 30 Hz
 SEEN_TO_KICK = 3                # frames: a kick starts only on a ball seen this recently
-SETTLE_FRAMES = 30              # the longest wait for Motion to stand before a kick
+SETTLE_FRAMES = 45              # the longest wait for the robot to come to rest before a kick
+SETTLE_STILL_FRAMES = 9         # at rest: Motion has stood this long and the ball has kept still
+SETTLE_STILL_MM = 4             #   relative to the robot, within this, over those frames
+CLOSING_GAIN = 3.5              # mm/step per sqrt(mm): the last approach to the spot
+CLOSING_DEADBAND_MM = 4         # no step for the last few mm: the walk's stop covers them
+ROTATE_CLOSE_RAD = 0.35         # heading error under which the robot closes in on the spot
+ROTATE_HOLD_MM = 100            # how far short of the spot it circles the ball when far off
 
 
 class ApproachKick:
@@ -43,6 +49,8 @@ class ApproachKick:
         self.kicking_frames = 0
         self.kicks = 0
         self.settle_frames = 0
+        self.stand_frames = 0
+        self.settle_seen = []    # the ball's robot-relative positions while standing
         self.settled = False     # stood still at the spot: the next on-spot frame kicks
 
     def tick(self, world, target, can_kick=True, kick_mask=("forward", "left", "right"),
@@ -67,10 +75,18 @@ class ApproachKick:
         if self.phase == "settle":
             # Stop before the kick: a KICK asked for mid-stride starts after the walk's last
             # steps, which move the feet past the spot (in the simulator a ball asked for at
-            # 131-137 mm went 0.2-0.3 m in most kicks). Stand until Motion stands, then look
-            # again: still on the spot, kick; moved, approach again.
+            # 131-137 mm went 0.2-0.3 m in most kicks). Motion reports STAND one frame after
+            # the walk is asked to stop, while the body still coasts forward 30-40 mm: in 26
+            # kicks of seeds 11-16 the robot moved on after the STAND, met the ball early in
+            # the swing and sent it 0.5 m (median). So stand until the robot is at rest (Motion
+            # standing, the ball still relative to it), then look again: still on the spot,
+            # kick; moved, approach again.
             self.settle_frames += 1
-            if world.action != "STAND" and self.settle_frames < SETTLE_FRAMES:
+            if world.action == "STAND":
+                self.stand_frames += 1
+                if world.ball.frames_since_seen == 0:
+                    self.settle_seen = (self.settle_seen + [tuple(ball_rr)])[-SETTLE_STILL_FRAMES:]
+            if not self._at_rest() and self.settle_frames < SETTLE_FRAMES:
                 return Body("STAND")
             self.phase = "approach"
             self.settled = True
@@ -109,6 +125,8 @@ class ApproachKick:
         if aligned and on_spot and sure and seen and not self.settled:
             self.phase = "settle"
             self.settle_frames = 0
+            self.stand_frames = 0
+            self.settle_seen = []
             return Body("STAND")
         if aligned and on_spot and sure and seen:
             self.settled = False
@@ -120,9 +138,33 @@ class ApproachKick:
         # the ball stays in front, while closing in on the spot.
         turn = clamp(0.5 * herr, -MAX_TURN * 0.6, MAX_TURN * 0.6)
         radius = max(150.0, math.hypot(*ball_rr))
-        forward = clamp(0.6 * ex, -25, MAX_FORWARD * 0.6)
+        # Far off the heading, circle the ball at a distance instead of closing in: walking at
+        # the ball while turning pushed it along the robot's heading (seed 13 drove a ball
+        # from (-1205, 667) to (-1300, 1245), towards the side line, and lost it).
+        hold = ROTATE_HOLD_MM * clamp((abs(herr) - ROTATE_CLOSE_RAD) / 0.5, 0.0, 1.0)
+        forward = clamp(self._closing_speed(ex - hold), -25, MAX_FORWARD * 0.6)
         left = clamp(0.6 * ey - turn * radius * 0.5, -MAX_LEFT, MAX_LEFT)
         return Body("WALK", forward, left, turn)
+
+    @staticmethod
+    def _closing_speed(ex):
+        """Forward step (mm/step) towards a spot ex mm ahead. FastWalk slows by 45 mm/step a
+        second (FastWalkConfig.forwardDecel) at ~2.6 steps a second, so from f mm/step it goes
+        on ~0.03 f^2 mm: with the old 0.6 ex the robot coasted 50-80 mm past the point where
+        it stood and walked into the ball (seeds 11-16). f = k sqrt(ex) keeps the coast a
+        fraction of what is left."""
+        if ex <= 0:
+            return 0.6 * ex          # backwards: FastWalk's backward steps are short anyway
+        return CLOSING_GAIN * math.sqrt(max(ex - CLOSING_DEADBAND_MM, 0.0))
+
+    def _at_rest(self):
+        """Motion has stood SETTLE_STILL_FRAMES and the ball, seen in most of them, kept still
+        relative to the robot."""
+        if self.stand_frames < SETTLE_STILL_FRAMES or len(self.settle_seen) < SETTLE_STILL_FRAMES // 2:
+            return False
+        xs = [p[0] for p in self.settle_seen]
+        ys = [p[1] for p in self.settle_seen]
+        return max(xs) - min(xs) <= SETTLE_STILL_MM and max(ys) - min(ys) <= SETTLE_STILL_MM
 
     def _choose(self, world, ball, to_target, mask, careful):
         if careful:

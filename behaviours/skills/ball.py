@@ -28,6 +28,8 @@ BODY_LOST_FRAMES = 90      # the body keeps going for the ball this long (its fi
 LOOK_FRAMES = 30           # LookAtBall's time at the last known place, frames
 AT_FEET_MM = 220           # a ball lost closer than this is under the robot's chest
 AT_FEET_FRAMES = 120       # LookAtBall steps back from a ball lost at the feet this long
+NEAR_SWEEP_YAW = 1.0       # rad: the head's sweep of the feet meanwhile
+NEAR_SWEEP_FRAMES = 30     # frames a sweep from one side to the other
 LOCALISE_FRAMES = 25       # a look towards the goals before the sweep
 LOCALISE_MAX_FRAMES = 45   # the longest glance away from the ball
 LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
@@ -159,10 +161,24 @@ class BallSkill:
             # foot stayed lost for 30 s while the robot scanned and turned on the spot).
             body = Body("WALK", -25, -20 if ry > 0 else 20, 0)
             self.camera = "bottom"
-            return Head(max(-1.0, min(1.0, b)), 0.5, 0.6, 0.6), body
+            # Look at the last known place first (mostly right: the filter follows odometry),
+            # then sweep the near level from that side: a ball lost at the feet has sometimes
+            # been pushed on by the walk (seed 13: the filter kept it 130 mm beside the right
+            # foot while it lay 330 mm straight ahead, and the head looked right for 10 s).
+            yaw = max(-1.0, min(1.0, b)) if self.frames_in_state <= LOOK_FRAMES else self._near_sweep(b)
+            return Head(yaw, 0.5, 0.6, 0.6), body
         self.camera = choose_camera(self.camera, rx, ry)
         yaw, pitch = aim(rx, ry, self.camera)
         return Head(yaw, pitch, 0.5, 0.5), body
+
+    def _near_sweep(self, start):
+        """Head yaw sweeping +-NEAR_SWEEP_YAW at the feet, from the side of `start` over to the
+        other and back, NEAR_SWEEP_FRAMES a sweep."""
+        side = 1.0 if start >= 0 else -1.0
+        frames = max(0, self.frames_in_state - LOOK_FRAMES)
+        phase = (frames % (2 * NEAR_SWEEP_FRAMES)) / NEAR_SWEEP_FRAMES                  # 0..2
+        u = 1.0 - phase if phase < 1.0 else phase - 1.0                               # 1..0..1
+        return side * NEAR_SWEEP_YAW * (2.0 * u - 1.0)
 
     def _localise(self, world):
         # Look towards where the opponent goal should be, then sweep high (full_scan: at once).

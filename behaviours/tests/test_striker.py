@@ -47,6 +47,27 @@ def test_playbook_dribbles_close_to_the_goal():
     w.add(2, (FIELD.GOAL_LINE_X - 700, 100.0, 0.0), s)
     w.run(1)
     assert s.play == "dribble_goal"
+    # ... but not from 2 m away: dribble() walks round behind the ball at full speed; the
+    # line-up and a kick get there (seed 19 went in circles between the two plays).
+    w = FakeWorld(ball=(FIELD.GOAL_LINE_X - 400, 100.0))
+    s = Striker()
+    w.add(2, (FIELD.GOAL_LINE_X - 2400, 100.0, 0.0), s)
+    w.run(1)
+    assert s.play == "default"
+
+
+def test_the_dribble_at_the_goal_goes_on_while_the_robot_turns_behind_the_ball():
+    """dribble() turns the robot round behind the ball: the play stays a dribble while the
+    ball is near the goal, whichever way the robot faces meanwhile."""
+    s = Striker()
+    goal = (FIELD.GOAL_LINE_X, 0.0)
+    ball = (goal[0] - 150.0, 450.0)
+    w = FakeWorld(ball=ball)
+    r = w.add(2, (goal[0] - 600.0, 300.0, 0.0), s)
+    assert s.choose_play(w.world_for(r), ball) == "dribble_goal"
+    s.play = "dribble_goal"
+    r.pose = (goal[0] - 400.0, 100.0, math.radians(-90))   # going round, facing the side line
+    assert s.choose_play(w.world_for(r), ball) == "dribble_goal"
 
 
 def test_playbook_defensive_in_our_half():
@@ -96,6 +117,38 @@ def test_a_ball_lost_at_the_feet_makes_the_robot_step_back():
     assert s.state == "look" and cmd.body.forward < 0
 
 
+def test_a_ball_lost_at_the_feet_is_looked_for_on_both_sides():
+    """The filter's last place of a ball lost at the feet is often stale (the walk pushed the
+    ball on): the head sweeps the near field on both sides, not only towards that place."""
+    from skills.ball import BallSkill, LOOK_FRAMES, NEAR_SWEEP_FRAMES
+    w = FakeWorld(ball=(400.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    s.tick(w.world_for(r))
+    w.ball = [2500.0, 2500.0]        # gone from view
+    yaws = []
+    for _ in range(25 + LOOK_FRAMES + 2 * NEAR_SWEEP_FRAMES):
+        world = w.world_for(r)
+        world.ball.rr = world.ball.pos = (40.0, -130.0)   # the filter: beside the right foot
+        cmd = s.tick(world)
+        if s.state == "look":
+            yaws.append(cmd.head.yaw)
+    assert yaws and min(yaws) < -0.8 and max(yaws) > 0.8, "the head never swept both sides: %s" % yaws
+
+
+def test_far_off_the_heading_the_robot_circles_the_ball_instead_of_walking_at_it():
+    """Closing in while turning pushes the ball along the robot's heading: 90 degrees off the
+    kick's heading, the robot does not step towards a ball 220 mm ahead."""
+    from skills.approach_kick import ApproachKick
+    w = FakeWorld(ball=(220.0, 60.0))
+    k = ApproachKick()
+    r = w.add(2, (0.0, 0.0, math.pi / 2), None)     # facing the side line, goal at +x
+    world = w.world_for(r)
+    world.ball.rr = (220.0, 60.0)
+    body = k.tick(world, (FIELD.GOAL_LINE_X, 0.0), kick_mask=("forward",))
+    assert body.action == "WALK" and body.forward <= 1.0 and abs(body.turn) > 0.05, body
+
+
 def test_the_kick_phase_ends_while_motion_still_reports_kick():
     """KickGenerator holds its end pose while KICK is asked for, so Motion reports KICK as long
     as the skill asks: the skill must let go by itself (it froze for 40 s in the simulator)."""
@@ -124,4 +177,17 @@ def test_the_robot_stands_before_it_kicks():
     assert k.tick(world, goal).action == "STAND" and k.phase == "settle"
     assert k.tick(world, goal).action == "STAND"        # Motion still walking
     world.action = "STAND"
-    assert k.tick(world, goal).action == "KICK"
+    # Motion stands, but the body may still be coasting: the skill waits for the ball to keep
+    # still relative to the robot before it looks again and kicks.
+    from skills.approach_kick import SETTLE_STILL_FRAMES
+    drift = 0.0
+    for _ in range(SETTLE_STILL_FRAMES):
+        drift -= 3.0                                   # the robot coasts on, 3 mm a frame
+        world.ball.rr = (130.0 + drift, 60.0)
+        assert k.tick(world, goal).action == "STAND", "kicked while the robot still moved"
+    world.ball.rr = (130.0, 60.0)
+    actions = []
+    for _ in range(2 * SETTLE_STILL_FRAMES + 2):
+        actions.append(k.tick(world, goal).action)
+    assert "KICK" in actions, "never kicked once at rest on the spot: %s" % actions
+    assert actions.index("KICK") >= SETTLE_STILL_FRAMES - 1, "kicked before the robot was seen at rest"
