@@ -4,7 +4,6 @@
 #include <boost/program_options/value_semantic.hpp>
 #include <algorithm>
 #include <cstdlib>
-#include <optional>
 #include <sstream>
 #include <variant>
 #include <vector>
@@ -307,7 +306,9 @@ void applyProfile(SimConfig& c, const std::string& profile) {
 unsigned variationSeed(const VariationConfig& v, int index) {
   if (!v.seeds.empty()) {
     // The whole list is checked, whichever robot asks.
-    std::optional<unsigned> found;
+    // (a flag and a value, not std::optional: GCC 12 under ASan warns maybe-uninitialized on it)
+    bool found = false;
+    unsigned foundSeed = 0;
     int i = 0;
     std::size_t at = 0;
     while (at <= v.seeds.size()) {
@@ -323,11 +324,11 @@ unsigned variationSeed(const VariationConfig& v, int index) {
       if (used == 0 || used != item.size() || item.find('-') != std::string::npos || seed > 0xffffffffUL)
         throw ConfigError("variation.seeds: '" + item + "' (item " + std::to_string(i + 1) + " of '" + v.seeds +
                           "') is not a seed (a whole number >= 0)");
-      if (i == index) found = static_cast<unsigned>(seed);
+      if (i == index) found = true, foundSeed = static_cast<unsigned>(seed);
       ++i;
       at = comma + 1;
     }
-    if (found) return *found;
+    if (found) return foundSeed;
   }
   return v.seed == 0 ? 0 : v.seed + static_cast<unsigned>(index);
 }
