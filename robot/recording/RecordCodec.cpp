@@ -214,7 +214,8 @@ json encode(const vision::CameraFrame& f) {
           {"width", f.width}, {"height", f.height},
           {"yuyv", json::binary(std::vector<std::uint8_t>(f.yuyv, f.yuyv + n))}};
 }
-CameraRecord decodeCamera(const json& j) {
+namespace {
+CameraRecord decodeCameraFrom(const json& j, std::vector<std::uint8_t>* pixels) {
   CameraRecord c;
   get(j, "us", c.timestampUs);
   getEnum(j, "camera", c.which, 2);
@@ -222,13 +223,24 @@ CameraRecord decodeCamera(const json& j) {
   get(j, "height", c.height);
   const auto it = j.find("yuyv");
   if (it == j.end() || !it->is_binary()) bad("yuyv", "binary pixels");
-  c.yuyv = it->get_binary();
+  if (pixels)
+    c.yuyv = std::move(*pixels);
+  else
+    c.yuyv = it->get_binary();
   if (c.width <= 0 || c.height <= 0 || c.width % 2 || c.width > kinematics::CameraIntrinsics::MAX_WIDTH ||
       c.height > 65535 ||
       c.yuyv.size() != static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height) * 2)
     throw FieldError("camera frame of " + std::to_string(c.width) + "x" + std::to_string(c.height) + " with " +
                      std::to_string(c.yuyv.size()) + " bytes of YUYV (needs even width, 2 bytes a pixel)");
   return c;
+}
+}  // namespace
+
+CameraRecord decodeCamera(const json& j) { return decodeCameraFrom(j, nullptr); }
+
+CameraRecord decodeCamera(json&& j) {
+  const auto it = j.find("yuyv");
+  return decodeCameraFrom(j, it != j.end() && it->is_binary() ? &it->get_binary() : nullptr);
 }
 
 json encode(const vision::VisionFrame& v) {

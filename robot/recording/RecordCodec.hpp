@@ -80,6 +80,7 @@ PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const Motion
 // Throw FieldError naming the field on a field of the wrong kind.
 TouchFrame decodeSensors(const json& j);
 CameraRecord decodeCamera(const json& j);  // also checks the pixels' size against width/height
+CameraRecord decodeCamera(json&& j);       // the same, moving the pixels out of `j` (no copy)
 PerceptionRecord decodePerception(const json& j);
 
 // The parts of a record by themselves (the Off-Nao stream sends them alone).

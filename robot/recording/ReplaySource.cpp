@@ -112,7 +112,7 @@ std::optional<CameraRecord> ReplaySource::nextFrame(const std::function<bool()>&
   Record r;
   while (take(Kind::Frame, stop, r)) {
     try {
-      CameraRecord c = decodeCamera(r.body);
+      CameraRecord c = decodeCamera(std::move(r.body));
       std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.frames;
       return c;

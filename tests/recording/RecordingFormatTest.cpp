@@ -262,6 +262,22 @@ TEST(RecordingFormat, ACutOrDamagedFileIsAnErrorAtItsOffsetAfterTheWholeRecords)
   std::filesystem::remove(path);
 }
 
+TEST(RecordingFormat, Crc32IsZlibs) {
+  const std::string check = "123456789";  // the CRC-32/ISO-HDLC check value
+  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>(check.data()), check.size()), 0xCBF43926u);
+  std::vector<std::uint8_t> b(1000);
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = static_cast<std::uint8_t>(i * 31 + 7);
+  // Every length (the 8-byte steps and the tail) against the bytewise definition.
+  for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 999u, 1000u}) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (std::size_t i = 0; i < n; ++i) {
+      c ^= b[i];
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    EXPECT_EQ(crc32(b.data(), n), c ^ 0xFFFFFFFFu) << n;
+  }
+}
+
 TEST(RecordingFormat, TheWriterStopsAtItsCapOnAWholeRecord) {
   const std::string path = tempPath("cap");
   int written = 0;
