@@ -180,6 +180,16 @@ int squat(const po::variables_map& vm) {
 
 // ---- play: per-keyframe diagnostics ----
 
+// The simulator of the trials (issue 16): --sim.profile, --robot-seed, every simulator key.
+TrialOptions simulatorOf(const po::variables_map& vm) {
+  RigOptions rig;
+  readRigOptions(vm, rig);
+  TrialOptions o;
+  o.config = rig.config;
+  o.robotSeed = rig.robotSeed;
+  return o;
+}
+
 int play(const po::variables_map& vm) {
   const bool front = vm["side"].as<std::string>() == "front";
   const std::string posDir = defaultPosDir();
@@ -190,7 +200,7 @@ int play(const po::variables_map& vm) {
   int ok = 0;
   for (std::size_t i = 0; i < conditions.size(); ++i) {
     std::printf("try %zu: push (%.2f, %.2f) N s\n", i + 1, conditions[i].pushX, conditions[i].pushY);
-    TrialOptions o;
+    TrialOptions o = simulatorOf(vm);
     o.timeout = vm["timeout"].as<double>();
     o.verbose = true;
     const TrialResult r = runGetupTrial(scripts, conditions[i], o);
@@ -234,11 +244,11 @@ void clampToLimits(Keyframe& k) {
 }
 
 double evaluate(const GetupScripts& s, const std::vector<TrialCondition>& cs, bool front, double timeout,
-                int* stoodOut) {
+                int* stoodOut, const TrialOptions& base) {
   double score = 0;
   int stood = 0;
   for (const TrialCondition& c : cs) {
-    TrialOptions o;
+    TrialOptions o = base;
     o.timeout = timeout;
     o.onlySide = front ? 1 : -1;
     const TrialResult r = runGetupTrial(s, c, o);
@@ -266,7 +276,7 @@ int search(const po::variables_map& vm) {
   std::mt19937 rng(vm["search-seed"].as<unsigned>());
   std::normal_distribution<float> n(0, 1);
   int bestStood = 0;
-  double bestScore = evaluate(best, cs, front, timeout, &bestStood);
+  double bestScore = evaluate(best, cs, front, timeout, &bestStood, simulatorOf(vm));
   std::printf("start: score %.3f, %d/%zu stood\n", bestScore, bestStood, cs.size());
   std::fflush(stdout);
   const int iters = vm["iters"].as<int>();
@@ -291,7 +301,7 @@ int search(const po::variables_map& vm) {
     if (!asym) mirror(cs_[f]);
     clampToLimits(cs_[f]);
     int stood = 0;
-    const double score = evaluate(cand, cs, front, timeout, &stood);
+    const double score = evaluate(cand, cs, front, timeout, &stood, simulatorOf(vm));
     if (score > bestScore) {
       bestScore = score;
       bestStood = stood;
@@ -329,6 +339,7 @@ int main(int argc, char** argv) {
       "hand-z", po::value<double>()->default_value(0), "squat: mm, the hands at most this high")(
       "min-pitch", po::value<double>()->default_value(0), "squat: deg, the torso pitched at least this")(
       "max-pitch", po::value<double>()->default_value(90), "squat: deg, the torso pitched at most this");
+  addRigOptions(opts);  // play and search: the simulator's profile, robot seed and keys (issue 16)
   po::positional_options_description pos;
   pos.add("command", 1);
   po::variables_map vm;
