@@ -44,3 +44,7 @@ add_dependencies(test_sim_match agent runswift)
 runswift_add_test(NAME test_sim_realism LABEL simulator TIMEOUT 120
   SOURCES RealismUnitsTest.cpp RealismTest.cpp
   LIBS sim_dcm)
+# Issue 16: the realistic profile through utils/motion's rig (its options, its walk).
+runswift_add_test(NAME test_sim_realistic_walk LABEL simulator TIMEOUT 120
+  SOURCES RealisticWalkTest.cpp
+  LIBS rs_motion_sim)
