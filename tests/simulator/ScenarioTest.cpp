@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "Scenario.hpp"
+#include "SimLoopSupport.hpp"
 
 namespace {
 
@@ -86,6 +87,37 @@ TEST(Scenario, LiftAndPlaceEvents) {  // a kidnap (issue 13): picked up, carried
   EXPECT_EQ(s.events[1].headingDeg, -25);
 }
 
+TEST(Scenario, BallEvents) {  // a shot at the goalie (issue 14), a ball put back
+  const sim::Scenario s = sim::parseScenario("[robot]\n[events]\n8 ball -1200 100 -1500 300\n9 ball 0 0\n", "g.scn");
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].kind, sim::ScenarioEvent::Kind::Ball);
+  EXPECT_EQ(s.events[0].x, -1200);
+  EXPECT_EQ(s.events[0].y, 100);
+  EXPECT_EQ(s.events[0].vx, -1500);
+  EXPECT_EQ(s.events[0].vy, 300);
+  EXPECT_EQ(s.events[1].vx, 0);
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 ball 0 0 5\n"), "x.scn:3: 'ball' takes X Y [VX VY] (mm, mm/s), not 3 value(s)");
+  EXPECT_EQ(errorOf("[robot]\n[events]\n1 ball 0 zero\n"), "x.scn:3: bad number 'zero' for the ball's y");
+}
+
+// The event in a running simulation: the ball is where the event put it, rolling its way.
+TEST(Scenario, ABallEventPutsTheBallThereRolling) {
+  sim::Scenario sc = sim::parseScenario("[robot]\nrunswift = none\n[ball]\nposition = 0 0\n"
+                                        "[events]\n0.5 ball -1200 100 -1500 300\n", "shot.scn");
+  sim::Simulation s(simloop::config(), sc, simloop::options("ballev"));
+  s.start();
+  while (s.world().timeUs() < 400'000) s.cycle();
+  const sim::ObjectTruth before = s.world().ballTruth();
+  EXPECT_NEAR(before.x, 0, 1);
+  while (s.world().timeUs() < 600'000) s.cycle();
+  const sim::ObjectTruth after = s.world().ballTruth();
+  // 0.1 s of rolling after the event: ~150 mm further along -x, slowed a little by the carpet.
+  EXPECT_LT(after.x, -1250);
+  EXPECT_GT(after.x, -1400);
+  EXPECT_LT(after.vx, -1000);
+  EXPECT_GT(after.vy, 100);
+}
+
 TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("[scenario]\nduraton = 3\n[robot]\n"), "x.scn:2: unknown key 'duraton' in [scenario]");
   EXPECT_EQ(errorOf("[robot]\npose = 1 2\n"), "x.scn:2: pose (x mm, y mm, heading deg) takes 3 numbers, not 2");
@@ -101,7 +133,7 @@ TEST(Scenario, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(errorOf("[robots]\n"), "x.scn:1: unknown section [robots] (scenario, robot, ball, events, match)");
   EXPECT_EQ(errorOf("duration = 3\n"), "x.scn:1: 'duration = 3' before any [section]");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 jump 0\n"),
-            "x.scn:3: unknown event 'jump' (press, push, kill, term, limp, lift, place)");
+            "x.scn:3: unknown event 'jump' (press, push, kill, term, limp, lift, place, ball)");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 place 0 1 2\n"), "x.scn:3: 'place' takes 3 value(s) after the robot, not 2");
   EXPECT_EQ(errorOf("[robot]\n[events]\n1 press 0 nose 1\n"),
             "x.scn:3: unknown button 'nose' (chest, lfoot_left, lfoot_right, rfoot_left, rfoot_right)");

@@ -149,6 +149,19 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       e.line = n;
       e.at = p.number(w[0], "the event time");
       if (e.at < 0) p.fail("the event time must not be negative");
+      if (w[1] == "ball") {  // TIME ball X Y [VX VY]: no robot (a shot, a ball put back)
+        if (w.size() != 4 && w.size() != 6)
+          p.fail("'ball' takes X Y [VX VY] (mm, mm/s), not " + std::to_string(w.size() - 2) + " value(s)");
+        e.kind = ScenarioEvent::Kind::Ball;
+        e.x = p.number(w[2], "the ball's x");
+        e.y = p.number(w[3], "the ball's y");
+        if (w.size() == 6) {
+          e.vx = p.number(w[4], "the ball's vx");
+          e.vy = p.number(w[5], "the ball's vy");
+        }
+        sc.events.push_back(e);
+        continue;
+      }
       e.robot = p.integer(w[2], "the event's robot index", 0, 5);
       const std::string& what = w[1];
       auto args = [&](std::size_t lo, std::size_t hi) {
@@ -183,7 +196,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
         e.y = p.number(w[4], "the place's y");
         e.headingDeg = p.number(w[5], "the place's heading");
       } else {
-        p.fail("unknown event '" + what + "' (press, push, kill, term, limp, lift, place)");
+        p.fail("unknown event '" + what + "' (press, push, kill, term, limp, lift, place, ball)");
       }
       sc.events.push_back(e);
       continue;
@@ -304,7 +317,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
                                 ", but the simulator gives its robots loopback addresses; add "
                                 "'network = real' to [scenario] to choose them yourself");
   for (const ScenarioEvent& e : sc.events)
-    if (e.robot >= static_cast<int>(sc.robots.size()))
+    if (e.kind != ScenarioEvent::Kind::Ball && e.robot >= static_cast<int>(sc.robots.size()))
       throw ScenarioError(path + ":" + std::to_string(e.line) + ": robot " + std::to_string(e.robot) +
                           " does not exist (the scenario has " + std::to_string(sc.robots.size()) + ")");
   for (std::size_t i = 0; i < sc.robots.size(); ++i)

@@ -36,6 +36,7 @@
 //   6.0 limp 0             # every joint of the robot to stiffness 0 from now on (as if hardware failed)
 //   4.0 lift 0 -1000 500   # pick the robot up and hold it in the air at X Y mm (a referee, a kidnap)
 //   6.0 place 0 1000 500 90   # put it down standing at X Y mm, heading degrees
+//   8.0 ball -1200 0 -1500 300  # the ball to X Y mm, rolling with VX VY mm/s (a shot; no robot)
 //
 // Every error names the file and line: "stand.scn:7: unknown key 'duraton' in [scenario]".
 #pragma once
@@ -71,14 +72,15 @@ struct ScenarioRobot {
 };
 
 struct ScenarioEvent {
-  enum class Kind { Press, Push, Kill, Term, Limp, Lift, Place };
+  enum class Kind { Press, Push, Kill, Term, Limp, Lift, Place, Ball };
   double at = 0;  // s of simulated time
   Kind kind = Kind::Press;
   int robot = 0;
   Button button = Button::Chest;
   double seconds = 0;  // press
   Vec3 impulse{};      // push
-  double x = 0, y = 0, headingDeg = 0;  // lift (x, y), place (x, y, heading): mm, degrees
+  double x = 0, y = 0, headingDeg = 0;  // lift (x, y), place (x, y, heading), ball (x, y): mm, degrees
+  double vx = 0, vy = 0;                // ball: mm/s
   int line = 0;
 };
 
