@@ -69,6 +69,9 @@ struct SimWorld::Robot {
   std::array<std::int64_t, J::NUM> rampStartUs{}, rampEndUs{};  // end <= start: no ramp
   // Sensor samples on their way back (sensor latency): front() is what is read, back() the newest.
   std::deque<SensorValues> history;
+  // What sensors() returns: a copy of history.front(), at a fixed address, so a reference a
+  // caller keeps across cycles stays valid and shows the newest reading (as before issue 16).
+  SensorValues reading{};
   RobotVariation variation;
   std::mt19937 sensorRng;  // this robot's own draws (encoder noise, gyro drift)
   std::array<double, 2> gyroDrift{};  // rad/s, the bias's random walk so far
@@ -234,7 +237,7 @@ SimWorld::~SimWorld() {
   if (m_) mj_deleteModel(m_);
 }
 
-const SensorValues& SimWorld::sensors(int robot) const { return robots_.at(robot)->history.front(); }
+const SensorValues& SimWorld::sensors(int robot) const { return robots_.at(robot)->reading; }
 const SensorValues& SimWorld::sensorsNow(int robot) const { return robots_.at(robot)->sensors; }
 const RobotVariation& SimWorld::variation(int robot) const { return robots_.at(robot)->variation; }
 
@@ -425,6 +428,7 @@ void SimWorld::publishSample(Robot& r, bool newCycle) {
   else r.history.back() = r.sensors;
   const std::size_t keep = static_cast<std::size_t>(config_.latency.sensorMs / 10) + 1;
   while (r.history.size() > keep) r.history.pop_front();
+  r.reading = r.history.front();
 }
 
 void SimWorld::sampleSensors(int robot, bool newCycle) {
