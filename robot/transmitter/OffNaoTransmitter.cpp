@@ -262,7 +262,10 @@ void OffNaoTransmitter::stream() {
   for (const auto& c : clients) {
     const Subscribe& s = c->subscription;
     if (s.rateHz <= 0 || s.parts == 0 || now < c->nextUs) continue;
-    c->nextUs = now + static_cast<rstime::Microseconds>(1e6 / s.rateHz);
+    // The next one a period after this one was due, not after now: ticks of ~20 ms would otherwise
+    // turn 30 a second into 20. A client that fell behind (a stall) starts afresh, no burst.
+    const auto periodUs = static_cast<rstime::Microseconds>(1e6 / s.rateHz);
+    c->nextUs = c->nextUs == 0 || c->nextUs + periodUs < now ? now + periodUs : c->nextUs + periodUs;
     if (s.parts & kPerception) {
       if (!perception) {
         const MotionBlackboard m = bb_.motion.read();

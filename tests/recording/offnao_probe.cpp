@@ -10,10 +10,29 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <algorithm>
 #include <map>
 #include <string>
 
 #include "transmitter/OffNaoProtocol.hpp"
+
+namespace {
+// The "type" text of a CBOR map (keys are sorted: in a frame it comes before "us" and the pixels,
+// so the first 128 bytes of a large message do); "?" if it is not there.
+std::string typeOf(const std::vector<std::uint8_t>& p) {
+  static const std::uint8_t key[] = {0x64, 't', 'y', 'p', 'e'};
+  const std::size_t end = p.size() < 65536 ? p.size() : 128;
+  for (std::size_t i = 0; i + sizeof key < end; ++i) {
+    if (std::memcmp(p.data() + i, key, sizeof key) != 0) continue;
+    const std::size_t at = i + sizeof key;
+    const std::size_t n = p[at] >= 0x60 && p[at] < 0x78 ? p[at] - 0x60u : 0;
+    if (n == 0 || at + 1 + n > p.size()) return "?";
+    return std::string(reinterpret_cast<const char*>(p.data() + at + 1), n);
+  }
+  return "?";
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 5) {
@@ -64,8 +83,9 @@ int main(int argc, char** argv) {
     const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
     std::vector<std::uint8_t> p(n);
     if (!readAll(p.data(), n)) break;
-    const nlohmann::json j = nlohmann::json::from_cbor(p, true, false);
-    auto& e = byType[j.is_object() ? j.value("type", "?") : "?"];
+    // The type without decoding the message: the probe shares the robot's cores here, and a
+    // decoded frame (nlohmann reads a byte string a byte at a time) would cost more than sending it.
+    auto& e = byType[typeOf(p)];
     ++e.first;
     e.second += 4 + n;
   }
