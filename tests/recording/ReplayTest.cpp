@@ -34,7 +34,8 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-Replayed replay(const std::string& recording, const std::string& out, const std::string& dir) {
+Replayed replay(const std::string& recording, const std::string& out, const std::string& dir,
+                const std::string& extra = "") {
   const std::string log = out + ".out";
   const std::string cmd = std::string(RUNSWIFT_PATH) + " --config-dir " + SOURCE_DIR + "/config" +
                           " --camera replay --touch Replay --effector Null --replay.path " + recording +
@@ -42,7 +43,7 @@ Replayed replay(const std::string& recording, const std::string& out, const std:
                           " --vision.colour_table " + SOURCE_DIR + "/config/vision/sim.ctable" +
                           " --debug.gamecontroller false --debug.naotransmitter false --debug.naoreceiver false"
                           " --debug.offnaotransmitter false --speech.output none --debug.log WARNING"
-                          " --debug.logpath " + dir + " > " + log + " 2>&1";
+                          " --debug.logpath " + dir + " " + extra + " > " + log + " 2>&1";
   Replayed r;
   const auto t0 = std::chrono::steady_clock::now();
   const int status = std::system(cmd.c_str());
@@ -137,7 +138,18 @@ TEST(Replay, ASimulatorRecordingReplaysTwiceToTheSameDetectionsAndEstimates) {
   EXPECT_GT(posts, withFrame / 2);
   EXPECT_GT(linePoints, withFrame);
 
-  // 3. Cut inside its last record: the replay plays every whole record and says where it stopped.
+  // 3. At the recording's pace: never faster than the recording took (a loaded machine only makes
+  // it slower, so only the lower bound is checked; the figure is printed).
+  const Replayed rt = replay(rec, dir + "/replay-rt.rsrec", dir, "--replay.realtime true");
+  ASSERT_EQ(rt.exitCode, 0) << rt.output;
+  const double spanS = static_cast<double>(lastUs - firstUs) / 1e6;
+  std::printf("replay.realtime: %.2f s of recording in %.2f s of wall time\n", spanS, rt.wallSeconds);
+  EXPECT_GE(rt.wallSeconds, 0.95 * spanS);
+  ASSERT_EQ(rt.perception.size(), a.perception.size());
+  for (std::size_t i = 0; i < a.perception.size(); ++i)
+    EXPECT_EQ(outputs(rt.perception[i]), outputs(a.perception[i])) << "cycle " << i << " at real time";
+
+  // 4. Cut inside its last record: the replay plays every whole record and says where it stopped.
   const std::uintmax_t size = std::filesystem::file_size(rec);
   std::filesystem::resize_file(rec, size - 1000);
   const Replayed c = replay(rec, dir + "/replay3.rsrec", dir);
