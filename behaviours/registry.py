@@ -1,6 +1,6 @@
 """The skills behaviour.skill may name (the top-level skill, §7.3), by name."""
 from roles.game_controller import GameController
-from roles.goalie import Goalie
+from roles.goalie import Goalie, PenaltyKeeper
 from roles.penalty import PenaltyShooter
 from roles.striker import Striker
 from roles.supporter import Supporter
@@ -11,6 +11,7 @@ SKILLS = {
     "Supporter": Supporter,
     "Goalie": Goalie,
     "PenaltyShooter": PenaltyShooter,
+    "PenaltyKeeper": PenaltyKeeper,
 }
 
 

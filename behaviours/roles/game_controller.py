@@ -112,7 +112,7 @@ class GameController:
                 self.penalty = self.penalty or PenaltyShooter()
                 return self.penalty.tick(world)
             self.role = "goalie"
-            return self.goalie.tick(world)
+            return self.goalie.tick(world, shootout=True)
         goal = (world.field.GOAL_LINE_X, 0.0)
         striker = self.election.tick(world, goal)
         if self.is_goalie(world):

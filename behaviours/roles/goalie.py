@@ -8,6 +8,9 @@ forward kick towards the goal line when the ball is outside the box's width and 
 faces up-field, else the quickest clearing kick. Back to patrol when the ball is more than
 600 mm away and in the other half, or a team-mate is within a metre of it.
 
+Penalty shoot-out (the GameController's PENALTYSHOOT phase, or behaviour.skill=PenaltyKeeper):
+patrol only, clearing a ball that comes into the box.
+
 Team play: the election (roles/team.py) counts the goalie only for balls behind x = -800, so
 when it intercepts, the field players see it as the striker and support instead.
 """
@@ -26,7 +29,8 @@ PATROL_AGAIN_MM = 600.0
 
 
 class Goalie:
-    def __init__(self):
+    def __init__(self, shootout=False):
+        self.shootout = shootout     # the keeper of a penalty shoot-out (PenaltyKeeper)
         self.ball = BallSkill(localise=L_MEDIUM, full_scan=True)
         self.goto = GotoPoint(force_a=True)
         self.kick = ApproachKick()
@@ -52,8 +56,16 @@ class Goalie:
                 return True
         return False
 
-    def update_state(self, world, ball, striker_is_me):
+    def update_state(self, world, ball, striker_is_me, shootout=False):
         d = math.hypot(*world.ball.rr)
+        if shootout:
+            # A penalty shoot-out: the keeper stays in its box and clears only a ball that
+            # comes into it (going out to the ball on the penalty mark would leave the goal
+            # empty and, in the rules, the box).
+            f = world.field
+            inside = ball[0] < -f.GOAL_BOX_X and abs(ball[1]) < f.GOAL_BOX_Y
+            self.state = "intercept" if inside else "patrol"
+            return
         if self.state == "patrol":
             if (ball[0] < INTERCEPT_LINE_X or d < INTERCEPT_NEAR_MM) and not self.mate_near_ball(world, ball):
                 if striker_is_me in (None, True) or d < INTERCEPT_NEAR_MM:
@@ -63,12 +75,14 @@ class Goalie:
                 if d >= INTERCEPT_NEAR_MM:
                     self.state = "patrol"
 
-    def tick(self, world, striker_is_me=None):
+    def tick(self, world, striker_is_me=None, shootout=None):
+        if shootout is None:
+            shootout = self.shootout
         cmd = self.ball.tick(world)
         lost = self.ball.ball_lost(world)
         ball = None if lost else to_field(world.pose, *world.ball.rr)
         if ball is not None:
-            self.update_state(world, ball, striker_is_me)
+            self.update_state(world, ball, striker_is_me, shootout)
         elif self.state == "intercept":
             self.state = "patrol"
         if self.state == "intercept":
@@ -84,3 +98,10 @@ class Goalie:
         body = self.goto.tick(world, (p[0], p[1], 0.0))
         cmd.body = body if not (self.goto.arrived) else Body("STAND")
         return cmd
+
+
+class PenaltyKeeper(Goalie):
+    """The goalie of a penalty shoot-out (behaviour.skill=PenaltyKeeper)."""
+
+    def __init__(self):
+        super().__init__(shootout=True)

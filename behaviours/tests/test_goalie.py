@@ -50,3 +50,23 @@ def test_goalie_intercepts_a_ball_in_front_of_goal_and_clears_it():
     assert w.kicks, "the goalie cleared the ball"
     direction = w.kicks[0][4]
     assert abs(math.remainder(direction, 2 * math.pi)) < math.radians(95), "cleared away from our goal"
+
+
+def test_the_penalty_keeper_stays_in_its_box_and_clears_a_ball_that_comes_in():
+    """A shoot-out: the ball on the penalty mark is the shooter's; the keeper keeps between
+    it and the goal on its box line, and clears the ball once it is inside the box."""
+    from roles.goalie import PenaltyKeeper
+    mark = (-1200.0, 0.0)
+    w = FakeWorld(ball=mark)
+    g = PenaltyKeeper()
+    w.add(1, (-FIELD.GOAL_LINE_X + 300, 0.0, 0.0), g)
+    w.run(20)
+    r = w.robots[0]
+    assert g.state == "patrol" and not w.kicks, "went out to the ball on the mark"
+    assert r.pose[0] < -FIELD.GOAL_BOX_X + 150, r.pose
+    off, inside = between(r.pose, mark)
+    assert off < 150 and inside, r.pose
+    # The ball in the box (a shot the keeper stopped): it clears it.
+    w.ball = [-FIELD.GOAL_BOX_X - 300.0, 200.0]
+    w.run(30, until=lambda fw: bool(fw.kicks))
+    assert w.kicks, "the keeper did not clear a ball in its box"
