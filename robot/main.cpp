@@ -264,7 +264,6 @@ int main(int argc, char** argv) {
       watcher.start(std::move(spec));
     };
     try {
-      if (!recordingConfig.path.empty()) recorder->start();
       if (visionConfig.camera == "replay" || config.touch == "Replay") {
         recording::ReplaySource::Settings rs;
         rs.path = recordingConfig.replayPath;
@@ -275,6 +274,7 @@ int main(int argc, char** argv) {
         replay = std::make_shared<recording::ReplaySource>(rs);
         llog(INFO) << "replaying " << rs.path << (rs.realTime ? " at its pace" : " as fast as it goes");
       }
+      if (!recordingConfig.path.empty()) recorder->start();  // after the replay opened: no empty file if it did not
       if (config.motion) {
         // Connect and load once up front, so a missing libagent or a bad script fails at
         // start with a clear message, not inside a thread.
