@@ -2,6 +2,7 @@
 from roles.game_controller import GameController
 from roles.goalie import Goalie, PenaltyKeeper
 from roles.penalty import PenaltyShooter
+from roles.stand import Stand
 from roles.striker import Striker
 from roles.supporter import Supporter
 
@@ -12,6 +13,7 @@ SKILLS = {
     "Goalie": Goalie,
     "PenaltyShooter": PenaltyShooter,
     "PenaltyKeeper": PenaltyKeeper,
+    "Stand": Stand,
 }
 
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "Scenario.hpp"
+#include "Match.hpp"
 #include "SimLoopSupport.hpp"
 
 namespace {
@@ -186,7 +187,7 @@ TEST(Scenario, NetworkKeysNeedARealNetwork) {
 TEST(Scenario, MatchSection) {
   const sim::Scenario sc = sim::parseScenario(
       "[scenario]\nred_team = 5\n[match]\nplayers = 2\nhalf = 60\ngc_version = 18\ngc_port = 4000\n"
-      "args = --default.body STAND\n",
+      "args = --default.body STAND\nblue_args = --behaviour.skill Stand\n",
       "m.scn");
   ASSERT_TRUE(sc.match.has_value());
   EXPECT_EQ(sc.match->rules.playersPerTeam, 2);
@@ -195,7 +196,15 @@ TEST(Scenario, MatchSection) {
   EXPECT_EQ(sc.match->rules.redTeam, 5);
   EXPECT_EQ(sc.match->gcPort, 4000);
   EXPECT_EQ(sc.match->args, (std::vector<std::string>{"--default.body", "STAND"}));
+  EXPECT_EQ(sc.match->blueArgs, (std::vector<std::string>{"--behaviour.skill", "Stand"}));
+  EXPECT_TRUE(sc.match->redArgs.empty());
   EXPECT_TRUE(sc.robots.empty());
+  // The line-up: every robot gets args, then its own team's.
+  sim::Scenario lined = sc;
+  sim::addMatchLineup(lined, sim::FieldGeometry{});
+  ASSERT_EQ(lined.robots.size(), 4u);
+  for (const sim::ScenarioRobot& r : lined.robots)
+    EXPECT_EQ(r.args.size(), r.team == sim::Team::Blue ? 4u : 2u);
   EXPECT_EQ(errorOf("[match]\n[robot]\n"),
             "x.scn: a [match] places its own robots (both teams' line-up): no [robot] sections");
   EXPECT_EQ(errorOf("[match]\nplayers = 7\n"), "x.scn:2: players must be a whole number in 1..5, not '7'");

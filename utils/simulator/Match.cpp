@@ -44,6 +44,8 @@ void addMatchLineup(Scenario& scenario, const FieldGeometry& field) {
     r.y = spot.y;
     r.headingDeg = spot.heading * 180 / M_PI;
     r.args = scenario.match->args;
+    const auto& own = r.team == Team::Red ? scenario.match->redArgs : scenario.match->blueArgs;
+    r.args.insert(r.args.end(), own.begin(), own.end());
     scenario.robots.push_back(r);
   }
 }

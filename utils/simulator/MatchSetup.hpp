@@ -30,6 +30,7 @@ struct MatchSetup {
   std::uint16_t gcPort = 3838;      // GameController data and (v7) return packets
   std::uint16_t teamPort = 13371;   // team packets
   std::vector<std::string> args;    // for every robot's runswift
+  std::vector<std::string> redArgs, blueArgs;  // then these for one team's (e.g. a team that stands)
 };
 
 }  // namespace sim

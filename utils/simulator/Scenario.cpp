@@ -283,6 +283,8 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
       else if (key == "gc_port") m.gcPort = static_cast<std::uint16_t>(p.integer(value, "gc_port", 1, 65535));
       else if (key == "team_port") m.teamPort = static_cast<std::uint16_t>(p.integer(value, "team_port", 1, 65535));
       else if (key == "args") m.args = words(value);
+      else if (key == "red_args") m.redArgs = words(value);
+      else if (key == "blue_args") m.blueArgs = words(value);
       else unknown();
     } else if (section == "ball") {
       if (key == "position") {
