@@ -20,9 +20,10 @@ line="$(grep -o "t = [0-9.]* s: robot0's runswift (pid [0-9]*, started by libage
   fail "libagent did not start a runswift that took control"
 at="$(sed 's/^t = \([0-9.]*\) s:.*/\1/' <<< "$line")"
 pid="$(sed 's/.*(pid \([0-9]*\),.*/\1/' <<< "$line")"
-# After the third click (1.4-1.5 s), and with at least 3 s left to stand on runswift's commands.
-/usr/bin/python3 -c "import sys; t = float(sys.argv[1]); sys.exit(0 if 1.5 <= t <= 5.0 else 1)" "$at" ||
-  fail "runswift took control at $at s, not between 1.5 and 5 s"
+# After the third click (1.4-1.5 s), and with at least 4 s left to stand on runswift's commands (its
+# boot takes wall time, in which lockstep follows its Motion thread: 2.9-3.9 s here, later under TSan).
+/usr/bin/python3 -c "import sys; t = float(sys.argv[1]); sys.exit(0 if 1.5 <= t <= 8.0 else 1)" "$at" ||
+  fail "runswift took control at $at s, not between 1.5 and 8 s"
 grep -q "^  robot0: standing .*; libagent Runswift, [0-9]* commands forwarded, .*; runswift started by libagent (chest button), pid $pid$" "$T/out" ||
   fail "the robot is not standing under runswift started by libagent"
 forwarded="$(sed -n 's/.*libagent Runswift, \([0-9]*\) commands forwarded.*/\1/p' "$T/out")"

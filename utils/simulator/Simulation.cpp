@@ -383,7 +383,11 @@ void Simulation::dcmCycle(bool stepWorld) {
       const libagent::AgentStatus s = r.agent->status();
       const bool inControl = s.mode == libagent::AgentMode::Runswift && s.runswiftPid > 0 &&
                              (r.process || alive(s.runswiftPid));
-      r.agent->waitForCommands(inControl && !stopped_ ? options_.lockstepTimeoutUs : kStartupWaitUs);
+      // A button robot's runswift that the clicks started but that has no control yet is waited
+      // for as at start-up (its boot takes wall time), so its control comes at the same
+      // simulated time on a fast machine and on a slow one.
+      const bool booting = r.setup.runswift == RunswiftMode::Button && !inControl && alive(pidInFile(r.pidFile));
+      r.agent->waitForCommands((inControl || booting) && !stopped_ ? options_.lockstepTimeoutUs : kStartupWaitUs);
     }
   }
   // A `runswift = button` robot has no runswift until its chest is clicked, and libagent keeps
