@@ -33,6 +33,7 @@ SPOT_TOLERANCE_MM = (10, 20)    # how far off the spot the ball may be, (x, y)
 KICK_FRAMES = 105               # a whole kick, frames: KickConfig's rock, lift, draw, kick and
                                 # back again, 2 x (0.9 + 0.35 + 0.14) s + the swing, at 30 Hz
 SEEN_TO_KICK = 3                # frames: a kick starts only on a ball seen this recently
+SIDE_SEEN_TO_KICK = 90          # frames: a side kick, on the filtered ball (the spot is unseen)
 SETTLE_FRAMES = 45              # the longest wait for the robot to come to rest before a kick
 SETTLE_STILL_FRAMES = 9         # at rest: Motion has stood this long and the ball has kept still
 SETTLE_STILL_MM = 4             #   relative to the robot, within this, over those frames
@@ -51,6 +52,7 @@ class ApproachKick:
         self.settle_frames = 0
         self.stand_frames = 0
         self.settle_seen = []    # the ball's robot-relative positions while standing
+        self.kind_settling = None
         self.settled = False     # stood still at the spot: the next on-spot frame kicks
 
     def tick(self, world, target, can_kick=True, kick_mask=("forward", "left", "right"),
@@ -86,7 +88,7 @@ class ApproachKick:
                 self.stand_frames += 1
                 if world.ball.frames_since_seen == 0:
                     self.settle_seen = (self.settle_seen + [tuple(ball_rr)])[-SETTLE_STILL_FRAMES:]
-            if not self._at_rest() and self.settle_frames < SETTLE_FRAMES:
+            if not self._at_rest(self.kind_settling in ("left", "right")) and self.settle_frames < SETTLE_FRAMES:
                 return Body("STAND")
             self.phase = "approach"
             self.settled = True
@@ -119,11 +121,16 @@ class ApproachKick:
         aligned = abs(herr) <= accuracy or not careful
         on_spot = abs(ex) < SPOT_TOLERANCE_MM[0] and abs(ey) < SPOT_TOLERANCE_MM[1]
         sure = certainty is None or max(world.pose_sd[0], world.pose_sd[1]) <= certainty
-        seen = world.ball.frames_since_seen <= SEEN_TO_KICK
+        # The side kicks' spot, (40, +-130), is beside the foot, where neither camera sees the
+        # ball: there the filtered ball (odometry-updated, seen a moment ago) must do, or the
+        # robot stands on the spot for ever (seed 9: 100 s beside a ball it could not see).
+        side = kind in ("left", "right")
+        seen = world.ball.frames_since_seen <= (SIDE_SEEN_TO_KICK if side else SEEN_TO_KICK)
         if not (aligned and on_spot):
             self.settled = False    # off the spot again: the next kick settles first too
         if aligned and on_spot and sure and seen and not self.settled:
             self.phase = "settle"
+            self.kind_settling = kind
             self.settle_frames = 0
             self.stand_frames = 0
             self.settle_seen = []
@@ -157,11 +164,14 @@ class ApproachKick:
             return 0.6 * ex          # backwards: FastWalk's backward steps are short anyway
         return CLOSING_GAIN * math.sqrt(max(ex - CLOSING_DEADBAND_MM, 0.0))
 
-    def _at_rest(self):
+    def _at_rest(self, unseen_ok=False):
         """Motion has stood SETTLE_STILL_FRAMES and the ball, seen in most of them, kept still
-        relative to the robot."""
-        if self.stand_frames < SETTLE_STILL_FRAMES or len(self.settle_seen) < SETTLE_STILL_FRAMES // 2:
+        relative to the robot (unseen_ok: a side kick's ball, which the cameras do not see,
+        needs only the stand)."""
+        if self.stand_frames < SETTLE_STILL_FRAMES:
             return False
+        if len(self.settle_seen) < SETTLE_STILL_FRAMES // 2:
+            return unseen_ok and not self.settle_seen
         xs = [p[0] for p in self.settle_seen]
         ys = [p[1] for p in self.settle_seen]
         return max(xs) - min(xs) <= SETTLE_STILL_MM and max(ys) - min(ys) <= SETTLE_STILL_MM

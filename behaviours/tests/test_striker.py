@@ -191,3 +191,19 @@ def test_the_robot_stands_before_it_kicks():
         actions.append(k.tick(world, goal).action)
     assert "KICK" in actions, "never kicked once at rest on the spot: %s" % actions
     assert actions.index("KICK") >= SETTLE_STILL_FRAMES - 1, "kicked before the robot was seen at rest"
+
+
+def test_a_side_kick_goes_on_the_filtered_ball_the_cameras_cannot_see():
+    """The side kick's spot (40, +-130) is beside the foot, out of both cameras' view: a ball
+    seen a moment ago and kept there by the filter is kicked, after the robot stands still."""
+    from skills.approach_kick import ApproachKick, SETTLE_FRAMES
+    w = FakeWorld(ball=(40.0, 130.0))
+    k = ApproachKick()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    world = w.world_for(r)
+    world.ball.rr = (40.0, 130.0)
+    world.ball.frames_since_seen = 20          # hidden by the leg since
+    world.ball.visible = False
+    actions = [k.tick(world, (0.0, 2000.0), careful=False, kick_mask=("left",)).action
+               for _ in range(SETTLE_FRAMES + 3)]
+    assert actions[0] == "STAND" and "KICK" in actions, actions
