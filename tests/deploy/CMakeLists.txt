@@ -17,7 +17,7 @@ endif()
 
 # nao_sync against a stand-in robot: Debian's sshd on a loopback port (deploy_test.sh). Each
 # case starts its own sshd, so they may run side by side. Skipped (77) only without sshd.
-foreach(case push reload image refuse)
+foreach(case push reload image restart refuse)
   add_test(NAME deploy_nao_sync_${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_test.sh ${case} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(deploy_nao_sync_${case} PROPERTIES LABELS deploy TIMEOUT 180 SKIP_RETURN_CODE 77)

@@ -6,7 +6,7 @@
 # that refuses this one for a real robot.
 #
 #   deploy_test.sh CASE SOURCE_DIR BUILD_DIR
-#   CASE: push | reload | image | refuse
+#   CASE: push | reload | image | restart | refuse
 # Exit 77 (ctest SKIP_RETURN_CODE) only when sshd is not installed.
 set -euo pipefail
 case_name="$1" src="$2" build="$3"
@@ -222,6 +222,52 @@ image)
   kill -0 "$rs_pid" || fail "the restarted runswift is not running"
   kill -TERM "$rs_pid"
   echo "ok: -x installed image/ where it belongs; start-runswift starts one runswift and --restart replaces it"
+  ;;
+
+restart)
+  # nao_sync -r: NaoQi's restart (here a marker file) when libagent.so was copied, then runswift
+  # through the image's start-runswift --restart. The stand-in's start-runswift.conf keeps that
+  # runswift offline (no sending thread, network.field=false over the image's field.cfg) and its
+  # pid file in this test's folder.
+  mkdir -p "$home/data"
+  {
+    echo "RUNSWIFT_PIDFILE=$T/runswift.pid"
+    echo "RUNSWIFT_LOG=$T/runswift.out"
+    echo "RUNSWIFT_ARGS=\"--robot testbot --touch Null --effector Null --camera none --speech.output log --debug.logpath $T/log --debug.naotransmitter false --debug.naoreceiver false --debug.offnaotransmitter false --gamecontroller.connect false --network.field false --transmitter.address 127.255.255.255 --debug.shutdowntime 60\""
+  } > "$home/data/start-runswift.conf"
+  started() {  # started OLD_PID: waits up to 20 s for another runswift in the pid file; sets rs_pid
+    for i in $(seq 200); do
+      if [ -s "$T/runswift.pid" ]; then
+        p="$(cat "$T/runswift.pid")"
+        if [ "$p" != "$1" ] && tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -qF -e "$home/bin/runswift "; then
+          rs_pid="$p"
+          return 0
+        fi
+      fi
+      sleep 0.1
+    done
+    return 1
+  }
+  nao_sync_to "$robot" -x -r --naoqi-restart "touch $T/naoqi-restarted" --behaviours "$T/behaviours" ||
+    { show; fail "nao_sync -x -r failed"; }
+  show
+  [ -e "$T/naoqi-restarted" ] || fail "-r did not restart NaoQi after copying libagent.so"
+  grep -qF -e "nao_sync: restarting NaoQi (touch $T/naoqi-restarted): libagent.so changed" "$T/out" ||
+    fail "-r did not say it restarted NaoQi"
+  started "" || fail "-r did not start runswift: $(cat "$T/runswift.out" 2> /dev/null)"
+  first="$rs_pid"
+  tr '\0' ' ' < "/proc/$first/cmdline" | grep -qF -e "--touch Null" || fail "runswift lacks the stand-in's arguments"
+  # Behaviours only: runswift restarted, NaoQi not (libagent.so unchanged).
+  rm "$T/naoqi-restarted"
+  echo "# changed" >> "$T/behaviours/registry.py"
+  nao_sync_to "$robot" -s -r --naoqi-restart "touch $T/naoqi-restarted" --behaviours "$T/behaviours" ||
+    { show; fail "nao_sync -s -r failed"; }
+  show
+  started "$first" || fail "-s -r did not restart runswift"
+  [ ! -e "$T/naoqi-restarted" ] || fail "-s -r restarted NaoQi although libagent.so did not change"
+  for i in $(seq 50); do [ -e "/proc/$first" ] || break; sleep 0.1; done
+  [ ! -e "/proc/$first" ] || grep -q '^[0-9]* (.*) Z' "/proc/$first/stat" || fail "the first runswift ($first) is still running"
+  echo "ok: -r restarted NaoQi after a new libagent.so and runswift each time (pid $first, then $rs_pid)"
   ;;
 
 refuse)
