@@ -196,6 +196,26 @@ TEST(GameModel, V7ActsOnlyOnAChangedMessagePerSlot) {
   EXPECT_FALSE(g.online(19, 2));
 }
 
+// The teams change ends at half time, and the goal colours the packet gives them with them (a
+// fixed colour left one team of each half localised at the mirrored spot of the field).
+TEST(GameModel, TheGoalColoursChangeWithTheEndsAtHalfTime) {
+  gcsim::GameModel g;
+  const auto goalOf = [&](gc::TeamColour c) {
+    const auto d = gc::v7::decode(g.encode(7));
+    EXPECT_TRUE(d.ok());
+    const std::uint8_t want = c == gc::TeamColour::Blue ? gc::v7::kTeamBlue : gc::v7::kTeamRed;
+    for (const auto& t : d->teams)
+      if (t.teamColour == want) return t.goalColour;
+    ADD_FAILURE() << "no team of that colour";
+    return std::uint8_t{255};
+  };
+  EXPECT_EQ(goalOf(gc::TeamColour::Blue), gc::v7::kGoalBlue);
+  EXPECT_EQ(goalOf(gc::TeamColour::Red), gc::v7::kGoalYellow);
+  g.firstHalf = false;
+  EXPECT_EQ(goalOf(gc::TeamColour::Blue), gc::v7::kGoalYellow);
+  EXPECT_EQ(goalOf(gc::TeamColour::Red), gc::v7::kGoalBlue);
+}
+
 TEST(GameModel, BothGoalsYellowAsThe2013Defaults) {
   gcsim::GameModel g;
   g.bothGoalsYellow = true;

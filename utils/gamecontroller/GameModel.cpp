@@ -66,10 +66,12 @@ std::vector<std::uint8_t> GameModel::encode(int version) {
       o.teamNumber = t.number;
       // v7 knows blue and red only (the sender refuses scripts that use others with v7).
       o.teamColour = t.colour == gc::TeamColour::Blue ? gc::v7::kTeamBlue : gc::v7::kTeamRed;
-      // Assumed 2010 pairing: the blue team's goal is the blue one.
-      o.goalColour = bothGoalsYellow                      ? gc::v7::kGoalYellow
-                     : t.colour == gc::TeamColour::Blue ? gc::v7::kGoalBlue
-                                                        : gc::v7::kGoalYellow;
+      // Assumed 2010 pairing: the blue team's goal is the blue one in the first half; the
+      // teams change ends at half time, so in the second it is the yellow one (as the
+      // simulator's referee and runswift's gamecontroller.ourgoal default have it). A fixed
+      // colour left one team of every half localised at the mirrored spot.
+      const bool blueGoal = (t.colour == gc::TeamColour::Blue) == firstHalf;
+      o.goalColour = bothGoalsYellow ? gc::v7::kGoalYellow : blueGoal ? gc::v7::kGoalBlue : gc::v7::kGoalYellow;
       o.score = t.score;
       for (std::size_t p = 0; p < gc::v7::kMaxPlayers; ++p) {
         o.players[p].penalty = t.players[p].penalty;
