@@ -78,6 +78,13 @@ void PerceptionAdapter::tick() {
   in.sonarMm = {1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Left, 0)],
                 1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Right, 0)]};
   in.teamBalls = std::span<const loc::TeamBall>(mates.data(), numMates);
+  // Which end we attack: the GameController's colour of our goal (v7) says it, and changes
+  // at half time; the other goal is the one at +x of our field frame.
+  const gc::GameInfo game = bb_.game.read();
+  const gc::GoalColour ourGoal = game.ourGoalColour;
+  in.opponentGoal = ourGoal == gc::GoalColour::Blue     ? vision::Yellow
+                    : ourGoal == gc::GoalColour::Yellow ? vision::Blue
+                                                        : vision::Unclassified;
   localiser_.tick(in, localisation_);
   bb_.localisation.write(localisation_);
   if (localisationLog_) localisationLog_->write(motion.sensorTimestamp, in.frame, localisation_);
@@ -104,7 +111,6 @@ void PerceptionAdapter::tick() {
 
   // §7.3: the top-level skill on this cycle's snapshot; its command goes to Motion through the
   // blackboard, its camera choice (§7.5.2) to the camera for the next frame.
-  const gc::GameInfo game = bb_.game.read();
   const ButtonPresses buttons = bb_.buttons.read();
   behaviour::SnapshotInputs bin;
   bin.motion = &motion;

@@ -214,6 +214,47 @@ TEST_P(BothFilters, EachUpdateTypeBringsAKnownPoseBack) {
   }
 }
 
+// Half time: the teams change ends, and the GameController gives us the other goal colour. The
+// robot has not moved, but in our field frame (own goal at -x) it now stands at the mirrored
+// spot; the localiser turns its estimate over at once instead of taking the change for a kidnap.
+TEST_P(BothFilters, TheGameControllersGoalColourChangesTheEnds) {
+  LocalisationConfig cfg = config(GetParam());
+  cfg.opponentGoal = vision::Yellow;
+  const FieldModel before(cfg);
+  LocalisationConfig swapped = cfg;
+  swapped.opponentGoal = vision::Blue;
+  const FieldModel after(swapped);
+  synth::Scene sceneBefore(before), sceneAfter(after);
+  const Pose truth{1500, 600, 0.3f};
+  const Pose mirrored{-1500, -600, units::normaliseAngle(0.3f + units::PI)};
+  Localiser l(cfg);
+  l.setPose(truth.x + 100, truth.y - 80, truth.theta + 2 * DEG, 300, 10 * DEG);
+  LocalisationState out;
+  std::int64_t t = 0;
+  run(l, sceneBefore, truth, synth::View{}, 60, out, t);
+  ASSERT_LT(std::hypot(out.pose.x - truth.x, out.pose.y - truth.y), 60);
+  for (int i = 0; i < 30; ++i) {
+    t += 33333;
+    const vision::VisionFrame f = sceneAfter.frame(mirrored, synth::View{}, t);
+    LocalisationInput in;
+    in.nowUs = t;
+    in.frame = &f;
+    in.footPressureKg = 4;
+    in.opponentGoal = vision::Blue;   // we now attack the blue goal
+    l.tick(in, out);
+    EXPECT_LT(std::hypot(out.pose.x - mirrored.x, out.pose.y - mirrored.y), 80) << "frame " << i;
+    EXPECT_LT(headingError(out.pose.theta, mirrored.theta), 4 * DEG) << "frame " << i;
+    EXPECT_EQ(out.mode, Mode::Kalman) << "frame " << i << ": taken for a kidnap";
+  }
+  EXPECT_EQ(out.endChanges, 1u);
+  // No colour (no GameController, or both goals alike): the ends stay as they are.
+  LocalisationInput none;
+  none.nowUs = t + 33333;
+  none.footPressureKg = 4;
+  l.tick(none, out);
+  EXPECT_EQ(out.endChanges, 1u);
+}
+
 TEST_P(BothFilters, AnOutlierIsRejectedAndLeavesTheEstimate) {
   const LocalisationConfig cfg = config(GetParam());
   PoseFilter kf(cfg);

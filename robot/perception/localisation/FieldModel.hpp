@@ -24,6 +24,11 @@ class FieldModel {
  public:
   explicit FieldModel(const LocalisationConfig& cfg);
 
+  // The goal at +x, the one we attack: localisation.opponentgoal at first, then what the
+  // GameController says (the teams change ends at half time).
+  vision::Colour opponent() const { return opponent_; }
+  void setOpponent(vision::Colour c) { opponent_ = c; }
+
   // The posts a detection may be (§4.15.4): one for a known side, two for Either.
   // Returns how many were written to `out`.
   int candidates(vision::Colour colour, vision::PostSide side, std::array<field::Point, 2>& out) const;

@@ -64,6 +64,7 @@ struct LocalisationState {
   std::uint64_t updates = 0;    // observations applied in total
   std::uint64_t outliers = 0;   // observations rejected by the §5.4 test in total
   std::uint64_t rejectedInput = 0;  // NaN or impossible detections dropped before any filter
+  std::uint64_t endChanges = 0;  // times the GameController's goal colours changed the ends
 };
 
 }  // namespace loc

@@ -85,8 +85,20 @@ void Localiser::updatePose(const FrameObs& obs) {
   }
 }
 
+void Localiser::changeEnds(vision::Colour opponent) {
+  // The field frame is ours (own goal at -x), the goal colours are the world's: when the
+  // GameController says we now attack the other colour, the same place has the mirrored
+  // coordinates. The ball and obstacles are robot-relative and stay as they are.
+  field_.setOpponent(opponent);
+  kf_.mirror();
+  if (pf_.active()) pf_.start();
+  ++endChanges_;
+}
+
 void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   using Body = ActionCommand::Body;
+  if ((in.opponentGoal == vision::Blue || in.opponentGoal == vision::Yellow) && in.opponentGoal != field_.opponent())
+    changeEnds(in.opponentGoal);
   // Odometry since the last cycle (Motion accumulates it, §6.3.3).
   Odometry delta{};
   const bool odomOk = std::isfinite(in.odometry.forward) && std::isfinite(in.odometry.left) &&
@@ -207,6 +219,7 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   out.updates = updates_;
   out.outliers = outliers_;
   out.rejectedInput = rejected_;
+  out.endChanges = endChanges_;
 }
 
 }  // namespace loc

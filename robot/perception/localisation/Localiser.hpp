@@ -32,6 +32,9 @@ struct LocalisationInput {
   const vision::VisionFrame* frame = nullptr;  // a new frame this cycle, else null
   std::array<float, 2> sonarMm{};  // left, right echoes; <= 0 none
   std::span<const TeamBall> teamBalls{};
+  // The goal we attack (at +x) as the GameController says it this half (v7's goal colours),
+  // Blue or Yellow; anything else: keep localisation.opponentgoal / what it said last.
+  vision::Colour opponentGoal = vision::Unclassified;
 };
 
 class Localiser {
@@ -49,6 +52,7 @@ class Localiser {
  private:
   void updatePose(const FrameObs& obs);
   void kidnapped(float factor);
+  void changeEnds(vision::Colour opponent);
 
   LocalisationConfig cfg_;
   FieldModel field_;
@@ -68,7 +72,7 @@ class Localiser {
   // Kalman filter may prove itself right again and call it off.
   bool pfFromFactor_ = false;
   std::int64_t poseUs_ = 0;
-  std::uint64_t updates_ = 0, outliers_ = 0, rejected_ = 0;
+  std::uint64_t updates_ = 0, outliers_ = 0, rejected_ = 0, endChanges_ = 0;
 };
 
 }  // namespace loc

@@ -54,6 +54,15 @@ void PoseFilter::predict(const Odometry& d, float cycles) {
   P_(2, 2) += qT;
 }
 
+void PoseFilter::mirror() {
+  x_[0] = -x_[0];
+  x_[1] = -x_[1];
+  x_[2] = units::normaliseAngle(x_[2] + units::PI);
+  // J = diag(-1, -1, 1): the x-theta and y-theta covariances change sign, x-y does not.
+  const Eigen::Matrix3f J = Eigen::Vector3f(-1, -1, 1).asDiagonal();
+  P_ = J * P_ * J.transpose();
+}
+
 void PoseFilter::clampTo(float halfX, float halfY) {
   x_[0] = std::clamp(x_[0], -halfX, halfX);
   x_[1] = std::clamp(x_[1], -halfY, halfY);

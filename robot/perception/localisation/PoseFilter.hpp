@@ -48,6 +48,10 @@ class PoseFilter {
   // The normalised error a post observation would have (for choosing among candidates).
   float postError(const field::Point& post, float d, float h, float varD, float varH) const;
 
+  // The same pose in the field frame of the other end: (x, y, theta) -> (-x, -y, theta + pi),
+  // the covariance turned with it (the ends changed, the robot did not move).
+  void mirror();
+
   // Keeps the mean within |x| <= halfX, |y| <= halfY: a robot is never off the carpet, and an
   // update with a field-sized variance must not throw the estimate there.
   void clampTo(float halfX, float halfY);
