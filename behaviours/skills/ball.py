@@ -36,8 +36,12 @@ LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
 FRAME_S = 1 / 30.0
 TURN_RATE = 1.6            # rad/s, FastWalk's turn at 0.35 rad/step (walk-turn.scn: 92.6 deg/s)
 
-# (pitch rad, yaw limit rad, camera): near the feet, in between, far, high (posts).
-LEVELS = [(0.45, 1.0, "bottom"), (0.15, 1.6, "bottom"), (0.0, 2.0, "top"), (-0.35, 2.0, "top")]
+# (pitch rad, yaw limit rad, camera): near the feet, in between, far, high (posts). The first
+# three overlap on the ground (camera 480 mm up, 16.9 deg either side of the optical axis):
+# near 0.08-0.46 m, in between 0.43-1.9 m, far beyond 1.6 m. The old in-between level (bottom
+# camera at 0.15) ended at 0.78 m and the far one began at 1.6: a ball 0.8-1.6 m away was in no
+# level of the scan (seed 14 scanned 60 s for a ball 1.25 m away).
+LEVELS = [(0.40, 1.0, "bottom"), (-0.15, 1.6, "bottom"), (0.0, 2.0, "top"), (-0.35, 2.0, "top")]
 SCAN_YAW_SPEED = 0.4       # fraction of HeadYaw's top speed (0.25 took 8 s a scan: 20 s to find a ball behind)
 
 

@@ -12,6 +12,9 @@ from geometry import clamp
 
 BOTTOM_TILT = math.radians(40)
 CAMERA_HEIGHT_MM = 480
+# Half the vertical field of view: 44.1 deg across 640 px (CameraIntrinsics.hpp), so
+# atan(240/320 tan 22.05 deg) = 16.9 deg over 480 rows.
+VFOV_HALF = math.atan(0.75 * math.tan(0.76947285 / 2))
 PITCH_MIN, PITCH_MAX = -0.6, 0.5
 YAW_MAX = 2.0
 

@@ -67,3 +67,18 @@ def test_a_ball_lost_behind_is_turned_to_before_any_scan():
         turns += cmd.body is not None and cmd.body.turn > 0
     assert s.state == "look"
     assert turns > 60
+
+
+def test_the_scan_levels_leave_no_blind_ring_on_the_ground():
+    """Every ground distance from the feet to 3 m is inside some scan level's image (the
+    camera's vertical field of view about the head pitch plus the camera's tilt)."""
+    import math
+    from skills.ball import LEVELS
+    from skills.head import BOTTOM_TILT, CAMERA_HEIGHT_MM, VFOV_HALF
+    bands = []
+    for pitch, _limit, cam in LEVELS[:3]:
+        axis = pitch + (BOTTOM_TILT if cam == "bottom" else 0.0)   # below the horizon
+        bands.append((axis - VFOV_HALF, axis + VFOV_HALF))
+    for d in range(150, 3001, 25):
+        down = math.atan2(CAMERA_HEIGHT_MM, d)
+        assert any(lo <= down <= hi for lo, hi in bands), "a ball %d mm away is in no scan level" % d
