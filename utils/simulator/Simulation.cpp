@@ -226,6 +226,11 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
       a.emplace_back("127.255.255.255");
     }
   }
+  // Each simulated robot's Off-Nao stream on its own port, 10125 (§3.4.3) for robot 0, 10126
+  // for robot 1, ..., so a desktop tool reaches every robot of a match (all on 127.0.0.1 by
+  // runswift's default); one shared port left all but the first without a stream.
+  a.emplace_back("--offnao.port");
+  a.push_back(std::to_string(10125 + robot));
   // Localisation's field edge is the carpet's end: the simulated carpet's borders, not the
   // robot's defaults (the 2010 lab's 80 mm beside the side lines), or every field-edge
   // observation of a simulated robot is 600 mm off. A robot's own args may still override.
