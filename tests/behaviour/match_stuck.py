@@ -4,7 +4,8 @@
 robot, the longest time it was stuck: within STILL_MM of one point while another robot was
 within TANGLE_MM of it (two robots pushing into each other, or one walking into a standing
 one), and, for reference, the longest time it kept still at all (a goalie or a supporter in
-place keeps still legitimately; a penalised robot waits at the side line).
+place keeps still legitimately). Time a robot is penalised (lifted out, waiting at the side
+line; the events' penalty and unpenalised) counts for neither.
   tests/behaviour/match_stuck.py RESULTS.json [--limit 30] [--team red|blue]
 Exit status 1 when a robot (of --team, if given: against robots that only stand, the standing
 team is "stuck" whenever one walks up to it) was stuck longer than --limit seconds."""
@@ -30,6 +31,50 @@ def longest(samples, dt, cond):
     return best
 
 
+def playing_intervals(events):
+    """[[(start, end), ...] per half] of PLAYING in simulated time, from the state events."""
+    halves, start = [[]], None
+    for e in events:
+        if e.get("kind") != "state":
+            continue
+        if start is not None:
+            halves[-1].append((start, e["t"]))
+            start = None
+        if e["detail"] == "PLAYING":
+            start = e["t"]
+        elif e["detail"] == "FINISHED" and len(halves) < 2:
+            halves.append([])
+    if start is not None:
+        halves[-1].append((start, float("inf")))
+    return halves
+
+
+def sample_times(intervals, n, dt):
+    """The simulated time of each of n path samples taken every dt s of PLAYING."""
+    out = []
+    for a, b in intervals:
+        t = a
+        while len(out) < n and t < b:
+            out.append(t)
+            t += dt
+    return out + [float("inf")] * (n - len(out))
+
+
+def penalised_at(events, robot):
+    spans, since = [], None
+    for e in events:
+        if e.get("robot") != robot:
+            continue
+        if e["kind"] == "penalty" and since is None:
+            since = e["t"]
+        elif e["kind"] == "unpenalised" and since is not None:
+            spans.append((since, e["t"]))
+            since = None
+    if since is not None:
+        spans.append((since, float("inf")))
+    return lambda t: any(a <= t < b for a, b in spans)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results")
@@ -41,17 +86,25 @@ def main():
         dt = float(r["paths"]["period_seconds"])
         halves = r["paths"]["halves"]
         robots = r["robots"]
+        events = r.get("events", [])
+        intervals = playing_intervals(events)
     except (OSError, ValueError, KeyError, TypeError) as e:
         sys.exit("match_stuck: %s: not a match results file (%s)" % (a.results, e))
+    # A penalised robot waits off the field (lifted, then at the side line): neither it nor a
+    # robot beside it is stuck then.
+    penalised = [penalised_at(events, k) for k in range(len(robots))]
     worst = 0.0
     for k, rob in enumerate(robots):
         stuck = still = 0.0
-        for rows in halves:
+        for h, rows in enumerate(halves):
+            times = sample_times(intervals[h] if h < len(intervals) else [], len(rows), dt)
             me = [tuple(row[k + 1]) for row in rows]
-            others = [[tuple(row[j + 1]) for j in range(len(robots)) if j != k] for row in rows]
-            tangled = lambda i: any(math.dist(me[i], o) < TANGLE_MM for o in others[i])
+            on = [not penalised[k](t) for t in times]
+            others = [[tuple(row[j + 1]) for j in range(len(robots)) if j != k and not penalised[j](times[i])]
+                      for i, row in enumerate(rows)]
+            tangled = lambda i: on[i] and any(math.dist(me[i], o) < TANGLE_MM for o in others[i])
             stuck = max(stuck, longest(me, dt, tangled))
-            still = max(still, longest(me, dt, lambda i: True))
+            still = max(still, longest(me, dt, lambda i: on[i]))
         if a.team is None or rob["team"] == a.team:
             worst = max(worst, stuck)
         print("robot%d (%s %d): longest stuck against a robot %.1f s; longest still %.1f s"
