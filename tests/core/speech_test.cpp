@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "utils/speech.hpp"
 
@@ -37,11 +38,37 @@ TEST(Speech, SayDoesNotBlockAndFliteWritesWavFiles) {
   fs::remove_all(dir);
 }
 
-TEST(Speech, OverlongTextIsTruncatedNotOverrun) {
-  speech::configure({speech::Output::None, ""});
-  SAY(std::string(10 * speech::kMaxChars, 'a'));
+// Speaks `text` into its own directory and returns the one WAV file's bytes.
+static std::string spokenWav(const std::string& text, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("rs-speech-" + tag + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  speech::configure({speech::Output::Wav, dir.string()});
+  SAY(text);
   speech::waitIdle();
-  SUCCEED();
+  std::string bytes;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::ifstream in(e.path(), std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+    ++files;
+  }
+  fs::remove_all(dir);
+  EXPECT_EQ(files, 1) << "one utterance, one WAV in " << dir;
+  return bytes;
+}
+
+TEST(Speech, OverlongTextIsTruncatedToOneSlot) {
+  // A slot holds kMaxChars; a longer text is cut there, not copied past the slot's end. flite
+  // is deterministic, so the overlong text must sound exactly like its first kMaxChars.
+  std::string fits;
+  while (fits.size() + 5 <= speech::kMaxChars) fits += "ball ";
+  fits.resize(speech::kMaxChars, 'o');
+  std::string overlong = fits;
+  while (overlong.size() < 10 * speech::kMaxChars) overlong += " goal";
+  const std::string a = spokenWav(fits, "fits"), b = spokenWav(overlong, "overlong");
+  ASSERT_GT(a.size(), 8000u) << "too short for a spoken sentence";
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b) << "the overlong text was not cut at kMaxChars";
 }
 
 TEST(Speech, FullQueueDropsAndCounts) {
