@@ -18,7 +18,7 @@ target_link_libraries(sim_world PUBLIC rs_types rs_utils mujoco::mujoco Boost::p
                       PRIVATE ${OSMESA_LIB} PNG::PNG runswift_warnings)
 
 # The standalone demo: robots holding STAND, optional cameras, PNG and ground-truth dumps.
-add_executable(simworld simworld.cpp)
+add_executable(simworld simworld_main.cpp)
 target_link_libraries(simworld PRIVATE sim_world Boost::program_options runswift_warnings)
 
 # The benchmark: simulated seconds per wall second, with and without cameras.
