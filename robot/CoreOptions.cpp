@@ -1,6 +1,7 @@
 #include "CoreOptions.hpp"
 
 #include <boost/program_options/value_semantic.hpp>
+#include <filesystem>
 
 namespace po = options::po;
 
@@ -56,7 +57,8 @@ void addCoreOptions(po::options_description& all) {
        "the clock every module runs on (utils/Clock.hpp): monotonic (the robot) or dcm (the newest "
        "sensor frame's DCM stamp, which the Motion thread passes on: the simulator's time)")
       ("motion.path", po::value<std::string>()->default_value(d.posPath),
-       "directory of the .pos keyframe scripts (getupFront.pos, getupBack.pos, goalieSit.pos)")
+       "directory of the .pos keyframe scripts (getupFront.pos, getupBack.pos, goalieSit.pos); "
+       "empty: <config directory>/pos (the robot's /home/nao/data/pos, a checkout's config/pos)")
       ("default.body", po::value<std::string>()->default_value("NONE"),
        "body action while no behaviour runs (e.g. NONE, STAND, DEAD, REF_PICKUP)")
       ("default.forward", po::value<int>()->default_value(0), "default walk forward, mm/step")
@@ -133,6 +135,9 @@ CoreConfig coreConfig(const options::Loaded& l) {
           "dcm needs the Motion thread (debug.motion=true): it is what moves that clock");
   c.motionPriority = l.get<int>("motion.priority");
   c.posPath = l.get<std::string>("motion.path");
+  // The scripts live beside the config files on the robot (/home/nao/data/pos) and in a checkout
+  // (config/pos), so one default serves both.
+  if (c.posPath.empty()) c.posPath = (std::filesystem::path(l.configDir) / "pos").string();
   require(l, "motion.priority", [&] { return c.motionPriority >= 0 && c.motionPriority <= 99; },
           "must be 0..99");
 

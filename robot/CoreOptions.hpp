@@ -30,7 +30,7 @@ struct CoreConfig {
   std::string effector = "Agent";  // Agent | Null
   std::string clockSource = "monotonic";  // monotonic | dcm (utils/Clock.hpp)
   int motionPriority = 0;          // SCHED_FIFO priority of the Motion thread; 0: normal
-  std::string posPath = "/home/nao/data/pos";  // .pos keyframe scripts (§6.11)
+  std::string posPath;  // .pos keyframe scripts (§6.11); empty: <config directory>/pos
 
   ActionCommand::Body defaultBody{};  // what Motion does while behaviour is not running
 
