@@ -35,18 +35,22 @@ target_include_directories(sim_dcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_dcm PUBLIC sim_world dcmhost_lib rs_gc_tools rs_udp rs_teampacket
                       PRIVATE nlohmann_json::nlohmann_json runswift_warnings)
 
+# A program that starts this build's libagent.so and runswift (the simulator and its benchmarks):
+# their paths and the source tree compiled in, and both built first.
+function(sim_binaries target)
+  target_compile_definitions(${target} PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
+                             SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} agent runswift)
+endfunction()
+
 add_executable(simulator simulator_main.cpp)
 target_link_libraries(simulator PRIVATE sim_dcm Boost::program_options runswift_warnings)
-target_compile_definitions(simulator PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
-                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(simulator agent runswift)
+sim_binaries(simulator)
 
 # The whole-loop benchmark: simulated seconds per wall second with libagent.so and runswift.
 add_executable(simulator_loop_bench simulator_loop_bench.cpp)
 target_link_libraries(simulator_loop_bench PRIVATE sim_dcm Boost::program_options runswift_warnings)
-target_compile_definitions(simulator_loop_bench PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
-                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(simulator_loop_bench agent runswift)
+sim_binaries(simulator_loop_bench)
 
 # Perfect perception's calibration (issue 15): the rendered pipeline (runswift's kinematics and
 # vision on the simulator's frames) against ground truth; prints the fitted noise and dropout.
@@ -58,6 +62,4 @@ target_compile_definitions(vision_calibrate PRIVATE SIM_SOURCE_DIR="${PROJECT_SO
 # rendered camera per robot and with perfect perception.
 add_executable(match_bench match_bench.cpp)
 target_link_libraries(match_bench PRIVATE sim_dcm Boost::program_options runswift_warnings)
-target_compile_definitions(match_bench PRIVATE SIM_DEFAULT_AGENT="$<TARGET_FILE:agent>"
-                           SIM_DEFAULT_RUNSWIFT="$<TARGET_FILE:runswift>" SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(match_bench agent runswift)
+sim_binaries(match_bench)

@@ -9,24 +9,17 @@
 
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "BenchSupport.hpp"
 #include "Match.hpp"
 #include "Simulation.hpp"
 #include "WorldSetup.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
-
-namespace {
-double cpuSeconds(int who) {
-  rusage u{};
-  getrusage(who, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
-}  // namespace
+using sim::bench::cpuSeconds;
 
 int main(int argc, char** argv) {
   po::options_description desc("match_bench options");
@@ -46,10 +39,8 @@ int main(int argc, char** argv) {
     const int players = vm["players"].as<int>();
     if (!(half > 0 && half <= 600)) throw std::invalid_argument("--half must be in (0, 600] s");
     if (players < 1 || players > 5) throw std::invalid_argument("--players must be 1..5");
-    std::string load;
-    std::getline(std::ifstream("/proc/loadavg"), load);
     std::printf("match_bench: %d v %d, halves of %.0f s PLAYING, lockstep; load average %s\n", players, players, half,
-                load.substr(0, 14).c_str());
+                sim::bench::loadAverage().c_str());
     std::stringstream modes(vm["modes"].as<std::string>());
     int n = 0;
     for (std::string mode; std::getline(modes, mode, ',');) {
@@ -60,13 +51,8 @@ int main(int argc, char** argv) {
       r.halfS = half;
       r.playersPerTeam = players;
       sc.duration = 2 * (r.halfS + r.initialS + r.readyS + r.setS) + r.halftimeS + 10;
-      sim::SimulationOptions o;
-      o.agentLibrary = SIM_DEFAULT_AGENT;
-      o.runswift = SIM_DEFAULT_RUNSWIFT;
-      o.sourceDir = SIM_SOURCE_DIR;
-      o.tag = "mbench" + std::to_string(::getpid()) + "-" + std::to_string(n++);
-      o.runDir = "/tmp/rs-match-bench-" + o.tag;
-      o.verbose = false;
+      const sim::SimulationOptions o =
+          sim::bench::quietRun("mbench" + std::to_string(::getpid()) + "-" + std::to_string(n++), "rs-match-bench-");
       const double self0 = cpuSeconds(RUSAGE_SELF), kids0 = cpuSeconds(RUSAGE_CHILDREN);
       sim::Simulation s(config, sc, o);
       const sim::SimulationSummary res = s.run();

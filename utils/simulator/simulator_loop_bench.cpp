@@ -9,22 +9,18 @@
 
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
+#include "BenchSupport.hpp"
 #include "Simulation.hpp"
 #include "WorldSetup.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
+using sim::bench::cpuSeconds;
 
 namespace {
 
-double cpuSeconds(int who) {
-  rusage u{};
-  getrusage(who, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
 
 sim::Scenario scenario(int robots, bool cameras, double seconds) {
   sim::Scenario s;
@@ -70,20 +66,13 @@ int main(int argc, char** argv) {
       cases.push_back({"6 robots, no cameras", 6, false, 5 * k, 0});
       cases.push_back({"6 robots, 12 cameras at 30 fps", 6, true, 2 * k, 0});
     }
-    std::string load;
-    std::getline(std::ifstream("/proc/loadavg"), load);
     std::printf("simulator_loop_bench: simulator + libagent.so + runswift per robot, lockstep; %d MuJoCo steps per "
                 "cycle (%s); load average %s\n",
-                config.physics.substeps, config.physics.integrator.c_str(), load.substr(0, 14).c_str());
+                config.physics.substeps, config.physics.integrator.c_str(), sim::bench::loadAverage().c_str());
     int n = 0;
     for (const Case& c : cases) {
-      sim::SimulationOptions o;
-      o.agentLibrary = SIM_DEFAULT_AGENT;
-      o.runswift = SIM_DEFAULT_RUNSWIFT;
-      o.sourceDir = SIM_SOURCE_DIR;
-      o.tag = "bench" + std::to_string(::getpid()) + "-" + std::to_string(n++);
-      o.runDir = "/tmp/rs-loop-bench-" + o.tag;
-      o.verbose = false;
+      const sim::SimulationOptions o =
+          sim::bench::quietRun("bench" + std::to_string(::getpid()) + "-" + std::to_string(n++), "rs-loop-bench-");
       const double self0 = cpuSeconds(RUSAGE_SELF), kids0 = cpuSeconds(RUSAGE_CHILDREN);
       sim::Simulation s(config, scenario(c.robots, c.cameras, c.seconds), o);
       const sim::SimulationSummary r = s.run();

@@ -8,14 +8,15 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
+#include "BenchSupport.hpp"
 #include "SimWorld.hpp"
 #include "WorldSetup.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
+using sim::bench::cpuSeconds;
 
 namespace {
 
@@ -23,14 +24,6 @@ struct Result {
   double simulated, wall, cpu;
   long frames;
 };
-
-// CPU seconds this process (all its threads: llvmpipe renders on several) has used: on a shared
-// machine the wall figure depends on the neighbours, the CPU one much less.
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
 
 // cameras: 0, 1 (the top one: a V3 streams one camera at a time, Camera::select) or 2.
 Result run(const sim::SimConfig& config, int robots, int cameras, double seconds) {
@@ -79,11 +72,9 @@ int main(int argc, char** argv) {
                  {"6 robots, no cameras", 6, 0, 5 * k, 0},
                  {"6 robots, 12 cameras at 30 fps", 6, 2, 2 * k, 0},
                  {"6 robots, 1 camera each at 30 fps", 6, 1, 2 * k, 0}};
-    std::string load;
-    std::getline(std::ifstream("/proc/loadavg"), load);
     std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle (%s), %dx%d frames; load average %s\n",
                 config.physics.substeps, config.physics.integrator.c_str(), config.camera.width,
-                config.camera.height, load.substr(0, 14).c_str());
+                config.camera.height, sim::bench::loadAverage().c_str());
     for (const Case& c : cases) {
       const Result r = run(config, c.robots, c.cameras, c.seconds);
       std::printf("  %-32s %6.2f s simulated in %6.2f s wall: %6.2fx real time (%6.2f sim s per CPU s)", c.name,

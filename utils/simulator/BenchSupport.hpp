@@ -1,0 +1,48 @@
+// What the simulator's benchmarks (simworld_bench, simulator_loop_bench, match_bench) share:
+// CPU time, the load average every figure is printed with, and the options of a quiet lockstep
+// run with this build's libagent.so and runswift (SIM_DEFAULT_AGENT / SIM_DEFAULT_RUNSWIFT /
+// SIM_SOURCE_DIR, which sim_binaries() in this folder's CMakeLists.txt defines).
+#pragma once
+
+#include <sys/resource.h>
+
+#include <fstream>
+#include <string>
+
+#ifdef SIM_DEFAULT_RUNSWIFT
+#include "Simulation.hpp"
+#endif
+
+namespace sim::bench {
+
+// CPU seconds used by this process (all its threads: llvmpipe renders on several) or, with
+// RUSAGE_CHILDREN, by its waited-for children (the runswifts): on a shared machine the wall figure
+// depends on the neighbours, the CPU one much less.
+inline double cpuSeconds(int who = RUSAGE_SELF) {
+  rusage u{};
+  getrusage(who, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
+// The 1, 5 and 15 minute load averages, as /proc/loadavg gives them.
+inline std::string loadAverage() {
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  return load.substr(0, 14);
+}
+
+#ifdef SIM_DEFAULT_RUNSWIFT
+// A run of this build's binaries, quiet, in /tmp/<prefix><tag>.
+inline SimulationOptions quietRun(const std::string& tag, const std::string& runDirPrefix) {
+  SimulationOptions o;
+  o.agentLibrary = SIM_DEFAULT_AGENT;
+  o.runswift = SIM_DEFAULT_RUNSWIFT;
+  o.sourceDir = SIM_SOURCE_DIR;
+  o.tag = tag;
+  o.runDir = "/tmp/" + runDirPrefix + tag;
+  o.verbose = false;
+  return o;
+}
+#endif
+
+}  // namespace sim::bench
