@@ -63,7 +63,7 @@ static_assert(std::atomic<std::uint32_t>::is_always_lock_free &&
 // One DCM cycle's sensors as libagent publishes them.
 struct SensorFrame {
   SensorValues sensors;
-  std::int64_t timestampUs = 0;    // the DCM cycle's time, monotonic clock (utils/time.hpp)
+  std::int64_t timestampUs = 0;    // the DCM cycle's time, monotonic clock (block/BlockClock.hpp)
   std::uint64_t sequence = 0;      // DCM cycle number, 1 for the first published frame
   std::uint64_t publishedNs = 0;   // CLOCK_MONOTONIC ns when libagent published it (latency)
   // Chest clicks libagent did not consume (§6.13): how many so far and the newest one's

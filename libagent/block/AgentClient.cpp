@@ -10,7 +10,7 @@
 
 #include "block/Futex.hpp"
 #include "block/LayoutCheck.hpp"
-#include "utils/time.hpp"
+#include "block/BlockClock.hpp"
 
 namespace agentblock {
 
@@ -89,9 +89,9 @@ bool AgentClient::replaced() const {
 }
 
 const SensorFrame& AgentClient::waitForFrame() {
-  const std::int64_t deadlineUs = rstime::nowUs() + config_.timeoutMs * 1000;
+  const std::int64_t deadlineUs = agentblock::nowUs() + config_.timeoutMs * 1000;
   while (!block_->sensors.take()) {
-    const timespec deadline = rstime::toTimespec(deadlineUs);
+    const timespec deadline = agentblock::toTimespec(deadlineUs);
     if (::sem_clockwait(sem_.get(), CLOCK_MONOTONIC, &deadline) != 0) {
       if (errno == EINTR) continue;
       if (errno == ETIMEDOUT)
@@ -115,7 +115,7 @@ void AgentClient::publishCommands() {
   c.basedOnSequence = lastRead_;
   c.flags = config_.requestControl ? kRequestControl : 0u;
   c.writerPid = static_cast<std::int32_t>(::getpid());
-  c.writtenNs = rstime::nowNs();
+  c.writtenNs = agentblock::nowNs();
   block_->commands.publish();
   futexWakeAll(block_->commands.stateWord());
 }

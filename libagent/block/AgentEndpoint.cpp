@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "block/Futex.hpp"
-#include "utils/time.hpp"
+#include "block/BlockClock.hpp"
 
 namespace agentblock {
 
@@ -93,7 +93,7 @@ AgentEndpoint::~AgentEndpoint() {
 }
 
 void AgentEndpoint::publishSensors() {
-  block_->sensors.writeSlot().publishedNs = rstime::nowNs();
+  block_->sensors.writeSlot().publishedNs = agentblock::nowNs();
   block_->sensors.publish();
   int value = 0;
   if (::sem_getvalue(sem_.get(), &value) == 0 && value > 0) return;  // a post is pending
@@ -107,11 +107,11 @@ const CommandFrame* AgentEndpoint::takeCommands() {
 
 bool AgentEndpoint::waitForCommands(std::int64_t timeoutUs) {
   auto& word = block_->commands.stateWord();
-  const std::int64_t deadline = rstime::nowUs() + timeoutUs;
+  const std::int64_t deadline = agentblock::nowUs() + timeoutUs;
   while (true) {
     const std::uint32_t s = word.load(std::memory_order_acquire);
     if (s & TripleBuffer<CommandFrame>::kFresh) return true;
-    const std::int64_t left = deadline - rstime::nowUs();
+    const std::int64_t left = deadline - agentblock::nowUs();
     if (left <= 0) return false;
     futexWait(word, s, left);
   }

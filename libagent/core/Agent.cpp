@@ -8,7 +8,7 @@
 #include <string>
 
 #include "block/LayoutCheck.hpp"
-#include "utils/time.hpp"
+#include "block/BlockClock.hpp"
 
 namespace libagent {
 
@@ -282,7 +282,7 @@ void Agent::pre() {
       command_ = *c;
       haveCommand_ = true;
       fresh = true;
-      const std::uint64_t now = rstime::nowNs();
+      const std::uint64_t now = agentblock::nowNs();
       status_.lastCommandLatencyNs = now > c->writtenNs ? now - c->writtenNs : 0;
       // basedOnSequence 0: written before reading any frame, so it cannot have seen "standing".
       if ((c->flags & agentblock::kRequestControl) && c->basedOnSequence != 0 &&
@@ -372,7 +372,7 @@ void Agent::pre() {
   }
 }
 
-bool Agent::waitForCommands(rstime::Microseconds timeoutUs) noexcept {
+bool Agent::waitForCommands(agentblock::Microseconds timeoutUs) noexcept {
   try {
     return endpoint_.waitForCommands(timeoutUs);
   } catch (...) {

@@ -49,7 +49,7 @@ class Agent final : public AgentApi {
 
   void preCycle() noexcept override;
   void postCycle() noexcept override;
-  bool waitForCommands(rstime::Microseconds timeoutUs) noexcept override;
+  bool waitForCommands(agentblock::Microseconds timeoutUs) noexcept override;
   AgentStatus status() const noexcept override;
 
  private:
@@ -85,7 +85,7 @@ class Agent final : public AgentApi {
   SensorValues sensors_{};
   bool haveSensors_ = false;
   std::uint64_t sequence_ = 0;          // published sensor frames
-  rstime::Microseconds cycleTimeUs_ = 0;
+  agentblock::Microseconds cycleTimeUs_ = 0;
 
   // runswift
   agentblock::CommandFrame command_{};  // the newest accepted command frame

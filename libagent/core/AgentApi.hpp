@@ -7,11 +7,12 @@
 #include <string_view>
 
 #include "core/AgentStatus.hpp"
-#include "utils/time.hpp"
+#include "block/BlockClock.hpp"
 
 namespace libagent {
 
-// Says a short sentence aloud (§3.2.3); must not block (on a robot: speech::say).
+// Says a short sentence aloud (§3.2.3); must not block (on a robot: NaoQi's text-to-speech
+// behind core/AsyncLineSink.hpp).
 using Speaker = std::function<void(std::string_view text)>;
 
 enum class LogLevel { Error, Warning, Info };
@@ -29,7 +30,7 @@ class AgentApi {
   virtual void postCycle() noexcept = 0;
   // For lockstep hosts (the simulator): waits until runswift has published a command not yet
   // taken, at most timeoutUs of wall time. True if one is there.
-  virtual bool waitForCommands(rstime::Microseconds timeoutUs) noexcept = 0;
+  virtual bool waitForCommands(agentblock::Microseconds timeoutUs) noexcept = 0;
   virtual AgentStatus status() const noexcept = 0;
 };
 

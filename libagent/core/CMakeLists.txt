@@ -6,6 +6,7 @@ add_library(agent_core STATIC
   Agent.cpp
   AgentOptions.cpp
   AgentStatus.cpp
+  AsyncLineSink.cpp
   ButtonGestures.cpp
   CommandGuard.cpp
   CommandRunner.cpp
@@ -14,7 +15,7 @@ add_library(agent_core STATIC
   SystemCommandRunner.cpp
   Warnings.cpp)
 target_include_directories(agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(agent_core PUBLIC agent_block rs_types Boost::program_options
+target_link_libraries(agent_core PUBLIC agent_block rs_types Boost::program_options Threads::Threads
                       PRIVATE runswift_warnings)
 
 add_library(agent SHARED AgentEntry.cpp)

@@ -12,7 +12,7 @@
 
 #include "types/SensorValues.hpp"
 #include "types/body.hpp"
-#include "utils/time.hpp"
+#include "block/BlockClock.hpp"
 
 namespace libagent {
 
@@ -22,15 +22,15 @@ struct ActuatorFrame {
   std::array<float, body::Joints::NUM> angles{};       // rad, within body::Joints::limits
   std::array<float, body::Joints::NUM> stiffnesses{};  // 0 (limp) .. 1
   std::array<float, body::LEDs::NUM> leds{};           // 0 .. 1 per LED channel
-  rstime::Microseconds atUs = 0;
+  agentblock::Microseconds atUs = 0;
 };
 
 class Dcm {
  public:
   virtual ~Dcm() = default;
-  // The DCM's clock, monotonic, in µs (on a robot: utils/time.hpp's clock; in the simulator:
+  // The DCM's clock, monotonic, in µs (on a robot: block/BlockClock.hpp; in the simulator:
   // simulated time). Frames are stamped with it.
-  virtual rstime::Microseconds nowUs() = 0;
+  virtual agentblock::Microseconds nowUs() = 0;
   // Every sensor as the cycle that just ended left it (post-cycle).
   virtual void readSensors(SensorValues& out) = 0;
   // The commands for the coming cycle (pre-cycle). The Agent calls it once per pre-cycle, and

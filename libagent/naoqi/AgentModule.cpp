@@ -1,14 +1,17 @@
 // NOT COMPILED HERE (no NaoQi SDK): see NaoqiDcm.hpp.
 #include "naoqi/AgentModule.hpp"
 
+#include <alproxies/altexttospeechproxy.h>
+#include <sys/stat.h>
+
 #include <boost/bind.hpp>
 #include <boost/program_options.hpp>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
-
-#include "utils/llog.hpp"
-#include "utils/speech.hpp"
-#include "utils/ReadFile.hpp"
 
 namespace po = boost::program_options;
 
@@ -16,7 +19,26 @@ namespace libagent {
 
 namespace {
 const char* kConfigFile = "/home/nao/data/libagent.cfg";
+constexpr std::uintmax_t kConfigMaxBytes = 64u << 10;
+
+// The config file's text, nullopt if there is none. As every reader of the project (issue 20):
+// a regular file of bounded size, so /dev/zero or a FIFO cannot hang NaoQi's start.
+std::optional<std::string> readConfig(const char* path) {
+  struct stat st {};
+  if (::stat(path, &st) != 0) return std::nullopt;
+  const std::string where = std::string("libagent config ") + path + ": ";
+  if (!S_ISREG(st.st_mode)) throw std::runtime_error(where + "not a regular file");
+  if (static_cast<std::uintmax_t>(st.st_size) > kConfigMaxBytes)
+    throw std::runtime_error(where + "too large (the limit is 64 KiB)");
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(where + "cannot open");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+const char* tag(LogLevel level) {
+  return level == LogLevel::Error ? "ERROR" : level == LogLevel::Warning ? "WARNING" : "INFO";
+}
+}  // namespace
 
 AgentModule::AgentModule(boost::shared_ptr<AL::ALBroker> broker, const std::string& name)
     : AL::ALModule(broker, name) {
@@ -27,23 +49,24 @@ AgentModule::AgentModule(boost::shared_ptr<AL::ALBroker> broker, const std::stri
   addSystemCommandOptions(desc);
   po::variables_map vm;
   // A regular file of bounded size, or absent (issue 20: no reader takes /dev/zero).
-  if (const auto text = rsfile::readFileIfExists(kConfigFile, rsfile::kConfigMaxBytes, "libagent config")) {
+  if (const auto text = readConfig(kConfigFile)) {
     std::istringstream file(*text);
     po::store(po::parse_config_file(file, desc), vm);
   }
   po::notify(vm);
   config_ = agentConfig(vm);
 
-  speech::Config sc;
-  sc.output = speech::Output::Speaker;
-  speech::configure(sc);
-  speaker_ = [](std::string_view text) { speech::say(text); };
-  logger_ = [](LogLevel level, std::string_view line) {
-    switch (level) {
-      case LogLevel::Error: llog(ERROR) << line; break;
-      case LogLevel::Warning: llog(WARNING) << line; break;
-      case LogLevel::Info: llog(INFO) << line; break;
-    }
+  // The Agent logs and speaks from the DCM's thread: both go through a worker thread
+  // (core/AsyncLineSink.hpp). Log lines go to NaoQi's stderr (naoqi.log on the robot); warnings
+  // are spoken by NaoQi's own text-to-speech, which the robot has whatever runswift does.
+  logLines_.reset(new AsyncLineSink([](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); },
+                                    /*capacity=*/256));
+  auto tts = std::make_shared<AL::ALTextToSpeechProxy>(broker);
+  spokenLines_.reset(new AsyncLineSink([tts](const std::string& text) { tts->say(text); },
+                                       /*capacity=*/4));  // a sentence takes seconds: keep few
+  speaker_ = [this](std::string_view text) { spokenLines_->push(text); };
+  logger_ = [this](LogLevel level, std::string_view line) {
+    logLines_->push(std::string(tag(level)) + " " + std::string(line));
   };
 
   dcm_.reset(new NaoqiDcm(broker));

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "core/AgentEntry.hpp"
+#include "core/AsyncLineSink.hpp"
 #include "core/SystemCommandRunner.hpp"
 #include "naoqi/NaoqiDcm.hpp"
 
@@ -34,6 +35,8 @@ class AgentModule : public AL::ALModule {
 
   std::unique_ptr<NaoqiDcm> dcm_;
   std::unique_ptr<SystemCommandRunner> runner_;
+  // The Agent (destroyed in ~AgentModule, before any member) logs and speaks through these.
+  std::unique_ptr<AsyncLineSink> logLines_, spokenLines_;
   Speaker speaker_;
   Logger logger_;
   AgentConfig config_;

@@ -21,4 +21,4 @@ target_sources(agent PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ModuleEntry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/NaoqiDcm.cpp)
 target_include_directories(agent SYSTEM PRIVATE ${NAOQI_INCLUDE_DIR})
-target_link_libraries(agent PRIVATE ${NAOQI_LIBS} rs_utils)
+target_link_libraries(agent PRIVATE ${NAOQI_LIBS})

@@ -75,10 +75,10 @@ void NaoqiDcm::prepareCommand(AL::ALValue& cmd, const std::string& alias, std::s
   for (std::size_t i = 0; i < n; ++i) cmd[5][static_cast<int>(i)].arraySetSize(1);
 }
 
-rstime::Microseconds NaoqiDcm::nowUs() {
-  // Frames are stamped on the one monotonic clock runswift uses (utils/time.hpp); the DCM's own
+agentblock::Microseconds NaoqiDcm::nowUs() {
+  // Frames are stamped on the one monotonic clock runswift uses (block/BlockClock.hpp); the DCM's own
   // time (ms since NaoQi started) is only used to time the actuator commands.
-  return rstime::nowUs();
+  return agentblock::nowUs();
 }
 
 void NaoqiDcm::readSensors(SensorValues& out) {
@@ -95,7 +95,7 @@ void NaoqiDcm::readSensors(SensorValues& out) {
 void NaoqiDcm::actuate(const ActuatorFrame& f) {
   // "Reach at the start of the coming cycle": the DCM's time now (the offset from our clock's
   // atUs is applied in ms, the DCM's resolution).
-  const int offsetMs = static_cast<int>((f.atUs - rstime::nowUs()) / 1000);
+  const int offsetMs = static_cast<int>((f.atUs - agentblock::nowUs()) / 1000);
   const int t = dcm_->getTime(std::max(0, offsetMs));
   angleCmd_[4][0] = t;
   stiffnessCmd_[4][0] = t;

@@ -25,7 +25,7 @@ class NaoqiDcm final : public Dcm {
  public:
   explicit NaoqiDcm(boost::shared_ptr<AL::ALBroker> broker);
 
-  rstime::Microseconds nowUs() override;
+  agentblock::Microseconds nowUs() override;
   void readSensors(SensorValues& out) override;
   void actuate(const ActuatorFrame& frame) override;
 

@@ -7,6 +7,7 @@ set(_libagent_defs LIBAGENT_PATH="$<TARGET_FILE:agent>" FAKE_RUNSWIFT_PATH="$<TA
 
 runswift_add_test(NAME libagent_unit_test LABEL libagent
   SOURCES button_gestures_test.cpp command_guard_test.cpp safety_sit_test.cpp warnings_leds_test.cpp
+          async_line_sink_test.cpp
           triple_buffer_test.cpp block_test.cpp sensor_script_test.cpp system_command_test.cpp
           filtered_touch_test.cpp
   LIBS agent_core dcmhost_lib rs_motion_agent)

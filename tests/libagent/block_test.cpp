@@ -13,6 +13,7 @@
 #include "block/AgentClient.hpp"
 #include "block/AgentEndpoint.hpp"
 #include "block/LayoutCheck.hpp"
+#include "utils/time.hpp"
 
 using namespace agentblock;
 using testsupport::uniqueNames;

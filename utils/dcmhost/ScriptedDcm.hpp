@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/Dcm.hpp"
+#include "utils/time.hpp"
 
 namespace dcmhost {
 

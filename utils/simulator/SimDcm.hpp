@@ -8,6 +8,7 @@
 
 #include "SimWorld.hpp"
 #include "core/Dcm.hpp"
+#include "utils/time.hpp"
 
 namespace sim {
 
