@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "Json.hpp"
+#include "GcJson.hpp"
 #include "transmitter/UdpSocket.hpp"
 #include "utils/time.hpp"
 
@@ -66,7 +66,7 @@ void GameControllerSender::run(const std::atomic<bool>& stop) {
         apply(e.command, game_);
         changed = true;
         if (e.command.kind == ScriptCommand::End) ended = true;
-        say(json::Object().num("t", t).num("line", e.line).str("command", e.command.text).str());
+        say(gcjson::dump({{"t", t}, {"line", e.line}, {"command", e.command.text}}));
       }
     }
     if (changed || now >= nextSendUs) {
@@ -76,7 +76,7 @@ void GameControllerSender::run(const std::atomic<bool>& stop) {
         bytes = game_.encode(options_.version);
       }
       if (socket.sendTo(bytes, destination, options_.port)) ++sent_;
-      else say(json::Object().num("t", t).str("error", socket.error()).str());
+      else say(gcjson::dump({{"t", t}, {"error", socket.error()}}));
       if (now >= nextSendUs) nextSendUs += periodUs;
       if (nextSendUs < now) nextSendUs = now + periodUs;
     }
@@ -96,11 +96,9 @@ void GameControllerSender::run(const std::atomic<bool>& stop) {
       }
       if (description) {
         ++returns_;
-        say(json::Object()
-                .num("t", static_cast<double>(rstime::nowUs() - startUs) / 1e6)
-                .str("from", net::formatIPv4(d->fromAddress) + ":" + std::to_string(d->fromPort))
-                .raw("return", *description)
-                .str());
+        say(gcjson::dump({{"t", static_cast<double>(rstime::nowUs() - startUs) / 1e6},
+                          {"from", net::formatIPv4(d->fromAddress) + ":" + std::to_string(d->fromPort)},
+                          {"return", gcjson::Json::parse(*description)}}));
         nextSendUs = rstime::nowUs();  // show the result at once
       }
     }

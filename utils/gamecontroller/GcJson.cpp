@@ -1,145 +1,152 @@
 #include "GcJson.hpp"
 
-#include "Json.hpp"
+#include <utility>
+
 #include "gamecontroller/GameInterpreter.hpp"
 
 namespace gcjson {
 
 using gc::v18::ControlData;
 
-std::string toJson(const gc::v7::ControlData& d) {
-  json::Array teams;
-  for (const auto& t : d.teams) {
-    json::Array players;
-    for (const auto& p : t.players)
-      players.raw(json::Object()
-                      .num("penalty", p.penalty)
-                      .str("penaltyName", gc::v7::penaltyName(p.penalty))
-                      .num("secsTillUnpenalised", p.secsTillUnpenalised)
-                      .str());
-    teams.raw(json::Object()
-                  .num("teamNumber", t.teamNumber)
-                  .num("teamColour", t.teamColour)
-                  .num("goalColour", t.goalColour)
-                  .num("score", t.score)
-                  .raw("players", players.str())
-                  .str());
-  }
-  return json::Object()
-      .num("playersPerTeam", d.playersPerTeam)
-      .num("state", d.state)
-      .str("stateName", gc::name(static_cast<gc::GameState>(d.state)))
-      .num("firstHalf", d.firstHalf)
-      .num("kickOffTeam", d.kickOffTeam)
-      .num("secondaryState", d.secondaryState)
-      .num("dropInTeam", d.dropInTeam)
-      .num("dropInTime", d.dropInTime)
-      .num("secsRemaining", d.secsRemaining)
-      .raw("teams", teams.str())
-      .str();
+namespace {
+Json value(const gc::v7::ControlData& d);
+Json value(const gc::v18::ControlData& d);
+Json value(const gc::v7::ReturnData& r);
+Json value(const gc::v18::ReturnData& r);
+Json value(const gc::GameInfo& g);
+}  // namespace
+
+std::string dump(const Json& j) {
+  // Strings from files and sockets need not be UTF-8: replace, never throw.
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
-std::string toJson(const gc::v18::ControlData& d) {
-  json::Array teams;
+std::string toJson(const gc::v7::ControlData& d) { return dump(value(d)); }
+std::string toJson(const gc::v18::ControlData& d) { return dump(value(d)); }
+std::string toJson(const gc::v7::ReturnData& r) { return dump(value(r)); }
+std::string toJson(const gc::v18::ReturnData& r) { return dump(value(r)); }
+std::string toJson(const gc::GameInfo& g) { return dump(value(g)); }
+
+namespace {
+
+Json value(const gc::v7::ControlData& d) {
+  Json teams = Json::array();
   for (const auto& t : d.teams) {
-    json::Array players;
+    Json players = Json::array();
     for (const auto& p : t.players)
-      players.raw(json::Object()
-                      .num("penalty", p.penalty)
-                      .str("penaltyName", gc::v18::penaltyName(p.penalty))
-                      .num("secsTillUnpenalised", p.secsTillUnpenalised)
-                      .str());
-    teams.raw(json::Object()
-                  .num("teamNumber", t.teamNumber)
-                  .num("fieldPlayerColour", t.fieldPlayerColour)
-                  .num("goalkeeperColour", t.goalkeeperColour)
-                  .num("goalkeeper", t.goalkeeper)
-                  .num("score", t.score)
-                  .num("penaltyShot", t.penaltyShot)
-                  .num("singleShots", t.singleShots)
-                  .num("messageBudget", t.messageBudget)
-                  .raw("players", players.str())
-                  .str());
+      players.push_back({{"penalty", p.penalty},
+                         {"penaltyName", gc::v7::penaltyName(p.penalty)},
+                         {"secsTillUnpenalised", p.secsTillUnpenalised}});
+    teams.push_back({{"teamNumber", t.teamNumber},
+                     {"teamColour", t.teamColour},
+                     {"goalColour", t.goalColour},
+                     {"score", t.score},
+                     {"players", std::move(players)}});
   }
-  return json::Object()
-      .num("packetNumber", d.packetNumber)
-      .num("playersPerTeam", d.playersPerTeam)
-      .num("competitionPhase", d.competitionPhase)
-      .num("competitionType", d.competitionType)
-      .num("gamePhase", d.gamePhase)
-      .num("state", d.state)
-      .str("stateName", gc::name(static_cast<gc::GameState>(d.state)))
-      .num("setPlay", d.setPlay)
-      .num("firstHalf", d.firstHalf)
-      .num("kickingTeam", d.kickingTeam)
-      .num("secsRemaining", d.secsRemaining)
-      .num("secondaryTime", d.secondaryTime)
-      .raw("teams", teams.str())
-      .str();
+  return {{"playersPerTeam", d.playersPerTeam},
+          {"state", d.state},
+          {"stateName", gc::name(static_cast<gc::GameState>(d.state))},
+          {"firstHalf", d.firstHalf},
+          {"kickOffTeam", d.kickOffTeam},
+          {"secondaryState", d.secondaryState},
+          {"dropInTeam", d.dropInTeam},
+          {"dropInTime", d.dropInTime},
+          {"secsRemaining", d.secsRemaining},
+          {"teams", std::move(teams)}};
 }
 
-std::string toJson(const gc::v7::ReturnData& r) {
+Json value(const gc::v18::ControlData& d) {
+  Json teams = Json::array();
+  for (const auto& t : d.teams) {
+    Json players = Json::array();
+    for (const auto& p : t.players)
+      players.push_back({{"penalty", p.penalty},
+                         {"penaltyName", gc::v18::penaltyName(p.penalty)},
+                         {"secsTillUnpenalised", p.secsTillUnpenalised}});
+    teams.push_back({{"teamNumber", t.teamNumber},
+                     {"fieldPlayerColour", t.fieldPlayerColour},
+                     {"goalkeeperColour", t.goalkeeperColour},
+                     {"goalkeeper", t.goalkeeper},
+                     {"score", t.score},
+                     {"penaltyShot", t.penaltyShot},
+                     {"singleShots", t.singleShots},
+                     {"messageBudget", t.messageBudget},
+                     {"players", std::move(players)}});
+  }
+  return {{"packetNumber", d.packetNumber},
+          {"playersPerTeam", d.playersPerTeam},
+          {"competitionPhase", d.competitionPhase},
+          {"competitionType", d.competitionType},
+          {"gamePhase", d.gamePhase},
+          {"state", d.state},
+          {"stateName", gc::name(static_cast<gc::GameState>(d.state))},
+          {"setPlay", d.setPlay},
+          {"firstHalf", d.firstHalf},
+          {"kickingTeam", d.kickingTeam},
+          {"secsRemaining", d.secsRemaining},
+          {"secondaryTime", d.secondaryTime},
+          {"teams", std::move(teams)}};
+}
+
+Json value(const gc::v7::ReturnData& r) {
   const char* msg = r.message == gc::v7::kManualPenalise     ? "MANUAL_PENALISE"
                     : r.message == gc::v7::kManualUnpenalise ? "MANUAL_UNPENALISE"
                                                              : "ALIVE";
-  return json::Object()
-      .num("version", gc::v7::kReturnVersion)
-      .num("team", r.team)
-      .num("player", r.player)
-      .num("message", r.message)
-      .str("messageName", msg)
-      .str();
+  return {{"version", gc::v7::kReturnVersion},
+          {"team", r.team},
+          {"player", r.player},
+          {"message", r.message},
+          {"messageName", msg}};
 }
 
-std::string toJson(const gc::v18::ReturnData& r) {
-  json::Array pose, ball;
-  for (float f : r.pose) pose.num(f);
-  for (float f : r.ball) ball.num(f);
-  return json::Object()
-      .num("version", gc::v18::kReturnVersion)
-      .num("playerNum", r.playerNum)
-      .num("teamNum", r.teamNum)
-      .num("fallen", r.fallen)
-      .raw("pose", pose.str())
-      .num("ballAge", r.ballAge)
-      .raw("ball", ball.str())
-      .str();
+Json value(const gc::v18::ReturnData& r) {
+  Json pose = Json::array(), ball = Json::array();
+  for (float f : r.pose) pose.push_back(f);
+  for (float f : r.ball) ball.push_back(f);
+  return {{"version", gc::v18::kReturnVersion},
+          {"playerNum", r.playerNum},
+          {"teamNum", r.teamNum},
+          {"fallen", r.fallen},
+          {"pose", std::move(pose)},
+          {"ballAge", r.ballAge},
+          {"ball", std::move(ball)}};
 }
 
-std::string toJson(const gc::GameInfo& g) {
-  return json::Object()
-      .str("source", gc::name(g.source))
-      .str("state", gc::name(g.state))
-      .str("phase", gc::name(g.phase))
-      .str("setPlay", gc::name(g.setPlay))
-      .boolean("setPlayOurs", g.setPlayOurs)
-      .boolean("firstHalf", g.firstHalf)
-      .str("kickoff", gc::name(g.kickoff))
-      .num("secsRemaining", g.secsRemaining)
-      .num("ourTeam", g.ourTeam)
-      .num("opponentTeam", g.opponentTeam)
-      .str("ourColour", gc::name(g.ourColour))
-      .str("ourGoalColour", gc::name(g.ourGoalColour))
-      .num("ourScore", g.ourScore)
-      .num("opponentScore", g.opponentScore)
-      .boolean("penalised", g.penalised)
-      .num("penalty", g.penalty)
-      .str("penaltyName", gc::penaltyName(g.protocolVersion, g.penalty))
-      .num("secsTillUnpenalised", g.secsTillUnpenalised)
-      .str();
+Json value(const gc::GameInfo& g) {
+  return {{"source", gc::name(g.source)},
+          {"state", gc::name(g.state)},
+          {"phase", gc::name(g.phase)},
+          {"setPlay", gc::name(g.setPlay)},
+          {"setPlayOurs", g.setPlayOurs},
+          {"firstHalf", g.firstHalf},
+          {"kickoff", gc::name(g.kickoff)},
+          {"secsRemaining", g.secsRemaining},
+          {"ourTeam", g.ourTeam},
+          {"opponentTeam", g.opponentTeam},
+          {"ourColour", gc::name(g.ourColour)},
+          {"ourGoalColour", gc::name(g.ourGoalColour)},
+          {"ourScore", g.ourScore},
+          {"opponentScore", g.opponentScore},
+          {"penalised", g.penalised},
+          {"penalty", g.penalty},
+          {"penaltyName", gc::penaltyName(g.protocolVersion, g.penalty)},
+          {"secsTillUnpenalised", g.secsTillUnpenalised}};
 }
 
-std::string describeDatagram(std::span<const std::uint8_t> bytes, const DecodeOptions& o) {
-  auto rejected = [](gc::Rejection r) { return "\"rejected\":" + json::quote(gc::name(r)); };
+Json rejected(gc::Rejection r) { return {{"rejected", gc::name(r)}}; }
+
+}  // namespace
+
+Json describeDatagram(std::span<const std::uint8_t> bytes, const DecodeOptions& o) {
   // Return packets ("RGrt") travel on the same ports in v7 and show up in captures.
   if (bytes.size() >= 4 && bytes[0] == 'R' && bytes[1] == 'G' && bytes[2] == 'r' && bytes[3] == 't') {
     const bool v7 = bytes.size() >= 8 && bytes[4] == gc::v7::kReturnVersion && bytes[5] == 0;
     if (v7) {
       auto r = gc::v7::decodeReturn(bytes);
-      return r ? "\"return\":" + toJson(*r) : rejected(r.rejection());
+      return r ? Json{{"return", value(*r)}} : rejected(r.rejection());
     }
     auto r = gc::v18::decodeReturn(bytes);
-    return r ? "\"return\":" + toJson(*r) : rejected(r.rejection());
+    return r ? Json{{"return", value(*r)}} : rejected(r.rejection());
   }
   int version = o.version;
   if (version == 0) version = gc::sniffVersion(bytes);
@@ -148,23 +155,24 @@ std::string describeDatagram(std::span<const std::uint8_t> bytes, const DecodeOp
     auto r = gc::v7::decode(bytes);
     return rejected(r.rejection());
   }
-  std::string body;
+  Json body = Json::object();
+  auto describe = [&](const auto& d) {
+    body["version"] = version;
+    body["packet"] = value(*d);
+    if (o.team) {
+      auto g = gc::interpret(*d, *o.team, o.player);
+      if (g) body["ours"] = value(*g);
+      else body["rejected"] = gc::name(g.rejection());
+    }
+  };
   if (version == 7) {
     auto d = gc::v7::decode(bytes);
     if (!d) return rejected(d.rejection());
-    body = "\"version\":7,\"packet\":" + toJson(*d);
-    if (o.team) {
-      auto g = gc::interpret(*d, *o.team, o.player);
-      body += g ? ",\"ours\":" + toJson(*g) : "," + rejected(g.rejection());
-    }
+    describe(d);
   } else {
     auto d = gc::v18::decode(bytes);
     if (!d) return rejected(d.rejection());
-    body = "\"version\":18,\"packet\":" + toJson(*d);
-    if (o.team) {
-      auto g = gc::interpret(*d, *o.team, o.player);
-      body += g ? ",\"ours\":" + toJson(*g) : "," + rejected(g.rejection());
-    }
+    describe(d);
   }
   return body;
 }

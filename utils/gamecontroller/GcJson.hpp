@@ -6,12 +6,24 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "gamecontroller/GameInfo.hpp"
 
 namespace gcjson {
+
+// nlohmann's JSON (the project's one JSON library), keeping keys in the order they are added
+// (the tools print fields in the layout's order) and numbers as float: the packets' reals are
+// floats, printed as the shortest text that reads back the same float.
+using Json = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t,
+                                  std::uint64_t, float>;
+
+// One line of compact JSON; bytes that are not UTF-8 are replaced, never thrown on.
+std::string dump(const Json& j);
 
 std::string toJson(const gc::v7::ControlData& d);
 std::string toJson(const gc::v18::ControlData& d);
@@ -26,8 +38,8 @@ struct DecodeOptions {
 };
 
 // The JSON fields describing one datagram: `"version":7,"packet":{...}` (and `"ours":{...}`
-// with a team), `"return":{...}` for an "RGrt" packet, or `"rejected":"<reason>"`. Without a
-// leading '{' so callers can prepend the time and source.
-std::string describeDatagram(std::span<const std::uint8_t> bytes, const DecodeOptions& o);
+// with a team), `"return":{...}` for an "RGrt" packet, or `"rejected":"<reason>"`, as an object
+// whose fields callers append after their own (time, source).
+Json describeDatagram(std::span<const std::uint8_t> bytes, const DecodeOptions& o);
 
 }  // namespace gcjson

@@ -13,7 +13,6 @@
 #include <iterator>
 
 #include "GcJson.hpp"
-#include "Json.hpp"
 #include "Pcap.hpp"
 #include "transmitter/UdpSocket.hpp"
 #include "utils/options.hpp"
@@ -63,13 +62,11 @@ int main(int argc, char** argv) {
     long printed = 0;
     auto print = [&](std::int64_t t, std::uint32_t from, std::uint16_t fromPort,
                      const std::vector<std::uint8_t>& bytes) {
-      std::string head = json::Object()
-                             .num("time_us", t)
-                             .str("from", net::formatIPv4(from) + ":" + std::to_string(fromPort))
-                             .num("length", bytes.size())
-                             .str();
-      head.pop_back();  // reopen the object for the packet's fields
-      std::cout << head << "," << gcjson::describeDatagram(bytes, o) << "}" << std::endl;
+      gcjson::Json line = {{"time_us", t},
+                           {"from", net::formatIPv4(from) + ":" + std::to_string(fromPort)},
+                           {"length", bytes.size()}};
+      line.update(gcjson::describeDatagram(bytes, o));  // the packet's fields after ours, in order
+      std::cout << gcjson::dump(line) << std::endl;
       ++printed;
     };
 
