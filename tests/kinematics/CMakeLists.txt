@@ -21,8 +21,10 @@ runswift_add_test(NAME kinematics_realdata_test LABEL kinematics
 runswift_add_test(NAME kinematics_realframes_test LABEL kinematics
   SOURCES RealFramesTest.cpp
   LIBS rs_kinematics_frames)
+find_package(nlohmann_json 3 REQUIRED)
 runswift_add_test(NAME kinematics_cli_test LABEL kinematics
   SOURCES CliTest.cpp
-  LIBS Boost::boost)
+  LIBS rs_kinematics nlohmann_json::nlohmann_json)
+target_include_directories(kinematics_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/utils/kinematics)
 target_compile_definitions(kinematics_cli_test PRIVATE KINEMATICS_TOOL="$<TARGET_FILE:kinematics>")
 add_dependencies(kinematics_cli_test kinematics)

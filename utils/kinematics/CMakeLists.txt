@@ -20,8 +20,10 @@ add_executable(kinematics_overlay kinematics_overlay.cpp)
 target_link_libraries(kinematics_overlay PRIVATE rs_kinematics_frames runswift_warnings)
 
 # `kinematics fk|ik ...`: FK and IK from the command line as JSON.
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(kinematics kinematics_cli.cpp)
-target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options runswift_warnings)
+target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options nlohmann_json::nlohmann_json
+                      runswift_warnings)
 
 # Time per kinematics update and per IK call (prints figures; not a test).
 add_executable(kinematics_benchmark kinematics_benchmark.cpp)

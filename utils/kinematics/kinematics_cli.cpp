@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "KinematicsJson.hpp"
 #include "perception/kinematics/ForwardKinematics.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/kinematics/LegIK.hpp"
@@ -42,25 +43,6 @@ const char* USAGE =
     "Joint names are Aldebaran's (HeadYaw, LHipPitch, ...); angles in radians; sole poses in\n"
     "the torso frame in mm and radians. See the source header for the JSON printed.\n";
 
-// --- A small JSON writer: numbers with fixed precision, no trailing commas. ---
-std::string num(double v, int precision = 6) {
-  if (!std::isfinite(v)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", precision, v);
-  return b;
-}
-std::string vec3(double x, double y, double z, int precision) {
-  return "[" + num(x, precision) + ", " + num(y, precision) + ", " + num(z, precision) + "]";
-}
-std::string pose(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& R = t.linear();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double roll = std::atan2(R(2, 1), R(2, 2)), yaw = std::atan2(R(1, 0), R(0, 0));
-  std::string s = "{\"position_mm\": " + vec3(t.translation().x(), t.translation().y(), t.translation().z(), 3) +
-                  ", \"rpy_rad\": " + vec3(roll, pitch, yaw, 6) + ", \"rotation\": [";
-  for (int i = 0; i < 3; ++i) s += (i ? ", " : "") + vec3(R(i, 0), R(i, 1), R(i, 2), 6);
-  return s + "]}";
-}
 Eigen::Isometry3d fromPlain(const RigidTransform& r) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 3; ++i)
@@ -85,40 +67,6 @@ Eigen::Isometry3d parsePose(const std::string& s, const std::string& what) {
   t.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
   t.linear() = rotZ(v[5]) * rotY(v[4]) * rotX(v[3]);
   return t;
-}
-
-std::string legJson(Side side, const LegAngles& a) {
-  JointAngles q{};
-  setLegAngles(side, a, q);
-  using J = body::Joints::JointCode;
-  const bool left = side == Side::Left;
-  const J js[] = {J::LHipYawPitch, left ? J::LHipRoll : J::RHipRoll, left ? J::LHipPitch : J::RHipPitch,
-                  left ? J::LKneePitch : J::RKneePitch, left ? J::LAnklePitch : J::RAnklePitch,
-                  left ? J::LAnkleRoll : J::RAnkleRoll};
-  std::string s = "{";
-  for (int i = 0; i < 6; ++i) {
-    // The right leg's HipYawPitch is the shared motor: print it under both names.
-    std::string name(body::Joints::names[js[i]]);
-    if (i == 0 && !left) name = "RHipYawPitch";
-    s += (i ? ", \"" : "\"") + name + "\": " + num(i == 0 ? a.hipYawPitch : q[js[i]], 6);
-  }
-  return s + "}";
-}
-
-std::string legResultJson(Side side, const LegIKResult& r, const Eigen::Isometry3d& target) {
-  std::string s = "{\"status\": \"" + std::string(ikStatusName(r.status)) + "\", \"message\": \"" +
-                  describe(side, r) + "\", \"solutions\": [";
-  for (int k = 0; k < r.count; ++k) {
-    const Eigen::Isometry3d reached = soleInTorso(side, r.solutions[k]);
-    s += std::string(k ? ", " : "") + "{\"joints_rad\": " + legJson(side, r.solutions[k]) +
-         ", \"position_error_mm\": " + num((reached.translation() - target.translation()).norm(), 6) +
-         ", \"rotation_error_rad\": " +
-         num(Eigen::AngleAxisd(reached.linear().transpose() * target.linear()).angle(), 6) + "}";
-  }
-  s += "]";
-  if (r.status == IKStatus::OutsideJointLimits)
-    s += ", \"out_of_limits_joints_rad\": " + legJson(side, r.outOfLimits);
-  return s + "}";
 }
 
 int runFk(const std::vector<std::string>& args) {
@@ -180,42 +128,44 @@ int runFk(const std::vector<std::string>& args) {
   RobotGeometry geo;
   Kinematics(config).update(q, support, geo);
 
-  std::string out = "{\n  \"joints_rad\": {";
-  for (std::size_t i = 0; i < body::Joints::NUM; ++i)
-    out += std::string(i ? ", " : "") + "\"" + std::string(body::Joints::names[i]) + "\": " + num(q[i], 6);
-  out += "},\n  \"torso_frame\": {\n";
-  out += "    \"left_sole\": " + pose(body.soleOf(Side::Left)) + ",\n";
-  out += "    \"right_sole\": " + pose(body.soleOf(Side::Right)) + ",\n";
-  out += "    \"left_hand\": " + pose(body.handOf(Side::Left)) + ",\n";
-  out += "    \"right_hand\": " + pose(body.handOf(Side::Right)) + ",\n";
-  out += "    \"head\": " + pose(body.head()) + ",\n";
-  out += "    \"top_camera\": " + pose(body.cameraOf(Camera::Top)) + ",\n";
-  out += "    \"bottom_camera\": " + pose(body.cameraOf(Camera::Bottom)) + "\n  },\n";
+  using kinjson::fixed;
+  using kinjson::pose;
+  using kinjson::vec3;
+  kinjson::Json out = kinjson::Json::object();
+  kinjson::Json& joints = out["joints_rad"] = kinjson::Json::object();
+  for (std::size_t i = 0; i < body::Joints::NUM; ++i) joints[std::string(body::Joints::names[i])] = fixed(q[i]);
+  out["torso_frame"] = {{"left_sole", pose(body.soleOf(Side::Left))},
+                        {"right_sole", pose(body.soleOf(Side::Right))},
+                        {"left_hand", pose(body.handOf(Side::Left))},
+                        {"right_hand", pose(body.handOf(Side::Right))},
+                        {"head", pose(body.head())},
+                        {"top_camera", pose(body.cameraOf(Camera::Top))},
+                        {"bottom_camera", pose(body.cameraOf(Camera::Bottom))}};
   const Eigen::Vector3d com = centreOfMass(body);
-  out += "  \"centre_of_mass_mm\": " + vec3(com.x(), com.y(), com.z(), 3) + ",\n";
-  out += "  \"mass_kg\": " + num(model::totalMassKg(), 5) + ",\n";
-  out += "  \"camera_from_sole\": {\n";
+  out["centre_of_mass_mm"] = vec3(com.x(), com.y(), com.z(), 3);
+  out["mass_kg"] = fixed(model::totalMassKg(), 5);
+  kinjson::Json& fromSole = out["camera_from_sole"] = kinjson::Json::object();
   for (Side s : BOTH_SIDES) {
     const Eigen::Isometry3d inv = body.soleOf(s).inverse();
-    out += std::string("    \"") + sideName(s) + "_sole\": {\"top_camera\": " + pose(inv * body.cameraOf(Camera::Top)) +
-           ", \"bottom_camera\": " + pose(inv * body.cameraOf(Camera::Bottom)) + "}" +
-           (s == Side::Left ? ",\n" : "\n");
+    fromSole[std::string(sideName(s)) + "_sole"] = {{"top_camera", pose(inv * body.cameraOf(Camera::Top))},
+                                                    {"bottom_camera", pose(inv * body.cameraOf(Camera::Bottom))}};
   }
-  out += "  },\n  \"robot_relative\": {\n";
-  out += std::string("    \"support_foot\": \"") + (support == SupportFoot::Left ? "left" : "right") + "\",\n";
-  out += "    \"centre_of_mass_mm\": " + vec3(geo.centreOfMass.x, geo.centreOfMass.y, geo.centreOfMass.z, 3) + ",\n";
+  kinjson::Json& rel = out["robot_relative"] = kinjson::Json::object();
+  rel["support_foot"] = support == SupportFoot::Left ? "left" : "right";
+  rel["centre_of_mass_mm"] = vec3(geo.centreOfMass.x, geo.centreOfMass.y, geo.centreOfMass.z, 3);
   for (Camera c : {Camera::Top, Camera::Bottom}) {
     const CameraGeometry& g = geo.cameraOf(c);
     int bodyColumns = 0;
     for (int u = 0; u < g.intrinsics.width; ++u) bodyColumns += g.bodyRow[u] < g.intrinsics.height;
-    out += std::string("    \"") + cameraName(c) + "_camera\": {\"pose\": " + pose(fromPlain(g.cameraToRobot)) +
-           ", \"height_mm\": " + num(g.heightMm(), 3) + ", \"pitch_rad\": " + num(g.pitchRad(), 6) +
-           ", \"horizon\": {\"exists\": " + (g.horizon.exists ? "true" : "false") +
-           ", \"left_row\": " + num(g.horizon.leftRow, 3) + ", \"right_row\": " + num(g.horizon.rightRow, 3) +
-           "}, \"body_columns\": " + std::to_string(bodyColumns) + "}" + (c == Camera::Top ? ",\n" : "\n");
+    rel[std::string(cameraName(c)) + "_camera"] = {
+        {"pose", pose(fromPlain(g.cameraToRobot))},
+        {"height_mm", fixed(g.heightMm(), 3)},
+        {"pitch_rad", fixed(g.pitchRad())},
+        {"horizon",
+         {{"exists", g.horizon.exists}, {"left_row", fixed(g.horizon.leftRow, 3)}, {"right_row", fixed(g.horizon.rightRow, 3)}}},
+        {"body_columns", bodyColumns}};
   }
-  out += "  }\n}\n";
-  std::fputs(out.c_str(), stdout);
+  std::fputs(kinjson::dump(out).c_str(), stdout);
   return 0;
 }
 
@@ -238,27 +188,27 @@ int runIk(const std::vector<std::string>& args) {
   }
   if (!left && !right) throw UsageError("ik needs --left and/or --right");
   bool reachable = true;
-  std::string out = "{\n";
+  kinjson::Json out = kinjson::Json::object();
   for (Side s : BOTH_SIDES) {
     const auto& t = s == Side::Left ? left : right;
     if (!t) continue;
     const LegIKResult r = solveLeg(s, *t);
     reachable &= r.ok();
-    out += std::string("  \"") + sideName(s) + "\": " + legResultJson(s, r, *t) + ",\n";
+    out[sideName(s)] = kinjson::legResult(s, r, *t, describe(s, r));
   }
   if (left && right) {
     const LegsIKResult r = solveLegs(*left, *right);
     reachable &= r.ok();
-    out += "  \"shared_hip_yaw_pitch\": {\"status\": \"" + std::string(ikStatusName(r.status)) +
-           "\", \"hip_yaw_pitch_rad\": " + num(r.hipYawPitch, 6) + ", \"iterations\": " +
-           std::to_string(r.iterations) + ", \"left\": " + legResultJson(Side::Left, r.leg[0], *left) +
-           ", \"left_yaw_error_rad\": " + num(r.leg[0].yawErrorRad, 6) +
-           ", \"right\": " + legResultJson(Side::Right, r.leg[1], *right) +
-           ", \"right_yaw_error_rad\": " + num(r.leg[1].yawErrorRad, 6) + "},\n";
+    out["shared_hip_yaw_pitch"] = {
+        {"status", ikStatusName(r.status)},
+        {"hip_yaw_pitch_rad", kinjson::fixed(r.hipYawPitch)},
+        {"iterations", r.iterations},
+        {"left", kinjson::legResult(Side::Left, r.leg[0], *left, describe(Side::Left, r.leg[0]))},
+        {"left_yaw_error_rad", kinjson::fixed(r.leg[0].yawErrorRad)},
+        {"right", kinjson::legResult(Side::Right, r.leg[1], *right, describe(Side::Right, r.leg[1]))},
+        {"right_yaw_error_rad", kinjson::fixed(r.leg[1].yawErrorRad)}};
   }
-  out.erase(out.size() - 2);  // the last ",\n"
-  out += "\n}\n";
-  std::fputs(out.c_str(), stdout);
+  std::fputs(kinjson::dump(out).c_str(), stdout);
   return reachable ? 0 : 3;
 }
 
