@@ -20,6 +20,7 @@
 
 #include "../support/ChildProcess.hpp"
 #include "../network/NetTestUtil.hpp"
+#include "UnderEmulator.hpp"
 
 extern char** environ;
 namespace fs = std::filesystem;
@@ -71,24 +72,57 @@ class CrashRecovery : public ::testing::Test {
 
 }  // namespace
 
-// Motion and Perception, each broken once by a signal and once by an exception: rebuilt once,
-// ticking again afterwards, and the process ends normally.
-TEST_F(CrashRecovery, MotionAndPerceptionRecoverFromAnInjectedSignalAndException) {
-  for (const char* kinds : {"motion:signal:30,perception:exception:10", "motion:exception:30,perception:signal:10"}) {
-    SCOPED_TRACE(kinds);
-    Child rs(runswift("mp", {"--debug.crash", kinds, "--debug.shutdowntime", "2.5", "--debug.gamecontroller",
-                             "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false"}),
-             dir_ / "mp.out");
-    ASSERT_TRUE(rs.started());
-    ASSERT_EQ(rs.wait(60'000), 0) << rs.output();
-    const auto rows = threadRows(rs.output());
-    ASSERT_TRUE(rows.count("motion") && rows.count("perception")) << rs.output();
-    EXPECT_EQ(rows.at("motion").restarts, 1u) << rs.output();
-    EXPECT_EQ(rows.at("perception").restarts, 1u) << rs.output();
-    // Motion ticks at 100 Hz and Perception at 30 Hz for ~2.5 s: most of them after the crash.
-    EXPECT_GT(rows.at("motion").ticks, 100u) << rs.output();
-    EXPECT_GT(rows.at("perception").ticks, 30u) << rs.output();
-  }
+// Motion and Perception, each broken once (both by an exception, then both by a signal): rebuilt
+// once, ticking again afterwards, and the process ends normally.
+namespace {
+void expectBothRecover(const std::vector<std::string>& args, const fs::path& out, double seconds) {
+  Child rs(args, out);
+  ASSERT_TRUE(rs.started());
+  ASSERT_EQ(rs.wait(60'000), 0) << rs.output();
+  const auto rows = threadRows(rs.output());
+  ASSERT_TRUE(rows.count("motion") && rows.count("perception")) << rs.output();
+  EXPECT_EQ(rows.at("motion").restarts, 1u) << rs.output();
+  EXPECT_EQ(rows.at("perception").restarts, 1u) << rs.output();
+  // Motion ticks at 100 Hz and Perception at 30 Hz: most of them after the crash.
+  EXPECT_GT(rows.at("motion").ticks, static_cast<unsigned long long>(40 * seconds)) << rs.output();
+  EXPECT_GT(rows.at("perception").ticks, 30u) << rs.output();
+}
+
+// Under QEMU (the robot build's tests here) Perception's first construction takes ~3.5 s, not
+// ~60 ms: its field-line distance map (localisation/FieldLineMap) is ~2 million x87 float
+// operations, which QEMU emulates in software. The run is longer there, so that Perception
+// still ticks its 10 times before the crash and 30 after it.
+double runSeconds() { return testsupport::userModeEmulator().empty() ? 2.5 : 8.0; }
+}  // namespace
+
+TEST_F(CrashRecovery, MotionAndPerceptionRecoverFromAnInjectedException) {
+  const double s = runSeconds();
+  expectBothRecover(runswift("mp", {"--debug.crash", "motion:exception:30,perception:exception:10",
+                                    "--debug.shutdowntime", std::to_string(s), "--debug.gamecontroller", "false",
+                                    "--debug.naotransmitter", "false", "--debug.naoreceiver", "false"}),
+                    dir_ / "mp.out", s);
+}
+
+TEST_F(CrashRecovery, MotionAndPerceptionRecoverFromAnInjectedSignal) {
+  // QEMU's user-mode i386 emulation (7.2 here) keeps one GDT for all of a process's threads:
+  // each thread's set_thread_area() writes its TLS base into the same entry, and a signal
+  // handler's return (sigreturn) reloads %gs from that entry, i.e. with the TLS of the newest
+  // thread. A debug.crash timer that fires between two of Perception's short ticks (the handler
+  // returns) leaves Perception on another thread's thread-locals: its std::this_thread::get_id()
+  // is another's ("section 'perception' written by a second thread", rebuilt for ever) and the
+  // next SIGSEGV jumps to another thread's recovery point or kills the process. A kernel keeps
+  // each thread's TLS descriptors its own (it loads them at every switch), so a robot has no such
+  // thing. tests/deploy/tls_after_signal.c reproduces it in 40 lines (i386 under QEMU: another
+  // thread's TLS after the handler returns; x86-64 natively: its own).
+  const std::string emulator = testsupport::userModeEmulator();
+  if (!emulator.empty())
+    GTEST_SKIP() << "under the user-mode emulator " << emulator
+                 << ": a signal handler's return gives the thread the newest thread's TLS (QEMU keeps one GDT "
+                    "for all threads), so an injected SIGSEGV that lands between ticks breaks the process";
+  expectBothRecover(runswift("mp", {"--debug.crash", "motion:signal:30,perception:signal:10", "--debug.shutdowntime",
+                                    "2.5", "--debug.gamecontroller", "false", "--debug.naotransmitter", "false",
+                                    "--debug.naoreceiver", "false"}),
+                    dir_ / "mp.out", 2.5);
 }
 
 TEST_F(CrashRecovery, ABadDebugCrashValueIsRefused) {

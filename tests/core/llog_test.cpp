@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "UnderEmulator.hpp"
 #include "utils/llog.hpp"
 
 namespace fs = std::filesystem;
@@ -118,6 +119,14 @@ TEST_F(LlogTest, SuppressedCallsDoNotEvaluateTheirArguments) {
 }
 
 TEST_F(LlogTest, SuppressedCallsMakeNoSystemCall) {
+  // Under a user-mode emulator (QEMU runs the robot build's tests here) there is no filter to
+  // install: qemu-i386 7.2 answers the guest's seccomp() with ENOSYS (it cannot hand a guest's
+  // filter of i386 system call numbers to the x86-64 kernel, and the filter would also hold the
+  // emulator's own calls), so the child exits 91 and nothing would be measured.
+  const std::string emulator = testsupport::userModeEmulator();
+  if (!emulator.empty())
+    GTEST_SKIP() << "under the user-mode emulator " << emulator
+                 << ": it does not implement seccomp() (ENOSYS), so no system call can be caught";
   rslog::setLevel(rslog::Level::ERROR);
   // The detector works: a write() in the child kills it.
   const int control = runWithoutSyscalls([] {
