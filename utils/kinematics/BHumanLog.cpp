@@ -1,39 +1,40 @@
 #include "BHumanLog.hpp"
 
 #include <algorithm>
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "perception/kinematics/ForwardKinematics.hpp"
+#include "utils/ReadFile.hpp"
 
 namespace bhuman {
 
-namespace pt = boost::property_tree;
+using Json = nlohmann::json;
 using kinematics::Side;
 using kinematics::SupportFoot;
 
 namespace {
 
-// Numbers are parsed from the tree's text here rather than with get_value<float>: boost's
-// optional-returning translator trips GCC's maybe-uninitialized warning under ASan (-Werror).
-float number(const pt::ptree& node, const std::string& what) {
-  const std::string& text = node.data();
-  char* end = nullptr;
-  const float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || *end || !std::isfinite(v)) throw std::runtime_error(what + " '" + text + "' is not a number");
+float number(const Json& node, const std::string& what) {
+  if (!node.is_number()) throw std::runtime_error(what + " " + node.dump() + " is not a number");
+  const float v = node.get<float>();
+  if (!std::isfinite(v)) throw std::runtime_error(what + " " + node.dump() + " is not a finite number");
   return v;
 }
 
-std::vector<float> numbers(const pt::ptree& array, const std::string& what) {
+std::vector<float> numbers(const Json& array, const std::string& what) {
+  if (!array.is_array()) throw std::runtime_error(what + " is not an array");
   std::vector<float> v;
-  for (const auto& [key, child] : array) {
-    if (!key.empty()) throw std::runtime_error(what + " is not an array");
-    v.push_back(number(child, what));
-  }
+  for (const Json& child : array) v.push_back(number(child, what));
   return v;
+}
+
+const Json& field(const Json& entry, const char* key) {
+  const auto it = entry.find(key);
+  if (it == entry.end()) throw std::runtime_error(std::string("no ") + key);
+  return *it;
 }
 
 }  // namespace
@@ -46,31 +47,35 @@ std::string defaultDir() {
 
 std::vector<Frame> loadFrames(const std::string& dir) {
   const std::string path = dir + "/meta.json";
-  pt::ptree root;
+  Json root;
   try {
-    pt::read_json(path, root);
+    root = Json::parse(rsfile::readFile(path, rsfile::kTextDataMaxBytes, "B-Human frame list"));
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read " + path + ": " + e.what());
   }
+  if (!root.is_array()) throw std::runtime_error(path + ": not a JSON array of frames");
   std::vector<Frame> frames;
   int index = 0;
-  for (const auto& [key, entry] : root) {
+  for (const Json& entry : root) {
     const std::string where = path + " entry " + std::to_string(index);
     try {
       Frame f;
       f.index = index;
-      f.png = dir + "/" + entry.get<std::string>("frame");
-      const std::string ms = entry.get<std::string>("image_timestamp_ms");
-      char* end = nullptr;
-      f.imageMs = std::strtoll(ms.c_str(), &end, 10);
-      if (ms.empty() || *end) throw std::runtime_error("image_timestamp_ms '" + ms + "' is not an integer");
-      const pt::ptree& joints = entry.get_child("joints_rad");
+      if (!entry.is_object()) throw std::runtime_error("not an object");
+      const Json& frame = field(entry, "frame");
+      if (!frame.is_string()) throw std::runtime_error("frame is not a file name");
+      f.png = dir + "/" + frame.get<std::string>();
+      const Json& ms = field(entry, "image_timestamp_ms");
+      if (!ms.is_number_integer()) throw std::runtime_error("image_timestamp_ms " + ms.dump() + " is not an integer");
+      f.imageMs = ms.get<std::int64_t>();
+      const Json& joints = field(entry, "joints_rad");
+      if (!joints.is_null() && !joints.is_object()) throw std::runtime_error("joints_rad is not an object");
       if (!joints.empty()) {
         std::array<float, body::Joints::NUM> q{};
         std::array<bool, body::Joints::NUM> seen{};
         float rightHipYawPitch = 0;
         bool haveRight = false;
-        for (const auto& [name, value] : joints) {
+        for (const auto& [name, value] : joints.items()) {
           if (name == "RHipYawPitch") {  // the same motor as LHipYawPitch (§3.2)
             rightHipYawPitch = number(value, name);
             haveRight = true;
@@ -87,15 +92,16 @@ std::vector<Frame> loadFrames(const std::string& dir) {
           throw std::runtime_error("RHipYawPitch differs from LHipYawPitch (one motor)");
         f.joints = q;
       }
-      const auto& rot = entry.get_child("camera_rotation");
+      const Json& rot = field(entry, "camera_rotation");
+      if (!rot.is_array()) throw std::runtime_error("camera_rotation is not 3x3");
       int r = 0;
-      for (const auto& [k, row] : rot) {
+      for (const Json& row : rot) {
         const auto v = numbers(row, "camera_rotation row");
-        if (!k.empty() || v.size() != 3 || r >= 3) throw std::runtime_error("camera_rotation is not 3x3");
+        if (v.size() != 3 || r >= 3) throw std::runtime_error("camera_rotation is not 3x3");
         std::copy(v.begin(), v.end(), f.cameraRotation[r++].begin());
       }
       if (r != 3) throw std::runtime_error("camera_rotation is not 3x3");
-      const auto t = numbers(entry.get_child("camera_translation_mm"), "camera_translation_mm");
+      const auto t = numbers(field(entry, "camera_translation_mm"), "camera_translation_mm");
       if (t.size() != 3) throw std::runtime_error("camera_translation_mm has not 3 numbers");
       std::copy(t.begin(), t.end(), f.cameraTranslationMm.begin());
       frames.push_back(std::move(f));

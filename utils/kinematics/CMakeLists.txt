@@ -4,7 +4,8 @@
 # Reading the B-Human 2009 frames' meta.json (no OpenCV: the tests link it too).
 add_library(rs_kinematics_bhuman STATIC BHumanLog.cpp)
 target_include_directories(rs_kinematics_bhuman PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rs_kinematics_bhuman PUBLIC rs_kinematics PRIVATE Boost::boost runswift_warnings)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(rs_kinematics_bhuman PUBLIC rs_kinematics PRIVATE nlohmann_json::nlohmann_json runswift_warnings)
 
 add_executable(kinematics_realdata kinematics_realdata.cpp)
 target_link_libraries(kinematics_realdata PRIVATE rs_kinematics_bhuman runswift_warnings)
@@ -20,7 +21,6 @@ add_executable(kinematics_overlay kinematics_overlay.cpp)
 target_link_libraries(kinematics_overlay PRIVATE rs_kinematics_frames runswift_warnings)
 
 # `kinematics fk|ik ...`: FK and IK from the command line as JSON.
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(kinematics kinematics_cli.cpp)
 target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options nlohmann_json::nlohmann_json
                       runswift_warnings)
