@@ -1,0 +1,45 @@
+// Remote control from the keyboard (§3.4.3): keys set a target walk, the speed ramps towards it
+// ("the robot speed was calibrated to increase gradually") and the command is sent again and
+// again while it lasts ("the commands needed to be continually sent"): a robot that stops
+// hearing them stops. Keys are plain characters here (Qt's key codes for letters and space are
+// their upper-case ASCII), so the mapping is tested without a display.
+//   W / S  forward / backward     A / D  step left / right     Q / E  turn left / right
+//   K      kick (once)            Space  stop (all targets 0)   R      toggle remote control
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace offnao::tool {
+
+struct WalkLimits {
+  float forwardMmS = 240, leftMmS = 120, turnRadS = 1.0f;  // targets while a key is held
+  float accelMmS2 = 300, turnAccelRadS2 = 1.5f;            // the gradual increase (§3.4.3)
+};
+
+class RemoteControl {
+ public:
+  explicit RemoteControl(WalkLimits limits = {}) : limits_(limits) {}
+  // true if the key means something here (the window then does not pass it on).
+  bool keyDown(int key);
+  bool keyUp(int key);
+  // Moves the speeds towards their targets over dtS seconds.
+  void tick(float dtS);
+  bool enabled() const { return enabled_; }
+  float forward() const { return forward_; }
+  float left() const { return left_; }
+  float turn() const { return turn_; }
+  // The "remote" command's args for now ({"walk": {forward, left, turn}, "kick": bool,
+  // "enabled": bool}); a pending kick goes out once.
+  nlohmann::json command();
+  // A human-readable line for the status bar.
+  std::string describe() const;
+
+ private:
+  WalkLimits limits_;
+  bool enabled_ = false, kick_ = false;
+  int fwdKeys_ = 0, leftKeys_ = 0, turnKeys_ = 0;  // +1 / -1 while held
+  float forward_ = 0, left_ = 0, turn_ = 0;
+};
+
+}  // namespace offnao::tool

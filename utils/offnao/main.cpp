@@ -1,0 +1,153 @@
+// offnao: the desktop debugging tool (§3.2.2, issue 18; utils/offnao/README.md).
+//   offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]
+//          [--colour-table FILE] [--offsets-file FILE]
+//          [--screenshot-dir DIR [--tab all|NAME,...]] [--frames N] [--seconds S]
+// The scripted mode (--screenshot-dir): opens the recording (at --frame) or waits for --frames
+// camera frames from the stream (at most --seconds), shows each tab, saves a PNG of each, prints
+// what it received and exits: 0 if everything asked for was there, 1 if not, 2 on bad arguments.
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "MainWindow.hpp"
+
+namespace {
+
+int usage(const std::string& why) {
+  std::fprintf(stderr,
+               "offnao: %s\n"
+               "usage: offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]\n"
+               "              [--colour-table FILE] [--offsets-file FILE]\n"
+               "              [--screenshot-dir DIR [--tab all|overview,vision,...]] [--frames N] [--seconds S]\n",
+               why.c_str());
+  return 2;
+}
+
+double number(const std::string& opt, const std::string& v, double lo, double hi) {
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(v, &used);
+    if (used == v.size() && d >= lo && d <= hi) return d;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(opt + ": \"" + v + "\" is not a number in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+std::vector<std::string> splitTabs(const std::string& s) {
+  if (s == "all") return offnao::tool::MainWindow::tabNames();
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = s.find(',', start);
+    const std::string t = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto& names = offnao::tool::MainWindow::tabNames();
+    if (std::find(names.begin(), names.end(), t) == names.end())
+      throw std::invalid_argument("--tab: no tab \"" + t + "\" (all, overview, vision, calibration, graph, kinematics, camera)");
+    out.push_back(t);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);  // takes Qt's own options (-platform ...) out of argv
+  const QStringList args = QApplication::arguments();
+  offnao::tool::WindowOptions options;
+  std::string open, connect, shotDir, tabs = "all";
+  std::size_t frame = 0, wantFrames = 1;
+  double seconds = 10;
+  try {
+    for (int i = 1; i < args.size(); ++i) {
+      const std::string a = args[i].toStdString();
+      const bool hasValue = i + 1 < args.size();
+      const auto value = [&]() -> std::string {
+        if (!hasValue) throw std::invalid_argument(a + " needs a value");
+        return args[++i].toStdString();
+      };
+      if (a == "--open") open = value();
+      else if (a == "--connect") connect = value();
+      else if (a == "--secret") options.secret = value();
+      else if (a == "--rate") options.rateHz = number(a, value(), 0, 30);
+      else if (a == "--colour-table") options.colourTable = value();
+      else if (a == "--offsets-file") options.offsetsFile = value();
+      else if (a == "--screenshot-dir") shotDir = value();
+      else if (a == "--tab") tabs = value();
+      else if (a == "--frame") frame = static_cast<std::size_t>(number(a, value(), 0, 1e9));
+      else if (a == "--frames") wantFrames = static_cast<std::size_t>(number(a, value(), 0, 1e9));
+      else if (a == "--seconds") seconds = number(a, value(), 0.1, 1e6);
+      else if (a == "--help" || a == "-h") return usage("help"), 0;
+      else throw std::invalid_argument("unknown argument \"" + a + "\"");
+    }
+    splitTabs(tabs);
+  } catch (const std::exception& e) {
+    return usage(e.what());
+  }
+  if (!open.empty() && !connect.empty()) return usage("--open and --connect: one source at a time");
+  QString host;
+  quint16 port = 0;
+  if (!connect.empty()) {
+    const auto colon = connect.rfind(':');
+    if (colon == std::string::npos) return usage("--connect: \"" + connect + "\" is not HOST:PORT");
+    host = QString::fromStdString(connect.substr(0, colon));
+    try {
+      port = static_cast<quint16>(number("--connect's port", connect.substr(colon + 1), 1, 65535));
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+  }
+
+  offnao::tool::MainWindow w(options);
+  if (!w.lastError().empty()) std::fprintf(stderr, "offnao: %s\n", w.lastError().c_str());
+  if (!open.empty()) {
+    try {
+      w.openRecording(open);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "offnao: %s\n", e.what());
+      return 1;
+    }
+    w.showFrame(frame);
+  }
+  w.show();
+  QElapsedTimer clock;
+  clock.start();
+  if (!connect.empty()) w.connectTo(host, port);
+  if (shotDir.empty()) return app.exec();
+
+  // Scripted: wait for the stream (or take the recording as it is), then the screenshots.
+  int rc = 0;
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, &app, [&] {
+    const bool live = !connect.empty();
+    const bool enough = !live || w.counts().frames >= wantFrames;
+    if (!enough && clock.elapsed() < static_cast<qint64>(seconds * 1000)) return;
+    poll.stop();
+    const double s = static_cast<double>(clock.elapsed()) / 1000;
+    const auto& c = w.counts();
+    if (live) {
+      std::printf("offnao: received %llu frames, %llu perception, %llu sensor records, %llu messages, %llu bytes in %.2f s: "
+                  "%.1f frames/s, %.2f MB/s; %llu damaged\n",
+                  static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.perception),
+                  static_cast<unsigned long long>(c.sensors), static_cast<unsigned long long>(c.messages),
+                  static_cast<unsigned long long>(c.bytes), s, static_cast<double>(c.frames) / s,
+                  static_cast<double>(c.bytes) / s / 1e6, static_cast<unsigned long long>(c.damaged));
+      if (!enough) {
+        std::fprintf(stderr, "offnao: %zu frames asked, %llu received in %.1f s%s%s\n", wantFrames,
+                     static_cast<unsigned long long>(c.frames), s, w.lastError().empty() ? "" : ": ",
+                     w.lastError().c_str());
+        rc = 1;
+      }
+    }
+    for (const std::string& f : w.screenshots(shotDir, splitTabs(tabs))) std::printf("offnao: wrote %s\n", f.c_str());
+    std::fflush(stdout);
+    QApplication::exit(rc);
+  });
+  poll.start(20);
+  return app.exec() == 0 ? rc : 1;
+}
