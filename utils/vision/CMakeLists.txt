@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(rs_vision_tools STATIC FrameSet.cpp Overlay.cpp)
 target_include_directories(rs_vision_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rs_vision_tools SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rs_vision_tools PUBLIC rs_vision rs_kinematics ${OpenCV_LIBS}
+target_link_libraries(rs_vision_tools PUBLIC rs_vision rs_kinematics rs_utils ${OpenCV_LIBS}
                       nlohmann_json::nlohmann_json PRIVATE runswift_warnings)
 
 add_executable(vision_yuv2png yuv2png.cpp)

@@ -10,6 +10,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -19,36 +20,38 @@
 #include <vector>
 
 #include "FrameSet.hpp"
-#include "ToolArgs.hpp"
 #include "perception/vision/Vision.hpp"
+#include "utils/options.hpp"
 
 using namespace vision;
 
+namespace po = boost::program_options;
+
 int main(int argc, char** argv) {
-  const char* usage = "usage: vision_bench --frames DIR --table FILE.ctable [--passes N] [--callgrind] [--cpu K]\n";
-  tools::ToolArgs args;
-  std::string why;
-  if (!tools::parseToolArgs(argc, argv, {"--frames", "--table", "--passes", "--cpu"}, {"--callgrind"}, args, why)) {
-    std::fprintf(stderr, "vision_bench: %s\n%s", why.c_str(), usage);
-    return 2;
-  }
-  auto& a = args.values;
-  const bool callgrind = args.flag("--callgrind");
-  if (!a.count("--frames") || !a.count("--table")) {
-    std::fputs(usage, stderr);
-    return 2;
-  }
+  po::options_description desc("vision_bench --frames DIR --table FILE.ctable [options]");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
+      ("passes", po::value<int>(), "passes over the frames (default 20, 1 with --callgrind)")
+      ("callgrind", "under valgrind --tool=callgrind: one pass")
+      ("cpu", po::value<int>(), "pin to this core");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_bench", argc, argv, desc, vm)) return *exit;
+  const bool callgrind = vm.count("callgrind") > 0;
   try {
-    const int passes = a.count("--passes") ? std::stoi(a["--passes"]) : (callgrind ? 1 : 20);
+    const int passes = vm.count("passes") ? vm["passes"].as<int>() : (callgrind ? 1 : 20);
     if (passes < 1) throw std::runtime_error("--passes must be at least 1");
-    if (a.count("--cpu")) {
+    if (vm.count("cpu")) {
+      const int cpu = vm["cpu"].as<int>();
+      if (cpu < 0 || cpu >= CPU_SETSIZE) throw std::runtime_error("--cpu " + std::to_string(cpu) + ": no such core");
       cpu_set_t set;
       CPU_ZERO(&set);
-      CPU_SET(std::stoi(a["--cpu"]), &set);
-      if (sched_setaffinity(0, sizeof set, &set) != 0) throw std::runtime_error("--cpu " + a["--cpu"] + ": cannot pin to that core");
+      CPU_SET(cpu, &set);
+      if (sched_setaffinity(0, sizeof set, &set) != 0)
+        throw std::runtime_error("--cpu " + std::to_string(cpu) + ": cannot pin to that core");
     }
-    auto table = std::make_shared<const ColourTable>(ColourTable::load(a["--table"]));
-    const auto frames = tools::loadFrameSet(a["--frames"]);
+    auto table = std::make_shared<const ColourTable>(ColourTable::load(vm["table"].as<std::string>()));
+    const auto frames = tools::loadFrameSet(vm["frames"].as<std::string>());
     struct Full {
       std::vector<std::uint8_t> yuyv;
       kinematics::CameraGeometry g;

@@ -1,32 +1,31 @@
 // vision_eval: runs the pipeline over a frame directory and compares the detections with hand
 // labels, printing precision, recall and position error per object type.
 //   vision_eval --frames DIR --table FILE.ctable --labels FILE.labels
+#include <boost/program_options.hpp>
 #include <cstdio>
 #include <map>
 #include <memory>
 
 #include "Evaluation.hpp"
 #include "FrameSet.hpp"
-#include "ToolArgs.hpp"
 #include "perception/vision/Vision.hpp"
+#include "utils/options.hpp"
+
+namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
-  const char* usage = "usage: vision_eval --frames DIR --table FILE.ctable --labels FILE.labels\n";
-  vision::tools::ToolArgs args;
-  std::string why;
-  if (!vision::tools::parseToolArgs(argc, argv, {"--frames", "--table", "--labels"}, {}, args, why)) {
-    std::fprintf(stderr, "vision_eval: %s\n%s", why.c_str(), usage);
-    return 2;
-  }
-  auto& a = args.values;
-  if (!a.count("--frames") || !a.count("--table") || !a.count("--labels")) {
-    std::fputs(usage, stderr);
-    return 2;
-  }
+  po::options_description desc("vision_eval --frames DIR --table FILE.ctable --labels FILE.labels");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
+      ("labels", po::value<std::string>()->required(), "hand labels (.labels)");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_eval", argc, argv, desc, vm)) return *exit;
+  const auto arg = [&](const char* key) { return vm[key].as<std::string>(); };
   try {
-    const auto labels = vision::tools::loadLabels(a["--labels"]);
-    auto table = std::make_shared<const vision::ColourTable>(vision::ColourTable::load(a["--table"]));
-    const auto frames = vision::tools::loadFrameSet(a["--frames"]);
+    const auto labels = vision::tools::loadLabels(arg("labels"));
+    auto table = std::make_shared<const vision::ColourTable>(vision::ColourTable::load(arg("table")));
+    const auto frames = vision::tools::loadFrameSet(arg("frames"));
     vision::Vision vis(table);
     std::map<std::string, vision::VisionFrame> dets;
     for (const auto& f : frames) {

@@ -5,7 +5,8 @@
 // halfway between the blob's V - U and its surroundings'. Writes one line a frame
 //   <frame> ball <u> <v> <r> <boundary points> <fraction of the circle inside the image>
 // and a contact sheet of zoomed crops with the circle drawn, for checking each by eye.
-//   vision_label_ball DIR OUT.txt SHEET_PREFIX
+//   vision_label_ball --frames DIR --labels OUT.txt --sheets SHEET_PREFIX
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
+#include "utils/options.hpp"
 
 namespace {
 
@@ -46,13 +48,17 @@ bool fit(const std::vector<cv::Point2d>& pts, Circle& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: vision_label_ball FRAME_DIR OUT.txt SHEET_PREFIX\n");
-    return 2;
-  }
+  namespace po = boost::program_options;
+  po::options_description desc("vision_label_ball --frames DIR --labels OUT.txt --sheets SHEET_PREFIX");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("labels", po::value<std::string>()->required(), "the proposed labels to write")
+      ("sheets", po::value<std::string>()->required(), "contact sheets: PREFIX0.png, PREFIX1.png, ...");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_label_ball", argc, argv, desc, vm)) return *exit;
   try {
-    const auto frames = vision::tools::loadFrameSet(argv[1]);
-    std::ofstream out(argv[2]);
+    const auto frames = vision::tools::loadFrameSet(vm["frames"].as<std::string>());
+    std::ofstream out(vm["labels"].as<std::string>());
     std::vector<cv::Mat> crops;
     for (const auto& f : frames) {
       const vision::YuvImage im = f.image();
@@ -132,7 +138,7 @@ int main(int argc, char** argv) {
       cv::Mat sheet(5 * 200, 8 * 200, CV_8UC3, cv::Scalar(0, 0, 0));
       for (std::size_t k = 0; k < 40 && s * 40 + k < crops.size(); ++k)
         crops[s * 40 + k].copyTo(sheet(cv::Rect(static_cast<int>(k % 8) * 200, static_cast<int>(k / 8) * 200, 200, 200)));
-      cv::imwrite(std::string(argv[3]) + std::to_string(s) + ".png", sheet);
+      cv::imwrite(vm["sheets"].as<std::string>() + std::to_string(s) + ".png", sheet);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_label_ball: %s\n", e.what());

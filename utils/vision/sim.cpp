@@ -22,6 +22,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +48,7 @@
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/vision/Vision.hpp"
 #include "types/body.hpp"
-#include "ToolArgs.hpp"
+#include "utils/options.hpp"
 
 namespace fs = std::filesystem;
 using kinematics::CameraGeometry;
@@ -59,13 +60,6 @@ constexpr int NUM_OTHERS = 3;            // robots besides the observer
 constexpr float ROBOT_RADIUS = 150;      // mm: a standing Nao as an occluding cylinder
 constexpr float ROBOT_HEIGHT = 580;      // mm: its head's top
 constexpr float POST_HEIGHT = 800;       // mm (FieldGeometry::goalPostHeight)
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: vision_sim --out DIR [--placements N] [--seed S] [--config SIM.cfg] [--table T.ctable] [--overlays 1]\n"
-               "                  [--geometry truth|kinematics]\n");
-  return 2;
-}
 
 struct Cylinder {
   float x, y, r, h;
@@ -140,23 +134,28 @@ struct Writer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  vision::tools::ToolArgs args;
-  std::string why;
-  if (!vision::tools::parseToolArgs(
-          argc, argv, {"--out", "--placements", "--seed", "--config", "--table", "--overlays", "--geometry"}, {}, args,
-          why)) {
-    std::fprintf(stderr, "vision_sim: %s\n", why.c_str());
-    return usage();
-  }
-  auto& a = args.values;
-  if (!a.count("--out")) return usage();
+  namespace po = boost::program_options;
+  po::options_description desc("vision_sim --out DIR [options]");
+  desc.add_options()("help,h", "this help")
+      ("out", po::value<std::string>()->required(), "folder for frames/, meta.json, sim.labels, sim.samples, ...")
+      ("placements", po::value<int>()->default_value(100), "placements of the robots and ball (1..5000)")
+      ("seed", po::value<unsigned>()->default_value(1u), "random seed of the placements")
+      ("config", po::value<std::string>(), "simulator config (default: the repository's)")
+      ("table", po::value<std::string>(), "colour table: also run vision and print its figures")
+      ("overlays", po::value<int>()->default_value(0), "1: write truth/NNNN.png with the labels drawn")
+      ("geometry", po::value<std::string>()->default_value("truth"), "vision's camera pose: truth | kinematics");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_sim", argc, argv, desc, vm)) return *exit;
+  std::map<std::string, std::string> a;  // the file names, by option
+  for (const char* key : {"config", "table"})
+    if (vm.count(key)) a[std::string("--") + key] = vm[key].as<std::string>();
   try {
-    const int placements = a.count("--placements") ? std::stoi(a["--placements"]) : 100;
-    const unsigned seed = a.count("--seed") ? static_cast<unsigned>(std::stoul(a["--seed"])) : 1u;
+    const int placements = vm["placements"].as<int>();
+    const unsigned seed = vm["seed"].as<unsigned>();
     if (placements < 1 || placements > 5000) throw std::runtime_error("--placements must be 1..5000");
-    const std::string out = a["--out"];
-    const bool overlays = a.count("--overlays") && a["--overlays"] != "0";
-    const std::string geometryFrom = a.count("--geometry") ? a["--geometry"] : "truth";
+    const std::string out = vm["out"].as<std::string>();
+    const bool overlays = vm["overlays"].as<int>() != 0;
+    const std::string geometryFrom = vm["geometry"].as<std::string>();
     if (geometryFrom != "truth" && geometryFrom != "kinematics")
       throw std::runtime_error("--geometry must be truth or kinematics, not \"" + geometryFrom + "\"");
     fs::create_directories(fs::path(out) / "frames");

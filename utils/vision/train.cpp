@@ -2,6 +2,8 @@
 // labelled samples (Samples.hpp) on recorded frames and compiles the constant-time table.
 //   vision_train --frames DIR --samples FILE --table OUT.ctable [--kernel OUT.kernel]
 //                [--kernel-in IN.kernel] [--radius 2.5] [--falloff 0.5] [--min-weight 0.5]
+#include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -10,46 +12,35 @@
 #include "FrameSet.hpp"
 #include "Samples.hpp"
 #include "perception/vision/ColourKernel.hpp"
-#include "ToolArgs.hpp"
+#include "utils/options.hpp"
 
-namespace {
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: vision_train --frames DIR --samples FILE --table OUT.ctable [--kernel OUT.kernel]\n"
-               "                    [--kernel-in IN.kernel] [--radius CELLS] [--falloff F] [--min-weight W]\n");
-  return 2;
-}
-
-float number(const std::string& opt, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const float f = std::stof(v, &used);
-    if (used != v.size()) throw std::invalid_argument(v);
-    return f;
-  } catch (const std::exception&) {
-    throw std::runtime_error(opt + ": \"" + v + "\" is not a number");
-  }
-}
-
-}  // namespace
+namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
-  vision::tools::ToolArgs args;
-  std::string why;
-  if (!vision::tools::parseToolArgs(argc, argv,
-                                    {"--frames", "--samples", "--table", "--kernel", "--kernel-in", "--radius",
-                                     "--falloff", "--min-weight"},
-                                    {}, args, why)) {
-    std::fprintf(stderr, "vision_train: %s\n", why.c_str());
-    return usage();
-  }
-  auto& a = args.values;
-  if (!a.count("--frames") || !a.count("--samples") || !a.count("--table")) return usage();
+  po::options_description desc("vision_train --frames DIR --samples FILE --table OUT.ctable [options]");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("samples", po::value<std::string>()->required(), "labelled samples (Samples.hpp)")
+      ("table", po::value<std::string>()->required(), "the colour table to write (.ctable)")
+      ("kernel", po::value<std::string>(), "also write the trained kernel here")
+      ("kernel-in", po::value<std::string>(), "start from this kernel instead of an empty one")
+      ("radius", po::value<float>()->default_value(2.5f), "kernel radius (cells)")
+      ("falloff", po::value<float>()->default_value(0.5f), "kernel weight falloff")
+      ("min-weight", po::value<float>()->default_value(0.5f), "least weight a cell needs for a colour");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_train", argc, argv, desc, vm)) return *exit;
+  std::map<std::string, std::string> a;  // the file names, by option
+  for (const char* key : {"frames", "samples", "table", "kernel", "kernel-in"})
+    if (vm.count(key)) a[std::string("--") + key] = vm[key].as<std::string>();
   try {
-    const float radius = a.count("--radius") ? number("--radius", a["--radius"]) : 2.5f;
-    const float falloff = a.count("--falloff") ? number("--falloff", a["--falloff"]) : 0.5f;
-    const float minWeight = a.count("--min-weight") ? number("--min-weight", a["--min-weight"]) : 0.5f;
+    const auto finite = [&](const char* key) {
+      const float v = vm[key].as<float>();
+      if (!std::isfinite(v)) throw std::runtime_error(std::string("--") + key + " must be a finite number");
+      return v;
+    };
+    const float radius = finite("radius");
+    const float falloff = finite("falloff");
+    const float minWeight = finite("min-weight");
     vision::ColourKernel kernel = a.count("--kernel-in") ? vision::ColourKernel::load(a["--kernel-in"])
                                                          : vision::ColourKernel(radius, falloff);
     const auto shapes = vision::tools::loadSamples(a["--samples"]);

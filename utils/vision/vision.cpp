@@ -2,11 +2,13 @@
 // per frame, an overlay PNG (classified saliency image; field edge and regions; ball edge
 // points and fitted circle; detections on the frame) and one JSON of all detections.
 //   vision --frames DIR --table FILE.ctable --out OUTDIR [--no-overlays] [--only NAME]
+#include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -14,16 +16,12 @@
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
 #include "perception/vision/Vision.hpp"
-#include "ToolArgs.hpp"
+#include "utils/options.hpp"
 
 using namespace vision;
 
 namespace {
 
-int usage() {
-  std::fprintf(stderr, "usage: vision --frames DIR --table FILE.ctable --out OUTDIR [--no-overlays] [--only NAME]\n");
-  return 2;
-}
 
 cv::Mat overlay(const tools::RecordedFrame& f, const Vision& vis, const VisionFrame& det) {
   const YuvImage im = f.image();
@@ -110,24 +108,29 @@ cv::Mat overlay(const tools::RecordedFrame& f, const Vision& vis, const VisionFr
 }  // namespace
 
 int main(int argc, char** argv) {
-  tools::ToolArgs args;
-  std::string why;
-  if (!tools::parseToolArgs(argc, argv, {"--frames", "--table", "--out", "--only"}, {"--no-overlays"}, args, why)) {
-    std::fprintf(stderr, "vision: %s\n", why.c_str());
-    return usage();
-  }
-  auto& a = args.values;
-  const bool overlays = !args.flag("--no-overlays");
-  if (!a.count("--frames") || !a.count("--table") || !a.count("--out")) return usage();
+  namespace po = boost::program_options;
+  po::options_description desc("vision --frames DIR --table FILE.ctable --out OUTDIR [options]");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
+      ("out", po::value<std::string>()->required(), "folder for the overlays and detections.json")
+      ("only", po::value<std::string>(), "only the frame of this name")
+      ("no-overlays", "write detections.json only");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision", argc, argv, desc, vm)) return *exit;
+  const bool overlays = vm.count("no-overlays") == 0;
+  const std::string outDir = vm["out"].as<std::string>();
+  const std::optional<std::string> only =
+      vm.count("only") ? std::optional<std::string>(vm["only"].as<std::string>()) : std::nullopt;
   try {
-    auto table = std::make_shared<const ColourTable>(ColourTable::load(a["--table"]));
-    const auto frames = tools::loadFrameSet(a["--frames"]);
-    std::filesystem::create_directories(a["--out"]);
+    auto table = std::make_shared<const ColourTable>(ColourTable::load(vm["table"].as<std::string>()));
+    const auto frames = tools::loadFrameSet(vm["frames"].as<std::string>());
+    std::filesystem::create_directories(outDir);
     Vision vis(table);
     nlohmann::json all = nlohmann::json::array();
     VisionFrame det;
     for (const auto& f : frames) {
-      if (a.count("--only") && f.name != a["--only"]) continue;
+      if (only && f.name != *only) continue;
       kinematics::CameraGeometry g;
       if (f.geometry) {
         g = *f.geometry;
@@ -143,10 +146,10 @@ int main(int argc, char** argv) {
       nlohmann::json j = tools::toJson(det);
       j["frame"] = f.name;
       all.push_back(j);
-      if (overlays) cv::imwrite(a["--out"] + "/" + f.name + ".png", overlay(f, vis, det));
+      if (overlays) cv::imwrite(outDir + "/" + f.name + ".png", overlay(f, vis, det));
     }
-    std::ofstream(a["--out"] + "/detections.json") << all.dump(1) << "\n";
-    std::printf("vision: %zu frames, detections in %s/detections.json\n", all.size(), a["--out"].c_str());
+    std::ofstream(outDir + "/detections.json") << all.dump(1) << "\n";
+    std::printf("vision: %zu frames, detections in %s/detections.json\n", all.size(), outDir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision: %s\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
-// vision_yuv2png DIR OUTDIR: the recorded frames as RGB PNGs at camera resolution (for looking
+// vision_yuv2png --frames DIR --out OUTDIR [--grid]: the recorded frames as RGB PNGs at camera resolution (for looking
 // at them and for labelling; coordinates in the PNGs are the pipeline's camera coordinates).
+#include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -9,16 +10,22 @@
 
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
+#include "utils/options.hpp"
 
 int main(int argc, char** argv) {
-  const bool grid = argc == 4 && std::string(argv[3]) == "--grid";
-  if (argc != 3 && !grid) {
-    std::fprintf(stderr, "usage: vision_yuv2png FRAME_DIR OUT_DIR [--grid]\n");
-    return 2;
-  }
+  namespace po = boost::program_options;
+  po::options_description desc("vision_yuv2png --frames DIR --out OUTDIR [--grid]");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+      ("out", po::value<std::string>()->required(), "folder for the PNGs and contact sheets")
+      ("grid", "draw a 40 px grid with its coordinates");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("vision_yuv2png", argc, argv, desc, vm)) return *exit;
+  const bool grid = vm.count("grid") > 0;
+  const std::string outDir = vm["out"].as<std::string>();
   try {
-    std::filesystem::create_directories(argv[2]);
-    const auto frames = vision::tools::loadFrameSet(argv[1]);
+    std::filesystem::create_directories(outDir);
+    const auto frames = vision::tools::loadFrameSet(vm["frames"].as<std::string>());
     std::vector<cv::Mat> thumbs;
     for (const auto& f : frames) {
       cv::Mat bgr = vision::tools::toBgr(f.image());
@@ -32,7 +39,7 @@ int main(int argc, char** argv) {
           cv::putText(bgr, std::to_string(v), {1, v + 10}, cv::FONT_HERSHEY_PLAIN, 0.7, {0, 255, 255}, 1);
         }
       }
-      cv::imwrite(std::string(argv[2]) + "/" + f.name + ".png", bgr);
+      cv::imwrite(outDir + "/" + f.name + ".png", bgr);
       cv::Mat t;
       cv::resize(bgr, t, cv::Size(256, 192), 0, 0, cv::INTER_AREA);
       cv::putText(t, f.name, {4, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.7, {0, 255, 255}, 2);
@@ -43,7 +50,7 @@ int main(int argc, char** argv) {
       cv::Mat sheet(4 * 192, 8 * 256, CV_8UC3, cv::Scalar(0, 0, 0));
       for (std::size_t k = 0; k < 32 && s * 32 + k < thumbs.size(); ++k)
         thumbs[s * 32 + k].copyTo(sheet(cv::Rect(static_cast<int>(k % 8) * 256, static_cast<int>(k / 8) * 192, 256, 192)));
-      cv::imwrite(std::string(argv[2]) + "/sheet" + std::to_string(s) + ".png", sheet);
+      cv::imwrite(outDir + "/sheet" + std::to_string(s) + ".png", sheet);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_yuv2png: %s\n", e.what());
