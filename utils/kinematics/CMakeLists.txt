@@ -8,7 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(rs_kinematics_bhuman PUBLIC rs_kinematics PRIVATE nlohmann_json::nlohmann_json runswift_warnings)
 
 add_executable(kinematics_realdata kinematics_realdata.cpp)
-target_link_libraries(kinematics_realdata PRIVATE rs_kinematics_bhuman runswift_warnings)
+target_link_libraries(kinematics_realdata PRIVATE rs_kinematics_bhuman rs_utils runswift_warnings)
 
 # Overlays of projected field lines on the real frames (OpenCV only here, not in rs_kinematics).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -27,4 +27,4 @@ target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options nl
 
 # Time per kinematics update and per IK call (prints figures; not a test).
 add_executable(kinematics_benchmark kinematics_benchmark.cpp)
-target_link_libraries(kinematics_benchmark PRIVATE rs_kinematics runswift_warnings)
+target_link_libraries(kinematics_benchmark PRIVATE rs_kinematics rs_utils runswift_warnings)

@@ -2,7 +2,8 @@
 // both cameras with horizon and body exclusion, CoM) and per leg IK call, on random standing
 // poses. Prints figures; asserts nothing (speed goals are read, not tested).
 //
-//   kinematics_benchmark [ITERATIONS]   (default 20000)
+//   kinematics_benchmark [--iterations N]   (default 20000)
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "perception/kinematics/BodyExclusion.hpp"
+#include "utils/options.hpp"
 #include "perception/kinematics/ForwardKinematics.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/kinematics/LegIK.hpp"
@@ -52,9 +54,15 @@ double timePerCall(int n, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 20000;
+  namespace po = boost::program_options;
+  po::options_description desc("kinematics_benchmark [options]");
+  desc.add_options()("help,h", "this help")
+      ("iterations", po::value<int>()->default_value(20000), "calls timed per figure");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("kinematics_benchmark", argc, argv, desc, vm)) return *exit;
+  const int n = vm["iterations"].as<int>();
   if (n <= 0) {
-    std::fprintf(stderr, "kinematics_benchmark: ITERATIONS must be a positive number, not '%s'\n", argv[1]);
+    std::fprintf(stderr, "kinematics_benchmark: --iterations must be a positive number, not %d\n", n);
     return 2;
   }
   std::mt19937 rng(1);

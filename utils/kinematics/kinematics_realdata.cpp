@@ -3,15 +3,16 @@
 // the differences (camera height above the ground, camera pitch) on the frames where the robot
 // stands on both feet and on all frames.
 //
-//   kinematics_realdata [DATA_DIR] [--frames]
+//   kinematics_realdata [--data DIR] [--frames]   (DIR: $RUNSWIFT_SHARED_DIR/data/bhuman2009)
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "BHumanLog.hpp"
+#include "utils/options.hpp"
 
 namespace {
 constexpr double RAD2DEG = 180.0 / 3.14159265358979323846;
@@ -40,21 +41,16 @@ void printDistribution(const char* what, const std::vector<bhuman::Comparison>& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace po = boost::program_options;
+  po::options_description desc("kinematics_realdata [options]");
+  desc.add_options()("help,h", "this help")
+      ("data", po::value<std::string>(), "the B-Human frames (default $RUNSWIFT_SHARED_DIR/data/bhuman2009)")
+      ("frames", "also print each frame's comparison");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("kinematics_realdata", argc, argv, desc, vm)) return *exit;
   try {
-    std::string dir;
-    bool perFrame = false;
-    for (int i = 1; i < argc; ++i) {
-      if (!std::strcmp(argv[i], "--frames")) perFrame = true;
-      else if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-        std::printf("usage: kinematics_realdata [DATA_DIR] [--frames]\n"
-                    "DATA_DIR defaults to $RUNSWIFT_SHARED_DIR/data/bhuman2009\n");
-        return 0;
-      } else if (argv[i][0] == '-') {
-        std::fprintf(stderr, "kinematics_realdata: unknown option %s\n", argv[i]);
-        return 2;
-      } else dir = argv[i];
-    }
-    if (dir.empty()) dir = bhuman::defaultDir();
+    const bool perFrame = vm.count("frames") > 0;
+    const std::string dir = vm.count("data") ? vm["data"].as<std::string>() : bhuman::defaultDir();
     const auto frames = bhuman::loadFrames(dir);
     const kinematics::Kinematics k;  // default calibration: B-Human's robot is not ours
     std::vector<bhuman::Comparison> cs;
