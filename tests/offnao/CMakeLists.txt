@@ -7,3 +7,14 @@ runswift_add_test(NAME test_offnao_core LABEL offnao
   SOURCES OffNaoCoreTest.cpp
   LIBS offnao_core
   DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The app itself, under Xvfb (xvfb-run -a), on a recording and on a live stream.
+if(NOT TARGET offnao)
+  return()
+endif()
+find_package(Qt5 5.11 QUIET COMPONENTS Gui)
+runswift_add_test(NAME test_offnao_gui LABEL offnao TIMEOUT 60
+  SOURCES OffNaoGuiTest.cpp
+  LIBS offnao_core Qt5::Gui
+  DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}" OFFNAO_PATH="$<TARGET_FILE:offnao>")
+add_dependencies(test_offnao_gui offnao)

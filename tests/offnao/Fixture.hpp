@@ -57,9 +57,10 @@ struct Scene {
     p.detections.ball.centreV = 233;
     p.detections.ball.radiusPx = 25;
     auto& l = p.localisation;
+    // Facing the right side line 750 mm away, which the bottom camera then sees (§4.7 overlay).
     l.pose.x = 1234;
-    l.pose.y = -567;
-    l.pose.theta = 0.7f;
+    l.pose.y = -1300;
+    l.pose.theta = -1.2f;
     l.pose.var = {250 * 250, 0, 0, 0, 120 * 120, 0, 0, 0, 0.01f};
     l.converged = true;
     l.mode = loc::Mode::Kalman;

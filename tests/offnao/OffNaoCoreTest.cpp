@@ -230,9 +230,9 @@ TEST(FieldView, ObstaclesAreRobotRelative) {
   const offnao::test::Scene s;
   const FieldScene f = fieldScene(s.perception.localisation);
   ASSERT_EQ(f.obstacles.size(), 1u);
-  // 800 mm ahead of a robot at (1234, -567) facing 0.7 rad.
-  EXPECT_NEAR(f.obstacles[0].x, 1234 + 800 * std::cos(0.7f), 0.1);
-  EXPECT_NEAR(f.obstacles[0].y, -567 + 800 * std::sin(0.7f), 0.1);
+  // 800 mm ahead of a robot at (1234, -1300) facing -1.2 rad.
+  EXPECT_NEAR(f.obstacles[0].x, 1234 + 800 * std::cos(-1.2f), 0.1);
+  EXPECT_NEAR(f.obstacles[0].y, -1300 + 800 * std::sin(-1.2f), 0.1);
   EXPECT_FLOAT_EQ(f.obstacles[0].radius, 200);
   EXPECT_NEAR(f.poseEllipse.semiMajor, 500, 1e-2);
   EXPECT_TRUE(f.ballValid);

@@ -495,6 +495,10 @@ void MainWindow::refreshCalibration() {
 }
 
 void MainWindow::refreshKinematics() {
+  // The other camera when the chosen one has no frame (a recording of one camera).
+  const int chosen = kinCamera_->currentIndex();
+  if (!state_.frame[static_cast<std::size_t>(chosen)] && state_.frame[static_cast<std::size_t>(1 - chosen)])
+    kinCamera_->setCurrentIndex(1 - chosen);  // its handler loads that camera's offsets and comes back here
   const auto cam = kinCamera_->currentIndex() == 0 ? kinematics::Camera::Top : kinematics::Camera::Bottom;
   const recording::CameraRecord* f = frameFor(state_, cam);
   std::vector<Shape> shapes;
