@@ -19,5 +19,5 @@ endif()
 
 # Python's time per tick with the real behaviours (prints the figures; not a test).
 add_executable(behaviour_bench behaviour_bench.cpp)
-target_link_libraries(behaviour_bench PRIVATE rs_behaviour runswift_warnings)
+target_link_libraries(behaviour_bench PRIVATE rs_behaviour rs_utils runswift_warnings)
 target_compile_definitions(behaviour_bench PRIVATE "BEHAVIOURS_DIR=\"${PROJECT_SOURCE_DIR}/behaviours\"")

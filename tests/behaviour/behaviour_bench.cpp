@@ -3,6 +3,7 @@
 // present, N ticks; prints the distribution of PythonBehaviour's own measurement.
 //   behaviour_bench [--ticks N] [--skill NAME] [--path DIR]
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,21 +12,19 @@
 
 #include "perception/behaviour/BehaviourStage.hpp"
 #include "perception/behaviour/PythonBehaviour.hpp"
+#include "utils/options.hpp"
 
 int main(int argc, char** argv) {
-  int ticks = 3000;
   behaviour::BehaviourConfig c;
-  c.path = BEHAVIOURS_DIR;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i];
-    if (k == "--ticks") ticks = std::atoi(argv[i + 1]);
-    else if (k == "--skill") c.skill = argv[i + 1];
-    else if (k == "--path") c.path = argv[i + 1];
-    else {
-      std::fprintf(stderr, "behaviour_bench: unknown option %s\n", argv[i]);
-      return 2;
-    }
-  }
+  namespace po = boost::program_options;
+  po::options_description desc("behaviour_bench [options]");
+  desc.add_options()("help,h", "this help")
+      ("ticks", po::value<int>()->default_value(3000), "behaviour ticks timed")
+      ("skill", po::value<std::string>(&c.skill)->default_value(c.skill), "the skill to run")
+      ("path", po::value<std::string>(&c.path)->default_value(BEHAVIOURS_DIR), "the behaviours/ folder");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("behaviour_bench", argc, argv, desc, vm)) return *exit;
+  const int ticks = vm["ticks"].as<int>();
   if (ticks <= 0) {
     std::fprintf(stderr, "behaviour_bench: --ticks must be > 0\n");
     return 2;

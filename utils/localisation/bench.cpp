@@ -7,6 +7,7 @@
 // recovery time after the kidnap, and the time per frame of Localiser::tick in Kalman mode and
 // of the particle filter's frames (p50, p99), on this machine. Not a test: nothing is asserted.
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 #include "Synth.hpp"
 #include "perception/localisation/Localiser.hpp"
+#include "utils/options.hpp"
 
 namespace {
 
@@ -119,16 +121,15 @@ Result tour(bool full, bool noisy, int frames, unsigned seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 9000;  // 5 minutes at 30 Hz
-  unsigned seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = static_cast<unsigned>(std::atoi(argv[++i]));
-    else {
-      std::fprintf(stderr, "loc_bench: unknown argument '%s' (--frames N, --seed S)\n", argv[i]);
-      return 2;
-    }
-  }
+  namespace po = boost::program_options;
+  po::options_description desc("loc_bench [options]");
+  desc.add_options()("help,h", "this help")
+      ("frames", po::value<int>()->default_value(9000), "frames of the tour (9000: 5 minutes at 30 Hz)")
+      ("seed", po::value<unsigned>()->default_value(1u), "random seed of the tour's noise");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("loc_bench", argc, argv, desc, vm)) return *exit;
+  const int frames = vm["frames"].as<int>();
+  const unsigned seed = vm["seed"].as<unsigned>();
   if (frames < 100) {
     std::fprintf(stderr, "loc_bench: --frames must be at least 100\n");
     return 2;

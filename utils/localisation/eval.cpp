@@ -11,6 +11,7 @@
 // the recovery time to within 300 mm and 10 deg; the ego ball's error by its true distance; and
 // draws the field with the true (green) and estimated (red) paths.
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "GroundTruth.hpp"
+#include "utils/options.hpp"
 #include "types/Coords.hpp"
 #include "types/FieldGeometry.hpp"
 
@@ -80,42 +82,26 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
-void usage() {
-  std::fprintf(stderr, "usage: loc_eval --truth T.csv --estimates E.csv [--robot N] [--png out.png] [--putdown S] [--offset S]\n");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string truthPath, estPath, png;
-  int robot = 0;
-  double putdownS = -1;
-  std::optional<double> offsetS;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "loc_eval: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--truth") truthPath = next();
-    else if (a == "--estimates") estPath = next();
-    else if (a == "--png") png = next();
-    else if (a == "--robot") robot = std::stoi(next());
-    else if (a == "--putdown") putdownS = std::stod(next());
-    else if (a == "--offset") offsetS = std::stod(next());
-    else {
-      std::fprintf(stderr, "loc_eval: unknown option '%s'\n", a.c_str());
-      usage();
-      return 2;
-    }
-  }
-  if (truthPath.empty() || estPath.empty()) {
-    usage();
-    return 2;
-  }
+  namespace po = boost::program_options;
+  po::options_description desc("loc_eval --truth T.csv --estimates E.csv [options]");
+  desc.add_options()("help,h", "this help")
+      ("truth", po::value<std::string>()->required(), "the simulator's ground truth (CSV)")
+      ("estimates", po::value<std::string>()->required(), "the logged estimates (localisation.logfile)")
+      ("robot", po::value<int>()->default_value(0), "which robot of the truth file")
+      ("png", po::value<std::string>()->default_value(""), "also draw the paths into this PNG")
+      ("putdown", po::value<double>()->default_value(-1), "time (s) the robot was put down after a kidnap")
+      ("offset", po::value<double>(), "DCM clock offset (s); default the truth file's dcm_offset_us");
+  po::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine("loc_eval", argc, argv, desc, vm)) return *exit;
+  const std::string truthPath = vm["truth"].as<std::string>(), estPath = vm["estimates"].as<std::string>();
+  const std::string png = vm["png"].as<std::string>();
+  const int robot = vm["robot"].as<int>();
+  const double putdownS = vm["putdown"].as<double>();
+  std::optional<double> offsetS;  // assigned, not built with ?: (GCC's maybe-uninitialized under -Werror)
+  if (vm.count("offset")) offsetS = vm["offset"].as<double>();
   try {
     const std::vector<sim::GroundTruthFrame> truth = sim::readGroundTruth(truthPath);
     std::vector<Estimate> est = readEstimates(estPath);

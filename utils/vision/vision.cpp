@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
   if (const auto exit = options::parseToolCommandLine("vision", argc, argv, desc, vm)) return *exit;
   const bool overlays = vm.count("no-overlays") == 0;
   const std::string outDir = vm["out"].as<std::string>();
-  const std::optional<std::string> only =
-      vm.count("only") ? std::optional<std::string>(vm["only"].as<std::string>()) : std::nullopt;
+  std::optional<std::string> only;  // assigned, not built with ?: (GCC's maybe-uninitialized)
+  if (vm.count("only")) only = vm["only"].as<std::string>();
   try {
     auto table = std::make_shared<const ColourTable>(ColourTable::load(vm["table"].as<std::string>()));
     const auto frames = tools::loadFrameSet(vm["frames"].as<std::string>());
