@@ -18,3 +18,8 @@ runswift_add_test(NAME test_offnao_gui LABEL offnao TIMEOUT 60
   LIBS offnao_core Qt5::Gui
   DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}" OFFNAO_PATH="$<TARGET_FILE:offnao>")
 add_dependencies(test_offnao_gui offnao)
+runswift_add_test(NAME test_offnao_live LABEL offnao TIMEOUT 60
+  SOURCES OffNaoLiveTest.cpp
+  LIBS offnao_core rs_offnao Qt5::Gui
+  DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}" OFFNAO_PATH="$<TARGET_FILE:offnao>")
+add_dependencies(test_offnao_live offnao)
