@@ -1,5 +1,6 @@
 #include "utils/options.hpp"
 
+#include "utils/LineTokenizer.hpp"
 #include "utils/ReadFile.hpp"
 #include "utils/text.hpp"
 
@@ -80,20 +81,20 @@ void addGeneralOptions(po::options_description& desc) {
 }
 
 std::vector<FileEntry> parseIniFile(const std::string& path) {
-  std::istringstream in;
+  std::string text;
   try {
-    in = rsfile::openFile(path, rsfile::kConfigMaxBytes, "config file");
+    text = rsfile::readFile(path, rsfile::kConfigMaxBytes, "config file");
   } catch (const rsfile::FileError& e) {
     throw Error(e.what());
   }
   std::vector<FileEntry> out;
-  std::string section, raw;
-  int lineNo = 0;
-  while (std::getline(in, raw)) {
-    ++lineNo;
-    std::string line = trim(raw);
-    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
+  std::string section;
+  // Whole-line comments only: a value may hold '#' or ';'.
+  text::LineTokenizer lines(text, path, "#;", text::LineTokenizer::Comments::WholeLine);
+  while (lines.next()) {
+    const std::string line(lines.line());
+    const int lineNo = lines.number();
+    const std::string where = lines.where();
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3)
         throw Error(where + ": malformed section header '" + line + "'");
@@ -107,7 +108,6 @@ std::vector<FileEntry> parseIniFile(const std::string& path) {
     if (key.empty()) throw Error(where + ": empty key before '='");
     out.push_back({section.empty() ? key : section + "." + key, trim(line.substr(eq + 1)), lineNo});
   }
-  if (in.bad()) throw Error(path + ": read error: " + std::strerror(errno));
   return out;
 }
 

@@ -8,22 +8,11 @@
 
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
+#include "utils/LineTokenizer.hpp"
 #include "utils/ReadFile.hpp"
 
 namespace gcsim {
 namespace {
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
 
 bool equalsNoCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -35,7 +24,7 @@ bool equalsNoCase(std::string_view a, std::string_view b) {
 
 class LineParser {
  public:
-  LineParser(const std::string& source, int line) : where_(source + ":" + std::to_string(line) + ": ") {}
+  explicit LineParser(const text::LineTokenizer& line) : where_(line.error("")) {}
 
   [[noreturn]] void fail(const std::string& what) const { throw ScriptError(where_ + what); }
 
@@ -89,17 +78,11 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
   double clock = 0;
   std::vector<int> teams;  // declared team numbers
   bool ended = false;
-  int lineNo = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++lineNo;
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    std::vector<std::string_view> w = split(line);
-    if (w.empty()) continue;
-    LineParser lp(source, lineNo);
+  text::LineTokenizer lines(text, source);  // '#' comments, blank lines skipped
+  while (lines.next()) {
+    const int lineNo = lines.number();
+    std::vector<std::string_view> w = lines.words();
+    LineParser lp(lines);
     if (ended) lp.fail("nothing may follow 'end'");
 
     if (equalsNoCase(w[0], "at")) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "utils/LineTokenizer.hpp"
 #include "utils/ReadFile.hpp"
 
 namespace sim {
@@ -15,10 +16,8 @@ namespace {
 using text::trim;
 
 std::vector<std::string> words(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> w;
-  for (std::string x; in >> x;) w.push_back(x);
-  return w;
+  const auto w = text::words(s);
+  return {w.begin(), w.end()};
 }
 
 class Parser {
@@ -111,14 +110,13 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
   Scenario sc;
   sc.path = path;
   Parser p(path);
-  std::istringstream in(text);
   std::string section;
   bool sawBall = false, sawScenario = false;
-  int n = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    p.setLine(++n);
-    const std::string line = trim(raw.substr(0, raw.find('#')));
-    if (line.empty()) continue;
+  text::LineTokenizer lines(text, path);  // '#' comments, blank lines skipped
+  while (lines.next()) {
+    const int n = lines.number();
+    p.setLine(n);
+    const std::string line(lines.line());
     if (line.front() == '[') {
       if (line.back() != ']') p.fail("section header without ']': '" + line + "'");
       section = trim(line.substr(1, line.size() - 2));

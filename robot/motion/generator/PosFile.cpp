@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "types/Coords.hpp"
+#include "utils/LineTokenizer.hpp"
 #include "utils/ReadFile.hpp"
 
 std::vector<Keyframe> loadPosFile(const std::string& path) {
@@ -19,25 +19,18 @@ std::vector<Keyframe> loadPosFile(const std::string& path) {
 
 std::vector<Keyframe> parsePos(const std::string& text, const std::string& name) {
   std::vector<Keyframe> frames;
-  std::istringstream lines(text);
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(lines, line)) {
-    ++lineNo;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream fields(line);
+  text::LineTokenizer lines(text, name);  // '#' comments, blank lines skipped
+  while (lines.next()) {
     std::vector<double> v;
-    std::string tok;
-    while (fields >> tok) {
+    for (const std::string_view word : lines.words()) {
+      const std::string tok(word);
       char* end = nullptr;
       const double x = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0' || !std::isfinite(x))
-        throw PosFileError(name + ":" + std::to_string(lineNo) + ": '" + tok + "' is not a number");
+        throw PosFileError(lines.error("'" + tok + "' is not a number"));
       v.push_back(x);
     }
-    if (v.empty()) continue;
-    const std::string where = name + ":" + std::to_string(lineNo);
+    const std::string where = lines.where();
     if (v.size() != body::Joints::NUM + 1 && v.size() != body::Joints::NUM + 2)
       throw PosFileError(where + ": expected 21 joint angles and a duration (and optionally a "
                          "stiffness), found " + std::to_string(v.size()) + " numbers");
