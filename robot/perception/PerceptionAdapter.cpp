@@ -123,6 +123,7 @@ void PerceptionAdapter::tick() {
   bin.teamClockNowUs = now;
   const behaviour::Request request = behaviour_.tick(bin);
   out_.request = request.command;
+  if (tap_) tap_->steer(out_.request, game);  // the Off-Nao remote control, while it is on
   ++out_.cycles;
   bb_.behaviour.write(out_);
   if (tap_) tap_->perceptionTick({frame, newFrame, motion, perception_, localisation_, out_.request, game});

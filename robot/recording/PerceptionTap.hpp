@@ -1,6 +1,7 @@
 // What Perception hands out at the end of every cycle, for whoever records or streams it (the
-// Recorder, the Off-Nao transmitter's frame slot). A tap runs on the Perception thread, so it
-// must never block: it copies what it wants or drops it and counts (issue 18).
+// Recorder, the Off-Nao transmitter's frame slot), and the Off-Nao remote control's hook into
+// behaviour's command (steer). A tap runs on the Perception thread, so it must never block: it
+// copies what it wants or drops it and counts (issue 18).
 #pragma once
 
 #include <memory>
@@ -25,6 +26,13 @@ class PerceptionTap {
  public:
   virtual ~PerceptionTap() = default;
   virtual void perceptionTick(const PerceptionTick& t) = 0;
+  // The one hook that changes what Perception hands on: called with behaviour's command just
+  // before it goes to Motion through the blackboard, with this cycle's game state. Only the
+  // Off-Nao remote control (transmitter/RemoteControl.hpp) replaces anything; taps leave it.
+  virtual void steer(ActionCommand::All& command, const gc::GameInfo& game) {
+    (void)command;
+    (void)game;
+  }
 };
 
 // Several taps as one.
@@ -36,6 +44,9 @@ class TapList final : public PerceptionTap {
   bool empty() const { return taps_.empty(); }
   void perceptionTick(const PerceptionTick& t) override {
     for (const auto& tap : taps_) tap->perceptionTick(t);
+  }
+  void steer(ActionCommand::All& command, const gc::GameInfo& game) override {
+    for (const auto& tap : taps_) tap->steer(command, game);
   }
 
  private:

@@ -32,6 +32,9 @@ class ReplayCamera final : public vision::Camera {
     return f;
   }
   void select(kinematics::Camera) override {}
+  std::string setControl(kinematics::Camera, std::uint32_t, std::int32_t) override {
+    return "the camera is a replay of " + source_->path() + ": its frames are recorded pixels, no control changes them";
+  }
 
  private:
   std::shared_ptr<ReplaySource> source_;

@@ -1,6 +1,11 @@
 #include "transmitter/OffNaoProtocol.hpp"
 
+#include <linux/videodev2.h>
+
+#include <climits>
+#include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "recording/RecordingFormat.hpp"
 
@@ -89,6 +94,113 @@ Parsed parseClientMessage(const std::uint8_t* data, std::size_t n) {
     return accept(std::move(c));
   }
   return refuse(Rejection::UnknownType, "type \"" + t.substr(0, 32) + "\"");
+}
+
+namespace {
+// A number field: absent keeps *out; present must be a finite number within [lo, hi].
+bool number(const json& args, const char* key, double lo, double hi, double* out, std::string* why) {
+  const auto it = args.find(key);
+  if (it == args.end()) return true;
+  if (!it->is_number()) {
+    *why = std::string(key) + " is not a number";
+    return false;
+  }
+  const double v = it->get<double>();
+  if (!(v >= lo && v <= hi)) {  // NaN fails too
+    *why = std::string(key) + " outside " + std::to_string(lo).substr(0, 6) + ".." + std::to_string(hi).substr(0, 6);
+    return false;
+  }
+  *out = v;
+  return true;
+}
+}  // namespace
+
+std::optional<RemoteArgs> parseRemoteArgs(const json& args, std::string* why) {
+  RemoteArgs r;
+  const auto body = args.find("body");
+  if (body == args.end() || !body->is_string()) {
+    *why = "remote needs body walk, stand, kick or release";
+    return std::nullopt;
+  }
+  const std::string& b = body->get_ref<const std::string&>();
+  if (b == "release") {
+    r.release = true;
+    return r;
+  }
+  if (b == "walk")
+    r.body.actionType = ActionCommand::Body::WALK;
+  else if (b == "stand")
+    r.body.actionType = ActionCommand::Body::STAND;
+  else if (b == "kick")
+    r.body.actionType = ActionCommand::Body::KICK;
+  else {
+    *why = "remote body '" + b.substr(0, 16) + "' is not walk, stand, kick or release";
+    return std::nullopt;
+  }
+  double forward = 0, left = 0, turn = 0, power = 1, hold = 500;
+  if (!number(args, "forward", -kRemoteMaxMm, kRemoteMaxMm, &forward, why) ||
+      !number(args, "left", -kRemoteMaxMm, kRemoteMaxMm, &left, why) ||
+      !number(args, "turn", -kRemoteMaxTurn, kRemoteMaxTurn, &turn, why) || !number(args, "power", 0, 1, &power, why) ||
+      !number(args, "timeoutMs", kRemoteMinHoldMs, kRemoteMaxHoldMs, &hold, why))
+    return std::nullopt;
+  r.body.forward = static_cast<std::int32_t>(forward);
+  r.body.left = static_cast<std::int32_t>(left);
+  r.body.turn = static_cast<float>(turn);
+  r.body.power = static_cast<float>(power);
+  r.holdMs = static_cast<std::int64_t>(hold);
+  return r;
+}
+
+std::optional<CameraArgs> parseCameraArgs(const json& args, std::string* why) {
+  static constexpr std::pair<const char*, std::uint32_t> kNames[] = {
+      {"autoexposure", V4L2_CID_EXPOSURE_AUTO}, {"autowhitebalance", V4L2_CID_AUTO_WHITE_BALANCE},
+      {"exposure", V4L2_CID_EXPOSURE},          {"gain", V4L2_CID_GAIN},
+      {"brightness", V4L2_CID_BRIGHTNESS},      {"contrast", V4L2_CID_CONTRAST},
+      {"saturation", V4L2_CID_SATURATION},      {"hue", V4L2_CID_HUE},
+      {"redbalance", V4L2_CID_RED_BALANCE},     {"bluebalance", V4L2_CID_BLUE_BALANCE}};
+  CameraArgs c;
+  const auto control = args.find("control");
+  if (control == args.end()) {
+    *why = "camera needs a control (a name or a number from V4L2_CID_BASE)";
+    return std::nullopt;
+  }
+  if (control->is_string()) {
+    const std::string& n = control->get_ref<const std::string&>();
+    bool known = false;
+    for (const auto& [name, id] : kNames)
+      if (n == name) {
+        c.id = id;
+        known = true;
+      }
+    if (!known) {
+      *why = "camera control '" + n.substr(0, 24) + "' is not one of autoexposure, autowhitebalance, exposure, gain, "
+             "brightness, contrast, saturation, hue, redbalance, bluebalance (or a number)";
+      return std::nullopt;
+    }
+    c.name = n;
+  } else if (control->is_number_unsigned() && control->get<std::uint64_t>() <= 0xFFFF) {
+    c.id = V4L2_CID_BASE + static_cast<std::uint32_t>(control->get<std::uint64_t>());
+    c.name = std::to_string(control->get<std::uint64_t>());
+  } else {
+    *why = "camera control is not a name or a number 0..65535 (from V4L2_CID_BASE)";
+    return std::nullopt;
+  }
+  const auto value = args.find("value");
+  if (value == args.end() || !value->is_number_integer() || value->get<std::int64_t>() < INT32_MIN ||
+      value->get<std::int64_t>() > INT32_MAX) {
+    *why = "camera needs an integer value (32 bits)";
+    return std::nullopt;
+  }
+  c.value = static_cast<std::int32_t>(value->get<std::int64_t>());
+  const auto camera = args.find("camera");
+  if (camera != args.end()) {
+    if (!camera->is_string() || (*camera != "top" && *camera != "bottom")) {
+      *why = "camera is not top or bottom";
+      return std::nullopt;
+    }
+    c.bottom = *camera == "bottom";
+  }
+  return c;
 }
 
 void MessageSplitter::feed(const std::uint8_t* data, std::size_t n) {

@@ -9,8 +9,8 @@
 //   to each command.
 // Client -> robot (at most kMaxClientMessage bytes):
 //   "subscribe" {parts: [names], rateHz}  what to stream and how often (0 stops it)
-//   "command" {secret, command, args}     remote control: needs offnao.secret, refused while the
-//                                         game is on (OffNaoTransmitter.hpp)
+//   "command" {secret, command, args}     record, remote, camera: needs offnao.secret, refused while
+//                                         the game is on (README.md in this folder has the args)
 //   "ping"                                answered by a reply
 // Anything else, a message longer than the limit, damaged CBOR or a field of the wrong kind is
 // refused and counted (the Rejection below); a bad length also ends the connection (the stream
@@ -21,10 +21,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
+
+#include "types/ActionCommand.hpp"
 
 namespace offnao {
 
@@ -69,6 +72,28 @@ struct Command {
   nlohmann::json args = nlohmann::json::object();
 };
 struct Ping {};
+
+// A "remote" command's args (README.md in this folder): the body to drive with and how long it
+// holds, or release (remote control off).
+struct RemoteArgs {
+  bool release = false;
+  ActionCommand::Body body{};
+  std::int64_t holdMs = 500;
+};
+inline constexpr std::int32_t kRemoteMaxMm = 300;
+inline constexpr float kRemoteMaxTurn = 1.5f;
+inline constexpr std::int64_t kRemoteMinHoldMs = 100, kRemoteMaxHoldMs = 2000;
+// nullopt, with what is wrong in *why, for args that are not a valid remote command.
+std::optional<RemoteArgs> parseRemoteArgs(const nlohmann::json& args, std::string* why);
+
+// A "camera" command's args: one V4L2 control for one camera.
+struct CameraArgs {
+  bool bottom = false;      // "camera": "top" (default) or "bottom"
+  std::uint32_t id = 0;     // the V4L2 control id (V4L2_CID_*)
+  std::int32_t value = 0;
+  std::string name;         // as the client gave it ("exposure", or the number)
+};
+std::optional<CameraArgs> parseCameraArgs(const nlohmann::json& args, std::string* why);
 
 using Message = std::variant<Subscribe, Command, Ping>;
 struct Parsed {

@@ -4,6 +4,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
 #include <chrono>
+#include <cstdio>
 #include <deque>
 
 #include "recording/RecordingFile.hpp"
@@ -45,11 +46,14 @@ Message_ message(const json& j) { return std::make_shared<const std::vector<std:
 OffNaoTransmitter::OffNaoTransmitter(const OffNaoConfig& config, const Blackboard& bb,
                                      std::shared_ptr<OffNaoFrameSlot> frames,
                                      std::shared_ptr<recording::Recorder> recorder,
-                                     std::shared_ptr<OffNaoStats> stats, std::string robotName)
+                                     std::shared_ptr<OffNaoStats> stats, std::string robotName,
+                                     std::shared_ptr<RemoteControl> remote, std::shared_ptr<vision::Camera> camera)
     : config_(config),
       bb_(bb),
       frames_(std::move(frames)),
       recorder_(std::move(recorder)),
+      remote_(std::move(remote)),
+      camera_(std::move(camera)),
       stats_(stats ? std::move(stats) : std::make_shared<OffNaoStats>()),
       robot_(std::move(robotName)),
       io_(std::make_unique<Io>()) {
@@ -202,8 +206,46 @@ void OffNaoTransmitter::handle(const std::shared_ptr<Client>& c, const std::vect
       stats_->commands.fetch_add(1);
       llog(INFO) << "Off-Nao: client " << c->peer << ": record " << a;
       reply(c, "command", true, "record " + a);
-    } else if (cmd->command == "remote" || cmd->command == "camera") {
-      return no(Rejection::Unsupported, cmd->command + " is not in this runswift yet");
+    } else if (cmd->command == "remote") {
+      std::string why;
+      const std::optional<RemoteArgs> r = parseRemoteArgs(cmd->args, &why);
+      if (!r) return no(Rejection::BadField, why);
+      if (!remote_) return no(Rejection::Unsupported, "no remote control in this runswift (no Perception thread)");
+      std::string what;
+      if (r->release) {
+        remote_->release();
+        what = "remote release";
+      } else {
+        remote_->drive(r->body, r->holdMs * 1000);
+        char text[160];
+        std::snprintf(text, sizeof text, "remote %s forward %d left %d turn %.2f%s for %lld ms",
+                      r->body.actionType == ActionCommand::Body::WALK    ? "walk"
+                      : r->body.actionType == ActionCommand::Body::KICK ? "kick"
+                                                                         : "stand",
+                      r->body.forward, r->body.left, static_cast<double>(r->body.turn),
+                      r->body.actionType == ActionCommand::Body::KICK
+                          ? (" power " + std::to_string(r->body.power).substr(0, 4)).c_str()
+                          : "",
+                      static_cast<long long>(r->holdMs));
+        what = text;
+      }
+      stats_->commands.fetch_add(1);
+      llog(INFO) << "Off-Nao: client " << c->peer << ": " << what;
+      reply(c, "command", true, what);
+    } else if (cmd->command == "camera") {
+      std::string why;
+      const std::optional<CameraArgs> a = parseCameraArgs(cmd->args, &why);
+      if (!a) return no(Rejection::BadField, why);
+      if (!camera_) return no(Rejection::Unsupported, "there is no camera (vision.camera=none, or no Perception thread)");
+      const std::string refused =
+          camera_->setControl(a->bottom ? kinematics::Camera::Bottom : kinematics::Camera::Top, a->id, a->value);
+      const std::string what =
+          std::string("camera ") + (a->bottom ? "bottom " : "top ") + a->name + "=" + std::to_string(a->value);
+      if (!refused.empty())
+        return no(camera_->hasControls() ? Rejection::CommandFailed : Rejection::Unsupported, what + ": " + refused);
+      stats_->commands.fetch_add(1);
+      llog(INFO) << "Off-Nao: client " << c->peer << ": " << what;
+      reply(c, "command", true, what);
     } else {
       return no(Rejection::UnknownCommand, "'" + cmd->command.substr(0, 32) + "'");
     }

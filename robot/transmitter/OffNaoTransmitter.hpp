@@ -11,7 +11,8 @@
 //    or commands) is refused. Every refusal is counted by reason (OffNaoStats).
 //  - Rates are wall time (a person watches the stream), like a socket wait's bound (Clock.hpp).
 // Reads: motion, perception, localisation, behaviour, game; the frame slot. Writes: no blackboard
-// section; the "record" command starts and stops the Recorder.
+// section; the "record" command starts and stops the Recorder, "remote" drives the RemoteControl
+// (which Perception applies to behaviour's command), "camera" sets a control on the Camera.
 #pragma once
 
 #include <array>
@@ -22,11 +23,13 @@
 #include <vector>
 
 #include "blackboard/Blackboard.hpp"
+#include "perception/vision/camera/Camera.hpp"
 #include "recording/Recorder.hpp"
 #include "thread/Module.hpp"
 #include "transmitter/OffNaoConfig.hpp"
 #include "transmitter/OffNaoFrameSlot.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
+#include "transmitter/RemoteControl.hpp"
 #include "utils/time.hpp"
 
 namespace offnao {
@@ -51,10 +54,11 @@ class OffNaoTransmitter : public Module {
  public:
   // Listens on offnao.address:port; a port another process holds is said once (WARNING) and
   // tried again every 5 s, the thread idling meanwhile (port() is then 0).
-  // `recorder` may be null (the record command is then unsupported).
+  // `recorder`, `remote` and `camera` may be null (that command is then unsupported, and says so).
   OffNaoTransmitter(const OffNaoConfig& config, const Blackboard& bb, std::shared_ptr<OffNaoFrameSlot> frames,
                     std::shared_ptr<recording::Recorder> recorder, std::shared_ptr<OffNaoStats> stats,
-                    std::string robotName);
+                    std::string robotName, std::shared_ptr<RemoteControl> remote = nullptr,
+                    std::shared_ptr<vision::Camera> camera = nullptr);
   ~OffNaoTransmitter() override;
   // Serves the sockets for up to ~50 ms, then streams what is due.
   void tick() override;
@@ -79,6 +83,8 @@ class OffNaoTransmitter : public Module {
   const Blackboard& bb_;
   std::shared_ptr<OffNaoFrameSlot> frames_;
   std::shared_ptr<recording::Recorder> recorder_;
+  std::shared_ptr<RemoteControl> remote_;
+  std::shared_ptr<vision::Camera> camera_;
   std::shared_ptr<OffNaoStats> stats_;
   std::string robot_;
   std::unique_ptr<Io> io_;

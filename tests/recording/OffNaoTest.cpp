@@ -8,10 +8,14 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <thread>
 
+#include "recording/RecordCodec.hpp"
+#include "recording/RecordingFile.hpp"
 #include "recording/RecordingFormat.hpp"
+#include "recording/ReplayCamera.hpp"
 #include "transmitter/OffNaoTransmitter.hpp"
 
 namespace {
@@ -82,18 +86,19 @@ struct Robot {
   std::shared_ptr<OffNaoFrameSlot> slot = std::make_shared<OffNaoFrameSlot>();
   std::shared_ptr<OffNaoStats> stats = std::make_shared<OffNaoStats>();
   std::shared_ptr<recording::Recorder> recorder;
+  std::shared_ptr<RemoteControl> remote = std::make_shared<RemoteControl>();
   std::unique_ptr<OffNaoTransmitter> tx;
   std::atomic<bool> stop{false};
   std::thread thread;
   std::string recordPath;
 
-  explicit Robot(OffNaoConfig c) {
+  explicit Robot(OffNaoConfig c, std::shared_ptr<vision::Camera> camera = nullptr) {
     c.port = 0;
     recording::RecordingConfig rc;
     recordPath = (std::filesystem::temp_directory_path() / ("rs-offnao-" + std::to_string(::getpid()) + ".rsrec")).string();
     rc.path = recordPath;
     recorder = std::make_shared<recording::Recorder>(rc, "test");
-    tx = std::make_unique<OffNaoTransmitter>(c, bb, slot, recorder, stats, "test");
+    tx = std::make_unique<OffNaoTransmitter>(c, bb, slot, recorder, stats, "test", remote, std::move(camera));
     thread = std::thread([this] {
       while (!stop) tx->tick();
     });
@@ -232,9 +237,178 @@ TEST(OffNao, CommandsNeedTheSecretAndAreRefusedWhileTheGameIsOn) {
 
   EXPECT_FALSE(command("s3cret", "selfdestruct", json::object()).value("ok", true));
   EXPECT_EQ(robot.stats->refusedCount(Rejection::UnknownCommand), 1u);
-  EXPECT_FALSE(command("s3cret", "remote", {{"forward", 100}}).value("ok", true));
-  EXPECT_EQ(robot.stats->refusedCount(Rejection::Unsupported), 1u);
+  EXPECT_FALSE(command("s3cret", "remote", {{"forward", 100}}).value("ok", true));  // no body
+  EXPECT_EQ(robot.stats->refusedCount(Rejection::BadField), 1u);
   EXPECT_EQ(robot.stats->commands.load(), 2u);
+}
+
+// What Perception does with behaviour's command each cycle (PerceptionAdapter: tap->steer()).
+ActionCommand::All steered(RemoteControl& remote, const gc::GameInfo& game = {}) {
+  ActionCommand::All behaviour;
+  behaviour.body.actionType = ActionCommand::Body::GOALIE_SIT;  // what behaviour wanted
+  behaviour.head.yaw = 0.7f;
+  remote.steer(behaviour, game);
+  return behaviour;
+}
+
+// Remote control (§3.4.3): the desktop's body replaces behaviour's while it holds, then the robot
+// stands (a lost connection stops it); release hands back to behaviour; a game on ends it.
+TEST(OffNao, RemoteControlDrivesUntilItLapsesIsReleasedOrTheGameStarts) {
+  Robot robot(withSecret());
+  const auto command = [&](Client& c, const std::string& secret, const json& args) {
+    c.send({{"type", "command"}, {"secret", secret}, {"command", "remote"}, {"args", args}});
+    return c.receiveType("reply");
+  };
+  EXPECT_EQ(steered(*robot.remote).body.actionType, ActionCommand::Body::GOALIE_SIT);  // off: behaviour's
+  {
+    Client c(robot.port());
+    c.receive();
+    json r = command(c, "s3cret", {{"body", "walk"}, {"forward", 100}, {"left", -20}, {"turn", 0.25}, {"timeoutMs", 300}});
+    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    EXPECT_EQ(r.value("reason", ""), "remote walk forward 100 left -20 turn 0.25 for 300 ms");
+    ActionCommand::All a = steered(*robot.remote);
+    EXPECT_EQ(a.body.actionType, ActionCommand::Body::WALK);
+    EXPECT_EQ(a.body.forward, 100);
+    EXPECT_EQ(a.body.left, -20);
+    EXPECT_FLOAT_EQ(a.body.turn, 0.25f);
+    EXPECT_FLOAT_EQ(a.head.yaw, 0.7f);  // behaviour's head stays
+
+    r = command(c, "s3cret", {{"body", "kick"}, {"forward", 150}, {"left", 40}, {"power", 0.5}});
+    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    a = steered(*robot.remote);
+    EXPECT_EQ(a.body.actionType, ActionCommand::Body::KICK);
+    EXPECT_FLOAT_EQ(a.body.power, 0.5f);
+
+    // Refused: each names what is wrong, and remote control keeps the last good command.
+    for (const json& bad : {json{{"body", "fly"}}, json{{"body", "walk"}, {"forward", 1000}},
+                            json{{"body", "walk"}, {"turn", "left"}}, json{{"body", "walk"}, {"timeoutMs", 5}},
+                            json{{"forward", 10}}}) {
+      r = command(c, "s3cret", bad);
+      EXPECT_FALSE(r.value("ok", true)) << bad.dump();
+      EXPECT_EQ(r.value("reason", "").rfind("bad field: ", 0), 0u) << r.dump();
+    }
+    EXPECT_FALSE(command(c, "wrong", {{"body", "stand"}}).value("ok", true));
+    EXPECT_EQ(steered(*robot.remote).body.actionType, ActionCommand::Body::KICK);
+
+    r = command(c, "s3cret", {{"body", "walk"}, {"forward", 80}, {"timeoutMs", 200}});
+    ASSERT_TRUE(r.value("ok", false));
+  }  // the connection is lost with the robot walking
+  // The hold is the thing under test: after 200 ms of no command the robot must stand.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ActionCommand::All a = steered(*robot.remote);
+  EXPECT_EQ(a.body.actionType, ActionCommand::Body::STAND) << "a lost connection stops the robot";
+  EXPECT_EQ(a.body.forward, 0);
+  EXPECT_TRUE(robot.remote->on());
+  EXPECT_GT(robot.remote->lapsed(), 0u);
+
+  Client c(robot.port());
+  c.receive();
+  EXPECT_TRUE(command(c, "s3cret", {{"body", "release"}}).value("ok", false));
+  EXPECT_FALSE(robot.remote->on());
+  EXPECT_EQ(steered(*robot.remote).body.actionType, ActionCommand::Body::GOALIE_SIT);  // behaviour again
+
+  // A game that starts ends it at once, in Perception's own cycle; then commands are refused.
+  ASSERT_TRUE(command(c, "s3cret", {{"body", "walk"}, {"forward", 50}, {"timeoutMs", 2000}}).value("ok", false));
+  gc::GameInfo g;
+  g.source = gc::Source::GameController;
+  g.state = gc::GameState::Ready;
+  EXPECT_EQ(steered(*robot.remote, g).body.actionType, ActionCommand::Body::GOALIE_SIT);
+  EXPECT_FALSE(robot.remote->on());
+  EXPECT_EQ(robot.remote->endedByGame(), 1u);
+  robot.bb.game.write(g);
+  const json r = command(c, "s3cret", {{"body", "walk"}});
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_EQ(r.value("reason", "").rfind("game on: ", 0), 0u) << r.dump();
+  EXPECT_FALSE(robot.remote->on());
+  EXPECT_EQ(robot.remote->received(), 4u);  // walk, kick, walk, walk
+}
+
+// A camera with controls as the transmitter sees one: what it was asked to set.
+class ControlledCamera final : public vision::Camera {
+ public:
+  vision::CameraFrame read() override { return {}; }
+  void select(kinematics::Camera) override {}
+  std::string setControl(kinematics::Camera which, std::uint32_t id, std::int32_t value) override {
+    if (value == 9999) return "camera /dev/video0: VIDIOC_S_CTRL id 0x980911 = 9999: Numerical result out of range";
+    set.push_back({which, id, value});
+    return "";
+  }
+  bool hasControls() const override { return true; }
+  struct Set {
+    kinematics::Camera which;
+    std::uint32_t id;
+    std::int32_t value;
+  };
+  std::vector<Set> set;
+};
+
+TEST(OffNao, CameraCommandsSetOneControlOnTheCameraOrSayWhyNot) {
+  auto camera = std::make_shared<ControlledCamera>();
+  Robot robot(withSecret(), camera);
+  Client c(robot.port());
+  c.receive();
+  const auto command = [&](const json& args) {
+    c.send({{"type", "command"}, {"secret", "s3cret"}, {"command", "camera"}, {"args", args}});
+    return c.receiveType("reply");
+  };
+  json r = command({{"control", "exposure"}, {"value", 40}});
+  ASSERT_TRUE(r.value("ok", false)) << r.dump();
+  EXPECT_EQ(r.value("reason", ""), "camera top exposure=40");
+  r = command({{"control", "autowhitebalance"}, {"value", 1}, {"camera", "bottom"}});
+  ASSERT_TRUE(r.value("ok", false)) << r.dump();
+  r = command({{"control", 19}, {"value", -3}});  // V4L2_CID_BASE + 19: V4L2_CID_GAIN
+  ASSERT_TRUE(r.value("ok", false)) << r.dump();
+  ASSERT_EQ(camera->set.size(), 3u);
+  EXPECT_EQ(camera->set[0].which, kinematics::Camera::Top);
+  EXPECT_EQ(camera->set[0].id, 0x00980911u);  // V4L2_CID_EXPOSURE
+  EXPECT_EQ(camera->set[0].value, 40);
+  EXPECT_EQ(camera->set[1].which, kinematics::Camera::Bottom);
+  EXPECT_EQ(camera->set[1].id, 0x0098090Cu);  // V4L2_CID_AUTO_WHITE_BALANCE
+  EXPECT_EQ(camera->set[2].id, 0x00980913u);
+  EXPECT_EQ(camera->set[2].value, -3);
+
+  r = command({{"control", "exposure"}, {"value", 9999}});  // the driver refuses it
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_EQ(r.value("reason", "").rfind("command failed: camera top exposure=9999: camera /dev/video0", 0), 0u)
+      << r.dump();
+  for (const json& bad : {json{{"control", "focus"}, {"value", 1}}, json{{"control", "gain"}},
+                          json{{"control", "gain"}, {"value", 1.5}}, json{{"control", 70000}, {"value", 1}},
+                          json{{"control", "gain"}, {"value", 1}, {"camera", "left"}}}) {
+    r = command(bad);
+    EXPECT_FALSE(r.value("ok", true)) << bad.dump();
+    EXPECT_EQ(r.value("reason", "").rfind("bad field: ", 0), 0u) << r.dump();
+  }
+  EXPECT_EQ(camera->set.size(), 3u);
+  EXPECT_EQ(robot.stats->commands.load(), 3u);
+}
+
+TEST(OffNao, CamerasWithoutControlsRefuseTheCameraCommandSayingWhy) {
+  const auto ask = [](std::shared_ptr<vision::Camera> camera) {
+    Robot robot(withSecret(), std::move(camera));
+    Client c(robot.port());
+    c.receive();
+    c.send({{"type", "command"}, {"secret", "s3cret"}, {"command", "camera"},
+            {"args", {{"control", "gain"}, {"value", 10}}}});
+    json r = c.receiveType("reply");
+    EXPECT_EQ(robot.stats->refusedCount(Rejection::Unsupported), 1u);
+    return r;
+  };
+  json r = ask(nullptr);
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_NE(r.value("reason", "").find("there is no camera"), std::string::npos) << r.dump();
+
+  // A replay's camera: its frames are a recording's.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("rs-offnao-replay-" + std::to_string(::getpid()) + ".rsrec")).string();
+  { recording::RecordingWriter w(path, 1 << 20, recording::header("test", "camera command")); }
+  recording::ReplaySource::Settings rs;
+  rs.path = path;
+  auto source = std::make_shared<recording::ReplaySource>(rs);
+  r = ask(std::make_shared<recording::ReplayCamera>(source, [] { return false; }));
+  EXPECT_FALSE(r.value("ok", true));
+  EXPECT_EQ(r.value("reason", "").rfind("unsupported: camera top gain=10: the camera is a replay of " + path, 0), 0u)
+      << r.dump();
+  std::filesystem::remove(path);
 }
 
 TEST(OffNao, WithoutASecretConfiguredNoCommandIsTaken) {

@@ -2,10 +2,12 @@
 // OffNaoProtocol.hpp): the input is a TCP byte stream, fed to the MessageSplitter in chunks of
 // varying size (its first byte picks them); every whole message goes to parseClientMessage.
 // Properties: no crash or sanitizer report; a message is accepted or refused with a reason;
-// an accepted subscription has known parts and a rate in 0..30; a length over the limit breaks
-// the stream for good.
+// an accepted subscription has known parts and a rate in 0..30; a command's args go through the
+// remote and camera parsers, which accept only what is within their limits or say why not; a
+// length over the limit breaks the stream for good.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "FuzzCheck.hpp"
@@ -30,6 +32,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (const auto* sub = std::get_if<Subscribe>(&p.message)) {
         FUZZ_CHECK((sub->parts & ~kAllParts) == 0);
         FUZZ_CHECK(sub->rateHz >= 0 && sub->rateHz <= 30);
+      }
+      if (const auto* cmd = std::get_if<Command>(&p.message)) {
+        // Every command's args through both parsers, whatever its name: a hostile map either
+        // way. What they accept is inside the limits README.md gives.
+        std::string why;
+        if (const auto r = parseRemoteArgs(cmd->args, &why)) {
+          FUZZ_CHECK(r->release || (r->body.forward >= -kRemoteMaxMm && r->body.forward <= kRemoteMaxMm &&
+                                    r->body.left >= -kRemoteMaxMm && r->body.left <= kRemoteMaxMm &&
+                                    r->body.turn >= -kRemoteMaxTurn && r->body.turn <= kRemoteMaxTurn &&
+                                    r->body.power >= 0 && r->body.power <= 1 && r->holdMs >= kRemoteMinHoldMs &&
+                                    r->holdMs <= kRemoteMaxHoldMs));
+        } else {
+          FUZZ_CHECK(!why.empty());
+        }
+        why.clear();
+        if (!parseCameraArgs(cmd->args, &why)) FUZZ_CHECK(!why.empty());
       }
     }
     if (s.broken()) {

@@ -53,6 +53,13 @@ int main(int argc, char** argv) {
   for (const json& m : {json{{"type", "ping"}},
                         json{{"type", "subscribe"}, {"parts", {"frames", "sensors", "perception"}}, {"rateHz", 5}},
                         json{{"type", "command"}, {"secret", "x"}, {"command", "record"}, {"args", {{"action", "start"}}}},
+                        json{{"type", "command"}, {"secret", "x"}, {"command", "remote"},
+                             {"args", {{"body", "walk"}, {"forward", 100}, {"left", -20}, {"turn", 0.2}, {"timeoutMs", 300}}}},
+                        json{{"type", "command"}, {"secret", "x"}, {"command", "remote"}, {"args", {{"body", "release"}}}},
+                        json{{"type", "command"}, {"secret", "x"}, {"command", "camera"},
+                             {"args", {{"control", "exposure"}, {"value", 40}, {"camera", "bottom"}}}},
+                        json{{"type", "command"}, {"secret", "x"}, {"command", "camera"},
+                             {"args", {{"control", 19}, {"value", -3}}}},
                         json{{"type", "nonsense"}}}) {
     const auto f = offnao::frame(m);
     stream.insert(stream.end(), f.begin(), f.end());

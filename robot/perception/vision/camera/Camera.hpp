@@ -49,6 +49,17 @@ class Camera {
   virtual CameraFrame read() = 0;
   // Which camera read() delivers from now on.
   virtual void select(kinematics::Camera which) = 0;
+  // One V4L2 control (a V4L2_CID_* id and its value) for camera `which`, asked from another
+  // thread (the Off-Nao camera command, issue 18): "" when taken (set before a coming frame),
+  // else why not. Only the Nao's cameras have controls; the others say what they are.
+  virtual std::string setControl(kinematics::Camera which, std::uint32_t id, std::int32_t value) {
+    (void)which;
+    (void)id;
+    (void)value;
+    return "this camera has no V4L2 controls";
+  }
+  // Whether setControl() can take a control at all (a refusal is then the driver's).
+  virtual bool hasControls() const { return false; }
 };
 
 }  // namespace vision

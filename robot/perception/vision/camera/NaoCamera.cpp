@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 
@@ -139,7 +141,54 @@ void NaoCamera::select(kinematics::Camera which) {
   selected_ = which;
 }
 
+std::string NaoCamera::setControl(kinematics::Camera which, std::uint32_t id, std::int32_t value) {
+  std::unique_lock<std::mutex> lock(pendingMutex_);
+  if (pending_.size() >= 64) return "64 camera controls are already waiting for the next frame";
+  const std::uint64_t seq = ++nextSeq_;
+  pending_.push_back({which, id, value, seq});
+  if (!applied_.wait_for(lock, std::chrono::milliseconds(200), [&] { return results_.count(seq) > 0; }))
+    return "";  // still queued: set with a coming frame
+  const std::string r = results_[seq];
+  results_.erase(seq);
+  return r;
+}
+
+void NaoCamera::applyPending() {
+  std::vector<Pending> now;
+  {
+    std::lock_guard<std::mutex> lock(pendingMutex_);
+    if (pending_.empty()) return;
+    now.swap(pending_);
+  }
+  std::vector<Pending> later;  // for a camera not opened yet: when it is
+  std::vector<std::pair<std::uint64_t, std::string>> done;
+  for (const Pending& p : now) {
+    const auto& d = devices_[static_cast<std::size_t>(p.which)];
+    if (!d) {
+      later.push_back(p);
+      continue;
+    }
+    v4l2_control c{p.id, p.value};
+    std::string r;
+    if (xioctl(d->fd, VIDIOC_S_CTRL, &c) < 0) {
+      char id[16];
+      std::snprintf(id, sizeof id, "%x", p.id);
+      r = "camera " + d->path + ": VIDIOC_S_CTRL id 0x" + id + " = " + std::to_string(p.value) + ": " +
+          std::strerror(errno);
+    }
+    done.emplace_back(p.seq, std::move(r));
+  }
+  {
+    std::lock_guard<std::mutex> lock(pendingMutex_);
+    pending_.insert(pending_.begin(), later.begin(), later.end());
+    if (results_.size() > 64) results_.clear();  // answers nobody waited for (timed out)
+    for (auto& [seq, r] : done) results_[seq] = std::move(r);
+  }
+  applied_.notify_all();
+}
+
 CameraFrame NaoCamera::read() {
+  applyPending();
   Device& d = device(selected_);
   if (d.held >= 0) {  // hand the previous frame's buffer back to the driver
     v4l2_buffer b{};

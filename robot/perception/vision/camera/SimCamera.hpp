@@ -131,6 +131,10 @@ class SimCamera : public Camera {
   CameraFrame read() override;
   // Also tells the simulator (Selected and Detections modes render or detect only this one).
   void select(kinematics::Camera which) override;
+  // The simulator renders its image with its own settings: no V4L2 control to set (issue 18).
+  std::string setControl(kinematics::Camera, std::uint32_t, std::int32_t) override {
+    return "the camera is the simulator's: it renders its own image, there is no V4L2 control to set";
+  }
 
   // Frames the simulator wrote after this reader opened that it never delivered (it was slower
   // than 30 Hz, or read the other camera meanwhile).
