@@ -249,6 +249,9 @@ int main(int argc, char** argv) {
   auto offNaoFrames = std::make_shared<offnao::OffNaoFrameSlot>();
   auto offNaoStats = std::make_shared<offnao::OffNaoStats>();
   if (config.offnaoTransmitter) taps->add(offNaoFrames);
+  // The Off-Nao remote control: the transmitter drives it, Perception applies it (steer()).
+  auto remoteControl = config.offnaoTransmitter && config.perception ? std::make_shared<offnao::RemoteControl>() : nullptr;
+  taps->add(remoteControl);
   {
     ThreadWatcher watcher;
     // Every thread starts here, so debug.crash reaches whichever it names.
@@ -361,7 +364,8 @@ int main(int argc, char** argv) {
       startThread({"offnaotransmitter",
                    [&] {
                      return std::make_unique<offnao::OffNaoTransmitter>(offNaoConfig, blackboard, offNaoFrames,
-                                                                        recorder, offNaoStats, loaded.robotName);
+                                                                        recorder, offNaoStats, loaded.robotName,
+                                                                        remoteControl, camera);
                    },
                    0, 250'000, 0});
     SAY("runswift started");
@@ -388,10 +392,11 @@ int main(int argc, char** argv) {
     printSummary(watcher.stats(), (rstime::nowUs() - started) / 1e6);
     recorder->stop();
     if (const recording::RecorderStats r = recorder->stats(); !r.path.empty())
-      std::printf("  recording: %s, %llu records (%llu camera frames), %llu bytes; %llu dropped (queue full), "
-                  "%llu over the size cap%s%s\n",
+      std::printf("  recording: %s, %llu records (%llu camera frames), %llu bytes in %llu files (%llu old ones "
+                  "deleted); %llu dropped (queue full), %llu over the size cap%s%s\n",
                   r.path.c_str(), static_cast<unsigned long long>(r.records), static_cast<unsigned long long>(r.frames),
-                  static_cast<unsigned long long>(r.bytes), static_cast<unsigned long long>(r.dropped),
+                  static_cast<unsigned long long>(r.bytes), static_cast<unsigned long long>(r.files),
+                  static_cast<unsigned long long>(r.deleted), static_cast<unsigned long long>(r.dropped),
                   static_cast<unsigned long long>(r.capped), r.error.empty() ? "" : "; stopped: ", r.error.c_str());
     if (config.offnaoTransmitter) {
       const offnao::OffNaoStats& o = *offNaoStats;
@@ -407,6 +412,13 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(o.bytesOut.load()), static_cast<unsigned long long>(o.dropped.load()),
                   static_cast<unsigned long long>(offNaoFrames->busy()), static_cast<unsigned long long>(o.commands.load()),
                   static_cast<unsigned long long>(o.refusedTotal()), refused.c_str());
+      if (remoteControl && remoteControl->received() > 0)
+        std::printf("  remote control: %llu commands, %llu cycles driven, %llu stood (a command lapsed), %llu ended "
+                    "by the game\n",
+                    static_cast<unsigned long long>(remoteControl->received()),
+                    static_cast<unsigned long long>(remoteControl->steered()),
+                    static_cast<unsigned long long>(remoteControl->lapsed()),
+                    static_cast<unsigned long long>(remoteControl->endedByGame()));
     }
     if (replay) {
       const recording::ReplaySource::Stats r = replay->stats();

@@ -5,8 +5,16 @@
 //    cycle's camera frame, kinematics, detections, localisation, ActionCommand and game state.
 //    They encode the record on their own thread and queue it; a writer thread of the recorder's
 //    own writes the queue out. A queue over record.queuemb drops the record and counts it.
-//  - The file stops at record.maxmb (or below half the disk's free space when it started),
-//    always on a whole record; a full disk or a failed write ends the file the same way.
+//  - A file stops at record.maxmb, always on a whole record; a full disk or a failed write ends
+//    it the same way. With record.files=1 (the default) the recording ends there.
+//  - With record.files=N > 1 the recording is a ring of files (the Nao's disk is small and a
+//    game is long): PATH-0001.rsrec, -0002, ... (the number before PATH's extension); when one
+//    is full the next one opens and the oldest beyond N is deleted, files a run before this one
+//    left included (numbering goes on after the highest there is). Every file starts with its
+//    own magic and header (with "ring": {"index", "files"}), so each is a recording on its own
+//    for the replay and recording_dump; the newest N hold the last N x record.maxmb.
+//  - Never fills the disk: all the ring's files together get at most half of what was free
+//    when the recording started (a file's cap is lowered to fit, said once).
 //  - start()/stop() at any time (record.path at start-up, the Off-Nao command later).
 // Reads: nothing of the blackboard (it is handed what the threads have). Writes: the file.
 #pragma once
@@ -36,6 +44,8 @@ struct RecorderStats {
   std::uint64_t dropped = 0;             // records dropped because the queue was full
   std::uint64_t capped = 0;              // records not written because the file was full
   std::uint64_t frames = 0;              // camera frames written
+  std::uint64_t files = 0;               // files this recording opened (record.files > 1: the ring)
+  std::uint64_t deleted = 0;             // old ring files deleted to keep record.files
   std::string error;                     // why the last file stopped early, if it did
 };
 
@@ -62,6 +72,11 @@ class Recorder final : public PerceptionTap {
  private:
   void enqueue(std::vector<std::uint8_t> payload, bool frame);
   void writerLoop();
+  // The ring's next file (writer thread, outside the lock): the oldest files beyond
+  // record.files - 1 deleted, then the new one opened. Throws RecordingError.
+  std::unique_ptr<RecordingWriter> openRingFile(std::uint64_t* deleted);
+
+  bool ring() const { return config_.files > 1; }
 
   const RecordingConfig config_;
   const std::string robot_;
@@ -80,6 +95,9 @@ class Recorder final : public PerceptionTap {
   bool writing_ = false;  // the writer thread holds an item outside the lock
   std::unique_ptr<RecordingWriter> writer_;
   RecorderStats stats_;
+  // The ring: PATH split around its number, the next number, each file's cap.
+  std::string ringStem_, ringExt_;
+  std::uint64_t ringNext_ = 1, fileCap_ = 0;
   bool quit_ = false;
   std::thread thread_;
 };

@@ -11,7 +11,10 @@ void addRecordingOptions(po::options_description& desc) {
        "record Perception's and Motion's inputs and outputs to this file from the start (empty: "
        "only when an Off-Nao command asks)")
       ("record.maxmb", po::value<int>()->default_value(d.maxMb),
-       "size cap of a recording file in MiB: recording stops there (and below half the disk's free space)")
+       "size cap of a recording file in MiB (and of all record.files together: half the disk's free space)")
+      ("record.files", po::value<int>()->default_value(d.files),
+       "1: one file (record.path) that stops at record.maxmb; N > 1: a ring of N files PATH-0001, -0002, ... "
+       "(before PATH's extension): a full file is followed by a new one and the oldest beyond N is deleted")
       ("record.frameevery", po::value<int>()->default_value(d.frameEvery),
        "record every n-th camera frame's pixels (0: none; the other records are kept every cycle)")
       ("record.sensors", po::value<bool>()->default_value(d.sensors),
@@ -28,6 +31,7 @@ RecordingConfig recordingConfig(const po::variables_map& vm) {
   RecordingConfig c;
   c.path = options::valueOr(vm, "record.path", c.path);
   c.maxMb = static_cast<int>(options::inRange(options::valueOr(vm, "record.maxmb", c.maxMb), 1, 65536, "record.maxmb"));
+  c.files = static_cast<int>(options::inRange(options::valueOr(vm, "record.files", c.files), 1, 1000, "record.files"));
   c.frameEvery = static_cast<int>(
       options::inRange(options::valueOr(vm, "record.frameevery", c.frameEvery), 0, 1000, "record.frameevery"));
   c.sensors = options::valueOr(vm, "record.sensors", c.sensors);

@@ -10,7 +10,9 @@ namespace recording {
 
 struct RecordingConfig {
   std::string path;           // record.path: record from the start to this file ("" = not)
-  int maxMb = 200;            // record.maxmb: the file's size cap (the Nao has little disk)
+  int maxMb = 200;            // record.maxmb: a file's size cap (the Nao has little disk)
+  int files = 1;              // record.files: 1, one file that stops at its cap; N > 1, a ring of
+                              // N files (Recorder.hpp): the oldest is deleted when a new one opens
   int frameEvery = 1;         // record.frameevery: every n-th camera frame (0: none)
   bool sensors = true;        // record.sensors: Motion's every DCM cycle
   int queueMb = 16;           // record.queuemb: what may wait for the disk before records are dropped

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "recording/Recorder.hpp"
 #include "recording/RecordingFile.hpp"
@@ -85,6 +88,104 @@ TEST(Recorder, NeverGrowsPastItsCapAndEndsOnAWholeRecord) {
   while (r.next()) ++n;
   EXPECT_EQ(n, s.records);
   std::filesystem::remove(c.path);
+}
+
+// record.files=N: a ring of files of record.maxmb each; the oldest go, the newest N stay, and
+// each is a recording on its own (what the replay and recording_dump read).
+namespace {
+std::vector<std::filesystem::path> filesStartingWith(const std::string& prefix) {
+  std::vector<std::filesystem::path> out;
+  const std::filesystem::path p(prefix);
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path()))
+    if (e.path().filename().string().rfind(p.filename().string(), 0) == 0) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(Recorder, ARingKeepsTheNewestFilesEachReadableOnItsOwn) {
+  RecordingConfig c;
+  const std::string base = tempPath("ring");
+  c.path = base + ".rsrec";
+  c.maxMb = 1;
+  c.files = 3;
+  for (const auto& f : filesStartingWith(base + "-")) std::filesystem::remove(f);
+  Recorder rec(c, "nao1");
+  Cycle cy;
+  // 40 cycles of a 150 KiB frame and a perception record: ~6 MiB, six 1 MiB files' worth.
+  rec.start();
+  for (int i = 0; i < 40; ++i) {
+    cy.perception.cycles = static_cast<std::uint64_t>(i);
+    rec.perceptionTick(cy.tick());
+  }
+  rec.stop();
+  const RecorderStats s = rec.stats();
+  EXPECT_EQ(s.dropped, 0u);
+  EXPECT_EQ(s.capped, 0u);  // a full file is followed by the next one, nothing is lost to the cap
+  EXPECT_GE(s.files, 5u);
+  const std::vector<std::filesystem::path> kept = filesStartingWith(base + "-");
+  ASSERT_EQ(kept.size(), 3u) << "record.files=3";
+  EXPECT_EQ(s.deleted + 3u, s.files);
+  EXPECT_EQ(kept.back().string(), s.path);
+  // The newest three: consecutive numbers, the last ones there were.
+  std::uint64_t records = 0, perception = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    SCOPED_TRACE(kept[k].string());
+    EXPECT_LE(std::filesystem::file_size(kept[k]), 1u << 20);
+    RecordingReader r(kept[k].string());  // its own magic and header
+    ASSERT_TRUE(r.header().contains("ring"));
+    EXPECT_EQ(r.header()["ring"]["files"], 3);
+    EXPECT_EQ(r.header()["ring"]["index"].get<std::uint64_t>(), s.files - 2 + k) << r.header().dump();
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "-%04llu.rsrec",
+                  static_cast<unsigned long long>(r.header()["ring"]["index"].get<std::uint64_t>()));
+    EXPECT_EQ(kept[k].string(), base + expected);
+    std::uint64_t n = 0;
+    while (auto x = r.next()) {  // to its end without damage
+      ++n;
+      perception += x->type == "perception";
+    }
+    EXPECT_GT(n, 0u);
+    records += n;
+  }
+  EXPECT_LT(records, s.records);  // the oldest files' records are gone
+  EXPECT_GE(perception, 10u);     // ~3 MiB of 150 KiB frames with their cycles
+  // The newest file ends with the last cycle.
+  {
+    RecordingReader r(s.path);
+    std::uint64_t last = 0;
+    while (auto x = r.next())
+      if (x->type == "perception") last = x->body.value("cycle", std::uint64_t{0});
+    EXPECT_EQ(last, 39u);
+  }
+  for (const auto& f : kept) std::filesystem::remove(f);
+}
+
+TEST(Recorder, ARingGoesOnAfterTheFilesARunBeforeLeft) {
+  RecordingConfig c;
+  const std::string base = tempPath("ring2");
+  c.path = base + ".rsrec";
+  c.maxMb = 1;
+  c.files = 2;
+  for (const auto& f : filesStartingWith(base + "-")) std::filesystem::remove(f);
+  {
+    // A run before this one left -0007 and -0008, and a file that is not the ring's.
+    Recorder before(c, "nao1");
+    for (const char* n : {"-0007.rsrec", "-0008.rsrec", "-notes.rsrec"}) std::ofstream(base + n) << "x";
+  }
+  Recorder rec(c, "nao1");
+  Cycle cy;
+  rec.start();
+  EXPECT_EQ(rec.stats().path, base + "-0009.rsrec");
+  rec.perceptionTick(cy.tick());
+  rec.stop();
+  const auto kept = filesStartingWith(base + "-");
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].string(), base + "-0008.rsrec");  // -0007 deleted: two files of the ring
+  EXPECT_EQ(kept[1].string(), base + "-0009.rsrec");
+  EXPECT_EQ(kept[2].string(), base + "-notes.rsrec");  // not the ring's: left alone
+  EXPECT_EQ(rec.stats().deleted, 1u);
+  for (const auto& f : kept) std::filesystem::remove(f);
 }
 
 TEST(Recorder, AFileThatCannotBeCreatedIsAnErrorNamingIt) {
