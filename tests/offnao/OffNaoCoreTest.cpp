@@ -302,12 +302,14 @@ TEST(PlotBuffer, KeepsTheNewestInOrder) {
 
 TEST(RemoteControl, KeysRampTheWalkAndAStopIsAtOnce) {
   RemoteControl r;
+  EXPECT_TRUE(r.command().is_null());  // off: nothing goes out
   EXPECT_FALSE(r.keyDown('X'));
   EXPECT_TRUE(r.keyDown('R'));
   EXPECT_TRUE(r.enabled());
+  EXPECT_EQ(r.command()["body"], "stand");  // on, no key: stand, held again and again
   EXPECT_TRUE(r.keyDown('w'));
   r.tick(0.1f);
-  EXPECT_FLOAT_EQ(r.forward(), 30);  // 300 mm/s^2 for 0.1 s
+  EXPECT_FLOAT_EQ(r.forward(), 30);  // 300 mm a second, for 0.1 s
   for (int i = 0; i < 20; ++i) r.tick(0.1f);
   EXPECT_FLOAT_EQ(r.forward(), 240);  // capped
   r.keyDown('Q');
@@ -316,16 +318,21 @@ TEST(RemoteControl, KeysRampTheWalkAndAStopIsAtOnce) {
   r.keyUp('W');
   r.tick(0.1f);
   EXPECT_FLOAT_EQ(r.forward(), 210);
-  r.keyDown('K');
   json c = r.command();
-  EXPECT_TRUE(c["kick"].get<bool>());
-  EXPECT_FLOAT_EQ(c["walk"]["forward"].get<float>(), 210);
-  EXPECT_FALSE(r.command()["kick"].get<bool>());  // once
+  EXPECT_EQ(c["body"], "walk");
+  EXPECT_EQ(c["forward"].get<int>(), 210);
+  EXPECT_NEAR(c["turn"].get<float>(), 0.3f, 1e-6);
+  EXPECT_EQ(c["timeoutMs"].get<int>(), 500);
+  r.keyDown('K');
+  EXPECT_EQ(r.command()["body"], "kick");
+  EXPECT_EQ(r.command()["body"], "walk");  // the kick once
   r.keyDown(' ');
   EXPECT_EQ(r.forward(), 0);
   EXPECT_EQ(r.turn(), 0);
   r.keyDown('R');
-  EXPECT_FALSE(r.command()["enabled"].get<bool>());
+  EXPECT_FALSE(r.enabled());
+  EXPECT_EQ(r.command()["body"], "release");  // the robot back to its behaviour, once
+  EXPECT_TRUE(r.command().is_null());
 }
 
 // --- Calibration (§4.8) ---

@@ -31,10 +31,11 @@ double imageEntropy(const std::uint8_t* yuyv, int width, int height) {
 }
 
 std::vector<CameraControl> defaultCameraControls() {
-  // The Nao V3's MT9M114 through V4L2 (the 2010 settings tab's sliders).
+  // The Nao V3's camera through V4L2 (the 2010 settings tab's sliders), named as the stream's
+  // "camera" command names them (CameraSettings' fields in lower case).
   return {{"exposure", 0, 510, 32, 250}, {"gain", 0, 255, 16, 64},     {"brightness", 0, 255, 16, 128},
           {"contrast", 0, 127, 8, 64},   {"saturation", 0, 255, 16, 128}, {"hue", -22, 22, 4, 0},
-          {"redBalance", 0, 255, 16, 128}, {"blueBalance", 0, 255, 16, 128}};
+          {"redbalance", 0, 255, 16, 128}, {"bluebalance", 0, 255, 16, 128}};
 }
 
 HillClimb::HillClimb(std::vector<CameraControl> controls, int maxTrials)

@@ -14,7 +14,7 @@ namespace offnao::tool {
 double imageEntropy(const std::uint8_t* yuyv, int width, int height);
 
 struct CameraControl {
-  std::string name;  // the CameraSettings field ("exposure", "gain", ...)
+  std::string name;  // the "camera" command's control name ("exposure", "gain", "redbalance", ...)
   int min = 0, max = 255, step = 8;
   int value = 0;
 };

@@ -87,7 +87,8 @@ MainWindow::MainWindow(WindowOptions options)
   remoteTimer_ = new QTimer(this);
   QObject::connect(remoteTimer_, &QTimer::timeout, this, [this] {
     remote_.tick(0.1f);
-    if (remote_.enabled() && connected()) sendCommand("remote", remote_.command());
+    const recording::json c = remote_.command();
+    if (!c.is_null() && connected()) sendCommand("remote", c);
   });
   remoteTimer_->start(100);
   if (!lastError_.empty()) status_->setText(QString::fromStdString(lastError_));
@@ -253,6 +254,10 @@ QWidget* MainWindow::makeKinematics() {
 QWidget* MainWindow::makeCamera() {
   auto* w = new QWidget;
   auto* form = new QFormLayout(w);
+  settingsCamera_ = new QComboBox;
+  settingsCamera_->addItems({"top", "bottom"});
+  form->addRow("camera", settingsCamera_);
+  sentValues_.assign(controls_.size(), -1);
   for (const CameraControl& c : controls_) {
     auto* box = new QSpinBox;
     box->setRange(c.min, c.max);
@@ -262,9 +267,9 @@ QWidget* MainWindow::makeCamera() {
   }
   auto* apply = new QPushButton("Send to the robot");
   QObject::connect(apply, &QPushButton::clicked, this, [this] {
-    recording::json args = recording::json::object();
-    for (std::size_t i = 0; i < controls_.size(); ++i) args[controls_[i].name] = controlBoxes_[i]->value();
-    sendCommand("camera", args);
+    std::vector<CameraControl> c = controls_;
+    for (std::size_t i = 0; i < c.size(); ++i) c[i].value = controlBoxes_[i]->value();
+    sendCameraSettings(c, true);
   });
   auto* tune = new QPushButton("Auto Tune (§4.16)");
   QObject::connect(tune, &QPushButton::clicked, this, [this] {
@@ -530,17 +535,25 @@ void MainWindow::autoTuneStep() {
   if (climbFrameUs_ >= 0) climb_->report(imageEntropy(f->yuyv.data(), f->width, f->height));
   climbFrameUs_ = f->timestampUs;
   const auto& c = climb_->done() ? climb_->best() : climb_->candidate();
-  recording::json args = recording::json::object();
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    args[c[i].name] = c[i].value;
-    controlBoxes_[i]->setValue(c[i].value);
-  }
-  sendCommand("camera", args);
+  for (std::size_t i = 0; i < c.size(); ++i) controlBoxes_[i]->setValue(c[i].value);
+  sendCameraSettings(c, false);
   entropy_->setText(QString("Auto Tune: %1 trials, best %2 bits%3")
                         .arg(climb_->trials())
                         .arg(climb_->bestEntropy(), 0, 'f', 3)
                         .arg(climb_->done() ? " (done)" : ""));
   if (climb_->done()) climb_.reset();
+}
+
+void MainWindow::sendCameraSettings(const std::vector<CameraControl>& c, bool all) {
+  // The stream's "camera" command sets one control of one camera (robot/transmitter's protocol):
+  // one command each, and during Auto Tune only the controls that changed.
+  for (std::size_t i = 0; i < c.size() && i < sentValues_.size(); ++i) {
+    if (!all && sentValues_[i] == c[i].value) continue;
+    sendCommand("camera", {{"camera", settingsCamera_->currentIndex() == 0 ? "top" : "bottom"},
+                           {"control", c[i].name},
+                           {"value", c[i].value}});
+    sentValues_[i] = c[i].value;
+  }
 }
 
 void MainWindow::saveOffsets() {

@@ -136,6 +136,9 @@ class MainWindow : public QMainWindow {
   // Camera
   std::vector<CameraControl> controls_;
   std::vector<QSpinBox*> controlBoxes_;
+  QComboBox* settingsCamera_ = nullptr;
+  std::vector<int> sentValues_;  // what the robot was last sent, per control (-1: nothing yet)
+  void sendCameraSettings(const std::vector<CameraControl>& c, bool all);
   QLabel* entropy_ = nullptr;
 };
 

@@ -1,7 +1,7 @@
 #include "RemoteControl.hpp"
 
 #include <algorithm>
-#include <cctype>
+#include <cmath>
 #include <cstdio>
 
 namespace offnao::tool {
@@ -28,6 +28,7 @@ bool RemoteControl::keyDown(int key) {
       return true;
     case 'R':
       enabled_ = !enabled_;
+      release_ = !enabled_;
       if (!enabled_) fwdKeys_ = leftKeys_ = turnKeys_ = 0, forward_ = left_ = turn_ = 0;
       return true;
     default: return false;
@@ -46,22 +47,29 @@ bool RemoteControl::keyUp(int key) {
 
 void RemoteControl::tick(float dtS) {
   if (!(dtS > 0)) return;
-  forward_ = approach(forward_, static_cast<float>(fwdKeys_) * limits_.forwardMmS, limits_.accelMmS2 * dtS);
-  left_ = approach(left_, static_cast<float>(leftKeys_) * limits_.leftMmS, limits_.accelMmS2 * dtS);
-  turn_ = approach(turn_, static_cast<float>(turnKeys_) * limits_.turnRadS, limits_.turnAccelRadS2 * dtS);
+  forward_ = approach(forward_, static_cast<float>(fwdKeys_) * limits_.forwardMm, limits_.accelMmS * dtS);
+  left_ = approach(left_, static_cast<float>(leftKeys_) * limits_.leftMm, limits_.accelMmS * dtS);
+  turn_ = approach(turn_, static_cast<float>(turnKeys_) * limits_.turnRad, limits_.turnAccelRadS * dtS);
 }
 
 nlohmann::json RemoteControl::command() {
-  nlohmann::json j = {{"enabled", enabled_},
-                      {"walk", {{"forward", forward_}, {"left", left_}, {"turn", turn_}}},
-                      {"kick", enabled_ && kick_}};
-  kick_ = false;
-  return j;
+  if (!enabled_) {
+    if (!release_) return nullptr;
+    release_ = false;
+    return {{"body", "release"}};
+  }
+  if (kick_) {
+    kick_ = false;
+    return {{"body", "kick"}, {"timeoutMs", limits_.holdMs}};
+  }
+  if (forward_ == 0 && left_ == 0 && turn_ == 0) return {{"body", "stand"}, {"timeoutMs", limits_.holdMs}};
+  return {{"body", "walk"}, {"forward", std::lround(forward_)}, {"left", std::lround(left_)},
+          {"turn", turn_}, {"timeoutMs", limits_.holdMs}};
 }
 
 std::string RemoteControl::describe() const {
   char b[128];
-  std::snprintf(b, sizeof b, "remote %s: forward %.0f mm/s, left %.0f mm/s, turn %.2f rad/s",
+  std::snprintf(b, sizeof b, "remote %s: forward %.0f mm, left %.0f mm, turn %.2f rad",
                 enabled_ ? "on" : "off", static_cast<double>(forward_), static_cast<double>(left_),
                 static_cast<double>(turn_));
   return b;

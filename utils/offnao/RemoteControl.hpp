@@ -12,9 +12,12 @@
 
 namespace offnao::tool {
 
+// In the ActionCommand's walk units (forward and left in mm, turn in rad), inside what the
+// robot's remote parser accepts (robot/transmitter: at most 300 mm and 1.5 rad).
 struct WalkLimits {
-  float forwardMmS = 240, leftMmS = 120, turnRadS = 1.0f;  // targets while a key is held
-  float accelMmS2 = 300, turnAccelRadS2 = 1.5f;            // the gradual increase (§3.4.3)
+  float forwardMm = 240, leftMm = 120, turnRad = 1.0f;  // targets while a key is held
+  float accelMmS = 300, turnAccelRadS = 1.5f;          // the gradual increase (§3.4.3), per second
+  int holdMs = 500;                                   // the robot keeps a command this long
 };
 
 class RemoteControl {
@@ -29,15 +32,17 @@ class RemoteControl {
   float forward() const { return forward_; }
   float left() const { return left_; }
   float turn() const { return turn_; }
-  // The "remote" command's args for now ({"walk": {forward, left, turn}, "kick": bool,
-  // "enabled": bool}); a pending kick goes out once.
+  // The "remote" command's args (robot/transmitter's protocol): {"body": "walk", "forward",
+  // "left", "turn", "timeoutMs"} while moving, {"body": "stand", ...} while no key is held,
+  // {"body": "kick"} once for K, {"body": "release"} once after R turns it off (give the robot
+  // back to its behaviour); nothing (null) while off.
   nlohmann::json command();
   // A human-readable line for the status bar.
   std::string describe() const;
 
  private:
   WalkLimits limits_;
-  bool enabled_ = false, kick_ = false;
+  bool enabled_ = false, kick_ = false, release_ = false;
   int fwdKeys_ = 0, leftKeys_ = 0, turnKeys_ = 0;  // +1 / -1 while held
   float forward_ = 0, left_ = 0, turn_ = 0;
 };

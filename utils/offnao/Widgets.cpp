@@ -89,7 +89,8 @@ QImage renderField(const FieldScene* scene, int width, int height) {
   p.drawEllipse(pt(0, 0), r, r);
   for (int i = 0; i < 4; ++i) {
     const auto g = field::goalPosts()[static_cast<std::size_t>(i)];
-    p.setBrush(i < 2 ? QColor(0, 64, 255) : QColor(255, 255, 0));  // the opponent goal's colour is a guess
+    // Grey: which goal is which colour changes with the ends at half time (the GameController says).
+    p.setBrush(i < 2 ? QColor(200, 200, 200) : QColor(150, 150, 150));
     p.setPen(Qt::NoPen);
     const float pr = std::max(2.0f, field::GOAL_POST_DIAMETER / 2 * t.scale());
     p.drawEllipse(pt(g.x, g.y), pr, pr);

@@ -3,8 +3,9 @@
 //          [--colour-table FILE] [--offsets-file FILE]
 //          [--screenshot-dir DIR [--tab all|NAME,...]] [--frames N] [--seconds S]
 // The scripted mode (--screenshot-dir): opens the recording (at --frame) or waits for --frames
-// camera frames from the stream (at most --seconds), shows each tab, saves a PNG of each, prints
-// what it received and exits: 0 if everything asked for was there, 1 if not, 2 on bad arguments.
+// camera frames from the stream (at most --seconds; --frames 0: for --seconds), shows each tab,
+// saves a PNG of each, prints what it received (frames/s, MB/s) and exits: 0 if everything asked
+// for was there, 1 if not, 2 on bad arguments.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTimer>
@@ -125,7 +126,8 @@ int main(int argc, char** argv) {
   QTimer poll;
   QObject::connect(&poll, &QTimer::timeout, &app, [&] {
     const bool live = !connect.empty();
-    const bool enough = !live || w.counts().frames >= wantFrames;
+    // --frames 0: stream for the whole --seconds (the throughput figures).
+    const bool enough = !live || (wantFrames > 0 && w.counts().frames >= wantFrames);
     if (!enough && clock.elapsed() < static_cast<qint64>(seconds * 1000)) return;
     poll.stop();
     const double s = static_cast<double>(clock.elapsed()) / 1000;
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(c.sensors), static_cast<unsigned long long>(c.messages),
                   static_cast<unsigned long long>(c.bytes), s, static_cast<double>(c.frames) / s,
                   static_cast<double>(c.bytes) / s / 1e6, static_cast<unsigned long long>(c.damaged));
-      if (!enough) {
+      if (w.counts().frames < wantFrames) {
         std::fprintf(stderr, "offnao: %zu frames asked, %llu received in %.1f s%s%s\n", wantFrames,
                      static_cast<unsigned long long>(c.frames), s, w.lastError().empty() ? "" : ": ",
                      w.lastError().c_str());
