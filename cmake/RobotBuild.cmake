@@ -24,6 +24,10 @@ set(_kin ${PROJECT_SOURCE_DIR}/utils/kinematics)
 add_library(rs_kinematics_bhuman STATIC ${_kin}/BHumanLog.cpp)
 target_include_directories(rs_kinematics_bhuman PUBLIC ${_kin})
 target_link_libraries(rs_kinematics_bhuman PUBLIC rs_kinematics PRIVATE Boost::boost runswift_warnings)
+# The one URDF reader (no MuJoCo), which the kinematics model test links: the simulator's source.
+add_library(sim_urdf STATIC ${PROJECT_SOURCE_DIR}/utils/simulator/Urdf.cpp)
+target_include_directories(sim_urdf PUBLIC ${PROJECT_SOURCE_DIR}/utils/simulator)
+target_link_libraries(sim_urdf PUBLIC rs_types PRIVATE Boost::boost runswift_warnings)
 add_executable(kinematics ${_kin}/kinematics_cli.cpp)
 target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options runswift_warnings)
 

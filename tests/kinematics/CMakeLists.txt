@@ -1,8 +1,8 @@
 # Kinematics tests (ctest -L kinematics). The URDF and the B-Human frames come from
 # RUNSWIFT_SHARED_DIR, which runswift_add_test puts in the environment.
 runswift_add_test(NAME kinematics_model_test LABEL kinematics
-  SOURCES ModelTest.cpp Urdf.cpp
-  LIBS rs_kinematics Boost::boost)
+  SOURCES ModelTest.cpp UrdfModel.cpp
+  LIBS rs_kinematics sim_urdf)
 runswift_add_test(NAME kinematics_ik_test LABEL kinematics
   SOURCES LegIKTest.cpp
   LIBS rs_kinematics)

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "Urdf.hpp"
+#include "UrdfModel.hpp"
 #include "perception/kinematics/ForwardKinematics.hpp"
 
 using namespace kinematics;

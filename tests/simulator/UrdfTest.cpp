@@ -38,6 +38,29 @@ TEST(Urdf, ParsesFramesAndInertials) {
   EXPECT_DOUBLE_EQ(r.links.at("a").inertial->origin.p[2], 0.1);
 }
 
+// The kinematics tests read the model through this reader too (issue 12): the rpy as written
+// and the mimic joint (RHipYawPitch follows LHipYawPitch, §3.2).
+TEST(Urdf, KeepsTheWrittenRpyAndTheMimicJoint) {
+  const sim::UrdfRobot nao = sim::loadUrdf(sim::defaultModelPath());
+  EXPECT_EQ(nao.joint("RHipYawPitch")->mimic, "LHipYawPitch");
+  EXPECT_EQ(nao.joint("LHipYawPitch")->mimic, "");
+  const sim::UrdfRobot r = sim::parseUrdf(
+      "<robot name='t'><link name='a'/><link name='b'/><link name='c'/>"
+      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><origin rpy='0.1 0.2 0.3'/></joint>"
+      "<joint name='k' type='revolute'><parent link='b'/><child link='c'/><mimic joint='j'/></joint></robot>",
+      "inline");
+  EXPECT_DOUBLE_EQ(r.joint("j")->rpy[1], 0.2);
+  EXPECT_EQ(r.joint("k")->mimic, "j");
+  try {
+    sim::parseUrdf("<robot name='t'><link name='a'/><link name='b'/><joint name='k' type='revolute'>"
+                   "<parent link='a'/><child link='b'/><mimic joint='nope'/></joint></robot>",
+                   "m.urdf");
+    ADD_FAILURE() << "a mimic of an unknown joint was accepted";
+  } catch (const sim::UrdfError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.urdf: joint 'k': mimics unknown joint 'nope'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Urdf, BadModelsNameWhatIsWrong) {
   auto error = [](const std::string& xml) {
     try {

@@ -6,15 +6,20 @@ find_library(OSMESA_LIB OSMesa REQUIRED)   # libosmesa6-dev: offscreen GL withou
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(PNG REQUIRED)         # libpng-dev: frame dumps for people to look at
 
+# The one URDF reader (Urdf.hpp): no MuJoCo, so the kinematics tests (and the robot build) link it.
+add_library(sim_urdf STATIC Urdf.cpp)
+target_include_directories(sim_urdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sim_urdf PUBLIC rs_types PRIVATE Boost::boost runswift_warnings)
+
 add_library(sim_world STATIC
-  SimConfig.cpp Urdf.cpp FieldXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
+  SimConfig.cpp FieldXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
   GroundTruth.cpp YuvFrame.cpp CameraRenderer.cpp SimWorld.cpp WorldSetup.cpp Png.cpp)
 target_include_directories(sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sim_world SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 target_compile_definitions(sim_world PRIVATE
   RUNSWIFT_SHARED_DIR_DEFAULT="${RUNSWIFT_SHARED_DIR}"
   RUNSWIFT_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sim_world PUBLIC rs_types rs_utils mujoco::mujoco Boost::program_options
+target_link_libraries(sim_world PUBLIC sim_urdf rs_types rs_utils mujoco::mujoco Boost::program_options
                       PRIVATE ${OSMESA_LIB} PNG::PNG runswift_warnings)
 
 # The standalone demo: robots holding STAND, optional cameras, PNG and ground-truth dumps.

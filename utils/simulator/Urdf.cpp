@@ -34,12 +34,16 @@ double number(const pt::ptree& attrs, const char* key, const std::string& where,
   return x;
 }
 
-Pose parseOrigin(const pt::ptree& element, const std::string& where) {
+Pose parseOrigin(const pt::ptree& element, const std::string& where, Vec3* rpyOut = nullptr) {
   Pose p;
   const auto origin = element.get_child_optional("origin.<xmlattr>");
   if (!origin) return p;
   if (auto xyz = origin->get_optional<std::string>("xyz")) p.p = parseVec3(*xyz, where + " origin xyz");
-  if (auto rpy = origin->get_optional<std::string>("rpy")) p.R = fromRpy(parseVec3(*rpy, where + " origin rpy"));
+  if (auto rpy = origin->get_optional<std::string>("rpy")) {
+    const Vec3 v = parseVec3(*rpy, where + " origin rpy");
+    p.R = fromRpy(v);
+    if (rpyOut) *rpyOut = v;
+  }
   return p;
 }
 
@@ -111,7 +115,7 @@ UrdfRobot parseUrdf(const std::string& xmlText, const std::string& where) {
       j.parent = element.get<std::string>("parent.<xmlattr>.link", "");
       j.child = element.get<std::string>("child.<xmlattr>.link", "");
       if (j.parent.empty() || j.child.empty()) throw UrdfError(at + ": needs <parent link> and <child link>");
-      j.origin = parseOrigin(element, at);
+      j.origin = parseOrigin(element, at, &j.rpy);
       if (auto axis = element.get_optional<std::string>("axis.<xmlattr>.xyz")) {
         j.axis = parseVec3(*axis, at + " axis");
         const double n = norm(j.axis);
@@ -128,6 +132,10 @@ UrdfRobot parseUrdf(const std::string& xmlText, const std::string& where) {
         j.velocity = number(*limit, "velocity", at + " limit", false);
         if (j.lower > j.upper) throw UrdfError(at + ": limit lower > upper");
       }
+      if (const auto mimic = element.get_optional<std::string>("mimic.<xmlattr>.joint")) {
+        j.mimic = *mimic;
+        if (j.mimic.empty()) throw UrdfError(at + ": <mimic> without a joint");
+      }
       if (out.joint(j.name)) throw UrdfError(at + " is defined twice");
       out.joints.push_back(j);
     }
@@ -138,6 +146,7 @@ UrdfRobot parseUrdf(const std::string& xmlText, const std::string& where) {
     if (!out.links.count(j.parent)) throw UrdfError(at + ": unknown parent link '" + j.parent + "'");
     if (!out.links.count(j.child)) throw UrdfError(at + ": unknown child link '" + j.child + "'");
     if (!children.insert(j.child).second) throw UrdfError(at + ": link '" + j.child + "' has two parents");
+    if (!j.mimic.empty() && !out.joint(j.mimic)) throw UrdfError(at + ": mimics unknown joint '" + j.mimic + "'");
   }
   return out;
 }

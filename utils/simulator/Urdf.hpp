@@ -1,5 +1,7 @@
-// The parts of a URDF file the simulator builds a Nao from: links with their inertials and
-// the joint tree. Visual and collision elements are not read: the V3.2 model's foot boxes sit
+// The project's one URDF reader (issue 12): the parts of a URDF file the simulator builds a Nao
+// from, links with their inertials and the joint tree, which the kinematics tests also read
+// (tests/kinematics/Urdf.hpp walks it with its own forward kinematics). Library sim_urdf: no
+// MuJoCo, so the robot build's tests link it too. Visual and collision elements are not read: the V3.2 model's foot boxes sit
 // at the ankle rather than the sole, so the simulator gives the Nao its own shapes.
 #pragma once
 
@@ -29,11 +31,13 @@ struct UrdfJoint {
   std::string type;  // revolute, continuous, prismatic, fixed, ...
   std::string parent, child;
   Pose origin;       // child frame in the parent link's frame
-  Vec3 axis{1, 0, 0};
+  Vec3 rpy{0, 0, 0};  // origin's rotation as the file writes it (rad), for readers that want it
+  Vec3 axis{1, 0, 0};  // unit length (except for fixed joints)
   bool hasLimit = false;
   double lower = 0, upper = 0;  // rad
   double effort = 0;            // N m
   double velocity = 0;          // rad/s
+  std::string mimic;            // the joint this one follows, or empty (the Nao's RHipYawPitch)
 };
 
 struct UrdfRobot {

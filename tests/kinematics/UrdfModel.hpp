@@ -1,7 +1,7 @@
-// A small, independent reading of ../shared/models/nao_v32.urdf for the kinematics tests: the
-// joints (origin, axis, limits, mimic) and link inertias, and a generic forward kinematics that
-// walks the URDF tree. It shares no code with rs_kinematics, so comparing the two checks the
-// hand-written chains against the model itself.
+// ../shared/models/nao_v32.urdf for the kinematics tests: the joints (origin, axis, limits,
+// mimic) and link inertias, read by the project's one URDF reader (utils/simulator/Urdf.hpp,
+// issue 12), and a generic forward kinematics that walks the URDF tree. The walk shares no code
+// with rs_kinematics, so comparing the two checks the hand-written chains against the model.
 #pragma once
 
 #include <Eigen/Geometry>
