@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "perception/vision/FieldEdge.hpp"
+#include "utils/XorShift32.hpp"
 
 using namespace vision;
 
@@ -174,13 +175,8 @@ int referenceCandidate(const std::uint8_t* col, int top, int rows, const VisionP
 // runs, black borders below them and the body all occur, and at every block offset), at every
 // horizon row and for several run and lookahead lengths: the candidates equal the reference.
 TEST(FIELD_EDGE_SUITE, CandidatesEqualThePixelByPixelRule) {
-  std::uint32_t seed = 777;
-  auto next = [&] {
-    seed ^= seed << 13;
-    seed ^= seed >> 17;
-    seed ^= seed << 5;
-    return seed;
-  };
+  rsrandom::XorShift32 rng{777};
+  auto next = [&] { return rng.next(); };
   const Colour palette[] = {Green, Green, Green, Black, Black, White, Unclassified, Orange, Background};
   int checked = 0, found = 0;
   for (const int rows : {120, 60, MAX_SAL_ROWS, 37})

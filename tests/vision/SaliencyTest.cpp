@@ -10,15 +10,15 @@
 
 #include "perception/vision/ColourTable.hpp"
 #include "perception/vision/Saliency.hpp"
+#include "utils/XorShift32.hpp"
 
 using namespace vision;
 
 namespace {
 
 std::uint32_t next(std::uint32_t& s) {
-  s ^= s << 13;
-  s ^= s >> 17;
-  s ^= s << 5;
+  rsrandom::XorShift32 g{s};
+  s = g.next();
   return s;
 }
 

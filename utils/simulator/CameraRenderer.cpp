@@ -8,6 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "utils/XorShift32.hpp"
+
 namespace sim {
 
 struct CameraRenderer::Gl {
@@ -148,11 +150,8 @@ void CameraRenderer::applyYuvEffects(std::vector<std::uint8_t>& yuyv) {
     std::vector<int> table(TABLE);
     std::normal_distribution<double> n(0, config_.noiseSigma);
     for (int& t : table) t = static_cast<int>(std::lround(n(rng_)));
-    std::uint32_t x = rng_() | 1;
-    for (std::uint8_t& v : yuyv) {
-      x ^= x << 13, x ^= x >> 17, x ^= x << 5;
-      v = static_cast<std::uint8_t>(std::clamp(v + table[x & (TABLE - 1)], 0, 255));
-    }
+    rsrandom::XorShift32 x{static_cast<std::uint32_t>(rng_()) | 1u};
+    for (std::uint8_t& v : yuyv) v = static_cast<std::uint8_t>(std::clamp(v + table[x.next() & (TABLE - 1)], 0, 255));
   }
 }
 

@@ -3,24 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "utils/XorShift32.hpp"
+
 namespace vision {
 
 namespace {
 
 constexpr int D = SALIENCY_DENSITY;
 
-struct Rng {
-  std::uint32_t s;
-  std::uint32_t next() {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    return s;
-  }
-  // Uniform in 0..n-1 by a multiply and a shift: `next() % n` is an integer division, tens of
-  // cycles, and a RANSAC draws hundreds a frame.
-  int below(int n) { return static_cast<int>(static_cast<std::uint64_t>(next()) * static_cast<std::uint32_t>(n) >> 32); }
-};
+using Rng = rsrandom::XorShift32;  // deterministic: the same frame, the same circle
 
 bool stopColour(Colour c) { return c == Green || c == White; }
 

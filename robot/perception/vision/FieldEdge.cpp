@@ -5,6 +5,8 @@
 #include <bit>
 #include <limits>
 
+#include "utils/XorShift32.hpp"
+
 // SSE2 at most, and only where the compiler has it (the Nao's Geode has none): the scalar
 // loop below is the portable path, and RUNSWIFT_VISION_NO_SIMD forces it (its own test).
 #if defined(__SSE2__) && !defined(RUNSWIFT_VISION_NO_SIMD)
@@ -16,19 +18,8 @@ namespace vision {
 
 namespace {
 
-// A small deterministic generator (xorshift32): the same frame always gives the same lines.
-struct Rng {
-  std::uint32_t s;
-  std::uint32_t next() {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    return s;
-  }
-  // Uniform in 0..n-1 by a multiply and a shift: `next() % n` is an integer division, tens of
-  // cycles, and a RANSAC draws hundreds a frame.
-  int below(int n) { return static_cast<int>(static_cast<std::uint64_t>(next()) * static_cast<std::uint32_t>(n) >> 32); }
-};
+// A small deterministic generator: the same frame always gives the same lines.
+using Rng = rsrandom::XorShift32;
 
 // The first row in [y, end) of saliency column `col` whose colour is a or b, else end.
 // end <= MAX_SAL_ROWS: the column array's length, so whole blocks of 16 stay inside it (bytes
