@@ -43,14 +43,34 @@ void addCounts(std::uint16_t* to, const std::uint16_t* from) {
   to[8] = static_cast<std::uint16_t>(to[8] + from[8]);
 }
 
+}  // namespace
+
 // Everything the join rules need to know about a finished run.
-struct RunInfo {
+struct RegionBuilder::RunInfo {
   Run run;
   std::uint16_t count[NUM_COLOURS];
   int robotLo, robotHi;  // y range of its robot-coloured pixels (lo > hi: none)
   bool orange() const { return count[Orange] > 0; }
   bool robot() const { return count[Red] + count[Blue] > 0; }
 };
+
+namespace {
+
+// §4.11.1 the join rules: may run `ri` join region `g` of the previous column?
+bool canJoin(const Region& g, const RegionBuilder::RunInfo& ri, const VisionParams& p) {
+  if (g.hasOrange() != ri.orange()) return false;  // balls apart from lines and robots
+  const int gap = ri.run.fieldEdge ? p.joinGapOnFieldEdge : p.joinGap;
+  const bool regRobot = g.robotPixels() > 0;
+  if (ri.robot() && !regRobot && g.width() >= gap) return false;
+  if (!ri.robot() && regRobot && ri.run.x - g.rightMostRobotX >= gap) return false;
+  if (!ri.orange()) {
+    // Run length within 1/2..2x of the region's average. Not for ball regions: a circle's
+    // runs grow from its rim to its middle.
+    const float avg = g.averageRun(), len = static_cast<float>(ri.run.length());
+    if (len * p.runLengthRatio < avg || len > avg * p.runLengthRatio) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -138,166 +158,163 @@ int RegionBuilder::merge(RegionResult& r, int a, int b) {
   return keep;
 }
 
+// A finished run: joined to the region of the previous column's runs it overlaps (the
+// constant-time join of §4.11.1: that column's runs sorted by start y, searched from
+// `searchFrom`), merging regions it joins, or a new region; then listed for the next column.
+void RegionBuilder::joinRun(RegionResult& r, const RunInfo& ri, const VisionParams& p, int nPrev, int& searchFrom,
+                            int& nCur) {
+  const Run& run = ri.run;
+  if (run.endY < run.startY) return;
+  const int len = run.length();
+  if (ri.count[Unclassified] == len && len < p.minUnclassifiedRun) return;  // edge jitter
+  // The constant-time join: the previous column's runs sorted by start y.
+  int joined = -1;
+  for (int i = searchFrom; i < nPrev; ++i) {
+    const ColumnRun& pr = prev_[i];
+    if (pr.endY < run.startY) {
+      if (i == searchFrom) ++searchFrom;  // above this run, so above every later one too
+      continue;
+    }
+    if (pr.startY > run.endY) break;
+    const int g = find(r, pr.region);
+    if (g == joined) continue;
+    if (!canJoin(r.regions[static_cast<std::size_t>(g)], ri, p)) continue;
+    if (joined < 0) {
+      if (r.numRuns >= RegionResult::MAX_RUNS) return;
+      addRun(r, g, run, ri.robotLo, ri.robotHi, ri.count);
+      joined = g;
+    } else {
+      joined = merge(r, joined, g);
+    }
+  }
+  if (joined < 0) {
+    if (r.numRegions >= RegionResult::MAX_REGIONS || r.numRuns >= RegionResult::MAX_RUNS) return;
+    joined = r.numRegions++;
+    r.regions[static_cast<std::size_t>(joined)] = Region{};
+    r.parent[static_cast<std::size_t>(joined)] = I16(joined);
+    addRun(r, joined, run, ri.robotLo, ri.robotHi, ri.count);
+  }
+  cur_[nCur++] = {I16(joined), run.startY, run.endY};
+}
+
+// One saliency column from `start` down (§4.11.1 the run rules), each finished run joined;
+// returns how many runs it lists in cur_ for the next column.
+int RegionBuilder::scanColumn(const Saliency& s, int x, int start, const VisionParams& p, RegionResult& r,
+                              int nPrev) {
+  const int rows = s.rows;
+  const std::uint8_t* col = s.column(x);
+  int nCur = 0, searchFrom = 0;
+  auto finish = [&](const RunInfo& ri) { joinRun(r, ri, p, nPrev, searchFrom, nCur); };
+
+  // §4.11.1 the run rules.
+  bool inRun = false, orangeRun = false;
+  int greens = 0, unclassified = 0;
+  RunInfo ri{};
+  // The open run's colour counts and robot-colour rows live in registers, copied into `ri`
+  // when it ends: counted in ri (memory) every pixel waited on the previous pixel's store to
+  // the same counter and to robotLo (a sampling profile put a fifth of the builder's samples
+  // on that load). A class a byte, as in the saliency scan (§4.9): a run holds at most
+  // MAX_SAL_ROWS pixels and never Background (it ends there), so eight bytes hold them all.
+  // 6% more instructions (211k to 224k a frame, callgrind: the unpacking), but the stage went
+  // from 17.7-18.4 to 17.0-17.5 us median (vision_bench, five alternating runs).
+  static constexpr std::array<std::uint64_t, Background> INC = {
+      1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56};
+  static_assert(Background == 8 && MAX_SAL_ROWS <= 255, "one byte a class in a 64-bit word");
+  std::uint64_t packed = 0;
+  int robotLo = rows, robotHi = -1;
+  // Ends the open run: its counts into ri, less `trail` pixels of class k.
+  auto unpack = [&](Colour k, int trail) {
+    const std::uint64_t w = packed - INC[k] * static_cast<std::uint64_t>(trail);
+    if constexpr (std::endian::native == std::endian::little) {
+      // Bytes to 16-bit lanes, four at a time, without a loop.
+      auto spread = [](std::uint64_t b) {
+        b = (b | b << 16) & 0x0000FFFF0000FFFFull;
+        return (b | b << 8) & 0x00FF00FF00FF00FFull;
+      };
+      const std::uint64_t lanes[2] = {spread(w & 0xFFFFFFFFull), spread(w >> 32)};
+      std::memcpy(ri.count, lanes, sizeof lanes);
+    } else {
+      for (int c = 0; c < Background; ++c) ri.count[c] = static_cast<std::uint16_t>(w >> (8 * c) & 0xFF);
+    }
+    ri.count[Background] = 0;
+    ri.robotLo = robotLo;
+    ri.robotHi = robotHi;
+  };
+  int y = start;
+  for (; y < rows; ++y) {
+    if (!inRun) y = skipGreen(col, y, rows);  // most of a column is field
+    if (y >= rows) break;
+    const std::uint8_t c = col[y];
+    if (c == Background) break;
+    if (inRun) {
+      // Branch-free: inside a run the colours alternate unpredictably (JPEG noise, single
+      // greens), and mispredicted branches here were most of this stage's time (callgrind
+      // --branch-sim: ~2000 a frame).
+      auto add = [&](std::uint8_t k) {
+        packed += INC[k];
+        const bool robot = k == Red || k == Blue;
+        robotLo = std::min(robotLo, robot ? y : robotLo);
+        robotHi = std::max(robotHi, robot ? y : robotHi);
+      };
+      // Ends the run at endY, dropping its `trail` trailing pixels of colour `k`.
+      auto endAt = [&](int endY, Colour k, int trail) {
+        ri.run.endY = I16(endY);
+        unpack(k, trail);
+        inRun = false;
+        finish(ri);
+      };
+      if (orangeRun) {
+        // An orange run ends on green, white or a robot colour, or a few unclassified.
+        if (c == Green || c == White || c == Red || c == Blue) {
+          endAt(y - 1 - unclassified, Unclassified, unclassified);  // c may start a run
+        } else {
+          add(c);
+          unclassified = (unclassified + 1) & -static_cast<int>(c == Unclassified);
+          if (unclassified >= p.unclassifiedRunEnd) endAt(y - unclassified, Unclassified, unclassified);
+          continue;
+        }
+      } else {
+        // Any other run ends on orange or on more than one green in a row.
+        if (c == Orange) {
+          endAt(y - 1 - greens, Green, greens);  // the orange starts a ball run
+        } else {
+          add(c);
+          greens = (greens + 1) & -static_cast<int>(c == Green);
+          if (greens >= 2) endAt(y - greens, Green, greens);
+          continue;
+        }
+      }
+    }
+    if (startsRun(c) || (c == Unclassified && y == start)) {
+      inRun = true;
+      orangeRun = c == Orange;
+      greens = unclassified = 0;
+      ri = RunInfo{};
+      ri.run.x = I16(x);
+      ri.run.startY = I16(y);
+      ri.run.fieldEdge = y <= start + 1;
+      packed = INC[c];
+      robotLo = rows;
+      robotHi = -1;
+      if (c == Red || c == Blue) robotLo = robotHi = y;
+    }
+  }
+  if (inRun) {
+    const int trail = orangeRun ? unclassified : greens;
+    ri.run.endY = I16(y - 1 - trail);
+    unpack(orangeRun ? Unclassified : Green, trail);
+    finish(ri);
+  }
+  return nCur;
+}
+
 void RegionBuilder::build(const Saliency& s, const FieldEdgeResult& edge, const VisionParams& p,
                           RegionResult& r) {
   r.numRegions = r.numRuns = r.numRobotRegions = 0;
   int nPrev = 0;
-  const int cols = s.cols, rows = s.rows;
-
-  auto canJoin = [&](const Region& g, const RunInfo& ri) {
-    if (g.hasOrange() != ri.orange()) return false;  // balls apart from lines and robots
-    const int gap = ri.run.fieldEdge ? p.joinGapOnFieldEdge : p.joinGap;
-    const bool regRobot = g.robotPixels() > 0;
-    if (ri.robot() && !regRobot && g.width() >= gap) return false;
-    if (!ri.robot() && regRobot && ri.run.x - g.rightMostRobotX >= gap) return false;
-    if (!ri.orange()) {
-      // Run length within 1/2..2x of the region's average. Not for ball regions: a circle's
-      // runs grow from its rim to its middle.
-      const float avg = g.averageRun(), len = static_cast<float>(ri.run.length());
-      if (len * p.runLengthRatio < avg || len > avg * p.runLengthRatio) return false;
-    }
-    return true;
-  };
-
-  for (int x = 0; x < cols; ++x) {
-    int nCur = 0, searchFrom = 0;
-    const std::uint8_t* col = s.column(x);
+  for (int x = 0; x < s.cols; ++x) {
     const int start = std::max(0, edge.edgeRow[static_cast<std::size_t>(x)] - p.edgeMargin);
-
-    auto finish = [&](RunInfo& ri) {
-      Run& run = ri.run;
-      if (run.endY < run.startY) return;
-      const int len = run.length();
-      if (ri.count[Unclassified] == len && len < p.minUnclassifiedRun) return;  // edge jitter
-      // The constant-time join: the previous column's runs sorted by start y.
-      int joined = -1;
-      for (int i = searchFrom; i < nPrev; ++i) {
-        const ColumnRun& pr = prev_[i];
-        if (pr.endY < run.startY) {
-          if (i == searchFrom) ++searchFrom;  // above this run, so above every later one too
-          continue;
-        }
-        if (pr.startY > run.endY) break;
-        const int g = find(r, pr.region);
-        if (g == joined) continue;
-        if (!canJoin(r.regions[static_cast<std::size_t>(g)], ri)) continue;
-        if (joined < 0) {
-          if (r.numRuns >= RegionResult::MAX_RUNS) return;
-          addRun(r, g, run, ri.robotLo, ri.robotHi, ri.count);
-          joined = g;
-        } else {
-          joined = merge(r, joined, g);
-        }
-      }
-      if (joined < 0) {
-        if (r.numRegions >= RegionResult::MAX_REGIONS || r.numRuns >= RegionResult::MAX_RUNS) return;
-        joined = r.numRegions++;
-        r.regions[static_cast<std::size_t>(joined)] = Region{};
-        r.parent[static_cast<std::size_t>(joined)] = I16(joined);
-        addRun(r, joined, run, ri.robotLo, ri.robotHi, ri.count);
-      }
-      cur_[nCur++] = {I16(joined), run.startY, run.endY};
-    };
-
-    // §4.11.1 the run rules.
-    bool inRun = false, orangeRun = false;
-    int greens = 0, unclassified = 0;
-    RunInfo ri{};
-    // The open run's colour counts and robot-colour rows live in registers, copied into `ri`
-    // when it ends: counted in ri (memory) every pixel waited on the previous pixel's store to
-    // the same counter and to robotLo (a sampling profile put a fifth of the builder's samples
-    // on that load). A class a byte, as in the saliency scan (§4.9): a run holds at most
-    // MAX_SAL_ROWS pixels and never Background (it ends there), so eight bytes hold them all.
-    // 6% more instructions (211k to 224k a frame, callgrind: the unpacking), but the stage went
-    // from 17.7-18.4 to 17.0-17.5 us median (vision_bench, five alternating runs).
-    static constexpr std::array<std::uint64_t, Background> INC = {
-        1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56};
-    static_assert(Background == 8 && MAX_SAL_ROWS <= 255, "one byte a class in a 64-bit word");
-    std::uint64_t packed = 0;
-    int robotLo = rows, robotHi = -1;
-    // Ends the open run: its counts into ri, less `trail` pixels of class k.
-    auto unpack = [&](Colour k, int trail) {
-      const std::uint64_t w = packed - INC[k] * static_cast<std::uint64_t>(trail);
-      if constexpr (std::endian::native == std::endian::little) {
-        // Bytes to 16-bit lanes, four at a time, without a loop.
-        auto spread = [](std::uint64_t b) {
-          b = (b | b << 16) & 0x0000FFFF0000FFFFull;
-          return (b | b << 8) & 0x00FF00FF00FF00FFull;
-        };
-        const std::uint64_t lanes[2] = {spread(w & 0xFFFFFFFFull), spread(w >> 32)};
-        std::memcpy(ri.count, lanes, sizeof lanes);
-      } else {
-        for (int c = 0; c < Background; ++c) ri.count[c] = static_cast<std::uint16_t>(w >> (8 * c) & 0xFF);
-      }
-      ri.count[Background] = 0;
-      ri.robotLo = robotLo;
-      ri.robotHi = robotHi;
-    };
-    int y = start;
-    for (; y < rows; ++y) {
-      if (!inRun) y = skipGreen(col, y, rows);  // most of a column is field
-      if (y >= rows) break;
-      const std::uint8_t c = col[y];
-      if (c == Background) break;
-      if (inRun) {
-        // Branch-free: inside a run the colours alternate unpredictably (JPEG noise, single
-        // greens), and mispredicted branches here were most of this stage's time (callgrind
-        // --branch-sim: ~2000 a frame).
-        auto add = [&](std::uint8_t k) {
-          packed += INC[k];
-          const bool robot = k == Red || k == Blue;
-          robotLo = std::min(robotLo, robot ? y : robotLo);
-          robotHi = std::max(robotHi, robot ? y : robotHi);
-        };
-        // Ends the run at endY, dropping its `trail` trailing pixels of colour `k`.
-        auto endAt = [&](int endY, Colour k, int trail) {
-          ri.run.endY = I16(endY);
-          unpack(k, trail);
-          inRun = false;
-          finish(ri);
-        };
-        if (orangeRun) {
-          // An orange run ends on green, white or a robot colour, or a few unclassified.
-          if (c == Green || c == White || c == Red || c == Blue) {
-            endAt(y - 1 - unclassified, Unclassified, unclassified);  // c may start a run
-          } else {
-            add(c);
-            unclassified = (unclassified + 1) & -static_cast<int>(c == Unclassified);
-            if (unclassified >= p.unclassifiedRunEnd) endAt(y - unclassified, Unclassified, unclassified);
-            continue;
-          }
-        } else {
-          // Any other run ends on orange or on more than one green in a row.
-          if (c == Orange) {
-            endAt(y - 1 - greens, Green, greens);  // the orange starts a ball run
-          } else {
-            add(c);
-            greens = (greens + 1) & -static_cast<int>(c == Green);
-            if (greens >= 2) endAt(y - greens, Green, greens);
-            continue;
-          }
-        }
-      }
-      if (startsRun(c) || (c == Unclassified && y == start)) {
-        inRun = true;
-        orangeRun = c == Orange;
-        greens = unclassified = 0;
-        ri = RunInfo{};
-        ri.run.x = I16(x);
-        ri.run.startY = I16(y);
-        ri.run.fieldEdge = y <= start + 1;
-        packed = INC[c];
-        robotLo = rows;
-        robotHi = -1;
-        if (c == Red || c == Blue) robotLo = robotHi = y;
-      }
-    }
-    if (inRun) {
-      const int trail = orangeRun ? unclassified : greens;
-      ri.run.endY = I16(y - 1 - trail);
-      unpack(orangeRun ? Unclassified : Green, trail);
-      finish(ri);
-    }
+    const int nCur = scanColumn(s, x, start, p, r, nPrev);
     std::swap(prev_, cur_);
     nPrev = nCur;
   }

@@ -68,7 +68,11 @@ class RegionBuilder {
   void build(const Saliency& s, const FieldEdgeResult& edge, const VisionParams& p,
              RegionResult& out);
 
+  struct RunInfo;  // a finished run, as the join rules see it (RegionBuilder.cpp)
+
  private:
+  int scanColumn(const Saliency& s, int x, int start, const VisionParams& p, RegionResult& r, int nPrev);
+  void joinRun(RegionResult& r, const RunInfo& ri, const VisionParams& p, int nPrev, int& searchFrom, int& nCur);
   void addRun(RegionResult& r, int regionIndex, const Run& run, int robotLo, int robotHi,
               const std::uint16_t* counts);
   int find(RegionResult& r, int i);
