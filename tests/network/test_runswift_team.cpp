@@ -1,6 +1,12 @@
 // Two real runswift processes (offline seams) and the project's GameController sender on
 // loopback: both follow the GameController's states and score, and each hears its team-mate
 // at the transmitter's 5 Hz (§3.4.1, §3.4.2), all through the threads main starts.
+// Without the Perception thread: under QEMU (the robot build's tests, issue 19) Perception's first
+// construction is ~2.5 s of CPU (localisation's field-line distance map, in emulated x87), and a
+// stop waits for it, so each runswift took ~6.7 s of wall time for its 3.5 s; with the suite's
+// other tests beside it (ctest -j2, or two copies at once) the four processes overran the 20 s
+// wait, no output yet (10 of 10 pairs of copies failed so; without Perception 0.17 s of CPU and
+// 3.9 s of wall time a runswift). The team's packets come from the network threads alone.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -48,7 +54,10 @@ TEST(RunswiftTeam, TwoRobotsFollowTheGameControllerAndHearEachOther) {
                                  "--transmitter.port", std::to_string(teamPort),
                                  "--gamecontroller.port", std::to_string(gcPort),
                                  "--debug.logpath", (dir / ("log" + p)).string(),
-                                 "--speech.output", "log", "--debug.shutdowntime", "3.5"},
+                                 "--speech.output", "log", "--debug.shutdowntime", "3.5",
+                                 // Not Perception: nothing here looks at it, and its start-up is what
+                                 // made this test time out under load in the robot build (above).
+                                 "--debug.perception", "false"},
         dir / ("robot" + p + ".out")));
     ASSERT_TRUE(robots.back()->started());
   }
