@@ -248,137 +248,128 @@ Eigen::Vector2d SlowWalkGenerator::comShift(bool supportLeft, const Stance& st, 
   return s;
 }
 
-JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, const SensorValues& sensors,
-                                          Odometry& odo) {
-  const ActionCommand::Body& b = request.body;
-  const bool slow = b.actionType == ActionCommand::Body::SLOW;
-  if (slow && b.power <= 0.01f) kickArmed_ = true;
-
-  if (phase_ == Phase::Kick) {
-    JointValues j = kick_.makeJoints(request, sensors, odo);
-    if (!kick_.isActive()) {
-      phase_ = Phase::Stand;
-      kickArmed_ = false;  // one kick per request
-      stance_ = {};
-      yaw_ = 0;
-      shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
-    }
-    return j;
+// §6.10 level 1: the forward kick runs until it is done, then the robot stands.
+JointValues SlowWalkGenerator::continueKick(const ActionCommand::All& request, const SensorValues& sensors,
+                                            Odometry& odo) {
+  JointValues j = kick_.makeJoints(request, sensors, odo);
+  if (!kick_.isActive()) {
+    phase_ = Phase::Stand;
+    kickArmed_ = false;  // one kick per request
+    stance_ = {};
+    yaw_ = 0;
+    shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
   }
+  return j;
+}
 
-  double tf, tl, tt;
-  targets(b, tf, tl, tt);
-  const bool quiet = !nonZero(tf, tl, tt);
-
-  const FootPose supBefore = supportLeft_ ? stance_.left : stance_.right;
-  const double yawBefore = yaw_;
-  const bool supLeftBefore = supportLeft_;
-
-  if (phase_ == Phase::Blend && t_ < 0) {
-    blendFrom_ = sensors.jointAngles;
-    t_ = 0;
-  }
-  if (phase_ == Phase::Stand) {
-    if (stopping_) stopping_ = false;  // stopped: a later request may start again
-    if (slow && b.power > 0.01f && kickArmed_) {
-      // §6.10 level 1: a kick, from standing with the feet together.
-      const double turn = std::isfinite(b.turn) ? b.turn : 0;
-      if (std::abs(turn) < 3 * PI / 4) {
-        phase_ = Phase::Kick;
-        kick_.reset();
-        return kick_.makeJoints(request, sensors, odo);
-      }
-      // Backward (§6.10.2): the kicking foot is the one on the ball's side; the other steps
-      // forward until the ball is beside it.
-      back_ = BackStage::Step;
-      const bool kickLeft = b.left >= 0;
-      supportLeft_ = kickLeft;  // the weight onto the kicking foot for the step
-      backStep_ = std::clamp(static_cast<double>(b.forward) - kc_.backBallMm, 40.0,
-                             static_cast<double>(kc_.backStepMaxMm));
-      // The kicking foot lines up on the ball's line: inwards of its own place by as much as
-      // the ball is (its nominal place is half the feet's 100 mm spacing out), within the room
-      // the other foot leaves.
-      const double ballLeft = std::abs(static_cast<double>(b.left));
-      backInward_ = std::clamp(ballLeft < 1 ? 0.0 : 50.0 - ballLeft, -20.0,
-                               static_cast<double>(kc_.backInwardMaxMm));
-      // Power maps to the sweep's period with a floor: shorter sweeps spin the robot on its
-      // support foot and topple it (§6.10.1 kickPeriod, the backward kick's own figures).
-      const double power = std::clamp(b.power, 0.01f, 1.0f);
-      backPeriod_ = std::max(static_cast<double>(kc_.backPeriodMin),
-                             kc_.backPeriodBase - kc_.backPeriodPerPower * power);
-      beginPhase(Phase::Rock);
+// Standing: a kick request starts a kick (true: the forward one, which the caller runs now),
+// a walk request starts the first step's rock.
+bool SlowWalkGenerator::leaveStand(const ActionCommand::Body& b, bool slow, bool quiet, double tl, double tt) {
+  if (stopping_) stopping_ = false;  // stopped: a later request may start again
+  if (slow && b.power > 0.01f && kickArmed_) {
+    // §6.10 level 1: a kick, from standing with the feet together.
+    const double turn = std::isfinite(b.turn) ? b.turn : 0;
+    if (std::abs(turn) < 3 * PI / 4) {
+      phase_ = Phase::Kick;
+      kick_.reset();
+      return true;  // the caller runs its first tick
     }
-    if (!quiet) {
-      // The first swing is the foot that leads sideways or in the turn (the left one for
-      // straight walking), so the weight goes onto the other foot first.
-      const bool swingLeft = tl > 0.5 || (std::abs(tl) <= 0.5 && tt >= -0.005);
-      supportLeft_ = !swingLeft;
-      beginPhase(Phase::Rock);
-    }
+    // Backward (§6.10.2): the kicking foot is the one on the ball's side; the other steps
+    // forward until the ball is beside it.
+    back_ = BackStage::Step;
+    const bool kickLeft = b.left >= 0;
+    supportLeft_ = kickLeft;  // the weight onto the kicking foot for the step
+    backStep_ = std::clamp(static_cast<double>(b.forward) - kc_.backBallMm, 40.0,
+                           static_cast<double>(kc_.backStepMaxMm));
+    // The kicking foot lines up on the ball's line: inwards of its own place by as much as
+    // the ball is (its nominal place is half the feet's 100 mm spacing out), within the room
+    // the other foot leaves.
+    const double ballLeft = std::abs(static_cast<double>(b.left));
+    backInward_ = std::clamp(ballLeft < 1 ? 0.0 : 50.0 - ballLeft, -20.0,
+                             static_cast<double>(kc_.backInwardMaxMm));
+    // Power maps to the sweep's period with a floor: shorter sweeps spin the robot on its
+    // support foot and topple it (§6.10.1 kickPeriod, the backward kick's own figures).
+    const double power = std::clamp(b.power, 0.01f, 1.0f);
+    backPeriod_ = std::max(static_cast<double>(kc_.backPeriodMin),
+                           kc_.backPeriodBase - kc_.backPeriodPerPower * power);
+    beginPhase(Phase::Rock);
   }
+  if (!quiet) {
+    // The first swing is the foot that leads sideways or in the turn (the left one for
+    // straight walking), so the weight goes onto the other foot first.
+    const bool swingLeft = tl > 0.5 || (std::abs(tl) <= 0.5 && tt >= -0.005);
+    supportLeft_ = !swingLeft;
+    beginPhase(Phase::Rock);
+  }
+  return false;
+}
 
-  if (phase_ != Phase::Stand) {
-    t_ += DT;
-    if (phase_ != Phase::Blend) place(t_);
-    if (t_ >= phaseLength(phase_) - 1e-9) {
-      switch (phase_) {
-        case Phase::Blend: phase_ = Phase::Stand; break;
-        case Phase::Rock:
-          if (back_ == BackStage::Step) {
-            step_ = {backStep_, 0, 0, kc_.liftMm};
-            beginPhase(Phase::Lift);
-          } else if (back_ == BackStage::Kick) {
-            step_ = {0, 0, 0, kc_.liftMm};
-            beginPhase(Phase::KickLift);
-          } else if (quiet && feetTogether()) {
-            beginPhase(Phase::Centre);
-          } else {
-            // §6.7 step 2: the lift drops with left and turn; the step is fixed now.
-            step_.forward = tf, step_.left = tl, step_.turn = tt;
-            step_.lift = c_.liftMm * std::max(0.2, 1 - c_.liftDropLeft * std::abs(tl) / c_.maxLeftMm -
-                                                       c_.liftDropTurn * std::abs(tt) / c_.maxTurnRad);
-            beginPhase(Phase::Lift);
-          }
-          break;
-        case Phase::Lift: beginPhase(Phase::Move); break;
-        case Phase::Move: beginPhase(Phase::Lower); break;
-        case Phase::Lower:
-          ++steps_;
-          if (back_ == BackStage::Step) {
-            back_ = BackStage::Kick;  // the support foot is next to the ball: onto it
-            supportLeft_ = !supportLeft_;
-            beginPhase(Phase::Rock);
-          } else if (back_ == BackStage::Done) {
-            back_ = BackStage::None;
-            ++backKicks_;
-            kickArmed_ = false;  // one kick per request
-            beginPhase(Phase::Centre);
-          } else if (quiet && feetTogether()) {
-            beginPhase(Phase::Centre);
-          } else {
-            supportLeft_ = !supportLeft_;  // the foot just put down takes the weight
-            beginPhase(Phase::Rock);
-          }
-          break;
-        case Phase::Centre:
-          phase_ = Phase::Stand;
-          stance_ = {};
-          yaw_ = 0;
-          crouch_ = 0;
-          shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
-          break;
-        case Phase::KickLift: beginPhase(Phase::KickOver); break;
-        case Phase::KickOver: beginPhase(Phase::KickDown); break;
-        case Phase::KickDown: beginPhase(Phase::KickSwing); break;
-        case Phase::KickSwing: beginPhase(Phase::KickReplace); break;
-        case Phase::KickReplace:
-          back_ = BackStage::Done;
-          beginPhase(Phase::Lower);
-          break;
-        case Phase::Stand: case Phase::Kick: break;
-      }
+// One 10 ms tick of the current phase; at its end, the next phase (§6.7 step 2, §6.10.2).
+void SlowWalkGenerator::advancePhase(double tf, double tl, double tt, bool quiet) {
+  t_ += DT;
+  if (phase_ != Phase::Blend) place(t_);
+  if (t_ >= phaseLength(phase_) - 1e-9) {
+    switch (phase_) {
+      case Phase::Blend: phase_ = Phase::Stand; break;
+      case Phase::Rock:
+        if (back_ == BackStage::Step) {
+          step_ = {backStep_, 0, 0, kc_.liftMm};
+          beginPhase(Phase::Lift);
+        } else if (back_ == BackStage::Kick) {
+          step_ = {0, 0, 0, kc_.liftMm};
+          beginPhase(Phase::KickLift);
+        } else if (quiet && feetTogether()) {
+          beginPhase(Phase::Centre);
+        } else {
+          // §6.7 step 2: the lift drops with left and turn; the step is fixed now.
+          step_.forward = tf, step_.left = tl, step_.turn = tt;
+          step_.lift = c_.liftMm * std::max(0.2, 1 - c_.liftDropLeft * std::abs(tl) / c_.maxLeftMm -
+                                                     c_.liftDropTurn * std::abs(tt) / c_.maxTurnRad);
+          beginPhase(Phase::Lift);
+        }
+        break;
+      case Phase::Lift: beginPhase(Phase::Move); break;
+      case Phase::Move: beginPhase(Phase::Lower); break;
+      case Phase::Lower:
+        ++steps_;
+        if (back_ == BackStage::Step) {
+          back_ = BackStage::Kick;  // the support foot is next to the ball: onto it
+          supportLeft_ = !supportLeft_;
+          beginPhase(Phase::Rock);
+        } else if (back_ == BackStage::Done) {
+          back_ = BackStage::None;
+          ++backKicks_;
+          kickArmed_ = false;  // one kick per request
+          beginPhase(Phase::Centre);
+        } else if (quiet && feetTogether()) {
+          beginPhase(Phase::Centre);
+        } else {
+          supportLeft_ = !supportLeft_;  // the foot just put down takes the weight
+          beginPhase(Phase::Rock);
+        }
+        break;
+      case Phase::Centre:
+        phase_ = Phase::Stand;
+        stance_ = {};
+        yaw_ = 0;
+        crouch_ = 0;
+        shift_ = shiftTarget_ = Eigen::Vector2d::Zero();
+        break;
+      case Phase::KickLift: beginPhase(Phase::KickOver); break;
+      case Phase::KickOver: beginPhase(Phase::KickDown); break;
+      case Phase::KickDown: beginPhase(Phase::KickSwing); break;
+      case Phase::KickSwing: beginPhase(Phase::KickReplace); break;
+      case Phase::KickReplace:
+        back_ = BackStage::Done;
+        beginPhase(Phase::Lower);
+        break;
+      case Phase::Stand: case Phase::Kick: break;
     }
   }
+}
+
+// The CoM shift the feet move towards this tick.
+void SlowWalkGenerator::aimComShift(const SensorValues& sensors) {
   // The CoM over the foot that carries (or is about to carry) the robot.
   // During the rock, over the foot as it will be at the rock's end: the rock's own move of the
   // feet (the support foot's offsets to 0) carries the hips most of the way.
@@ -394,19 +385,20 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
   } else if (phase_ != Phase::Blend && phase_ != Phase::Stand && phase_ != Phase::Centre) {
     shiftTarget_ = comShift(supportLeft_, stance_, sensors);
   }
+}
 
-  pending_ = !stopping_ && ((slow && b.power > 0.01f && kickArmed_) || !quiet);
+// §6.7 step 3: odometry from the support foot's move under the hips (the CoM shift swings
+// back and forth and is left out); the hips yaw over it as the feet open and close.
+void SlowWalkGenerator::addOdometry(Odometry& odo, const FootPose& supBefore, double yawBefore,
+                                    bool supLeftBefore) const {
+  const FootPose& supAfter = supLeftBefore ? stance_.left : stance_.right;
+  odo.forward += static_cast<float>(-(supAfter.x - supBefore.x) * c_.slipForward);
+  odo.left += static_cast<float>(-(supAfter.y - supBefore.y) * c_.slipLeft);
+  odo.turn += static_cast<float>((supLeftBefore ? -1 : 1) * (yaw_ - yawBefore) * c_.slipTurn);
+}
 
-  // §6.7 step 3: odometry from the support foot's move under the hips (the CoM shift swings
-  // back and forth and is left out); the hips yaw over it as the feet open and close.
-  {
-    const FootPose& supAfter = supLeftBefore ? stance_.left : stance_.right;
-    odo.forward += static_cast<float>(-(supAfter.x - supBefore.x) * c_.slipForward);
-    odo.left += static_cast<float>(-(supAfter.y - supBefore.y) * c_.slipLeft);
-    odo.turn += static_cast<float>((supLeftBefore ? -1 : 1) * (yaw_ - yawBefore) * c_.slipTurn);
-  }
-
-  // §6.7 steps 5-6: the joints from the stance.
+// §6.7 steps 5-6: the joints from the stance.
+JointValues SlowWalkGenerator::jointsFromStance(const SensorValues& sensors) {
   kinematics::JointAngles a;
   solve(shift_, sensors, a);
   if (back_ == BackStage::Kick || back_ == BackStage::Done) {
@@ -427,6 +419,34 @@ JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, con
   j.angles = a;
   setWalkStiffness(j, c_.armStiffness, c_.legStiffness);
   return j;
+}
+
+JointValues SlowWalkGenerator::makeJoints(const ActionCommand::All& request, const SensorValues& sensors,
+                                          Odometry& odo) {
+  const ActionCommand::Body& b = request.body;
+  const bool slow = b.actionType == ActionCommand::Body::SLOW;
+  if (slow && b.power <= 0.01f) kickArmed_ = true;
+  if (phase_ == Phase::Kick) return continueKick(request, sensors, odo);
+
+  double tf, tl, tt;
+  targets(b, tf, tl, tt);
+  const bool quiet = !nonZero(tf, tl, tt);
+
+  const FootPose supBefore = supportLeft_ ? stance_.left : stance_.right;
+  const double yawBefore = yaw_;
+  const bool supLeftBefore = supportLeft_;
+
+  if (phase_ == Phase::Blend && t_ < 0) {
+    blendFrom_ = sensors.jointAngles;
+    t_ = 0;
+  }
+  if (phase_ == Phase::Stand && leaveStand(b, slow, quiet, tl, tt)) return kick_.makeJoints(request, sensors, odo);
+  if (phase_ != Phase::Stand) advancePhase(tf, tl, tt, quiet);
+  aimComShift(sensors);
+
+  pending_ = !stopping_ && ((slow && b.power > 0.01f && kickArmed_) || !quiet);
+  addOdometry(odo, supBefore, yawBefore, supLeftBefore);
+  return jointsFromStance(sensors);
 }
 
 }  // namespace walk

@@ -102,6 +102,13 @@ class SlowWalkGenerator : public Generator {
   Stance shifted(const Stance& st, const Eigen::Vector2d& shift) const;
   double phaseLength(Phase p) const;
   bool feetTogether() const;
+  // makeJoints' parts, in the order it runs them.
+  JointValues continueKick(const ActionCommand::All& request, const SensorValues& sensors, Odometry& odo);
+  bool leaveStand(const ActionCommand::Body& b, bool slow, bool quiet, double tl, double tt);
+  void advancePhase(double tf, double tl, double tt, bool quiet);
+  void aimComShift(const SensorValues& sensors);
+  void addOdometry(Odometry& odo, const FootPose& supBefore, double yawBefore, bool supLeftBefore) const;
+  JointValues jointsFromStance(const SensorValues& sensors);
 
   SlowWalkConfig c_;
   KickConfig kc_;
