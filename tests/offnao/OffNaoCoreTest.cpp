@@ -74,10 +74,14 @@ TEST(Stream, AppliesRecordsAndCountsDamage) {
   EXPECT_FALSE(applyPayload(st, c, {0xFF, 0x00}));                                          // not CBOR
   EXPECT_FALSE(applyPayload(st, c, json::to_cbor(json{{"type", "camera"}, {"width", "x"}})));  // wrong kind
   EXPECT_FALSE(applyPayload(st, c, json::to_cbor(json{{"type", "novelty"}})));
-  EXPECT_EQ(c.damaged, 2u);
+  // An array claiming 2^64 - 1 items (nlohmann throws even with exceptions off: found by
+  // fuzz_offnao_stream), and nesting far deeper than the reader recurses safely.
+  EXPECT_FALSE(applyPayload(st, c, {0xA1, 0x61, 'x', 0x9B, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
+  EXPECT_FALSE(applyPayload(st, c, std::vector<std::uint8_t>(100000, 0x81)));
+  EXPECT_EQ(c.damaged, 4u);
   EXPECT_EQ(c.unknown, 1u);
   EXPECT_EQ(c.frames, 1u);
-  EXPECT_EQ(c.messages, 6u);
+  EXPECT_EQ(c.messages, 8u);
 }
 
 TEST(Stream, MessagesToTheRobotParseWithItsOwnParser) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "recording/RecordingFile.hpp"
+#include "recording/RecordingFormat.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
 
 namespace offnao::tool {
@@ -84,7 +85,17 @@ bool apply(RobotState& state, StreamCounts& counts, json&& message) {
 
 bool applyPayload(RobotState& state, StreamCounts& counts, const std::vector<std::uint8_t>& payload) {
   counts.bytes += 4 + payload.size();
-  json j = json::from_cbor(payload, true, false);
+  // The recording library's check first: one well-formed item, nested at most 32 deep (nlohmann's
+  // reader recurses), then nlohmann, which still throws for some bad input with exceptions off
+  // (an array length beyond its max_size: fuzz_offnao_stream found it).
+  json j = json::value_t::discarded;
+  if (recording::cborShapeOk(payload.data(), payload.size())) {
+    try {
+      j = json::from_cbor(payload, true, false);
+    } catch (const json::exception&) {
+      j = json::value_t::discarded;
+    }
+  }
   if (j.is_discarded()) {
     ++counts.messages;
     ++counts.damaged;
