@@ -339,6 +339,43 @@ TEST(RemoteControl, KeysRampTheWalkAndAStopIsAtOnce) {
   EXPECT_TRUE(r.command().is_null());
 }
 
+// What the keys and the Camera tab send is what the robot's own parsers take
+// (robot/transmitter/README.md: the remote and camera commands).
+TEST(RemoteControl, TheRobotsParsersAcceptWhatTheToolSends) {
+  RemoteControl r;
+  r.keyDown('R');
+  std::string why;
+  auto stand = offnao::parseRemoteArgs(r.command(), &why);
+  ASSERT_TRUE(stand) << why;
+  EXPECT_EQ(stand->body.actionType, ActionCommand::Body::STAND);
+  r.keyDown('W');
+  r.keyDown('A');
+  r.keyDown('E');
+  for (int i = 0; i < 50; ++i) r.tick(0.1f);  // full speed in every direction
+  auto walk = offnao::parseRemoteArgs(r.command(), &why);
+  ASSERT_TRUE(walk) << why;
+  EXPECT_EQ(walk->body.actionType, ActionCommand::Body::WALK);
+  EXPECT_EQ(walk->body.forward, 240);
+  EXPECT_EQ(walk->body.left, 120);
+  EXPECT_FLOAT_EQ(walk->body.turn, -1.0f);
+  r.keyDown('K');
+  auto kick = offnao::parseRemoteArgs(r.command(), &why);
+  ASSERT_TRUE(kick) << why;
+  EXPECT_EQ(kick->body.actionType, ActionCommand::Body::KICK);
+  r.keyDown('R');
+  auto release = offnao::parseRemoteArgs(r.command(), &why);
+  ASSERT_TRUE(release) << why;
+  EXPECT_TRUE(release->release);
+  for (const CameraControl& c : defaultCameraControls()) {
+    for (int v : {c.min, c.value, c.max}) {
+      const auto a = offnao::parseCameraArgs({{"camera", "bottom"}, {"control", c.name}, {"value", v}}, &why);
+      ASSERT_TRUE(a) << c.name << "=" << v << ": " << why;
+      EXPECT_TRUE(a->bottom);
+      EXPECT_EQ(a->value, v);
+    }
+  }
+}
+
 // --- Calibration (§4.8) ---
 
 TEST(Calibration, TrainingARectangleClassifiesItsColour) {

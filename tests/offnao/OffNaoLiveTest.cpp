@@ -1,7 +1,7 @@
 // The offnao app against a live Off-Nao stream (issue 18): runswift's own transmitter
 // (robot/transmitter/OffNaoTransmitter) in this process on a loopback port, fed by a stand-in
 // Perception thread through the frame slot, and `offnao --connect` under Xvfb: it must receive
-// camera frames and show the streamed frame and pose.
+// camera frames, show the streamed frame and pose, and its remote-control keys must steer.
 #include <gtest/gtest.h>
 
 #include <QImage>
@@ -25,7 +25,8 @@ TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
   OffNaoConfig config;
   config.port = 0;  // a free one
   config.secret = "s3cret";
-  OffNaoTransmitter tx(config, bb, slot, nullptr, stats, "live-test");
+  auto remote = std::make_shared<offnao::RemoteControl>();
+  OffNaoTransmitter tx(config, bb, slot, nullptr, stats, "live-test", remote);
   const test::Scene scene;
   bb.localisation.write(scene.perception.localisation);
   std::atomic<bool> stop{false};
@@ -33,6 +34,7 @@ TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
     while (!stop) tx.tick();
   });
   std::atomic<std::uint64_t> cycles{0};
+  std::atomic<int> steeredForward{0};  // the largest walk forward remote control gave Perception
   std::thread perception([&] {  // a frame every 33 ms (30 Hz), as a camera
     const auto pixels = test::uniformFrame(640, 480, 160, 128, 128);
     vision::CameraFrame f;
@@ -48,13 +50,17 @@ TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
     while (!stop) {
       f.timestampUs = static_cast<std::int64_t>(++cycles) * 33'333;
       slot->perceptionTick({f, true, m, p, l, a, g});
+      ActionCommand::All steered;  // Perception's own hook: remote control in place of behaviour
+      remote->steer(steered, g);
+      if (steered.body.actionType == ActionCommand::Body::WALK && steered.body.forward > steeredForward)
+        steeredForward = steered.body.forward;
       std::this_thread::sleep_for(std::chrono::milliseconds(33));
     }
   });
   const std::string dir = test::tempDir("live");
   const auto r = test::runOffnao("--connect 127.0.0.1:" + std::to_string(tx.port()) +
-                                 " --secret s3cret --rate 30 --frames 5 --seconds 20 --screenshot-dir " + dir +
-                                 " --tab overview");
+                                 " --secret s3cret --rate 30 --frames 10 --seconds 20 --keys RW --screenshot-dir " +
+                                 dir + " --tab overview");
   stop = true;
   perception.join();
   serve.join();
@@ -63,7 +69,12 @@ TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
   const auto at = r.output.find("offnao: received ");
   ASSERT_NE(at, std::string::npos) << r.output;
   frames = std::stoull(r.output.substr(at + 17));
-  EXPECT_GE(frames, 5u) << r.output;
+  EXPECT_GE(frames, 10u) << r.output;
+  // §3.4.3: R turned remote control on and W held walks forward; the commands went through the
+  // robot's secret check and parser into Perception's steering.
+  EXPECT_GE(remote->received(), 1u) << r.output;
+  EXPECT_GT(steeredForward.load(), 0) << r.output;
+  EXPECT_NE(r.output.find("last reply: command: ok: remote walk forward"), std::string::npos) << r.output;
   std::printf("%s", r.output.c_str());
   EXPECT_GE(stats->bytesOut.load(), 5u * 640 * 480 * 2);
   EXPECT_EQ(stats->refusedTotal(), 0u);

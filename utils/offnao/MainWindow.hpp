@@ -58,6 +58,10 @@ class MainWindow : public QMainWindow {
   std::vector<std::string> screenshots(const std::string& dir, const std::vector<std::string>& tabs);
   static const std::vector<std::string>& tabNames();
 
+  // The keys held for remote control (§3.4.3), as if typed: the scripted mode's --keys.
+  void pressKeys(const std::string& keys) {
+    for (char k : keys) remote_.keyDown(static_cast<unsigned char>(k));
+  }
   const StreamCounts& counts() const { return counts_; }
   const RobotState& state() const { return state_; }
   bool connected() const;

@@ -69,8 +69,9 @@ bool apply(RobotState& state, StreamCounts& counts, json&& message) {
     } else if (t == "reply") {
       ++counts.replies;
       const bool ok = message.value("ok", false);
-      state.lastReply = message.value("to", std::string()) + ": " +
-                        (ok ? std::string("ok") : "refused: " + message.value("reason", std::string()));
+      const std::string reason = message.value("reason", std::string());
+      state.lastReply = message.value("to", std::string()) + ": " + (ok ? "ok" : "refused") +
+                        (reason.empty() ? "" : ": " + reason);
     } else {
       ++counts.unknown;
       return false;

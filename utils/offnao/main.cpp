@@ -1,7 +1,7 @@
 // offnao: the desktop debugging tool (§3.2.2, issue 18; utils/offnao/README.md).
 //   offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]
 //          [--colour-table FILE] [--offsets-file FILE]
-//          [--screenshot-dir DIR [--tab all|NAME,...]] [--frames N] [--seconds S]
+//          [--screenshot-dir DIR [--tab all|NAME,...]] [--frames N] [--seconds S] [--keys KEYS]
 // The scripted mode (--screenshot-dir): opens the recording (at --frame) or waits for --frames
 // camera frames from the stream (at most --seconds; --frames 0: for --seconds), shows each tab,
 // saves a PNG of each, prints what it received (frames/s, MB/s) and exits: 0 if everything asked
@@ -23,7 +23,8 @@ int usage(const std::string& why) {
                "offnao: %s\n"
                "usage: offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]\n"
                "              [--colour-table FILE] [--offsets-file FILE]\n"
-               "              [--screenshot-dir DIR [--tab all|overview,vision,...]] [--frames N] [--seconds S]\n",
+               "              [--screenshot-dir DIR [--tab all|overview,vision,...]] [--frames N] [--seconds S]\n"
+               "              [--keys KEYS]   (remote-control keys held from the start, e.g. RW)\n",
                why.c_str());
   return 2;
 }
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);  // takes Qt's own options (-platform ...) out of argv
   const QStringList args = QApplication::arguments();
   offnao::tool::WindowOptions options;
-  std::string open, connect, shotDir, tabs = "all";
+  std::string open, connect, shotDir, tabs = "all", keys;
   std::size_t frame = 0, wantFrames = 1;
   double seconds = 10;
   try {
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
       else if (a == "--offsets-file") options.offsetsFile = value();
       else if (a == "--screenshot-dir") shotDir = value();
       else if (a == "--tab") tabs = value();
+      else if (a == "--keys") keys = value();
       else if (a == "--frame") frame = static_cast<std::size_t>(number(a, value(), 0, 1e9));
       else if (a == "--frames") wantFrames = static_cast<std::size_t>(number(a, value(), 0, 1e9));
       else if (a == "--seconds") seconds = number(a, value(), 0.1, 1e6);
@@ -119,6 +121,7 @@ int main(int argc, char** argv) {
   QElapsedTimer clock;
   clock.start();
   if (!connect.empty()) w.connectTo(host, port);
+  w.pressKeys(keys);
   if (shotDir.empty()) return app.exec();
 
   // Scripted: wait for the stream (or take the recording as it is), then the screenshots.
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(c.sensors), static_cast<unsigned long long>(c.messages),
                   static_cast<unsigned long long>(c.bytes), s, static_cast<double>(c.frames) / s,
                   static_cast<double>(c.bytes) / s / 1e6, static_cast<unsigned long long>(c.damaged));
+      if (!w.state().lastReply.empty()) std::printf("offnao: last reply: %s\n", w.state().lastReply.c_str());
       if (w.counts().frames < wantFrames) {
         std::fprintf(stderr, "offnao: %zu frames asked, %llu received in %.1f s%s%s\n", wantFrames,
                      static_cast<unsigned long long>(c.frames), s, w.lastError().empty() ? "" : ": ",
