@@ -3,8 +3,10 @@ runswift_add_test(NAME test_recording_format LABEL recording
   SOURCES RecordingFormatTest.cpp RecorderTest.cpp
   LIBS rs_recording)
 runswift_add_test(NAME test_offnao LABEL recording
-  SOURCES OffNaoTest.cpp
-  LIBS rs_offnao)
+  SOURCES OffNaoTest.cpp OffNaoRunswiftTest.cpp
+  LIBS rs_offnao
+  DEFINES RUNSWIFT_PATH="$<TARGET_FILE:runswift>")
+add_dependencies(test_offnao runswift)
 # A run recorded in the simulator (the real runswift and libagent.so) and replayed by runswift.
 runswift_add_test(NAME test_replay LABEL recording TIMEOUT 180
   SOURCES ReplayTest.cpp

@@ -1,0 +1,167 @@
+// The Off-Nao commands through the real runswift (issue 18): a loopback client starts a
+// recording (a ring of files), drives the robot by remote control as a key held down would
+// (a walk held for 1 s, sent every 200 ms for ~1 s), asks for a camera control runswift has no camera for, and
+// goes away. The recording then holds what Perception handed to Motion: behaviour's commands
+// replaced by the walk while it was driven, STAND once the last command lapsed (a lost
+// connection stops the robot), and each ring file reads on its own.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../support/ChildProcess.hpp"
+#include "recording/RecordingFile.hpp"
+#include "transmitter/OffNaoProtocol.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+// A TCP port that was free a moment ago (bound to 0 on loopback, then released).
+std::uint16_t freeTcpPort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+class Client {
+ public:
+  // Connects as soon as runswift listens (its start-up), for up to 10 s.
+  explicit Client(std::uint16_t port) {
+    for (int i = 0; i < 200 && !connected_; ++i) {
+      fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_port = htons(port);
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+      if (!connected_) {
+        ::close(fd_);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+    timeval tv{5, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~Client() {
+    if (connected_) ::close(fd_);
+  }
+  bool connected() const { return connected_; }
+  json receive() {
+    std::uint8_t len[4];
+    if (!readAll(len, 4)) return nullptr;
+    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
+    std::vector<std::uint8_t> p(n);
+    if (!readAll(p.data(), n)) return nullptr;
+    return json::from_cbor(p);
+  }
+  json command(const std::string& command, const json& args) {
+    const auto b = offnao::frame(json{{"type", "command"}, {"secret", "e2e"}, {"command", command}, {"args", args}});
+    if (::send(fd_, b.data(), b.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(b.size())) return nullptr;
+    return receive();
+  }
+
+ private:
+  bool readAll(std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      const ssize_t k = ::recv(fd_, p, n, 0);
+      if (k <= 0) return false;
+      p += k;
+      n -= static_cast<std::size_t>(k);
+    }
+    return true;
+  }
+  int fd_ = -1;
+  bool connected_ = false;
+};
+
+}  // namespace
+
+TEST(OffNaoRunswift, RemoteControlReachesWhatPerceptionHandsToMotionAndStopsWhenTheClientGoes) {
+  const fs::path dir = fs::temp_directory_path() / ("rs-offnao-e2e-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "config");
+  const std::uint16_t port = freeTcpPort();
+  testsupport::ChildProcess rs(
+      {RUNSWIFT_PATH, "--config-dir", (dir / "config").string(), "--robot", "testbot", "--touch", "Null", "--effector",
+       "Null", "--camera", "none", "--debug.logpath", (dir / "log").string(), "--speech.output", "log",
+       "--debug.gamecontroller", "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false",
+       "--debug.shutdowntime", "5", "--offnao.port", std::to_string(port), "--offnao.secret", "e2e", "--record.path",
+       (dir / "run.rsrec").string(), "--record.files", "2", "--record.maxmb", "1"},
+      dir / "runswift.out");
+  ASSERT_TRUE(rs.started());
+  {
+    Client c(port);
+    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port;
+    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    json r = c.command("record", {{"action", "start"}});
+    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1000);
+    int driven = 0;
+    while (std::chrono::steady_clock::now() < until) {  // a key held down
+      r = c.command("remote", {{"body", "walk"}, {"forward", 120}, {"turn", -0.3}, {"timeoutMs", 1000}});
+      ASSERT_TRUE(r.value("ok", false)) << r.dump();
+      ++driven;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    EXPECT_GE(driven, 4);
+    r = c.command("camera", {{"control", "exposure"}, {"value", 40}});
+    EXPECT_FALSE(r.value("ok", true));
+    EXPECT_NE(r.value("reason", "").find("there is no camera"), std::string::npos) << r.dump();
+  }  // gone, with the robot walking
+  ASSERT_EQ(rs.wait(30'000), 0) << rs.output();
+  const std::string out = rs.output();
+  EXPECT_NE(out.find("remote control: "), std::string::npos) << out;
+
+  // The ring: record.path's file from the start (-0001), then the command's (-0002); two kept.
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".rsrec") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 2u) << out;
+  EXPECT_EQ(files[0].filename(), "run-0001.rsrec");
+  EXPECT_EQ(files[1].filename(), "run-0002.rsrec");
+  // In the command's file: behaviour's commands (not a walk), then the walk, then STAND.
+  recording::RecordingReader reader(files[1].string());
+  EXPECT_EQ(reader.header()["ring"]["index"], 2);
+  std::vector<std::pair<int, int>> runs;  // (action type, cycles in a row)
+  while (auto rec = reader.next()) {
+    if (rec->type != "perception") continue;
+    const json& body = rec->body["action"]["body"];
+    const int type = body.value("actionType", -1);
+    if (type == ActionCommand::Body::WALK) {
+      EXPECT_EQ(body.value("forward", 0), 120);
+      EXPECT_NEAR(body.value("turn", 0.0), -0.3, 1e-6);
+    }
+    if (runs.empty() || runs.back().first != type)
+      runs.push_back({type, 1});
+    else
+      ++runs.back().second;
+  }
+  std::string seen;
+  for (const auto& [type, n] : runs) seen += std::to_string(type) + "x" + std::to_string(n) + " ";
+  ASSERT_GE(runs.size(), 2u) << seen;
+  std::size_t walk = 0;
+  while (walk < runs.size() && runs[walk].first != ActionCommand::Body::WALK) ++walk;
+  ASSERT_LT(walk, runs.size()) << "no walk in the recording: " << seen;
+  EXPECT_GE(runs[walk].second, 15) << "~1 s of the walk at 30 Hz: " << seen;  // driven without a gap
+  ASSERT_EQ(walk + 2, runs.size()) << "the walk, then STAND to the end: " << seen;
+  EXPECT_EQ(runs.back().first, ActionCommand::Body::STAND) << seen;
+  EXPECT_GE(runs.back().second, 30) << seen;
+  fs::remove_all(dir);
+}
