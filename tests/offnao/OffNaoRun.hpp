@@ -26,7 +26,9 @@ struct Run {
 inline Run runOffnao(const std::string& args) {
   // Qt and the X libraries keep a few allocations until exit: LeakSanitizer (ASan builds) is told
   // about those libraries only (tests/offnao/qt-lsan.supp), the app's own leaks still count.
+  // ThreadSanitizer (TSan builds) likewise about Qt's own threads (tests/offnao/qt-tsan.supp).
   const std::string cmd = "LSAN_OPTIONS=suppressions=" SOURCE_DIR "/tests/offnao/qt-lsan.supp:print_suppressions=0 "
+                          "TSAN_OPTIONS=suppressions=" SOURCE_DIR "/tests/offnao/qt-tsan.supp:print_suppressions=0 "
                           "xvfb-run -a -s '-screen 0 1280x1024x24' " OFFNAO_PATH " " + args + " 2>&1";
   Run r;
   FILE* p = ::popen(cmd.c_str(), "r");

@@ -75,6 +75,7 @@ MainWindow::MainWindow(WindowOptions options)
   tabs_->addTab(makeKinematics(), "Kinematic calibration");
   tabs_->addTab(makeCamera(), "Camera");
   layout->addWidget(tabs_, 1);
+  QObject::connect(tabs_, &QTabWidget::currentChanged, this, [this] { refresh(); });
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setEnabled(false);
   QObject::connect(slider_, &QSlider::valueChanged, this, [this](int v) { showFrame(static_cast<std::size_t>(v)); });
@@ -379,6 +380,16 @@ void MainWindow::sendCommand(const std::string& command, const recording::json& 
 // --- Refresh ---
 
 void MainWindow::refresh() {
+  // Only the tab on show: a stream refreshes 30 times a second, and the vision re-run and the
+  // colour cloud are not free. Changing tabs refreshes the new one.
+  switch (tabs_->currentIndex()) {
+    case 1: refreshVision(); return;
+    case 2: refreshCalibration(); return;
+    case 3: plot_->show(&plots_); return;
+    case 4: refreshKinematics(); return;
+    case 5: refreshCamera(); return;
+    default: break;
+  }
   const recording::CameraRecord* f = frameFor(state_, std::nullopt);
   const vision::VisionFrame* d = detections(state_);
   std::vector<Shape> shapes;
@@ -386,11 +397,6 @@ void MainWindow::refresh() {
   overviewImage_->show(f, shapes);
   field_->show(state_.perception ? std::optional<FieldScene>(fieldScene(state_.perception->localisation)) : std::nullopt);
   fillDataList();
-  refreshVision();
-  refreshCalibration();
-  plot_->show(&plots_);
-  refreshKinematics();
-  refreshCamera();
 }
 
 void MainWindow::fillDataList() {
