@@ -6,12 +6,12 @@ add_test(NAME behaviour_pytest COMMAND /usr/bin/python3 -m pytest -q
 # pytest's exit 5 is "no tests collected": reported as skipped, not passed.
 set_tests_properties(behaviour_pytest PROPERTIES LABELS behaviour SKIP_RETURN_CODE 5 TIMEOUT 300)
 
-runswift_add_test(NAME behaviour_test LABEL behaviour SOURCES behaviour_test.cpp
+runswift_add_test(NAME behaviour_test LABEL behaviour SOURCES BehaviourTest.cpp
                   LIBS rs_behaviour Boost::program_options
                   DEFINES "BEHAVIOURS_DIR=\"${PROJECT_SOURCE_DIR}/behaviours\"")
 
 if(TARGET runswift)
-  runswift_add_test(NAME behaviour_reload_test LABEL behaviour TIMEOUT 180 SOURCES reload_test.cpp
+  runswift_add_test(NAME behaviour_reload_test LABEL behaviour TIMEOUT 180 SOURCES ReloadTest.cpp
                     LIBS rs_utils
                     DEFINES "RUNSWIFT_BIN=\"$<TARGET_FILE:runswift>\""
                             "BEHAVIOURS_DIR=\"${PROJECT_SOURCE_DIR}/behaviours\"")

@@ -6,28 +6,28 @@ target_link_libraries(fake_runswift PRIVATE rs_motion_agent runswift_warnings)
 set(_libagent_defs LIBAGENT_PATH="$<TARGET_FILE:agent>" FAKE_RUNSWIFT_PATH="$<TARGET_FILE:fake_runswift>")
 
 runswift_add_test(NAME libagent_unit_test LABEL libagent
-  SOURCES button_gestures_test.cpp command_guard_test.cpp safety_sit_test.cpp warnings_leds_test.cpp
-          async_line_sink_test.cpp
-          triple_buffer_test.cpp block_test.cpp sensor_script_test.cpp system_command_test.cpp
-          filtered_touch_test.cpp
+  SOURCES ButtonGesturesTest.cpp CommandGuardTest.cpp SafetySitTest.cpp WarningsLedsTest.cpp
+          AsyncLineSinkTest.cpp
+          TripleBufferTest.cpp BlockTest.cpp SensorScriptTest.cpp SystemCommandTest.cpp
+          FilteredTouchTest.cpp
   LIBS agent_core dcmhost_lib rs_motion_agent)
 target_compile_definitions(libagent_unit_test PRIVATE ${_libagent_defs})
 
 runswift_add_test(NAME libagent_host_test LABEL libagent
-  SOURCES agent_host_test.cpp agent_buttons_test.cpp
+  SOURCES AgentHostTest.cpp AgentButtonsTest.cpp
   LIBS agent_core dcmhost_lib rs_motion_agent)
 target_compile_definitions(libagent_host_test PRIVATE ${_libagent_defs})
 add_dependencies(libagent_host_test agent)
 
 runswift_add_test(NAME libagent_process_test LABEL libagent TIMEOUT 300
-  SOURCES runswift_process_test.cpp
+  SOURCES RunswiftProcessTest.cpp
   LIBS agent_core dcmhost_lib rs_motion_agent)
 target_compile_definitions(libagent_process_test PRIVATE ${_libagent_defs})
 add_dependencies(libagent_process_test agent fake_runswift)
 
 # Issue 20: the real runswift re-attaches after libagent restarts (unloaded, or its process killed).
 runswift_add_test(NAME libagent_reattach_test LABEL libagent TIMEOUT 300
-  SOURCES reattach_test.cpp
+  SOURCES ReattachTest.cpp
   LIBS agent_core dcmhost_lib rs_motion_agent)
 target_compile_definitions(libagent_reattach_test PRIVATE ${_libagent_defs}
   RUNSWIFT_PATH="$<TARGET_FILE:runswift>" DCMHOST_PATH="$<TARGET_FILE:dcmhost>" SOURCE_DIR="${PROJECT_SOURCE_DIR}")

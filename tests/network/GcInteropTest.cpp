@@ -2,7 +2,7 @@
 // official one of 2013 (GC2 1.1, protocol v7) does, played through the protocol's bytes on a
 // test clock: it acts on a robot's return packet only when the message differs from the last
 // one of that slot, the last one starts at 0 (MAN_PENALISE), and the teams swap slots at half
-// time (gcsim::GameModel, tested in test_game_script.cpp). A referee's first chest press of each
+// time (gcsim::GameModel, tested in GameScriptTest.cpp). A referee's first chest press of each
 // half must penalise the robot; unpenalise then penalise must work; ALIVE keeps it online.
 #include <gtest/gtest.h>
 
