@@ -169,6 +169,9 @@ void detectGoals(const FullRes& img, const Saliency& s, const FieldEdgeResult& e
           robotBelow |= rb.left * D <= b.right && rb.right * D + D - 1 >= b.left && rb.top * D >= b.bottom - 2 * D;
         }
         if (!robotBelow) continue;
+        // The robot covers the post's base (§4.15.3): what the scan found is the robot's top, and
+        // kinematics on it would put the post metres too far, so the width gives the distance.
+        post.bottomSeen = false;
       }
       out.posts[static_cast<std::size_t>(out.numPosts++)] = post;
     }
@@ -210,6 +213,7 @@ void detectGoals(const FullRes& img, const Saliency& s, const FieldEdgeResult& e
     const ImageBox& b = post.box;
     const float u = 0.5f * static_cast<float>(b.left + b.right);
     const float w = static_cast<float>(b.right - b.left + 1);
+    const bool widthInside = b.left > 0 && b.right < W - 1;
     bool ok = false;
     if (post.bottomSeen) {
       const auto rr = g.pixelToRR(u, static_cast<float>(b.bottom));
@@ -220,7 +224,7 @@ void detectGoals(const FullRes& img, const Saliency& s, const FieldEdgeResult& e
         ok = true;
       }
     }
-    if (!ok && b.left > 0 && b.right < W - 1) {
+    if (!ok && widthInside) {
       const float camDist = p.goalPostDiameterMm * g.focalPx / w;
       const float vMid = 0.5f * static_cast<float>(b.top + b.bottom);
       const auto ray = g.pixelToRay(u, vMid);
