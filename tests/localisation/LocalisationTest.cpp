@@ -94,6 +94,25 @@ TEST(Fixes, TwoPostsGiveThePoseAtCloseMidAndFarRange) {
   EXPECT_LT(headingError(f.pose[2], q.theta), 0.2f * DEG);
 }
 
+// A post whose base is hidden (a robot in front of it) has its distance from its width: a pixel
+// either way moves it by 6 % at 4 m, and the difference of the two distances no longer places
+// the robot along the goal. The fix then keeps only the depth, which stays right.
+TEST(Fixes, ADistanceFromAPostsWidthFixesOnlyTheDepth) {
+  const LocalisationConfig cfg;
+  const FieldModel field(cfg);
+  const Pose p{-1000, -200, 0.0f};  // loc_two.scn's red robot, 4 m from the yellow goal
+  PostObs L = post(p, field.post(vision::Yellow, vision::PostSide::Left), vision::Yellow, vision::PostSide::Left);
+  const PostObs R = post(p, field.post(vision::Yellow, vision::PostSide::Right), vision::Yellow, vision::PostSide::Right);
+  L.d *= 1.07f;  // the width's error
+  PoseFix f;
+  ASSERT_TRUE(twoPostFix(cfg, field, L, R, f));
+  EXPECT_GT(std::abs(f.pose[1] - p.y), 500) << "the distances' difference misplaces it sideways";
+  L.dFromWidth = true;
+  ASSERT_TRUE(twoPostFix(cfg, field, L, R, f));
+  EXPECT_EQ(f.axes, AX_X);
+  EXPECT_NEAR(f.pose[0], p.x, 150);
+}
+
 TEST(Fixes, PostAndEdgeHypothesesContainTheTruth) {
   const LocalisationConfig cfg;
   const FieldModel field(cfg);
@@ -319,6 +338,37 @@ TEST_P(BothFilters, AKidnapSwitchesToTheParticleFilterAndCollapsesBack) {
   EXPECT_LT(headingError(out.pose.theta, b.theta), 5 * DEG);
 }
 
+// A wrong estimate that the outlier test protects: every two-post fix (needing no prior) is
+// refused. With the kidnap factor out of the way (threshold above its clip), the refusals alone
+// start the particle filter, which finds the robot; with that switched off it stays lost.
+TEST_P(BothFilters, RefusedTwoPostFixesStartTheParticleFilter) {
+  for (const bool lockoutOn : {true, false}) {
+    LocalisationConfig cfg = config(GetParam());
+    cfg.kidnapThreshold = 20;  // above kidnapClip: never
+    if (!lockoutOn) cfg.globalRejectLost = 1.01f;
+    const FieldModel field(cfg);
+    synth::Scene scene(field, 3);
+    synth::View v;
+    v.lines = v.edges = false;  // only the posts: nothing else can bring it back
+    v.noiseMm = 30, v.noiseRad = 1 * DEG;
+    Localiser l(cfg);
+    const Pose truth{-500, 300, 0.05f};  // both yellow posts in view, 3.5 m away
+    l.setPose(truth.x - 900, truth.y - 1200, truth.theta + 0.4f, 100, 5 * DEG);
+    LocalisationState out;
+    std::int64_t t = 0;
+    run(l, scene, truth, v, 150, out, t);
+    const float err = std::hypot(out.pose.x - truth.x, out.pose.y - truth.y);
+    if (lockoutOn) {
+      EXPECT_EQ(out.lockouts, 1u);
+      EXPECT_EQ(out.mode, Mode::Kalman);
+      EXPECT_LT(err, 200);
+    } else {
+      EXPECT_EQ(out.lockouts, 0u);
+      EXPECT_GT(err, 1000) << "without the lockout test the estimate was expected to stay lost";
+    }
+  }
+}
+
 // A run of bad observations (here field lines seen as from 1.5 m away: they give no
 // particles, and neither do the right ones after them) raises the kidnap factor and starts the particle filter although the robot was
 // not moved; once the frames agree with the Kalman filter again the factor falls and the
@@ -484,6 +534,35 @@ TEST(ParticleFilter, GenerationFollowsTheReportsPriorities) {
   EXPECT_NEAR(out[0], p.x, 5);
   EXPECT_NEAR(out[1], p.y, 5);
   EXPECT_FALSE(pf.active());
+}
+
+// Two posts without a width-wise fix: particles along the circle of the subtended angle, each
+// seeing the posts at their observed bearings, the truth among them; no collapse on one frame.
+TEST(ParticleFilter, TwoPostsWithoutAWidthwiseFixMakeTheCircle) {
+  const LocalisationConfig cfg;
+  const FieldModel field(cfg);
+  ParticleFilter pf(cfg, field);
+  const Pose p{-1000, -200, 0.0f};
+  FrameObs obs;
+  obs.numPosts = 2;
+  obs.posts[0] = post(p, field.post(vision::Yellow, vision::PostSide::Left), vision::Yellow, vision::PostSide::Left);
+  obs.posts[1] = post(p, field.post(vision::Yellow, vision::PostSide::Right), vision::Yellow, vision::PostSide::Right);
+  obs.posts[0].d *= 1.07f;
+  obs.posts[0].dFromWidth = true;
+  pf.start();
+  Eigen::Vector3f out;
+  EXPECT_FALSE(pf.update(obs, out));
+  ASSERT_GT(pf.particles().size(), 20u);
+  float nearest = 1e9f;
+  for (const auto& q : pf.particles()) {
+    for (int i = 0; i < 2; ++i) {
+      const PostObs& o = obs.posts[static_cast<std::size_t>(i)];
+      const field::Point P = field.post(vision::Yellow, o.side);
+      EXPECT_LT(headingError(std::atan2(P.y - q.y, P.x - q.x) - q.theta, o.h), 0.5f * DEG);
+    }
+    nearest = std::min(nearest, std::hypot(q.x - p.x, q.y - p.y));
+  }
+  EXPECT_LT(nearest, 100);
 }
 
 TEST(BallFilter, AStillBallAndARollingBall) {

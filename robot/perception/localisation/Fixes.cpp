@@ -31,8 +31,13 @@ int circleCircle(Eigen::Vector2f c0, float r0, Eigen::Vector2f c1, float r1, Eig
 
 }  // namespace
 
-bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const PostObs& a, const PostObs& b,
-                PoseFix& out) {
+float TwoPostCircle::headingAt(const Eigen::Vector2f& p) const {
+  const float thL = std::atan2(left.y() - p.y(), left.x() - p.x()) - leftHeading;
+  const float thR = std::atan2(right.y() - p.y(), right.x() - p.x()) - rightHeading;
+  return units::normaliseAngle(meanAngle(thL, thR));
+}
+
+bool twoPostCircle(const FieldModel& field, const PostObs& a, const PostObs& b, TwoPostCircle& out) {
   if (a.colour != b.colour) return false;
   // The left post (facing the goal from the field) is the one further to the robot's left.
   const bool aLeft = a.side == vision::PostSide::Left || (a.side == vision::PostSide::Either && b.side != vision::PostSide::Left &&
@@ -43,18 +48,37 @@ bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const Po
   const float subtended = units::normaliseAngle(L.h - R.h);
   if (!(subtended > units::deg2rad(1)) || subtended > units::deg2rad(179)) return false;
   const field::Point pl = field.post(a.colour, vision::PostSide::Left), pr = field.post(a.colour, vision::PostSide::Right);
-  const Eigen::Vector2f PL(pl.x, pl.y), PR(pr.x, pr.y), G = 0.5f * (PL + PR);
-  const float W = (PR - PL).norm();
-  const Eigen::Vector2f n(field.intoField(a.colour), 0);  // from the goal into the field
-  // §5.3.2.1: 2 r sin(theta) = goal width; the centre lies on the goal's axis, on the field side
-  // when the angle is acute (inscribed angle theorem).
-  const float r = W / (2 * std::sin(subtended));
-  const float off = std::sqrt(std::max(0.0f, r * r - W * W / 4));
-  const Eigen::Vector2f C = G + (subtended < units::PI / 2 ? off : -off) * n;
+  out.left = {pl.x, pl.y};
+  out.right = {pr.x, pr.y};
+  out.goalCentre = 0.5f * (out.left + out.right);
+  const float W = (out.right - out.left).norm();
+  out.into = {field.intoField(a.colour), 0};
+  // 2 r sin(theta) = goal width; the centre lies on the goal's axis, on the field side when the
+  // angle is acute (inscribed angle theorem).
+  out.radius = W / (2 * std::sin(subtended));
+  const float off = std::sqrt(std::max(0.0f, out.radius * out.radius - W * W / 4));
+  out.centre = out.goalCentre + (subtended < units::PI / 2 ? off : -off) * out.into;
+  out.leftHeading = L.h;
+  out.rightHeading = R.h;
+  out.firstIsLeft = aLeft;
+  return true;
+}
+
+bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const PostObs& a, const PostObs& b,
+                PoseFix& out) {
+  TwoPostCircle circle;
+  if (!twoPostCircle(field, a, b, circle)) return false;
+  const PostObs& L = circle.firstIsLeft ? a : b;
+  const PostObs& R = circle.firstIsLeft ? b : a;
+  const Eigen::Vector2f &PL = circle.left, &PR = circle.right, &G = circle.goalCentre, &n = circle.into,
+                        &C = circle.centre;
+  const float W = (PR - PL).norm(), r = circle.radius;
   const float meanD = 0.5f * (L.d + R.d);
+  // A distance from a post's width cannot place the robot along the goal (below).
+  const bool alongKnown = !L.dFromWidth && !R.dFromWidth;
   Eigen::Vector2f q;
   bool found = false;
-  if (meanD < cfg.closeRangeMm) {
+  if (meanD < cfg.closeRangeMm && alongKnown) {
     // Close: meet the circle around the nearer post; keep the point in bounds on the field side
     // that keeps the nearer post nearer.
     const bool leftNearer = L.d < R.d;
@@ -73,8 +97,10 @@ bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const Po
   if (!found) {
     // Mid and far: the direction from the goal centre the two distances give (a along the goal
     // from left to right, b into the field), then along it to the circle.
+    // Without a trustworthy difference the far point of the circle: its depth is within a^2 / 2r
+    // of the truth's a sideways.
     const Eigen::Vector2f e = (PR - PL) / W;
-    const float along = (sq(L.d) - sq(R.d)) / (2 * W);
+    const float along = alongKnown ? (sq(L.d) - sq(R.d)) / (2 * W) : 0.0f;
     const float into = std::sqrt(std::max(sq(100.0f), sq(L.d) - sq(along + W / 2)));
     Eigen::Vector2f v = along * e + into * n;
     v.normalize();
@@ -87,14 +113,19 @@ bool twoPostFix(const LocalisationConfig& cfg, const FieldModel& field, const Po
     q = G + t * v;
     if (!field.inPlay(q.x(), q.y())) return false;
   }
-  const float thL = std::atan2(PL.y() - q.y(), PL.x() - q.x()) - L.h;
-  const float thR = std::atan2(PR.y() - q.y(), PR.x() - q.x()) - R.h;
-  out.pose = {q.x(), q.y(), units::normaliseAngle(meanAngle(thL, thR))};
+  out.pose = {q.x(), q.y(), circle.headingAt(q)};
   const float sd = cfg.globalSdMm + cfg.globalSdFrac * meanD;
   out.var = {sq(sd), sq(sd), sq(units::deg2rad(cfg.globalSdDeg))};
   out.axes = AX_ALL;
   // Far: the width-wise position is not to be trusted (§5.3.2.1).
   if (meanD >= cfg.farRangeMm) out.axes = AX_X | AX_T;
+  // A distance from a post's width (its base hidden, by a robot in front of it or the image's
+  // bottom) is a pixel-quantised, blur-widened guess: the difference of the two distances then
+  // says nothing of the width-wise position, and the heading, taken from a point on the circle,
+  // inherits that error. The depth is still good: the circle's far side is flat, so only x is
+  // fixed. (A robot 2 m in front of the goal, loc_two.scn, made a 16 px post 4390 mm against a
+  // true 4100 and put the robot 1.5 m sideways.)
+  if (!alongKnown) out.axes = AX_X;
   return true;
 }
 

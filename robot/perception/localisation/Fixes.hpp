@@ -18,6 +18,19 @@ struct PoseFix {
   unsigned axes = 0;                               // which axes it fixes (Axis bits)
 };
 
+// §5.3.2.1 two posts of one goal seen at once: the robot is on the circle through them whose
+// inscribed angle is the subtended one (2 r sin(subtended) = goal width), on the field side.
+struct TwoPostCircle {
+  Eigen::Vector2f centre, goalCentre, into;  // into: the unit normal from the goal into the field
+  Eigen::Vector2f left, right;               // the posts, left and right facing the goal
+  float radius = 0;
+  float leftHeading = 0, rightHeading = 0;   // the observed robot-relative headings
+  bool firstIsLeft = true;                   // the first post given is the left one
+  // The robot's heading at a point of the circle, from the two posts' bearings.
+  float headingAt(const Eigen::Vector2f& p) const;
+};
+bool twoPostCircle(const FieldModel& field, const PostObs& a, const PostObs& b, TwoPostCircle& out);
+
 // §5.3.2.1 two posts of one goal: on the circle 2 r sin(subtended) = goal width; close range
 // meets the circle around the nearer post, mid range the line from the goal centre towards the
 // point the two distances give, far range fixes only x and theta. False when impossible.

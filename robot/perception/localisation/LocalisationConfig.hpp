@@ -43,6 +43,9 @@ struct LocalisationConfig {
   // Below this the Kalman filter is trusted again and a particle filter the factor started is
   // called off (hysteresis: the report's filter never went back).
   float kidnapResume = 1.0f;
+  // Share of the recent two-post fixes refused as outliers above which the estimate is taken to
+  // be lost and the particle filter started (a wrong estimate locks out what would correct it).
+  float globalRejectLost = 0.8f;
   // Report-mode local updates: fixed gain k = prior / (prior + obsvar) ([C] prior sd 100 mm).
   float localPriorSdMm = 100;
   float localPriorSdDeg = 10;
@@ -80,6 +83,7 @@ struct LocalisationConfig {
   // §5.5 particle filter.
   float collapseMm = 600;         // §5.5.6 bounding-box diagonal that collapses to one particle
   float lineStepMm = 200;         // §5.5.4 [C] LINE_STEP
+  float circleStepMm = 100;       // particle spacing on a two-post circle without a width-wise fix
   int postSegments = 36;          // §5.5.4 [C] NUM_SEGMENTS
   float handoverSdMm = 250;       // the Kalman filter's sd when it takes the particle over
   float handoverSdDeg = 10;

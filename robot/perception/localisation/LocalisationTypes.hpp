@@ -65,6 +65,7 @@ struct LocalisationState {
   std::uint64_t outliers = 0;   // observations rejected by the §5.4 test in total
   std::uint64_t rejectedInput = 0;  // NaN or impossible detections dropped before any filter
   std::uint64_t endChanges = 0;  // times the GameController's goal colours changed the ends
+  std::uint64_t lockouts = 0;    // times refused two-post fixes started the particle filter
 };
 
 }  // namespace loc

@@ -11,6 +11,8 @@ constexpr float CYCLE_US = 1e6f / 30;  // the report's process noise is per 30 H
 // §5.4 [C]: REF_PICKUP sets the kidnap factor to 10; the Kalman filter resumes at 0.01.
 constexpr float KIDNAP_PICKUP = 10;
 constexpr float KIDNAP_RESUME = 0.01f;
+// The two-post fixes' rejection rate is an average over about 1 / GLOBAL_RATE of them.
+constexpr float GLOBAL_RATE = 0.1f;
 }  // namespace
 
 Localiser::Localiser(const LocalisationConfig& cfg)
@@ -46,7 +48,12 @@ void Localiser::updatePose(const FrameObs& obs) {
   bool globalDone = false;
   if (obs.numPosts == 2) {
     PoseFix f;
-    if (twoPostFix(cfg_, field_, obs.posts[0], obs.posts[1], f)) globalDone = applyFix(f, true) || true;
+    if (twoPostFix(cfg_, field_, obs.posts[0], obs.posts[1], f)) {
+      globalDone = true;
+      const bool applied = applyFix(f, true);
+      // How often the two-post fixes, which do not depend on the state, disagree with it.
+      globalRejected_ = (1 - GLOBAL_RATE) * globalRejected_ + GLOBAL_RATE * (applied ? 0.0f : 1.0f);
+    }
   }
   if (!globalDone && obs.numPosts == 1 && obs.numEdges >= 1) {
     std::array<PoseFix, 8> hyps;
@@ -151,6 +158,15 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
       if (!pf_.active() && kf_.kidnapFactor() > cfg_.kidnapThreshold) {
         kidnapped(kf_.kidnapFactor());
         pfFromFactor_ = true;
+      } else if (!pf_.active() && globalRejected_ > cfg_.globalRejectLost) {
+        // Locked out: the estimate is wrong and the outlier test now refuses the observations
+        // that would correct it, while the ones it happens to fit keep the kidnap factor low
+        // (loc_two.scn: two posts and the lines rejected every frame for 30 s, the factor at 1.1-1.8).
+        // Fixes that need no prior disagreeing most of the time say so; the particle filter,
+        // which needs no prior either, decides, and runs until it collapses.
+        kidnapped(kf_.kidnapFactor());
+        globalRejected_ = 0;
+        ++lockouts_;
       }
       Eigen::Vector3f p;
       if (pf_.active() && pfFromFactor_ && kf_.kidnapFactor() < cfg_.kidnapResume) {
@@ -165,6 +181,7 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
         // §5.5.6: the one particle left is the Kalman filter's new state.
         kf_.reset(p[0], p[1], p[2], cfg_.handoverSdMm, units::deg2rad(cfg_.handoverSdDeg));
         kf_.setKidnapFactor(KIDNAP_RESUME);
+        globalRejected_ = 0;
         converged_ = true;
         pfFromFactor_ = false;
       }
@@ -220,6 +237,7 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   out.outliers = outliers_;
   out.rejectedInput = rejected_;
   out.endChanges = endChanges_;
+  out.lockouts = lockouts_;
 }
 
 }  // namespace loc

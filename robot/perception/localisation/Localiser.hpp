@@ -72,7 +72,8 @@ class Localiser {
   // Kalman filter may prove itself right again and call it off.
   bool pfFromFactor_ = false;
   std::int64_t poseUs_ = 0;
-  std::uint64_t updates_ = 0, outliers_ = 0, rejected_ = 0, endChanges_ = 0;
+  std::uint64_t updates_ = 0, outliers_ = 0, rejected_ = 0, endChanges_ = 0, lockouts_ = 0;
+  float globalRejected_ = 0;  // recent share of two-post fixes the outlier test refused
 };
 
 }  // namespace loc

@@ -36,6 +36,7 @@ int sanitise(const vision::VisionFrame& f, const LocalisationConfig& cfg, FrameO
     o.colour = p.colour;
     o.side = p.side;
     o.d = p.rr.distance;
+    o.dFromWidth = p.distanceFromWidth;
     o.h = units::normaliseAngle(p.rr.heading);
     o.varD = p.rr.var[0] + sq(cfg.postSdMm);
     o.varH = p.rr.var[3] + sq(units::deg2rad(cfg.postSdDeg));

@@ -15,6 +15,7 @@ struct PostObs {
   vision::PostSide side = vision::PostSide::Either;
   float d = 0, h = 0;        // mm, rad: robot-relative base of the post
   float varD = 0, varH = 0;  // mm^2, rad^2
+  bool dFromWidth = false;   // the base was not seen: d is from the post's width (§4.15.4)
 };
 
 struct EdgeObs {

@@ -51,9 +51,23 @@ bool ParticleFilter::generate(const FrameObs& obs) {
   // §5.5.4 priority 1: two posts give the one pose the Kalman filter would compute.
   if (obs.numPosts == 2) {
     PoseFix f;
-    if (twoPostFix(cfg_, field_, obs.posts[0], obs.posts[1], f)) {
+    TwoPostCircle circle;
+    if (twoPostFix(cfg_, field_, obs.posts[0], obs.posts[1], f) && (f.axes & AX_Y)) {
       add(f.pose[0], f.pose[1], f.pose[2]);
       return !particles_.empty();
+    }
+    // A fix without the width-wise position (far, or a distance from a post's width): the robot
+    // is somewhere on the circle of the subtended angle. Particles every 100 mm along its field
+    // side, each facing as the posts' bearings say; the frame's edges and the next frames pick.
+    if (twoPostCircle(field_, obs.posts[0], obs.posts[1], circle)) {
+      const int steps = std::clamp(static_cast<int>(2 * units::PI * circle.radius / cfg_.circleStepMm), 8,
+                                   static_cast<int>(MAX_PARTICLES));
+      for (int k = 0; k < steps; ++k) {
+        const float a = 2 * units::PI * static_cast<float>(k) / static_cast<float>(steps);
+        const Eigen::Vector2f q = circle.centre + circle.radius * Eigen::Vector2f(std::cos(a), std::sin(a));
+        if ((q - circle.goalCentre).dot(circle.into) > 0) add(q.x(), q.y(), circle.headingAt(q));
+      }
+      if (!particles_.empty()) return true;
     }
   }
   // 2: two field edges: one particle per corner. The observed pair is ordered so that the
