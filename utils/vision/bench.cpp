@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "FrameSet.hpp"
+#include "ToolOptions.hpp"
 #include "perception/vision/Vision.hpp"
 #include "utils/options.hpp"
 
@@ -29,9 +30,8 @@ namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   po::options_description desc("vision_bench --frames DIR --table FILE.ctable [options]");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
-      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
+  tools::addFrameOptions(desc);
+  desc.add_options()
       ("passes", po::value<int>(), "passes over the frames (default 20, 1 with --callgrind)")
       ("callgrind", "under valgrind --tool=callgrind: one pass")
       ("cpu", po::value<int>(), "pin to this core");

@@ -8,6 +8,7 @@
 
 #include "Evaluation.hpp"
 #include "FrameSet.hpp"
+#include "ToolOptions.hpp"
 #include "perception/vision/Vision.hpp"
 #include "utils/options.hpp"
 
@@ -15,10 +16,8 @@ namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   po::options_description desc("vision_eval --frames DIR --table FILE.ctable --labels FILE.labels");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
-      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
-      ("labels", po::value<std::string>()->required(), "hand labels (.labels)");
+  vision::tools::addFrameOptions(desc);
+  desc.add_options()("labels", po::value<std::string>()->required(), "hand labels (.labels)");
   po::variables_map vm;
   if (const auto exit = options::parseToolCommandLine("vision_eval", argc, argv, desc, vm)) return *exit;
   const auto arg = [&](const char* key) { return vm[key].as<std::string>(); };

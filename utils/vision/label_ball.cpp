@@ -16,6 +16,7 @@
 
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
+#include "ToolOptions.hpp"
 #include "utils/options.hpp"
 
 namespace {
@@ -50,8 +51,8 @@ bool fit(const std::vector<cv::Point2d>& pts, Circle& c) {
 int main(int argc, char** argv) {
   namespace po = boost::program_options;
   po::options_description desc("vision_label_ball --frames DIR --labels OUT.txt --sheets SHEET_PREFIX");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+  vision::tools::addFrameOptions(desc, /*table=*/false);
+  desc.add_options()
       ("labels", po::value<std::string>()->required(), "the proposed labels to write")
       ("sheets", po::value<std::string>()->required(), "contact sheets: PREFIX0.png, PREFIX1.png, ...");
   po::variables_map vm;

@@ -11,6 +11,7 @@
 
 #include "FrameSet.hpp"
 #include "Samples.hpp"
+#include "ToolOptions.hpp"
 #include "perception/vision/ColourKernel.hpp"
 #include "utils/options.hpp"
 
@@ -18,8 +19,8 @@ namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   po::options_description desc("vision_train --frames DIR --samples FILE --table OUT.ctable [options]");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+  vision::tools::addFrameOptions(desc, /*table=*/false);  // its --table is the one it writes
+  desc.add_options()
       ("samples", po::value<std::string>()->required(), "labelled samples (Samples.hpp)")
       ("table", po::value<std::string>()->required(), "the colour table to write (.ctable)")
       ("kernel", po::value<std::string>(), "also write the trained kernel here")

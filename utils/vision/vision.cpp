@@ -15,6 +15,7 @@
 #include "DetectionsJson.hpp"
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
+#include "ToolOptions.hpp"
 #include "perception/vision/Vision.hpp"
 #include "utils/options.hpp"
 
@@ -110,9 +111,8 @@ cv::Mat overlay(const tools::RecordedFrame& f, const Vision& vis, const VisionFr
 int main(int argc, char** argv) {
   namespace po = boost::program_options;
   po::options_description desc("vision --frames DIR --table FILE.ctable --out OUTDIR [options]");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
-      ("table", po::value<std::string>()->required(), "colour table (.ctable)")
+  tools::addFrameOptions(desc);
+  desc.add_options()
       ("out", po::value<std::string>()->required(), "folder for the overlays and detections.json")
       ("only", po::value<std::string>(), "only the frame of this name")
       ("no-overlays", "write detections.json only");

@@ -10,13 +10,14 @@
 
 #include "FrameSet.hpp"
 #include "Overlay.hpp"
+#include "ToolOptions.hpp"
 #include "utils/options.hpp"
 
 int main(int argc, char** argv) {
   namespace po = boost::program_options;
   po::options_description desc("vision_yuv2png --frames DIR --out OUTDIR [--grid]");
-  desc.add_options()("help,h", "this help")
-      ("frames", po::value<std::string>()->required(), "folder of recorded frames (meta.json)")
+  vision::tools::addFrameOptions(desc, /*table=*/false);
+  desc.add_options()
       ("out", po::value<std::string>()->required(), "folder for the PNGs and contact sheets")
       ("grid", "draw a 40 px grid with its coordinates");
   po::variables_map vm;
