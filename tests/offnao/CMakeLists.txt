@@ -8,7 +8,7 @@ runswift_add_test(NAME test_offnao_core LABEL offnao
   LIBS offnao_core
   DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The app itself, under Xvfb (xvfb-run -a), on a recording and on a live stream.
+# The app itself, under Xvfb (with_xvfb.sh: a server on a free display), on a recording and live.
 if(NOT TARGET offnao)
   return()
 endif()

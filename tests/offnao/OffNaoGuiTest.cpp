@@ -34,7 +34,7 @@ struct GuiRun : ::testing::Test {
     if (!dir.empty()) std::filesystem::remove_all(dir);
   }
   void SetUp() override {
-    if (!test::haveXvfb()) GTEST_SKIP() << "no xvfb-run/Xvfb (Debian: xvfb)";
+    if (!test::haveXvfb()) GTEST_SKIP() << "no Xvfb (Debian: xvfb)";
     ASSERT_EQ(run.status, 0) << run.output;
   }
   static QImage png(const std::string& name) { return QImage(QString::fromStdString(dir + "/" + name + ".png")); }
@@ -126,7 +126,7 @@ TEST_F(GuiRun, TheKinematicTabProjectsTheFieldLinesThroughTheChain) {
 }
 
 TEST(Gui, ABadRecordingIsNamedAndRefused) {
-  if (!test::haveXvfb()) GTEST_SKIP() << "no xvfb-run/Xvfb (Debian: xvfb)";
+  if (!test::haveXvfb()) GTEST_SKIP() << "no Xvfb (Debian: xvfb)";
   const std::string dir = test::tempDir("bad");
   const std::string bad = dir + "/not-a-recording.rsrec";
   { std::ofstream(bad) << "hello"; }

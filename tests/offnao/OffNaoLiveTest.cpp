@@ -18,7 +18,7 @@
 using namespace offnao;
 
 TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
-  if (!test::haveXvfb()) GTEST_SKIP() << "no xvfb-run/Xvfb (Debian: xvfb)";
+  if (!test::haveXvfb()) GTEST_SKIP() << "no Xvfb (Debian: xvfb)";
   Blackboard bb;
   auto slot = std::make_shared<OffNaoFrameSlot>();
   auto stats = std::make_shared<OffNaoStats>();

@@ -1,4 +1,5 @@
-// Runs the offnao app under Xvfb (xvfb-run -a: a free display number) for the screenshot tests,
+// Runs the offnao app under Xvfb (with_xvfb.sh: a server of its own on a free display number) for
+// the screenshot tests,
 // and reads back its PNGs with Qt (no display needed for that).
 #pragma once
 
@@ -15,7 +16,7 @@
 
 namespace offnao::test {
 
-inline bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1 && command -v Xvfb >/dev/null 2>&1") == 0; }
+inline bool haveXvfb() { return std::system("command -v Xvfb >/dev/null 2>&1") == 0; }
 
 struct Run {
   int status = -1;
@@ -29,7 +30,7 @@ inline Run runOffnao(const std::string& args) {
   // ThreadSanitizer (TSan builds) likewise about Qt's own threads (tests/offnao/qt-tsan.supp).
   const std::string cmd = "LSAN_OPTIONS=suppressions=" SOURCE_DIR "/tests/offnao/qt-lsan.supp:print_suppressions=0 "
                           "TSAN_OPTIONS=suppressions=" SOURCE_DIR "/tests/offnao/qt-tsan.supp:print_suppressions=0 "
-                          "xvfb-run -a -s '-screen 0 1280x1024x24' " OFFNAO_PATH " " + args + " 2>&1";
+                          SOURCE_DIR "/tests/offnao/with_xvfb.sh " OFFNAO_PATH " " + args + " 2>&1";
   Run r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
