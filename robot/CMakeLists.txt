@@ -25,5 +25,5 @@ target_link_libraries(rs_core_options PUBLIC rs_types rs_utils PRIVATE runswift_
 
 add_executable(runswift main.cpp)
 target_link_libraries(runswift PRIVATE rs_core_options rs_perception rs_motion rs_motion_agent rs_recording rs_offnao rs_thread
-                      rs_utils rs_types runswift_warnings)
+                      rs_gamecontroller rs_teamcomm rs_utils rs_types runswift_warnings)
 install(TARGETS runswift RUNTIME DESTINATION bin)

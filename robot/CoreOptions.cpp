@@ -1,5 +1,7 @@
 #include "CoreOptions.hpp"
 
+#include <algorithm>
+
 #include <boost/program_options/value_semantic.hpp>
 #include <filesystem>
 
@@ -34,6 +36,9 @@ void addCoreOptions(po::options_description& all) {
        "tests only: MODULE:signal|exception[:N] breaks that thread's module at tick N (default 10), "
        "once, to test its recovery; comma-separated for several")
       ("debug.perception", po::value<bool>()->default_value(true), "run the Perception thread")
+      ("debug.perception.off", po::value<std::string>()->default_value(""),
+       "Perception stages to leave out, comma-separated (kinematics, vision, perception, teamandgame, "
+       "localisation, teamreport, behaviour, taps; perception/PerceptionStages.hpp)")
       ("debug.motion", po::value<bool>()->default_value(true), "run the Motion thread")
       ("debug.gamecontroller", po::value<bool>()->default_value(true),
        "run the GameController receiver thread")
@@ -122,6 +127,19 @@ CoreConfig coreConfig(const options::Loaded& l) {
     throw options::Error(l.describe("debug.crash") + ": " + e.what());
   }
   c.perception = l.get<bool>("debug.perception");
+  {
+    const std::string off = l.get<std::string>("debug.perception.off");
+    std::size_t from = 0;
+    while (from <= off.size() && !off.empty()) {
+      const std::size_t comma = std::min(off.find(',', from), off.size());
+      std::string name = off.substr(from, comma - from);
+      name.erase(0, name.find_first_not_of(" \t"));
+      name.erase(name.find_last_not_of(" \t") + 1);
+      require(l, "debug.perception.off", [&] { return !name.empty(); }, "an empty stage name in '" + off + "'");
+      c.perceptionOff.push_back(name);
+      from = comma + 1;
+    }
+  }
   c.motion = l.get<bool>("debug.motion");
   c.gameController = l.get<bool>("debug.gamecontroller");
   c.naoTransmitter = l.get<bool>("debug.naotransmitter");

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "thread/FaultInjection.hpp"
 #include "utils/llog.hpp"
@@ -25,6 +26,7 @@ struct CoreConfig {
 
   bool perception = true, motion = true, gameController = true, naoTransmitter = true,
        naoReceiver = true, offnaoTransmitter = true;
+  std::vector<std::string> perceptionOff;  // Perception stages left out (perception/PerceptionStages.hpp)
 
   std::string touch = "Agent";     // Agent | Null | Replay (recording/ReplaySource.hpp)
   std::string effector = "Agent";  // Agent | Null

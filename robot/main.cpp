@@ -27,6 +27,7 @@
 #include "motion/touch/NullTouch.hpp"
 #include "motion/walk/WalkConfig.hpp"
 #include "perception/PerceptionAdapter.hpp"
+#include "perception/PerceptionStages.hpp"
 #include "perception/behaviour/BehaviourConfig.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
 #include "perception/localisation/LocalisationConfig.hpp"
@@ -34,7 +35,7 @@
 #include "perception/vision/VisionConfig.hpp"
 #include "perception/vision/camera/NaoCamera.hpp"
 #include "perception/vision/camera/SimCamera.hpp"
-#include "motion/touch/ReplayTouch.hpp"
+#include "recording/ReplayTouch.hpp"
 #include "receiver/TeamReceiver.hpp"
 #include "recording/Recorder.hpp"
 #include "recording/RecordingConfig.hpp"
@@ -207,6 +208,7 @@ int main(int argc, char** argv) {
     teamCommConfig = teamcomm::teamCommConfig(loaded.values);
     recordingConfig = recording::recordingConfig(loaded.values);
     offNaoConfig = offnao::offNaoConfig(loaded.values);
+    checkPerceptionStageNames(config.perceptionOff);
     if ((visionConfig.camera == "replay" || config.touch == "Replay") && recordingConfig.replayPath.empty())
       throw options::Error("vision.camera=replay and motion.touch=Replay play replay.path, which is not set");
   } catch (const std::invalid_argument& e) {  // a subsystem's validation names its key
@@ -289,7 +291,8 @@ int main(int argc, char** argv) {
         startThread({"motion",
                        [&] {
                          seams->reconnectIfReplaced();
-                         return std::make_unique<MotionAdapter>(blackboard, seams->touch(),
+                         return std::make_unique<MotionAdapter>(blackboard.behaviour, blackboard.motion,
+                                                                blackboard.buttons, seams->touch(),
                                                                 makeStandardGenerators(config.posPath, walkConfig),
                                                                 seams->effector());
                        },
@@ -321,12 +324,17 @@ int main(int argc, char** argv) {
         // With a camera its frames clock the thread; without, a 30 Hz period of the injected clock does.
         ThreadSpec perception{"perception",
                        [&] {
-                         return std::make_unique<PerceptionAdapter>(
-                             blackboard, *clock, config.defaultBody, kinematicsConfig, camera, colourTable,
-                             localisationConfig,
-                             behaviour::StageSettings{behaviourConfig.enabled, behaviourConfig,
-                                                      config.playerNumber, config.teamNumber},
-                             taps);
+                         PerceptionStageSettings s;
+                         s.kinematics = kinematicsConfig;
+                         s.colourTable = camera ? colourTable : nullptr;  // no camera: no pixel vision
+                         s.localisation = localisationConfig;
+                         s.behaviour = behaviour::StageSettings{behaviourConfig.enabled, behaviourConfig,
+                                                                config.playerNumber, config.teamNumber};
+                         s.defaultBody = config.defaultBody;
+                         s.tap = taps;
+                         s.off = config.perceptionOff;
+                         return std::make_unique<PerceptionAdapter>(blackboard.motion, camera,
+                                                                    makePerceptionStages(blackboard, *clock, s));
                        },
                        camera ? 0 : 33'333, camera ? 70'000 : 33'333, 0};
         perception.clock = clock;

@@ -12,7 +12,7 @@ add_library(rs_motion STATIC
   generator/FallGuardGenerator.cpp
   MotionAdapter.cpp)
 target_include_directories(rs_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rs_motion PUBLIC rs_types rs_utils rs_blackboard rs_thread rs_motion_sensors rs_walk
+target_link_libraries(rs_motion PUBLIC rs_types rs_utils rs_section rs_thread rs_motion_sensors rs_walk
                       PRIVATE runswift_warnings)
 
 # --- The libagent seams: AgentTouch, AgentEffector, FilteredTouch (libagent issue) ---

@@ -3,6 +3,12 @@
 # pixel <-> ground). Motion links it for the IK and the CoM.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# The types it publishes (RobotGeometry, CameraGeometry, CameraIntrinsics): header-only, for the
+# blackboard; CameraGeometry's member functions are in rs_kinematics, which a caller links.
+add_library(rs_kinematics_types INTERFACE)
+target_include_directories(rs_kinematics_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rs_kinematics_types INTERFACE rs_types)
+
 add_library(rs_kinematics STATIC
   ForwardKinematics.cpp
   LegIK.cpp
@@ -12,5 +18,5 @@ add_library(rs_kinematics STATIC
   KinematicsConfig.cpp)
 target_include_directories(rs_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rs_kinematics
-  PUBLIC rs_types Eigen3::Eigen
+  PUBLIC rs_kinematics_types rs_types Eigen3::Eigen
   PRIVATE Boost::program_options runswift_warnings)

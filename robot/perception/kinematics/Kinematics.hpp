@@ -13,26 +13,15 @@
 #include "perception/kinematics/CameraGeometry.hpp"
 #include "perception/kinematics/CameraIntrinsics.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
+#include "perception/kinematics/RobotGeometry.hpp"
 #include "types/SensorValues.hpp"
 #include "types/body.hpp"
 
 namespace kinematics {
 
-enum class SupportFoot { Left, Right };
-
 // §4.3: the foot whose four FSRs sum higher carries the robot; on a tie (standing, or both
 // unloaded) the left, since either is then flat.
 SupportFoot supportFootFromFsrs(const SensorValues& s);
-
-struct RobotGeometry {
-  SupportFoot support = SupportFoot::Left;
-  RigidTransform torsoToRobot;              // the torso frame's pose, robot-relative
-  std::array<RigidTransform, 2> sole;       // [Side]: both soles, robot-relative
-  Point3 centreOfMass;                      // mm, robot-relative
-  std::array<CameraGeometry, 2> camera;     // [Camera]
-
-  const CameraGeometry& cameraOf(Camera c) const { return camera[static_cast<int>(c)]; }
-};
 
 class Kinematics {
  public:

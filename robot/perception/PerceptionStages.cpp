@@ -1,0 +1,167 @@
+#include "perception/PerceptionStages.hpp"
+
+#include <algorithm>
+#include <array>
+#include <span>
+#include <stdexcept>
+
+#include "blackboard/Blackboard.hpp"
+
+namespace {
+constexpr float kUnknownVarMm2 = 9000.0f * 9000.0f;  // anywhere on the field
+constexpr float kUnknownVarRad2 = 4 * 3.15f * 3.15f;  // any heading
+}  // namespace
+
+namespace stage {
+
+// §4.3: the kinematic chain from the support foot to both cameras, for this cycle's joints.
+void Kinematics::run(PerceptionCycle& c) {
+  kinematics_.update(c.motion.sensors.jointAngles, kinematics::supportFootFromFsrs(c.motion.sensors),
+                     c.perception.geometry);
+}
+
+Vision::Vision(std::shared_ptr<const vision::ColourTable> colourTable) {
+  if (colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable));
+}
+
+void Vision::run(PerceptionCycle& c) {
+  if (c.frame.detections) {  // perfect perception (vision.camera=perfect): no pixels, no vision
+    c.perception.vision = *c.frame.detections;
+    ++c.perception.frames;
+    c.newFrame = true;
+  } else if (vision_ && c.frame.yuyv) {
+    vision_->process(c.frame.image(), c.perception.geometry.cameraOf(c.frame.which), c.perception.vision);
+    ++c.perception.frames;
+    c.newFrame = true;
+  }
+}
+
+void PublishPerception::run(PerceptionCycle& c) {
+  ++c.perception.cycles;
+  out_.write(c.perception);
+}
+
+void TeamAndGame::run(PerceptionCycle& c) {
+  c.team = team_.read();
+  c.nowUs = clock_.nowUs();
+  c.game = game_.read();
+}
+
+Localisation::Localisation(const loc::LocalisationConfig& config, Section<loc::LocalisationState>& out)
+    : localiser_(config), out_(out) {
+  if (!config.logFile.empty()) log_ = std::make_unique<loc::LocalisationLog>(config.logFile);
+}
+
+// Chapter 5: odometry, action and feet from Motion, the new frame, the team's balls (§5.6.3)
+// with their ages carried onto Motion's clock. The receiver stamps packets with the injected
+// clock, which is Motion's sensor clock in the simulator and the same monotonic clock on a robot.
+void Localisation::run(PerceptionCycle& c) {
+  const MotionBlackboard& motion = c.motion;
+  std::array<loc::TeamBall, teamcomm::kMaxPlayer + 1> mates{};
+  std::size_t numMates = 0;
+  for (const teamcomm::Teammate& m : c.team.mates) {
+    const rstime::Microseconds age = m.present ? m.ballAgeUs(c.nowUs) : -1;
+    if (age < 0) continue;
+    const teamcomm::TeamPacket& p = m.packet;
+    mates[numMates++] = {p.ball[0], p.ball[1], {p.ballVar[0], p.ballVar[1], p.ballVar[1], p.ballVar[2]},
+                         motion.sensorTimestamp - age};
+  }
+  loc::LocalisationInput in;
+  in.nowUs = motion.sensorTimestamp;
+  in.odometry = motion.odometry;
+  in.action = motion.activeAction;
+  in.footPressureKg = motion.ticks ? motion.sensors.totalFootWeight() : -1;
+  in.frame = c.newFrame ? &c.perception.vision : nullptr;
+  in.sonarMm = {1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Left, 0)],
+                1000 * motion.sensors.sonar[body::Sonar::index(body::Sonar::Right, 0)]};
+  in.teamBalls = std::span<const loc::TeamBall>(mates.data(), numMates);
+  // Which end we attack: the GameController's colour of our goal (v7) says it, and changes
+  // at half time; the other goal is the one at +x of our field frame.
+  const gc::GoalColour ourGoal = c.game.ourGoalColour;
+  in.opponentGoal = ourGoal == gc::GoalColour::Blue     ? vision::Yellow
+                    : ourGoal == gc::GoalColour::Yellow ? vision::Blue
+                                                        : vision::Unclassified;
+  localiser_.tick(in, c.localisation);
+  out_.write(c.localisation);
+  if (log_) log_->write(motion.sensorTimestamp, in.frame, c.localisation);
+}
+
+// What we tell the team (§3.4.2): the pose and its covariance; until the first fix the
+// variance says the pose is unknown (a team-mate weighs it by the variance, §5.6.3).
+void TeamReport::run(PerceptionCycle& c) {
+  const loc::LocalisationState& l = c.localisation;
+  own_.action = c.motion.activeAction;
+  own_.pose = l.pose;
+  if (!l.converged) own_.pose.var = {kUnknownVarMm2, 0, 0, 0, kUnknownVarMm2, 0, 0, 0, kUnknownVarRad2};
+  if (l.ballEgo.valid) {
+    const loc::BallEstimate& b = l.ballEgo;
+    own_.ballAbs.x = b.x;
+    own_.ballAbs.y = b.y;
+    own_.ballAbs.var = {b.var[0], b.var[1], 0, b.var[2], b.var[3], 0, 0, 0, 0};
+  }
+  if (c.newFrame && c.perception.vision.ballSeen && c.perception.vision.ball.rrValid) {
+    own_.ballRr = c.perception.vision.ball.rr;
+    // "Seen at" is the frame's stamp (the camera's clock: DCM time in the simulator), not when
+    // this cycle ran; the team transmitter and the GameController compare it with the clock.
+    own_.ballSeenUs = c.frame.timestampUs > 0 ? c.frame.timestampUs : c.nowUs;
+  }
+  out_.write(own_);
+}
+
+// §7.3: the top-level skill on this cycle's snapshot; its command goes to Motion through the
+// blackboard, its camera choice (§7.5.2) to the camera for the next frame.
+void Behaviour::run(PerceptionCycle& c) {
+  const ButtonPresses buttons = buttons_.read();
+  behaviour::SnapshotInputs in;
+  in.motion = &c.motion;
+  in.perception = &c.perception;
+  in.newFrame = c.newFrame;
+  in.localisation = &c.localisation;
+  in.game = &c.game;
+  in.team = &c.team;
+  in.buttons = &buttons;
+  in.teamClockNowUs = c.nowUs;
+  const behaviour::Request request = behaviour_.tick(in);
+  c.request = request.command;
+  if (steer_) steer_->steer(c.request, c.game);  // the Off-Nao remote control, while it is on
+  if (behaviour_.python()) c.selectCamera = request.camera;
+  state_.request = c.request;
+  ++state_.cycles;
+  out_.write(state_);
+}
+
+void Taps::run(PerceptionCycle& c) {
+  if (tap_) tap_->perceptionTick({c.frame, c.newFrame, c.motion, c.perception, c.localisation, c.request, c.game});
+}
+
+}  // namespace stage
+
+namespace {
+constexpr std::array<const char*, 8> kStageNames = {"kinematics",   "vision",     "perception", "teamandgame",
+                                                    "localisation", "teamreport", "behaviour",  "taps"};
+}  // namespace
+
+void checkPerceptionStageNames(const std::vector<std::string>& names) {
+  for (const std::string& name : names)
+    if (std::find(kStageNames.begin(), kStageNames.end(), name) == kStageNames.end()) {
+      std::string all;
+      for (const char* n : kStageNames) all += std::string(all.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("debug.perception.off: no Perception stage '" + name + "' (" + all + ")");
+    }
+}
+
+std::vector<std::unique_ptr<PerceptionStage>> makePerceptionStages(Blackboard& bb, const rstime::Clock& clock,
+                                                                   const PerceptionStageSettings& s) {
+  checkPerceptionStageNames(s.off);
+  std::vector<std::unique_ptr<PerceptionStage>> all;
+  all.push_back(std::make_unique<stage::Kinematics>(s.kinematics));
+  all.push_back(std::make_unique<stage::Vision>(s.colourTable));
+  all.push_back(std::make_unique<stage::PublishPerception>(bb.perception));
+  all.push_back(std::make_unique<stage::TeamAndGame>(bb.team, bb.game, clock));
+  all.push_back(std::make_unique<stage::Localisation>(s.localisation, bb.localisation));
+  all.push_back(std::make_unique<stage::TeamReport>(bb.own));
+  all.push_back(std::make_unique<stage::Behaviour>(s.behaviour, s.defaultBody, bb.buttons, bb.behaviour, s.tap));
+  all.push_back(std::make_unique<stage::Taps>(s.tap));
+  std::erase_if(all, [&](const auto& st) { return std::find(s.off.begin(), s.off.end(), st->name()) != s.off.end(); });
+  return all;
+}

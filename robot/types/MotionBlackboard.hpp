@@ -1,0 +1,19 @@
+// The motion section's payload (written by Motion every DCM cycle, §6.3): the newest sensor
+// frame, what Motion is doing and how far it has moved. Plain data, header-only (rs_types), so
+// every reader sees it without linking Motion.
+#pragma once
+
+#include <cstdint>
+
+#include "types/ActionCommand.hpp"
+#include "types/Odometry.hpp"
+#include "types/SensorValues.hpp"
+
+struct MotionBlackboard {
+  SensorValues sensors{};
+  std::int64_t sensorTimestamp = 0;  // us, rstime::Microseconds (types/ includes only types/)
+  std::uint64_t ticks = 0;
+  std::uint64_t missedFrames = 0;  // DCM cycles Motion did not see, in total
+  ActionCommand::Body::ActionType activeAction = ActionCommand::Body::NONE;
+  Odometry odometry{};  // accumulated since start
+};
