@@ -32,3 +32,20 @@ endif()
 runswift_add_test(NAME core_stale_blocks_test LABEL simulator SOURCES stale_blocks_test.cpp
                   DEFINES "SIMULATOR_BIN=\"$<TARGET_FILE:simulator>\"")
 add_dependencies(core_stale_blocks_test simulator)
+
+# Issue 12: the include layering, enforced (tests/core/check_layering.py says the rules), and a
+# second test that the check can fail (a temporary tree with one planted violation per rule).
+add_test(NAME core_layering
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR}
+                 --rules robot,motion,types)
+add_test(NAME core_layering_selftest
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py)
+# libagent includes only itself and robot/types/. PENDING: it fails until issue 12's libagent
+# part lands (its own clock header instead of robot/utils/time.hpp, its own logger and speaker
+# in the NaoQi glue); enable it then by removing DISABLED.
+add_test(NAME core_layering_libagent
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR}
+                 --rules libagent)
+set_tests_properties(core_layering core_layering_selftest core_layering_libagent PROPERTIES LABELS core TIMEOUT 60)
+set_tests_properties(core_layering_libagent PROPERTIES DISABLED TRUE)
