@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 
 #include "recording/RecordCodec.hpp"
@@ -328,9 +329,12 @@ class ControlledCamera final : public vision::Camera {
  public:
   vision::CameraFrame read() override { return {}; }
   void select(kinematics::Camera) override {}
+  // The transmitter's thread (the test reads what it set after the reply: a lock, as TCP is no
+  // synchronisation a thread sanitizer sees).
   std::string setControl(kinematics::Camera which, std::uint32_t id, std::int32_t value) override {
     if (value == 9999) return "camera /dev/video0: VIDIOC_S_CTRL id 0x980911 = 9999: Numerical result out of range";
-    set.push_back({which, id, value});
+    std::lock_guard<std::mutex> lock(mutex_);
+    set_.push_back({which, id, value});
     return "";
   }
   bool hasControls() const override { return true; }
@@ -339,7 +343,14 @@ class ControlledCamera final : public vision::Camera {
     std::uint32_t id;
     std::int32_t value;
   };
-  std::vector<Set> set;
+  std::vector<Set> set() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return set_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<Set> set_;
 };
 
 TEST(OffNao, CameraCommandsSetOneControlOnTheCameraOrSayWhyNot) {
@@ -358,14 +369,15 @@ TEST(OffNao, CameraCommandsSetOneControlOnTheCameraOrSayWhyNot) {
   ASSERT_TRUE(r.value("ok", false)) << r.dump();
   r = command({{"control", 19}, {"value", -3}});  // V4L2_CID_BASE + 19: V4L2_CID_GAIN
   ASSERT_TRUE(r.value("ok", false)) << r.dump();
-  ASSERT_EQ(camera->set.size(), 3u);
-  EXPECT_EQ(camera->set[0].which, kinematics::Camera::Top);
-  EXPECT_EQ(camera->set[0].id, 0x00980911u);  // V4L2_CID_EXPOSURE
-  EXPECT_EQ(camera->set[0].value, 40);
-  EXPECT_EQ(camera->set[1].which, kinematics::Camera::Bottom);
-  EXPECT_EQ(camera->set[1].id, 0x0098090Cu);  // V4L2_CID_AUTO_WHITE_BALANCE
-  EXPECT_EQ(camera->set[2].id, 0x00980913u);
-  EXPECT_EQ(camera->set[2].value, -3);
+  const auto set = camera->set();
+  ASSERT_EQ(set.size(), 3u);
+  EXPECT_EQ(set[0].which, kinematics::Camera::Top);
+  EXPECT_EQ(set[0].id, 0x00980911u);  // V4L2_CID_EXPOSURE
+  EXPECT_EQ(set[0].value, 40);
+  EXPECT_EQ(set[1].which, kinematics::Camera::Bottom);
+  EXPECT_EQ(set[1].id, 0x0098090Cu);  // V4L2_CID_AUTO_WHITE_BALANCE
+  EXPECT_EQ(set[2].id, 0x00980913u);
+  EXPECT_EQ(set[2].value, -3);
 
   r = command({{"control", "exposure"}, {"value", 9999}});  // the driver refuses it
   EXPECT_FALSE(r.value("ok", true));
@@ -378,7 +390,7 @@ TEST(OffNao, CameraCommandsSetOneControlOnTheCameraOrSayWhyNot) {
     EXPECT_FALSE(r.value("ok", true)) << bad.dump();
     EXPECT_EQ(r.value("reason", "").rfind("bad field: ", 0), 0u) << r.dump();
   }
-  EXPECT_EQ(camera->set.size(), 3u);
+  EXPECT_EQ(camera->set().size(), 3u);
   EXPECT_EQ(robot.stats->commands.load(), 3u);
 }
 
