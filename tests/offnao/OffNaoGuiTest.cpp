@@ -125,6 +125,20 @@ TEST_F(GuiRun, TheKinematicTabProjectsTheFieldLinesThroughTheChain) {
   EXPECT_EQ(drawn, inside);
 }
 
+// The Graph tab plots the recording's sensor frames: the accelerometers' z (the third trace,
+// blue) in the top plot, varying as the fixture's -9.81 + 0.1 (i % 5); nothing of it below.
+TEST_F(GuiRun, TheGraphPlotsTheRecordedSensors) {
+  const QImage im = png("graph");
+  ASSERT_FALSE(im.isNull());
+  constexpr std::uint32_t kThirdTraceRgb = 0x0000DC;  // Widgets.cpp's plot colours
+  long top = 0, rest = 0;
+  for (int y = 0; y < im.height(); ++y)
+    for (int x = 0; x < im.width(); ++x)
+      if (test::isRgb(im, x, y, kThirdTraceRgb)) (y < im.height() / 4 ? top : rest)++;
+  EXPECT_GT(top, 20);
+  EXPECT_EQ(rest, 0);
+}
+
 TEST(Gui, ABadRecordingIsNamedAndRefused) {
   if (!test::haveXvfb()) GTEST_SKIP() << "no Xvfb (Debian: xvfb)";
   const std::string dir = test::tempDir("bad");
