@@ -5,6 +5,7 @@ from roles.penalty import PenaltyShooter
 from roles.stand import Stand
 from roles.striker import Striker
 from roles.supporter import Supporter
+from roles.tour import Tour
 
 SKILLS = {
     "GameController": GameController,
@@ -14,6 +15,7 @@ SKILLS = {
     "PenaltyShooter": PenaltyShooter,
     "PenaltyKeeper": PenaltyKeeper,
     "Stand": Stand,
+    "Tour": Tour,
 }
 
 
