@@ -282,15 +282,15 @@ TEST_P(BothFilters, AnOutlierIsRejectedAndLeavesTheEstimate) {
   const Pose truth{1000, 500, 0.2f};
   const field::Point P = field.post(vision::Yellow, vision::PostSide::Left);
   PostObs o = post(truth, P, vision::Yellow, vision::PostSide::Left);
-  o.d += 2500;  // a post 2.5 m further than it is
-  UpdateResult r;
-  if (cfg.fullCovariance) {
-    r = kf.updatePost(P, o.d, o.h, o.varD, o.varH);
-  } else {
+  // One post, as each filter takes it (§5.3.1.2): the full one directly, the report's as a fix.
+  auto update = [&]() {
+    if (cfg.fullCovariance) return kf.updatePost(P, o.d, o.h, o.varD, o.varH);
     PoseFix f;
-    ASSERT_TRUE(singlePostFix(cfg, field, o, kf.mean(), f));
-    r = kf.updatePose(f.pose, f.var, f.axes, false);
-  }
+    EXPECT_TRUE(singlePostFix(cfg, field, o, kf.mean(), f));
+    return kf.updatePose(f.pose, f.var, f.axes, false);
+  };
+  o.d += 2500;  // a post 2.5 m further than it is
+  UpdateResult r = update();
   EXPECT_TRUE(r.outlier);
   EXPECT_FALSE(r.applied);
   EXPECT_GT(r.error, cfg.outlierGate);
@@ -298,14 +298,7 @@ TEST_P(BothFilters, AnOutlierIsRejectedAndLeavesTheEstimate) {
   EXPECT_FLOAT_EQ(kf.mean()[1], 500);
   // A true observation passes.
   o.d -= 2500;
-  if (cfg.fullCovariance) {
-    r = kf.updatePost(P, o.d, o.h, o.varD, o.varH);
-  } else {
-    PoseFix f;
-    ASSERT_TRUE(singlePostFix(cfg, field, o, kf.mean(), f));
-    r = kf.updatePose(f.pose, f.var, f.axes, false);
-  }
-  EXPECT_TRUE(r.applied);
+  EXPECT_TRUE(update().applied);
 }
 
 TEST_P(BothFilters, AKidnapSwitchesToTheParticleFilterAndCollapsesBack) {
