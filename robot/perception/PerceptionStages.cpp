@@ -20,8 +20,8 @@ void Kinematics::run(PerceptionCycle& c) {
                      c.perception.geometry);
 }
 
-Vision::Vision(std::shared_ptr<const vision::ColourTable> colourTable) {
-  if (colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable));
+Vision::Vision(std::shared_ptr<const vision::ColourTable> colourTable, const vision::VisionParams& params) {
+  if (colourTable) vision_ = std::make_unique<vision::Vision>(std::move(colourTable), params);
 }
 
 void Vision::run(PerceptionCycle& c) {
@@ -155,7 +155,7 @@ std::vector<std::unique_ptr<PerceptionStage>> makePerceptionStages(Blackboard& b
   checkPerceptionStageNames(s.off);
   std::vector<std::unique_ptr<PerceptionStage>> all;
   all.push_back(std::make_unique<stage::Kinematics>(s.kinematics));
-  all.push_back(std::make_unique<stage::Vision>(s.colourTable));
+  all.push_back(std::make_unique<stage::Vision>(s.colourTable, s.visionParams));
   all.push_back(std::make_unique<stage::PublishPerception>(bb.perception));
   all.push_back(std::make_unique<stage::TeamAndGame>(bb.team, bb.game, clock));
   all.push_back(std::make_unique<stage::Localisation>(s.localisation, bb.localisation));

@@ -53,7 +53,7 @@ class Kinematics final : public PerceptionStage {
 // delivers are still taken.
 class Vision final : public PerceptionStage {
  public:
-  explicit Vision(std::shared_ptr<const vision::ColourTable> colourTable);
+  Vision(std::shared_ptr<const vision::ColourTable> colourTable, const vision::VisionParams& params);
   void run(PerceptionCycle& c) override;
   const char* name() const override { return "vision"; }
 
@@ -144,6 +144,7 @@ class Taps final : public PerceptionStage {
 struct PerceptionStageSettings {
   kinematics::KinematicsConfig kinematics{};
   std::shared_ptr<const vision::ColourTable> colourTable;  // null: no pixel vision
+  vision::VisionParams visionParams{};                     // vision.edge.*, vision.regions.*, ...
   loc::LocalisationConfig localisation{};
   behaviour::StageSettings behaviour{};
   ActionCommand::Body defaultBody{};

@@ -68,9 +68,10 @@ void DistributedGenerator::reset() {
 std::unique_ptr<Generator> makeStandardGenerators(const std::string& posDirectory,
                                                   const walk::WalkConfig& walks) {
   auto d = std::make_unique<DistributedGenerator>();
-  d->set(Body::STAND, std::make_shared<StandGenerator>(500.0f, 0.5f, 1.0f));
-  d->set(Body::INITIAL, std::make_shared<StandGenerator>(1500.0f, 0.15f, 1.0f));
-  d->set(Body::REF_PICKUP, std::make_shared<StandGenerator>(500.0f, 0.3f, 0.3f));
+  const walk::StandConfig& s = walks.stand;
+  d->set(Body::STAND, std::make_shared<StandGenerator>(s.standMinMs, s.standSpeed, s.standStiffness));
+  d->set(Body::INITIAL, std::make_shared<StandGenerator>(s.initialMinMs, s.initialSpeed, s.initialStiffness));
+  d->set(Body::REF_PICKUP, std::make_shared<StandGenerator>(s.pickupMinMs, s.pickupSpeed, s.pickupStiffness));
   namespace fs = std::filesystem;
   const std::pair<Body::ActionType, const char*> scripts[] = {
       {Body::GETUP_FRONT, "getupFront.pos"}, {Body::GETUP_BACK, "getupBack.pos"},

@@ -22,6 +22,7 @@ struct FloatKey {
 using FastKey = FloatKey<FastWalkConfig>;
 using SlowKey = FloatKey<SlowWalkConfig>;
 using KickKey = FloatKey<KickConfig>;
+using StandKey = FloatKey<StandConfig>;
 
 // Every FastWalk parameter as walk.* (the 2010 walk.b is the leg bend of every walk).
 constexpr FastKey FAST_KEYS[] = {
@@ -133,6 +134,21 @@ constexpr KickKey KICK_KEYS[] = {
      "backward kick: CoM ahead of the support ankle during the swing, mm"},
 };
 
+// The stand moves (StandGenerator.hpp): at least min_ms, at most `speed` of each joint's maximum
+// velocity, holding `stiffness`.
+constexpr StandKey STAND_KEYS[] = {
+    {"motion.stand.min_ms", &StandConfig::standMinMs, 0, 10000, "STAND: shortest move to the pose, ms"},
+    {"motion.stand.speed", &StandConfig::standSpeed, 0.01f, 1, "STAND: fraction of each joint's maximum velocity"},
+    {"motion.stand.stiffness", &StandConfig::standStiffness, 0, 1, "STAND: stiffness"},
+    {"motion.initial.min_ms", &StandConfig::initialMinMs, 0, 10000, "INITIAL: shortest move to the pose, ms"},
+    {"motion.initial.speed", &StandConfig::initialSpeed, 0.01f, 1,
+     "INITIAL: fraction of each joint's maximum velocity (slow: right after stiffening)"},
+    {"motion.initial.stiffness", &StandConfig::initialStiffness, 0, 1, "INITIAL: stiffness"},
+    {"motion.pickup.min_ms", &StandConfig::pickupMinMs, 0, 10000, "REF_PICKUP: shortest move to the pose, ms"},
+    {"motion.pickup.speed", &StandConfig::pickupSpeed, 0.01f, 1, "REF_PICKUP: fraction of each joint's maximum velocity"},
+    {"motion.pickup.stiffness", &StandConfig::pickupStiffness, 0, 1, "REF_PICKUP: stiffness (low, §6.8.1 step 17)"},
+};
+
 template <typename C, std::size_t N>
 void addKeys(po::options_description_easy_init& add, const FloatKey<C> (&keys)[N], const C& defaults) {
   for (const FloatKey<C>& k : keys) add(k.name, po::value<float>()->default_value(defaults.*(k.field)), k.help);
@@ -162,6 +178,7 @@ void addWalkOptions(po::options_description& desc) {
   addKeys(add, FAST_KEYS, d.fast);
   addKeys(add, SLOW_KEYS, d.slow);
   addKeys(add, KICK_KEYS, d.kick);
+  addKeys(add, STAND_KEYS, d.stand);
 }
 
 WalkConfig walkConfig(const po::variables_map& vm) {
@@ -174,6 +191,7 @@ WalkConfig walkConfig(const po::variables_map& vm) {
   readKeys(vm, FAST_KEYS, c.fast);
   readKeys(vm, SLOW_KEYS, c.slow);
   readKeys(vm, KICK_KEYS, c.kick);
+  readKeys(vm, STAND_KEYS, c.stand);
   c.kick.legBendDeg = c.fast.legBendDeg;  // walk.b is every walk's and kick's leg bend (§6.6.1)
   if (c.kick.periodBase - c.kick.periodPerPower < 0.05f)
     throw std::invalid_argument("kick.periodbase - kick.periodperpower = " +

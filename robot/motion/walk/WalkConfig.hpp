@@ -1,4 +1,5 @@
-// The walks' and kicks' configuration (keys walk.*, walk.slow.*, kick.* and motion.walk), defaults in one
+// The walks', kicks' and stand moves' configuration (keys walk.*, walk.slow.*, kick.*, motion.walk,
+// motion.stand.*, motion.initial.*, motion.pickup.*), defaults in one
 // place: the structs below. `addWalkOptions` declares every key with its default and help;
 // `walkConfig` reads them back and checks their ranges, naming the key on error.
 #pragma once
@@ -8,6 +9,7 @@
 #include "motion/walk/FastWalkConfig.hpp"
 #include "motion/walk/KickConfig.hpp"
 #include "motion/walk/SlowWalkConfig.hpp"
+#include "motion/walk/StandConfig.hpp"
 
 namespace boost::program_options {
 class options_description;
@@ -21,6 +23,7 @@ struct WalkConfig {
   FastWalkConfig fast;
   SlowWalkConfig slow;
   KickConfig kick;
+  StandConfig stand;  // STAND, INITIAL and REF_PICKUP (motion.stand.*, motion.initial.*, motion.pickup.*)
 };
 
 void addWalkOptions(boost::program_options::options_description& desc);

@@ -9,10 +9,13 @@
 //   exposure=-1  ...           -1: leave the driver's value
 //   camera_controls=           extra "cid:value,..." (cid from V4L2_CID_BASE), as in 2010
 //   sim_shm_name=/rs-sim-camera   camera=sim: the simulator's block for this robot
+//   [vision.edge] [vision.regions] [vision.robots] [vision.ball] [vision.goals]
+//   ransac_iterations=40 ...   every threshold of VisionParams.hpp, its default there
 #pragma once
 
 #include <string>
 
+#include "perception/vision/VisionParams.hpp"
 #include "perception/vision/camera/CameraSettings.hpp"
 
 namespace boost::program_options {
@@ -32,6 +35,7 @@ struct VisionConfig {
   // to wait for it or for a frame.
   std::string simShmName = "/rs-sim-camera";
   int simTimeoutMs = 5000;
+  VisionParams params{};  // the pipeline's thresholds (vision.edge.*, vision.regions.*, ...)
 };
 
 void addVisionOptions(boost::program_options::options_description& desc);
