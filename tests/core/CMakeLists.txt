@@ -41,11 +41,9 @@ add_test(NAME core_layering
 add_test(NAME core_layering_selftest
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py)
-# libagent includes only itself and robot/types/. PENDING: it fails until issue 12's libagent
-# part lands (its own clock header instead of robot/utils/time.hpp, its own logger and speaker
-# in the NaoQi glue); enable it then by removing DISABLED.
+# libagent includes only itself and robot/types/ (its own clock, block/BlockClock.hpp; the NaoQi
+# glue's own logger and speaker).
 add_test(NAME core_layering_libagent
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR}
                  --rules libagent)
 set_tests_properties(core_layering core_layering_selftest core_layering_libagent PROPERTIES LABELS core TIMEOUT 60)
-set_tests_properties(core_layering_libagent PROPERTIES DISABLED TRUE)
