@@ -217,7 +217,7 @@ bool MessageSplitter::next(std::vector<std::uint8_t>& payload) {
   const std::uint8_t* p = buffer_.data() + start_;
   const std::uint32_t length = static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
                                static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-  if (length > kMaxClientMessage) {
+  if (length > maxLength_) {
     broken_ = true;
     badLength_ = length;
     buffer_.clear();
@@ -227,7 +227,9 @@ bool MessageSplitter::next(std::vector<std::uint8_t>& payload) {
   if (buffer_.size() - start_ - 4 < length) return false;
   payload.assign(p + 4, p + 4 + length);
   start_ += 4 + length;
-  if (start_ > 65536) {  // keep the buffer from growing with a long-lived connection
+  // Keep the buffer from growing with a long-lived connection, or while the tail of a camera
+  // frame waits; moving only once half is consumed keeps the copying linear in the bytes read.
+  if (start_ > 65536 && start_ * 2 > buffer_.size()) {
     buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(start_));
     start_ = 0;
   }

@@ -107,15 +107,22 @@ struct Parsed {
 Parsed parseClientMessage(const std::uint8_t* data, std::size_t n);
 
 // Splits a TCP byte stream into payloads. feed() appends; next() gives the next whole payload.
-// A length over kMaxClientMessage makes broken() true for good (the connection must close).
+// A length over maxLength makes broken() true for good (the connection must close: a stream
+// cannot resynchronise). Both directions use it: the robot reads its clients' small messages
+// (the default cap, kMaxClientMessage) and Off-Nao reads the robot's stream, camera frames
+// included (utils/offnao/Stream.hpp's StreamSplitter, a 16 MiB cap).
 class MessageSplitter {
  public:
+  explicit MessageSplitter(std::uint32_t maxLength = kMaxClientMessage) : maxLength_(maxLength) {}
   void feed(const std::uint8_t* data, std::size_t n);
+  // The next whole payload, if there is one. false also when broken().
   bool next(std::vector<std::uint8_t>& payload);
   bool broken() const { return broken_; }
   std::uint32_t badLength() const { return badLength_; }
+  std::uint32_t maxLength() const { return maxLength_; }
 
  private:
+  std::uint32_t maxLength_;
   std::vector<std::uint8_t> buffer_;
   std::size_t start_ = 0;
   bool broken_ = false;

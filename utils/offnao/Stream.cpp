@@ -10,35 +10,6 @@ namespace offnao::tool {
 
 using recording::json;
 
-void StreamSplitter::feed(const std::uint8_t* data, std::size_t n) {
-  if (broken_) return;
-  if (start_ > 0 && start_ == buffer_.size()) {
-    buffer_.clear();
-    start_ = 0;
-  }
-  buffer_.insert(buffer_.end(), data, data + n);
-}
-
-bool StreamSplitter::next(std::vector<std::uint8_t>& payload) {
-  if (broken_ || buffer_.size() - start_ < 4) return false;
-  const std::uint8_t* p = buffer_.data() + start_;
-  const std::uint32_t n = p[0] | p[1] << 8 | p[2] << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-  if (n > kMaxMessage) {
-    broken_ = true;  // cannot resynchronise: the connection must close
-    badLength_ = n;
-    return false;
-  }
-  if (buffer_.size() - start_ - 4 < n) return false;
-  payload.assign(p + 4, p + 4 + n);
-  start_ += 4 + n;
-  // Keep the buffer from growing without bound while the tail of a frame waits.
-  if (start_ > (1u << 20) && start_ * 2 > buffer_.size()) {
-    buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(start_));
-    start_ = 0;
-  }
-  return true;
-}
-
 std::optional<recording::CameraRecord> RobotState::lastFrame() const {
   const auto& t = frame[0];
   const auto& b = frame[1];

@@ -12,26 +12,18 @@
 #include <vector>
 
 #include "recording/RecordCodec.hpp"
+#include "transmitter/OffNaoProtocol.hpp"
 
 namespace offnao::tool {
 
-// The robot -> client byte stream split into payloads. The robot's library has a splitter for
-// the other direction only (MessageSplitter, capped at 4 KiB: a client's messages are small);
-// this side carries camera frames (614 KB at 640x480), so its cap is a sane frame's worth.
-class StreamSplitter {
+// The robot -> client byte stream split into payloads: the robot's own splitter
+// (robot/transmitter/OffNaoProtocol.hpp) with a larger cap. The robot caps its clients'
+// messages at 4 KiB (they are small); this side carries camera frames (614 KB at 640x480), so
+// its cap is a sane frame's worth.
+class StreamSplitter : public offnao::MessageSplitter {
  public:
   static constexpr std::uint32_t kMaxMessage = 16u << 20;  // 16 MiB, as the recording reader
-  void feed(const std::uint8_t* data, std::size_t n);
-  // The next whole payload, if there is one. false also when broken().
-  bool next(std::vector<std::uint8_t>& payload);
-  bool broken() const { return broken_; }
-  std::uint32_t badLength() const { return badLength_; }
-
- private:
-  std::vector<std::uint8_t> buffer_;
-  std::size_t start_ = 0;
-  bool broken_ = false;
-  std::uint32_t badLength_ = 0;
+  StreamSplitter() : MessageSplitter(kMaxMessage) {}
 };
 
 // The newest of everything, as the tabs show it.
