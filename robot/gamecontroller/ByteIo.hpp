@@ -8,7 +8,9 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace bytes {
@@ -44,6 +46,14 @@ class Reader {
   std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
   // IEEE 754 binary32, little-endian: the representation every SPL platform uses on the wire.
   float f32() { return std::bit_cast<float>(u32()); }
+  // The same, into a field: with Writer's u8(v) ... f32(v), one list of a packet's fields
+  // (a template on the Reader or the Writer) serves both directions.
+  void u8(std::uint8_t& v) { v = u8(); }
+  void u16(std::uint16_t& v) { v = u16(); }
+  void u32(std::uint32_t& v) { v = u32(); }
+  void i16(std::int16_t& v) { v = i16(); }
+  void i32(std::int32_t& v) { v = i32(); }
+  void f32(float& v) { v = f32(); }
 
   template <std::size_t N>
   std::array<std::uint8_t, N> raw() {
@@ -100,6 +110,45 @@ class Writer {
  private:
   std::vector<std::uint8_t> out_;
 };
+
+// The start every fixed-size packet here is checked by, in this order: enough bytes for the tag
+// and the version, the tag, the version (a u8 or a u32, as V), then exactly `size` bytes. Tag and
+// version first, so that a packet of another version is named as such rather than as too long
+// or too short (a GameController of another version on the field is the likely cause). R is the
+// caller's rejection type (TooShort, WrongVersion and TooLong by those names; `wrongTag` for the
+// tag); nullopt when the packet may be read on from `r`.
+template <typename R, typename V>
+std::optional<R> checkStart(Reader& r, const std::array<std::uint8_t, 4>& tag, R wrongTag, V version,
+                            std::size_t size) {
+  static_assert(std::is_same_v<V, std::uint8_t> || std::is_same_v<V, std::uint32_t>);
+  const std::size_t n = r.remaining();
+  if (n < 4 + sizeof(V)) return R::TooShort;
+  if (r.raw<4>() != tag) return wrongTag;
+  V v{};
+  if constexpr (sizeof(V) == 1)
+    v = r.u8();
+  else
+    v = r.u32();
+  if (v != version) return R::WrongVersion;
+  if (n < size) return R::TooShort;
+  if (n > size) return R::TooLong;
+  return std::nullopt;
+}
+
+// A fixed-size packet: the tag, the version (a u8 or a u32, as V), then what `fields` writes.
+template <typename V, typename F>
+std::vector<std::uint8_t> writePacket(const std::array<std::uint8_t, 4>& tag, V version, std::size_t size,
+                                      F&& fields) {
+  static_assert(std::is_same_v<V, std::uint8_t> || std::is_same_v<V, std::uint32_t>);
+  Writer w(size);
+  w.raw(tag);
+  if constexpr (sizeof(V) == 1)
+    w.u8(version);
+  else
+    w.u32(version);
+  fields(w);
+  return w.take();
+}
 
 // A 4-character tag such as "RGme" as the bytes it is on the wire.
 constexpr std::array<std::uint8_t, 4> tag(const char (&s)[5]) {

@@ -10,80 +10,63 @@ namespace {
 constexpr auto kHeader = bytes::tag("RGme");
 constexpr auto kReturnHeader = bytes::tag("RGrt");
 
-void writeTeam(bytes::Writer& w, const TeamInfo& t) {
-  w.u8(t.teamNumber);
-  w.u8(t.fieldPlayerColour);
-  w.u8(t.goalkeeperColour);
-  w.u8(t.goalkeeper);
-  w.u8(t.score);
-  w.u8(t.penaltyShot);
-  w.u16(t.singleShots);
-  w.u16(t.messageBudget);
-  for (const RobotInfo& p : t.players) {
-    w.u8(p.penalty);
-    w.u8(p.secsTillUnpenalised);
+// Each packet's fields in wire order, once: IO is bytes::Writer (encoding, T const) or
+// bytes::Reader (decoding), whose u8(v) ... f32(v) write or read the field.
+template <typename IO, typename T>
+void teamFields(IO& io, T& t) {
+  io.u8(t.teamNumber);
+  io.u8(t.fieldPlayerColour);
+  io.u8(t.goalkeeperColour);
+  io.u8(t.goalkeeper);
+  io.u8(t.score);
+  io.u8(t.penaltyShot);
+  io.u16(t.singleShots);
+  io.u16(t.messageBudget);
+  for (auto& p : t.players) {
+    io.u8(p.penalty);
+    io.u8(p.secsTillUnpenalised);
   }
 }
 
-TeamInfo readTeam(bytes::Reader& r) {
-  TeamInfo t;
-  t.teamNumber = r.u8();
-  t.fieldPlayerColour = r.u8();
-  t.goalkeeperColour = r.u8();
-  t.goalkeeper = r.u8();
-  t.score = r.u8();
-  t.penaltyShot = r.u8();
-  t.singleShots = r.u16();
-  t.messageBudget = r.u16();
-  for (RobotInfo& p : t.players) {
-    p.penalty = r.u8();
-    p.secsTillUnpenalised = r.u8();
-  }
-  return t;
+// After the header and version.
+template <typename IO, typename D>
+void controlFields(IO& io, D& d) {
+  io.u8(d.packetNumber);
+  io.u8(d.playersPerTeam);
+  io.u8(d.competitionPhase);
+  io.u8(d.competitionType);
+  io.u8(d.gamePhase);
+  io.u8(d.state);
+  io.u8(d.setPlay);
+  io.u8(d.firstHalf);
+  io.u8(d.kickingTeam);
+  io.i16(d.secsRemaining);
+  io.i16(d.secondaryTime);
+  for (auto& t : d.teams) teamFields(io, t);
+}
+
+template <typename IO, typename R>
+void returnFields(IO& io, R& rd) {
+  io.u8(rd.playerNum);
+  io.u8(rd.teamNum);
+  io.u8(rd.fallen);
+  for (auto& f : rd.pose) io.f32(f);
+  io.f32(rd.ballAge);
+  for (auto& f : rd.ball) io.f32(f);
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> encode(const ControlData& d) {
-  bytes::Writer w(kPacketSize);
-  w.raw(kHeader);
-  w.u8(kVersion);
-  w.u8(d.packetNumber);
-  w.u8(d.playersPerTeam);
-  w.u8(d.competitionPhase);
-  w.u8(d.competitionType);
-  w.u8(d.gamePhase);
-  w.u8(d.state);
-  w.u8(d.setPlay);
-  w.u8(d.firstHalf);
-  w.u8(d.kickingTeam);
-  w.i16(d.secsRemaining);
-  w.i16(d.secondaryTime);
-  for (const TeamInfo& t : d.teams) writeTeam(w, t);
-  return w.take();
+  return bytes::writePacket(kHeader, kVersion, kPacketSize, [&](bytes::Writer& w) { controlFields(w, d); });
 }
 
 Parsed<ControlData, Rejection> decode(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 5) return Rejection::TooShort;
   bytes::Reader r(bytes);
-  if (r.raw<4>() != kHeader) return Rejection::WrongHeader;
-  if (r.u8() != kVersion) return Rejection::WrongVersion;
-  if (bytes.size() < kPacketSize) return Rejection::TooShort;
-  if (bytes.size() > kPacketSize) return Rejection::TooLong;
+  if (const auto no = bytes::checkStart(r, kHeader, Rejection::WrongHeader, kVersion, kPacketSize)) return *no;
 
   ControlData d;
-  d.packetNumber = r.u8();
-  d.playersPerTeam = r.u8();
-  d.competitionPhase = r.u8();
-  d.competitionType = r.u8();
-  d.gamePhase = r.u8();
-  d.state = r.u8();
-  d.setPlay = r.u8();
-  d.firstHalf = r.u8();
-  d.kickingTeam = r.u8();
-  d.secsRemaining = r.i16();
-  d.secondaryTime = r.i16();
-  for (TeamInfo& t : d.teams) t = readTeam(r);
+  controlFields(r, d);
   if (!r.ok()) return Rejection::TooShort;
 
   if (d.playersPerTeam > kMaxPlayers || d.competitionPhase > kMaxCompetitionPhase ||
@@ -98,32 +81,16 @@ Parsed<ControlData, Rejection> decode(std::span<const std::uint8_t> bytes) {
 }
 
 std::vector<std::uint8_t> encodeReturn(const ReturnData& rd) {
-  bytes::Writer w(kReturnSize);
-  w.raw(kReturnHeader);
-  w.u8(kReturnVersion);
-  w.u8(rd.playerNum);
-  w.u8(rd.teamNum);
-  w.u8(rd.fallen);
-  for (float f : rd.pose) w.f32(f);
-  w.f32(rd.ballAge);
-  for (float f : rd.ball) w.f32(f);
-  return w.take();
+  return bytes::writePacket(kReturnHeader, kReturnVersion, kReturnSize,
+                            [&](bytes::Writer& w) { returnFields(w, rd); });
 }
 
 Parsed<ReturnData, Rejection> decodeReturn(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 5) return Rejection::TooShort;
   bytes::Reader r(bytes);
-  if (r.raw<4>() != kReturnHeader) return Rejection::WrongHeader;
-  if (r.u8() != kReturnVersion) return Rejection::WrongVersion;
-  if (bytes.size() < kReturnSize) return Rejection::TooShort;
-  if (bytes.size() > kReturnSize) return Rejection::TooLong;
+  if (const auto no = bytes::checkStart(r, kReturnHeader, Rejection::WrongHeader, kReturnVersion, kReturnSize))
+    return *no;
   ReturnData rd;
-  rd.playerNum = r.u8();
-  rd.teamNum = r.u8();
-  rd.fallen = r.u8();
-  for (float& f : rd.pose) f = r.f32();
-  rd.ballAge = r.f32();
-  for (float& f : rd.ball) f = r.f32();
+  returnFields(r, rd);
   if (rd.playerNum == 0 || rd.playerNum > kMaxPlayers || rd.fallen > 1) return Rejection::BadValue;
   for (float f : rd.pose)
     if (!std::isfinite(f)) return Rejection::BadValue;

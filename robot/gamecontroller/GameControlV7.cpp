@@ -8,68 +8,55 @@ namespace {
 constexpr auto kHeader = bytes::tag("RGme");
 constexpr auto kReturnHeader = bytes::tag("RGrt");
 
-void writeTeam(bytes::Writer& w, const TeamInfo& t) {
-  w.u8(t.teamNumber);
-  w.u8(t.teamColour);
-  w.u8(t.goalColour);
-  w.u8(t.score);
-  for (const RobotInfo& p : t.players) {
-    w.u16(p.penalty);
-    w.u16(p.secsTillUnpenalised);
+// Each packet's fields in wire order, once: IO is bytes::Writer (encoding, T const) or
+// bytes::Reader (decoding), whose u8(v) ... u32(v) write or read the field.
+template <typename IO, typename T>
+void teamFields(IO& io, T& t) {
+  io.u8(t.teamNumber);
+  io.u8(t.teamColour);
+  io.u8(t.goalColour);
+  io.u8(t.score);
+  for (auto& p : t.players) {
+    io.u16(p.penalty);
+    io.u16(p.secsTillUnpenalised);
   }
 }
 
-TeamInfo readTeam(bytes::Reader& r) {
-  TeamInfo t;
-  t.teamNumber = r.u8();
-  t.teamColour = r.u8();
-  t.goalColour = r.u8();
-  t.score = r.u8();
-  for (RobotInfo& p : t.players) {
-    p.penalty = r.u16();
-    p.secsTillUnpenalised = r.u16();
-  }
-  return t;
+// After the header and version.
+template <typename IO, typename D>
+void controlFields(IO& io, D& d) {
+  io.u8(d.playersPerTeam);
+  io.u8(d.state);
+  io.u8(d.firstHalf);
+  io.u8(d.kickOffTeam);
+  io.u8(d.secondaryState);
+  io.u8(d.dropInTeam);
+  io.u16(d.dropInTime);
+  io.u32(d.secsRemaining);
+  for (auto& t : d.teams) teamFields(io, t);
+}
+
+template <typename IO, typename R>
+void returnFields(IO& io, R& rd) {
+  io.u16(rd.team);
+  io.u16(rd.player);
+  io.u32(rd.message);
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> encode(const ControlData& d) {
-  bytes::Writer w(kPacketSize);
-  w.raw(kHeader);
-  w.u32(kVersion);
-  w.u8(d.playersPerTeam);
-  w.u8(d.state);
-  w.u8(d.firstHalf);
-  w.u8(d.kickOffTeam);
-  w.u8(d.secondaryState);
-  w.u8(d.dropInTeam);
-  w.u16(d.dropInTime);
-  w.u32(d.secsRemaining);
-  for (const TeamInfo& t : d.teams) writeTeam(w, t);
-  return w.take();
+  return bytes::writePacket(kHeader, kVersion, kPacketSize, [&](bytes::Writer& w) { controlFields(w, d); });
 }
 
 Parsed<ControlData, Rejection> decode(std::span<const std::uint8_t> bytes) {
-  // Header and version first, so a packet of another version is named as such rather than
-  // as "too long" (a version-18 GameController on the field is the likely cause).
-  if (bytes.size() < 8) return Rejection::TooShort;
+  // Header and version first (checkStart): a version-18 GameController on the field is named
+  // as such rather than as "too long".
   bytes::Reader r(bytes);
-  if (r.raw<4>() != kHeader) return Rejection::WrongHeader;
-  if (r.u32() != kVersion) return Rejection::WrongVersion;
-  if (bytes.size() < kPacketSize) return Rejection::TooShort;
-  if (bytes.size() > kPacketSize) return Rejection::TooLong;
+  if (const auto no = bytes::checkStart(r, kHeader, Rejection::WrongHeader, kVersion, kPacketSize)) return *no;
 
   ControlData d;
-  d.playersPerTeam = r.u8();
-  d.state = r.u8();
-  d.firstHalf = r.u8();
-  d.kickOffTeam = r.u8();
-  d.secondaryState = r.u8();
-  d.dropInTeam = r.u8();
-  d.dropInTime = r.u16();
-  d.secsRemaining = r.u32();
-  for (TeamInfo& t : d.teams) t = readTeam(r);
+  controlFields(r, d);
   if (!r.ok()) return Rejection::TooShort;  // unreachable after the length check
 
   if (d.playersPerTeam > kMaxPlayers || d.state > kMaxState || d.firstHalf > 1 ||
@@ -82,26 +69,16 @@ Parsed<ControlData, Rejection> decode(std::span<const std::uint8_t> bytes) {
 }
 
 std::vector<std::uint8_t> encodeReturn(const ReturnData& rd) {
-  bytes::Writer w(kReturnSize);
-  w.raw(kReturnHeader);
-  w.u32(kReturnVersion);
-  w.u16(rd.team);
-  w.u16(rd.player);
-  w.u32(rd.message);
-  return w.take();
+  return bytes::writePacket(kReturnHeader, kReturnVersion, kReturnSize,
+                            [&](bytes::Writer& w) { returnFields(w, rd); });
 }
 
 Parsed<ReturnData, Rejection> decodeReturn(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 8) return Rejection::TooShort;
   bytes::Reader r(bytes);
-  if (r.raw<4>() != kReturnHeader) return Rejection::WrongHeader;
-  if (r.u32() != kReturnVersion) return Rejection::WrongVersion;
-  if (bytes.size() < kReturnSize) return Rejection::TooShort;
-  if (bytes.size() > kReturnSize) return Rejection::TooLong;
+  if (const auto no = bytes::checkStart(r, kReturnHeader, Rejection::WrongHeader, kReturnVersion, kReturnSize))
+    return *no;
   ReturnData rd;
-  rd.team = r.u16();
-  rd.player = r.u16();
-  rd.message = r.u32();
+  returnFields(r, rd);
   if (rd.message > kAlive || rd.player == 0 || rd.player > kMaxPlayers) return Rejection::BadValue;
   return rd;
 }

@@ -13,7 +13,7 @@ namespace {
 }
 
 // The object under `key`, or null when absent (the defaults stay).
-const json* object(const json& j, const char* key) {
+const json* objectAt(const json& j, const char* key) {
   const auto it = j.find(key);
   if (it == j.end() || it->is_null()) return nullptr;
   if (!it->is_object()) bad(key, "a map");
@@ -148,21 +148,348 @@ void rgb(const json& j, const char* key, ActionCommand::Rgb& c) {
   c = {(v & 1) != 0, (v & 2) != 0, (v & 4) != 0};
 }
 
-json ball(const loc::BallEstimate& b) {
-  return {{"valid", b.valid}, {"x", b.x}, {"y", b.y}, {"vx", b.vx}, {"vy", b.vy}, {"var", array(b.var)},
-          {"seenUs", b.seenUs}};
+// Each record's fields are named once, in a Fields<T>::visit(io, t), and that one list serves
+// both directions: the Encoder writes every field it is shown into a map, the Decoder reads each
+// back when present (an absent field keeps its default; a field of the wrong kind is an error
+// naming it). io(key, field) for a number, a bool, a fixed array or a coordinate;
+// io.enumeration(key, field, count) for an enum stored as its number; io.floats(key, a, b, ...)
+// for loose floats stored as one array; io.group(key, f) for a nested map f fills; io.map(key,
+// s) for a nested struct; io.items(key, array, count) for a list of structs.
+template <typename T>
+struct Fields;
+
+template <typename T>
+using Plain = std::remove_const_t<T>;
+
+struct Encoder {
+  json& j;
+  template <typename T>
+  void operator()(const char* key, const T& v) {
+    static_assert(std::is_arithmetic_v<T>, "a field without its own overload must be a number or a bool");
+    j[key] = v;
+  }
+  template <typename T, std::size_t N>
+  void operator()(const char* key, const std::array<T, N>& a) { j[key] = array(a); }
+  void operator()(const char* key, const RRCoord& c) { j[key] = rr(c); }
+  void operator()(const char* key, const AbsCoord& c) { j[key] = abs(c); }
+  void operator()(const char* key, const vision::ImageBox& b) { j[key] = box(b); }
+  void operator()(const char* key, const kinematics::RigidTransform& t) { j[key] = transform(t); }
+  void operator()(const char* key, const ActionCommand::Rgb& c) { j[key] = rgb(c); }
+  template <typename E>
+  void enumeration(const char* key, const E& v, int /*count*/) { j[key] = static_cast<int>(v); }
+  template <typename... F>
+  void floats(const char* key, const F&... f) { j[key] = json::array({f...}); }
+  template <typename F>
+  void group(const char* key, F&& fill) {
+    json o = json::object();
+    Encoder sub{o};
+    fill(sub);
+    j[key] = std::move(o);
+  }
+  template <typename S>
+  void map(const char* key, const S& s) {
+    group(key, [&](Encoder& sub) { Fields<Plain<S>>::visit(sub, s); });
+  }
+  template <typename T, std::size_t N>
+  void items(const char* key, const std::array<T, N>& a, int count) {
+    json out = json::array();
+    for (std::size_t i = 0; static_cast<int>(i) < count && i < N; ++i) {
+      json o = json::object();
+      Encoder sub{o};
+      Fields<T>::visit(sub, a[i]);
+      out.push_back(std::move(o));
+    }
+    j[key] = std::move(out);
+  }
+};
+
+struct Decoder {
+  const json& j;
+  template <typename T>
+  void operator()(const char* key, T& v) {
+    static_assert(std::is_arithmetic_v<T>, "a field without its own overload must be a number or a bool");
+    get(j, key, v);
+  }
+  template <typename T, std::size_t N>
+  void operator()(const char* key, std::array<T, N>& a) { getArray(j, key, a); }
+  void operator()(const char* key, RRCoord& c) { rr(j, key, c); }
+  void operator()(const char* key, AbsCoord& c) { abs(j, key, c); }
+  void operator()(const char* key, vision::ImageBox& b) { box(j, key, b); }
+  void operator()(const char* key, kinematics::RigidTransform& t) { transform(j, key, t); }
+  void operator()(const char* key, ActionCommand::Rgb& c) { rgb(j, key, c); }
+  template <typename E>
+  void enumeration(const char* key, E& v, int count) { getEnum(j, key, v, count); }
+  template <typename... F>
+  void floats(const char* key, F&... f) {
+    std::array<float, sizeof...(F)> a{f...};
+    getArray(j, key, a);
+    std::size_t i = 0;
+    ((f = a[i++]), ...);
+  }
+  template <typename F>
+  void group(const char* key, F&& fill) {
+    if (const json* o = objectAt(j, key)) {
+      Decoder sub{*o};
+      fill(sub);
+    }
+  }
+  template <typename S>
+  void map(const char* key, S& s) {
+    group(key, [&](Decoder& sub) { Fields<S>::visit(sub, s); });
+  }
+  template <typename T, std::size_t N>
+  void items(const char* key, std::array<T, N>& a, int& count) {
+    list(j, key, a, count, [](const json& o, T& t) {
+      Decoder sub{o};
+      Fields<T>::visit(sub, t);
+    });
+  }
+};
+
+template <typename T>
+json encodeFields(const T& t) {
+  json j = json::object();
+  Encoder e{j};
+  Fields<T>::visit(e, t);
+  return j;
 }
-void ball(const json& j, const char* key, loc::BallEstimate& b) {
-  const json* o = object(j, key);
-  if (!o) return;
-  get(*o, "valid", b.valid);
-  get(*o, "x", b.x);
-  get(*o, "y", b.y);
-  get(*o, "vx", b.vx);
-  get(*o, "vy", b.vy);
-  getArray(*o, "var", b.var);
-  get(*o, "seenUs", b.seenUs);
+template <typename T>
+void decodeFields(const json& j, T& t) {
+  Decoder d{j};
+  Fields<T>::visit(d, t);
 }
+
+template <>
+struct Fields<SensorValues> {
+  template <typename IO, typename S>
+  static void visit(IO& io, S& s) {
+    io("joints", s.jointAngles);
+    io("stiffness", s.jointStiffnesses);
+    io("temperature", s.jointTemperatures);
+    io("current", s.jointCurrents);
+    io("sensors", s.sensors);
+    io("sonar", s.sonar);
+  }
+};
+
+template <>
+struct Fields<TouchFrame> {  // the sensors' fields in the same map
+  template <typename IO, typename F>
+  static void visit(IO& io, F& f) {
+    Fields<SensorValues>::visit(io, f.sensors);
+    io("us", f.timestamp);
+    io("seq", f.sequence);
+    io("missed", f.missedFrames);
+    io("standing", f.standing);
+    io("chestClicks", f.buttons.chestClicks);
+    io("gestures", f.buttons.gestures);
+  }
+};
+
+template <>
+struct Fields<vision::BallDetection> {
+  template <typename IO, typename B>
+  static void visit(IO& io, B& b) {
+    io("u", b.centreU);
+    io("v", b.centreV);
+    io("r", b.radiusPx);
+    io("rr", b.rr);
+    io("rrValid", b.rrValid);
+    io("radiusDistanceMm", b.radiusDistanceMm);
+    io("edgePoints", b.edgePoints);
+  }
+};
+
+template <>
+struct Fields<vision::PostDetection> {
+  template <typename IO, typename P>
+  static void visit(IO& io, P& p) {
+    io.enumeration("colour", p.colour, vision::NUM_COLOURS);
+    io.enumeration("side", p.side, 3);
+    io("box", p.box);
+    io("bottomSeen", p.bottomSeen);
+    io("topSeen", p.topSeen);
+    io("distanceFromWidth", p.distanceFromWidth);
+    io("rr", p.rr);
+  }
+};
+
+template <>
+struct Fields<vision::FieldEdgeLine> {
+  template <typename IO, typename E>
+  static void visit(IO& io, E& e) {
+    io.floats("t", e.t1, e.t2, e.t3);
+    io("inliers", e.inliers);
+    io("groundValid", e.groundValid);
+    io("rr", e.rr);
+  }
+};
+
+template <>
+struct Fields<vision::FieldLinePoint> {
+  template <typename IO, typename P>
+  static void visit(IO& io, P& p) {
+    io("u", p.u);
+    io("v", p.v);
+    io("rr", p.rr);
+  }
+};
+
+template <>
+struct Fields<vision::RobotDetection> {
+  template <typename IO, typename R>
+  static void visit(IO& io, R& r) {
+    io.enumeration("team", r.team, vision::NUM_COLOURS);
+    io("box", r.box);
+    io("touchesBottom", r.touchesBottom);
+    io("rrValid", r.rrValid);
+    io("rr", r.rr);
+  }
+};
+
+template <>
+struct Fields<vision::VisionFrame> {
+  template <typename IO, typename V>
+  static void visit(IO& io, V& v) {
+    io.enumeration("camera", v.camera, 2);
+    io("us", v.timestampUs);
+    io("ballSeen", v.ballSeen);
+    io.map("ball", v.ball);
+    io.items("posts", v.posts, v.numPosts);
+    io.items("edges", v.edges, v.numEdges);
+    io.items("linePoints", v.linePoints, v.numLinePoints);
+    io.items("robots", v.robots, v.numRobots);
+  }
+};
+
+// What the robot-relative ball and the field balls (own and team) share.
+template <typename IO, typename B>
+void ballFields(IO& io, B& b) {
+  io("valid", b.valid);
+  io("x", b.x);
+  io("y", b.y);
+  io("vx", b.vx);
+  io("vy", b.vy);
+  io("seenUs", b.seenUs);
+}
+
+template <>
+struct Fields<loc::RobotRelativeBall> {
+  template <typename IO, typename B>
+  static void visit(IO& io, B& b) {
+    ballFields(io, b);
+    io("framesSinceSeen", b.framesSinceSeen);
+  }
+};
+
+template <>
+struct Fields<loc::BallEstimate> {
+  template <typename IO, typename B>
+  static void visit(IO& io, B& b) {
+    ballFields(io, b);
+    io("var", b.var);
+  }
+};
+
+template <>
+struct Fields<loc::Obstacle> {
+  template <typename IO, typename O>
+  static void visit(IO& io, O& o) {
+    io("x", o.x);
+    io("y", o.y);
+    io("var", o.var);
+    io("lostCount", o.lostCount);
+    io("seenCount", o.seenCount);
+    io.enumeration("type", o.type, 3);
+    io("fromSonar", o.fromSonar);
+  }
+};
+
+template <>
+struct Fields<loc::LocalisationState> {
+  template <typename IO, typename L>
+  static void visit(IO& io, L& l) {
+    io("pose", l.pose);
+    io.enumeration("mode", l.mode, 2);
+    io("converged", l.converged);
+    io("kidnapFactor", l.kidnapFactor);
+    io("particles", l.particles);
+    io("poseUs", l.poseUs);
+    io.map("ballRr", l.ballRr);
+    io.map("ballEgo", l.ballEgo);
+    io.map("ballTeam", l.ballTeam);
+    io.items("obstacles", l.obstacles, l.numObstacles);
+    io("updates", l.updates);
+    io("outliers", l.outliers);
+    io("rejectedInput", l.rejectedInput);
+  }
+};
+
+template <>
+struct Fields<ActionCommand::All> {
+  template <typename IO, typename A>
+  static void visit(IO& io, A& a) {
+    io.group("body", [&](IO& b) {
+      b.enumeration("actionType", a.body.actionType, ActionCommand::Body::NUMBER_OF_ACTION_TYPES);
+      b("forward", a.body.forward);
+      b("left", a.body.left);
+      b("turn", a.body.turn);
+      b("power", a.body.power);
+    });
+    io.group("head", [&](IO& h) {
+      h("yaw", a.head.yaw);
+      h("pitch", a.head.pitch);
+      h("yawSpeed", a.head.yawSpeed);
+      h("pitchSpeed", a.head.pitchSpeed);
+      h("isRelative", a.head.isRelative);
+    });
+    io.group("leds", [&](IO& l) {
+      l("leftEar", a.leds.leftEar);
+      l("rightEar", a.leds.rightEar);
+      l("leftEye", a.leds.leftEye);
+      l("rightEye", a.leds.rightEye);
+      l("chestButton", a.leds.chestButton);
+      l("leftFoot", a.leds.leftFoot);
+      l("rightFoot", a.leds.rightFoot);
+    });
+  }
+};
+
+template <>
+struct Fields<PerceptionRecord> {
+  template <typename IO, typename P>
+  static void visit(IO& io, P& p) {
+    io("us", p.timestampUs);
+    io("cycle", p.cycle);
+    io("newFrame", p.newFrame);
+    io("frameUs", p.frameUs);
+    io.group("motion", [&](IO& m) {
+      m("ticks", p.motionTicks);
+      m.floats("odometry", p.odometry.forward, p.odometry.left, p.odometry.turn);
+      m("activeAction", p.activeAction);
+    });
+    io.group("kinematics", [&](IO& k) {
+      k("support", p.kinematics.support);
+      k("topCamera", p.kinematics.cameraToRobot[0]);
+      k("bottomCamera", p.kinematics.cameraToRobot[1]);
+    });
+    io.map("detections", p.detections);
+    io.map("localisation", p.localisation);
+    io.map("action", p.action);
+    io.group("game", [&](IO& g) {
+      g("state", p.gameState);
+      g("phase", p.gamePhase);
+      g("setPlay", p.setPlay);
+      g("kickoff", p.kickoff);
+      g("secsRemaining", p.secsRemaining);
+      g("penalised", p.penalised);
+      g("firstHalf", p.firstHalf);
+      g("ourScore", p.ourScore);
+      g("opponentScore", p.opponentScore);
+      g("source", p.gameSource);
+    });
+  }
+};
 
 }  // namespace
 
@@ -171,40 +498,17 @@ json header(const std::string& robot, const std::string& note) {
           {"created", static_cast<std::int64_t>(std::time(nullptr))}, {"robot", robot}, {"note", note}};
 }
 
-json encode(const SensorValues& s) {
-  return {{"joints", array(s.jointAngles)},       {"stiffness", array(s.jointStiffnesses)},
-          {"temperature", array(s.jointTemperatures)}, {"current", array(s.jointCurrents)},
-          {"sensors", array(s.sensors)},         {"sonar", array(s.sonar)}};
-}
-void decode(const json& j, SensorValues& s) {
-  getArray(j, "joints", s.jointAngles);
-  getArray(j, "stiffness", s.jointStiffnesses);
-  getArray(j, "temperature", s.jointTemperatures);
-  getArray(j, "current", s.jointCurrents);
-  getArray(j, "sensors", s.sensors);
-  getArray(j, "sonar", s.sonar);
-}
+json encode(const SensorValues& s) { return encodeFields(s); }
+void decode(const json& j, SensorValues& s) { decodeFields(j, s); }
 
 json encode(const TouchFrame& f) {
-  json j = encode(f.sensors);
+  json j = encodeFields(f);
   j["type"] = "sensors";
-  j["us"] = f.timestamp;
-  j["seq"] = f.sequence;
-  j["missed"] = f.missedFrames;
-  j["standing"] = f.standing;
-  j["chestClicks"] = f.buttons.chestClicks;
-  j["gestures"] = f.buttons.gestures;
   return j;
 }
 TouchFrame decodeSensors(const json& j) {
   TouchFrame f;
-  decode(j, f.sensors);
-  get(j, "us", f.timestamp);
-  get(j, "seq", f.sequence);
-  get(j, "missed", f.missedFrames);
-  get(j, "standing", f.standing);
-  get(j, "chestClicks", f.buttons.chestClicks);
-  get(j, "gestures", f.buttons.gestures);
+  decodeFields(j, f);
   return f;
 }
 
@@ -243,180 +547,14 @@ CameraRecord decodeCamera(json&& j) {
   return decodeCameraFrom(j, it != j.end() && it->is_binary() ? &it->get_binary() : nullptr);
 }
 
-json encode(const vision::VisionFrame& v) {
-  json j = {{"camera", static_cast<int>(v.camera)}, {"us", v.timestampUs}, {"ballSeen", v.ballSeen}};
-  const vision::BallDetection& b = v.ball;
-  j["ball"] = {{"u", b.centreU}, {"v", b.centreV}, {"r", b.radiusPx}, {"rr", rr(b.rr)}, {"rrValid", b.rrValid},
-               {"radiusDistanceMm", b.radiusDistanceMm}, {"edgePoints", b.edgePoints}};
-  json posts = json::array();
-  for (int i = 0; i < v.numPosts && i < vision::VisionFrame::MAX_POSTS; ++i) {
-    const vision::PostDetection& p = v.posts[static_cast<std::size_t>(i)];
-    posts.push_back({{"colour", static_cast<int>(p.colour)}, {"side", static_cast<int>(p.side)}, {"box", box(p.box)},
-                     {"bottomSeen", p.bottomSeen}, {"topSeen", p.topSeen},
-                     {"distanceFromWidth", p.distanceFromWidth}, {"rr", rr(p.rr)}});
-  }
-  j["posts"] = std::move(posts);
-  json edges = json::array();
-  for (int i = 0; i < v.numEdges && i < vision::VisionFrame::MAX_EDGES; ++i) {
-    const vision::FieldEdgeLine& e = v.edges[static_cast<std::size_t>(i)];
-    edges.push_back({{"t", json::array({e.t1, e.t2, e.t3})}, {"inliers", e.inliers},
-                     {"groundValid", e.groundValid}, {"rr", rr(e.rr)}});
-  }
-  j["edges"] = std::move(edges);
-  json lines = json::array();
-  for (int i = 0; i < v.numLinePoints && i < vision::VisionFrame::MAX_FIELD_LINE_POINTS; ++i) {
-    const vision::FieldLinePoint& p = v.linePoints[static_cast<std::size_t>(i)];
-    lines.push_back({{"u", p.u}, {"v", p.v}, {"rr", rr(p.rr)}});
-  }
-  j["linePoints"] = std::move(lines);
-  json robots = json::array();
-  for (int i = 0; i < v.numRobots && i < vision::VisionFrame::MAX_ROBOTS; ++i) {
-    const vision::RobotDetection& r = v.robots[static_cast<std::size_t>(i)];
-    robots.push_back({{"team", static_cast<int>(r.team)}, {"box", box(r.box)}, {"touchesBottom", r.touchesBottom},
-                      {"rrValid", r.rrValid}, {"rr", rr(r.rr)}});
-  }
-  j["robots"] = std::move(robots);
-  return j;
-}
+json encode(const vision::VisionFrame& v) { return encodeFields(v); }
+void decode(const json& j, vision::VisionFrame& v) { decodeFields(j, v); }
 
-void decode(const json& j, vision::VisionFrame& v) {
-  getEnum(j, "camera", v.camera, 2);
-  get(j, "us", v.timestampUs);
-  get(j, "ballSeen", v.ballSeen);
-  if (const json* b = object(j, "ball")) {
-    get(*b, "u", v.ball.centreU);
-    get(*b, "v", v.ball.centreV);
-    get(*b, "r", v.ball.radiusPx);
-    rr(*b, "rr", v.ball.rr);
-    get(*b, "rrValid", v.ball.rrValid);
-    get(*b, "radiusDistanceMm", v.ball.radiusDistanceMm);
-    get(*b, "edgePoints", v.ball.edgePoints);
-  }
-  list(j, "posts", v.posts, v.numPosts, [](const json& o, vision::PostDetection& p) {
-    getEnum(o, "colour", p.colour, vision::NUM_COLOURS);
-    getEnum(o, "side", p.side, 3);
-    box(o, "box", p.box);
-    get(o, "bottomSeen", p.bottomSeen);
-    get(o, "topSeen", p.topSeen);
-    get(o, "distanceFromWidth", p.distanceFromWidth);
-    rr(o, "rr", p.rr);
-  });
-  list(j, "edges", v.edges, v.numEdges, [](const json& o, vision::FieldEdgeLine& e) {
-    std::array<float, 3> t{e.t1, e.t2, e.t3};
-    getArray(o, "t", t);
-    e.t1 = t[0];
-    e.t2 = t[1];
-    e.t3 = t[2];
-    get(o, "inliers", e.inliers);
-    get(o, "groundValid", e.groundValid);
-    rr(o, "rr", e.rr);
-  });
-  list(j, "linePoints", v.linePoints, v.numLinePoints, [](const json& o, vision::FieldLinePoint& p) {
-    get(o, "u", p.u);
-    get(o, "v", p.v);
-    rr(o, "rr", p.rr);
-  });
-  list(j, "robots", v.robots, v.numRobots, [](const json& o, vision::RobotDetection& r) {
-    getEnum(o, "team", r.team, vision::NUM_COLOURS);
-    box(o, "box", r.box);
-    get(o, "touchesBottom", r.touchesBottom);
-    get(o, "rrValid", r.rrValid);
-    rr(o, "rr", r.rr);
-  });
-}
+json encode(const loc::LocalisationState& l) { return encodeFields(l); }
+void decode(const json& j, loc::LocalisationState& l) { decodeFields(j, l); }
 
-json encode(const loc::LocalisationState& l) {
-  json obstacles = json::array();
-  for (int i = 0; i < l.numObstacles && i < loc::LocalisationState::MAX_OBSTACLES; ++i) {
-    const loc::Obstacle& o = l.obstacles[static_cast<std::size_t>(i)];
-    obstacles.push_back({{"x", o.x}, {"y", o.y}, {"var", o.var}, {"lostCount", o.lostCount},
-                         {"seenCount", o.seenCount}, {"type", static_cast<int>(o.type)}, {"fromSonar", o.fromSonar}});
-  }
-  const loc::RobotRelativeBall& b = l.ballRr;
-  return {{"pose", abs(l.pose)},
-          {"mode", static_cast<int>(l.mode)},
-          {"converged", l.converged},
-          {"kidnapFactor", l.kidnapFactor},
-          {"particles", l.particles},
-          {"poseUs", l.poseUs},
-          {"ballRr", {{"valid", b.valid}, {"x", b.x}, {"y", b.y}, {"vx", b.vx}, {"vy", b.vy},
-                      {"framesSinceSeen", b.framesSinceSeen}, {"seenUs", b.seenUs}}},
-          {"ballEgo", ball(l.ballEgo)},
-          {"ballTeam", ball(l.ballTeam)},
-          {"obstacles", std::move(obstacles)},
-          {"updates", l.updates},
-          {"outliers", l.outliers},
-          {"rejectedInput", l.rejectedInput}};
-}
-
-void decode(const json& j, loc::LocalisationState& l) {
-  abs(j, "pose", l.pose);
-  getEnum(j, "mode", l.mode, 2);
-  get(j, "converged", l.converged);
-  get(j, "kidnapFactor", l.kidnapFactor);
-  get(j, "particles", l.particles);
-  get(j, "poseUs", l.poseUs);
-  if (const json* b = object(j, "ballRr")) {
-    get(*b, "valid", l.ballRr.valid);
-    get(*b, "x", l.ballRr.x);
-    get(*b, "y", l.ballRr.y);
-    get(*b, "vx", l.ballRr.vx);
-    get(*b, "vy", l.ballRr.vy);
-    get(*b, "framesSinceSeen", l.ballRr.framesSinceSeen);
-    get(*b, "seenUs", l.ballRr.seenUs);
-  }
-  ball(j, "ballEgo", l.ballEgo);
-  ball(j, "ballTeam", l.ballTeam);
-  list(j, "obstacles", l.obstacles, l.numObstacles, [](const json& o, loc::Obstacle& ob) {
-    get(o, "x", ob.x);
-    get(o, "y", ob.y);
-    get(o, "var", ob.var);
-    get(o, "lostCount", ob.lostCount);
-    get(o, "seenCount", ob.seenCount);
-    getEnum(o, "type", ob.type, 3);
-    get(o, "fromSonar", ob.fromSonar);
-  });
-  get(j, "updates", l.updates);
-  get(j, "outliers", l.outliers);
-  get(j, "rejectedInput", l.rejectedInput);
-}
-
-json encode(const ActionCommand::All& a) {
-  const ActionCommand::LED& l = a.leds;
-  return {{"body", {{"actionType", static_cast<int>(a.body.actionType)}, {"forward", a.body.forward},
-                    {"left", a.body.left}, {"turn", a.body.turn}, {"power", a.body.power}}},
-          {"head", {{"yaw", a.head.yaw}, {"pitch", a.head.pitch}, {"yawSpeed", a.head.yawSpeed},
-                    {"pitchSpeed", a.head.pitchSpeed}, {"isRelative", a.head.isRelative}}},
-          {"leds", {{"leftEar", l.leftEar}, {"rightEar", l.rightEar}, {"leftEye", rgb(l.leftEye)},
-                    {"rightEye", rgb(l.rightEye)}, {"chestButton", rgb(l.chestButton)},
-                    {"leftFoot", rgb(l.leftFoot)}, {"rightFoot", rgb(l.rightFoot)}}}};
-}
-
-void decode(const json& j, ActionCommand::All& a) {
-  if (const json* b = object(j, "body")) {
-    getEnum(*b, "actionType", a.body.actionType, ActionCommand::Body::NUMBER_OF_ACTION_TYPES);
-    get(*b, "forward", a.body.forward);
-    get(*b, "left", a.body.left);
-    get(*b, "turn", a.body.turn);
-    get(*b, "power", a.body.power);
-  }
-  if (const json* h = object(j, "head")) {
-    get(*h, "yaw", a.head.yaw);
-    get(*h, "pitch", a.head.pitch);
-    get(*h, "yawSpeed", a.head.yawSpeed);
-    get(*h, "pitchSpeed", a.head.pitchSpeed);
-    get(*h, "isRelative", a.head.isRelative);
-  }
-  if (const json* l = object(j, "leds")) {
-    get(*l, "leftEar", a.leds.leftEar);
-    get(*l, "rightEar", a.leds.rightEar);
-    rgb(*l, "leftEye", a.leds.leftEye);
-    rgb(*l, "rightEye", a.leds.rightEye);
-    rgb(*l, "chestButton", a.leds.chestButton);
-    rgb(*l, "leftFoot", a.leds.leftFoot);
-    rgb(*l, "rightFoot", a.leds.rightFoot);
-  }
-}
+json encode(const ActionCommand::All& a) { return encodeFields(a); }
+void decode(const json& j, ActionCommand::All& a) { decodeFields(j, a); }
 
 PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const MotionBlackboard& motion,
                                   const PerceptionBlackboard& perception, bool newFrame, std::int64_t frameUs,
@@ -451,59 +589,14 @@ PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const Motion
 }
 
 json encode(const PerceptionRecord& p) {
-  return {{"type", "perception"},
-          {"us", p.timestampUs},
-          {"cycle", p.cycle},
-          {"newFrame", p.newFrame},
-          {"frameUs", p.frameUs},
-          {"motion", {{"ticks", p.motionTicks},
-                      {"odometry", json::array({p.odometry.forward, p.odometry.left, p.odometry.turn})},
-                      {"activeAction", p.activeAction}}},
-          {"kinematics", {{"support", p.kinematics.support},
-                          {"topCamera", transform(p.kinematics.cameraToRobot[0])},
-                          {"bottomCamera", transform(p.kinematics.cameraToRobot[1])}}},
-          {"detections", encode(p.detections)},
-          {"localisation", encode(p.localisation)},
-          {"action", encode(p.action)},
-          {"game", {{"state", p.gameState}, {"phase", p.gamePhase}, {"setPlay", p.setPlay},
-                    {"kickoff", p.kickoff}, {"secsRemaining", p.secsRemaining}, {"penalised", p.penalised},
-                    {"firstHalf", p.firstHalf}, {"ourScore", p.ourScore}, {"opponentScore", p.opponentScore},
-                    {"source", p.gameSource}}}};
+  json j = encodeFields(p);
+  j["type"] = "perception";
+  return j;
 }
 
 PerceptionRecord decodePerception(const json& j) {
   PerceptionRecord p;
-  get(j, "us", p.timestampUs);
-  get(j, "cycle", p.cycle);
-  get(j, "newFrame", p.newFrame);
-  get(j, "frameUs", p.frameUs);
-  if (const json* m = object(j, "motion")) {
-    get(*m, "ticks", p.motionTicks);
-    std::array<float, 3> o{p.odometry.forward, p.odometry.left, p.odometry.turn};
-    getArray(*m, "odometry", o);
-    p.odometry = {o[0], o[1], o[2]};
-    get(*m, "activeAction", p.activeAction);
-  }
-  if (const json* k = object(j, "kinematics")) {
-    get(*k, "support", p.kinematics.support);
-    transform(*k, "topCamera", p.kinematics.cameraToRobot[0]);
-    transform(*k, "bottomCamera", p.kinematics.cameraToRobot[1]);
-  }
-  if (const json* d = object(j, "detections")) decode(*d, p.detections);
-  if (const json* l = object(j, "localisation")) decode(*l, p.localisation);
-  if (const json* a = object(j, "action")) decode(*a, p.action);
-  if (const json* g = object(j, "game")) {
-    get(*g, "state", p.gameState);
-    get(*g, "phase", p.gamePhase);
-    get(*g, "setPlay", p.setPlay);
-    get(*g, "kickoff", p.kickoff);
-    get(*g, "secsRemaining", p.secsRemaining);
-    get(*g, "penalised", p.penalised);
-    get(*g, "firstHalf", p.firstHalf);
-    get(*g, "ourScore", p.ourScore);
-    get(*g, "opponentScore", p.opponentScore);
-    get(*g, "source", p.gameSource);
-  }
+  decodeFields(j, p);
   return p;
 }
 

@@ -11,14 +11,28 @@ namespace {
 constexpr auto kMagic = bytes::tag("RSTM");
 constexpr std::uint8_t kKnownFlags = kFlagFallen | kFlagPenalised;
 
-template <std::size_t N>
-void put(bytes::Writer& w, const std::array<float, N>& a) {
-  for (float f : a) w.f32(f);
+// The packet's fields in wire order after the magic and version, once: IO is bytes::Writer
+// (encoding, P const) or bytes::Reader (decoding), whose u8(v) ... f32(v) write or read the field.
+template <typename IO, typename P>
+void fields(IO& io, P& p) {
+  io.u8(p.team);
+  io.u8(p.player);
+  io.u8(p.flags);
+  io.u32(p.sequence);
+  io.u32(p.uptimeMs);
+  const auto floats = [&io](auto& a) {
+    for (auto& f : a) io.f32(f);
+  };
+  floats(p.pose);
+  floats(p.poseVar);
+  floats(p.ball);
+  floats(p.ballVar);
+  floats(p.ballRr);
+  floats(p.ballRrVar);
+  io.u32(p.ballAgeMs);
+  io.u8(p.action);
 }
-template <std::size_t N>
-void get(bytes::Reader& r, std::array<float, N>& a) {
-  for (float& f : a) f = r.f32();
-}
+
 template <std::size_t N>
 bool finite(const std::array<float, N>& a) {
   for (float f : a)
@@ -47,47 +61,17 @@ std::string_view name(Rejection r) {
 }
 
 std::vector<std::uint8_t> encode(const TeamPacket& p) {
-  bytes::Writer w(kPacketSize);
-  w.raw(kMagic);
-  w.u8(kVersion);
-  w.u8(p.team);
-  w.u8(p.player);
-  w.u8(p.flags);
-  w.u32(p.sequence);
-  w.u32(p.uptimeMs);
-  put(w, p.pose);
-  put(w, p.poseVar);
-  put(w, p.ball);
-  put(w, p.ballVar);
-  put(w, p.ballRr);
-  put(w, p.ballRrVar);
-  w.u32(p.ballAgeMs);
-  w.u8(p.action);
-  w.zeros(3);
-  return w.take();
+  return bytes::writePacket(kMagic, kVersion, kPacketSize, [&](bytes::Writer& w) {
+    fields(w, p);
+    w.zeros(3);  // reserved
+  });
 }
 
 Parsed<TeamPacket, Rejection> decode(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 5) return Rejection::TooShort;
   bytes::Reader r(bytes);
-  if (r.raw<4>() != kMagic) return Rejection::WrongMagic;
-  if (r.u8() != kVersion) return Rejection::WrongVersion;
-  if (bytes.size() < kPacketSize) return Rejection::TooShort;
-  if (bytes.size() > kPacketSize) return Rejection::TooLong;
+  if (const auto no = bytes::checkStart(r, kMagic, Rejection::WrongMagic, kVersion, kPacketSize)) return *no;
   TeamPacket p;
-  p.team = r.u8();
-  p.player = r.u8();
-  p.flags = r.u8();
-  p.sequence = r.u32();
-  p.uptimeMs = r.u32();
-  get(r, p.pose);
-  get(r, p.poseVar);
-  get(r, p.ball);
-  get(r, p.ballVar);
-  get(r, p.ballRr);
-  get(r, p.ballRrVar);
-  p.ballAgeMs = r.u32();
-  p.action = r.u8();
+  fields(r, p);
   const auto reserved = r.raw<3>();
   if (!r.ok()) return Rejection::TooShort;
 
