@@ -23,6 +23,7 @@ set(RUNSWIFT_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 
 enable_testing()
 include(RunswiftTest)      # runswift_add_test(): gtest + ctest LABEL per subsystem
+include(Subdirectories)    # runswift_add_subdirectories(): tests/ and utils/ pick up their folders
 
 # The robot build (cmake/toolchain-nao-v3.cmake): runswift, libagent.so and their unit tests only.
 if(RUNSWIFT_ROBOT)

@@ -1,7 +1,2 @@
 # Tests, one folder per subsystem (its ctest LABEL), each with its own CMakeLists.txt.
-file(GLOB tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir IN LISTS tool_dirs)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+runswift_add_subdirectories()

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <thread>
 
+#include "CountingModule.hpp"
 #include "thread/ThreadWatcher.hpp"
 #include "utils/Clock.hpp"
 
@@ -77,14 +78,7 @@ TEST(SensorClock, AHoldGivesUpAfterItsWallTime) {
   EXPECT_EQ(c.holdTimeouts(), 1u);
 }
 
-class Counter : public Module {
- public:
-  explicit Counter(std::atomic<long>& n) : n_(n) {}
-  void tick() override { ++n_; }
-
- private:
-  std::atomic<long>& n_;
-};
+using coretest::Counter;
 
 TEST(ThreadWatcher, APeriodRunsOnTheClockItIsGiven) {
   auto clock = std::make_shared<rstime::SensorClock>();

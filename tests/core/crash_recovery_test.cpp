@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../support/ChildProcess.hpp"
+#include "../support/RunswiftSummary.hpp"
 #include "../network/NetTestUtil.hpp"
 #include "UnderEmulator.hpp"
 
@@ -29,25 +30,7 @@ namespace {
 
 using Child = testsupport::ChildProcess;
 
-struct Row {
-  unsigned long long ticks = 0, restarts = 0;
-};
-
-// The exit summary's per-thread rows: "  <thread> ticks rate mean max overruns restarts".
-std::map<std::string, Row> threadRows(const std::string& out) {
-  std::map<std::string, Row> rows;
-  std::istringstream in(out);
-  for (std::string line; std::getline(in, line);) {
-    char name[32] = {};
-    unsigned long long ticks = 0, overruns = 0, restarts = 0;
-    double rate = 0, mean = 0;
-    long long max = 0;
-    if (std::sscanf(line.c_str(), " %31s %llu %lf %lf %lld %llu %llu", name, &ticks, &rate, &mean, &max,
-                    &overruns, &restarts) == 7)
-      rows[name] = {ticks, restarts};
-  }
-  return rows;
-}
+using testsupport::threadRows;
 
 class CrashRecovery : public ::testing::Test {
  protected:
@@ -171,17 +154,10 @@ TEST_F(CrashRecovery, TheNetworkThreadsRecoverFromASignalInsideAsio) {
     std::stringstream logText;
     logText << log.rdbuf();
     EXPECT_NE(logText.str().find("gamecontroller: continuing on a fresh thread"), std::string::npos) << logText.str();
-    const std::size_t at = out.find("game: ");
-    ASSERT_NE(at, std::string::npos) << out;
-    char state[32] = {}, source[32] = {};
-    unsigned long long gcPackets = 0, teamPackets = 0;
-    ASSERT_EQ(std::sscanf(out.c_str() + at,
-                          "game: %31s (%31[^,], %llu GameController packets accepted); team: %llu packets accepted",
-                          state, source, &gcPackets, &teamPackets),
-              4)
-        << out;
-    EXPECT_STREQ(state, "PLAYING") << "the state changed after the crash\n" << out;
+    const auto game = testsupport::gameLine(out);
+    ASSERT_TRUE(game) << out;
+    EXPECT_EQ(game->state, "PLAYING") << "the state changed after the crash\n" << out;
     // The team-mate sends at 5 Hz for ~4 s; before the crashes (~0.5 s) at most ~3 of them.
-    EXPECT_GE(teamPackets, 8u) << out;
+    EXPECT_GE(game->teamPackets, 8u) << out;
   }
 }

@@ -6,20 +6,14 @@
 #include <csignal>
 #include <stdexcept>
 
+#include "CountingModule.hpp"
 #include "thread/ThreadWatcher.hpp"
 
 namespace {
 
 std::atomic<int> g_constructed{0};
 
-class Counter : public Module {
- public:
-  explicit Counter(std::atomic<long>& n) : n_(n) {}
-  void tick() override { ++n_; }
-
- private:
-  std::atomic<long>& n_;
-};
+using coretest::Counter;
 
 // Real faults, not raise(). UBSan would report them as undefined behaviour before the CPU
 // traps, which is not what this test is about, so these two are exempt from it.

@@ -2,6 +2,7 @@
 // penalties, encoding for both versions, and v7 return packets acting on the game.
 #include <gtest/gtest.h>
 
+#include "../support/ErrorText.hpp"
 #include "GameScript.hpp"
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
@@ -12,12 +13,7 @@ namespace {
 using gcsim::ScriptCommand;
 
 std::string error(const std::string& text) {
-  try {
-    gcsim::parseGameScript(text, "g.gcs");
-  } catch (const gcsim::ScriptError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testsupport::errorText<gcsim::ScriptError>([&] { gcsim::parseGameScript(text, "g.gcs"); }, "no error");
 }
 
 gcsim::GameModel play(const gcsim::GameScript& s, double untilS) {

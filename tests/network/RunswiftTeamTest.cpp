@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../support/ChildProcess.hpp"
+#include "../support/RunswiftSummary.hpp"
 #include "NetTestUtil.hpp"
 
 extern char** environ;
@@ -69,24 +70,14 @@ TEST(RunswiftTeam, TwoRobotsFollowTheGameControllerAndHearEachOther) {
   for (auto& r : robots) {
     ASSERT_EQ(r->wait(20'000), 0) << r->output();
     const std::string out = r->output();
-    // The summary line: "game: PLAYING (GAMECONTROLLER, N GameController packets accepted);
-    // team: M packets accepted".
-    // (std::regex is avoided: GCC 12 warns inside it under ASan, and warnings are errors.)
-    const std::size_t at = out.find("game: ");
-    ASSERT_NE(at, std::string::npos) << out;
-    char state[32] = {}, source[32] = {};
-    unsigned long long gcPackets = 0, teamPackets = 0;
-    ASSERT_EQ(std::sscanf(out.c_str() + at,
-                          "game: %31s (%31[^,], %llu GameController packets accepted); team: %llu packets accepted",
-                          state, source, &gcPackets, &teamPackets),
-              4)
-        << out;
-    EXPECT_STREQ(state, "PLAYING") << out;
-    EXPECT_STREQ(source, "GAMECONTROLLER") << out;
-    EXPECT_GE(gcPackets, 3u) << out;  // 2 Hz for ~3 s
+    const auto game = testsupport::gameLine(out);
+    ASSERT_TRUE(game) << out;
+    EXPECT_EQ(game->state, "PLAYING") << out;
+    EXPECT_EQ(game->source, "GAMECONTROLLER") << out;
+    EXPECT_GE(game->gcPackets, 3u) << out;  // 2 Hz for ~3 s
     // The team-mate's 5 Hz for ~3 s (their start-up overlaps; its own packets are not counted).
-    EXPECT_GE(teamPackets, 8u) << out;
-    EXPECT_LE(teamPackets, 25u) << out;
+    EXPECT_GE(game->teamPackets, 8u) << out;
+    EXPECT_LE(game->teamPackets, 25u) << out;
     for (const char* thread : {"gamecontroller", "naotransmitter", "naoreceiver"})
       EXPECT_NE(out.find(thread), std::string::npos) << out;
   }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "../support/ChildProcess.hpp"
+#include "../support/OffNaoClient.hpp"
 #include "recording/RecordingFile.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
 
@@ -26,68 +27,17 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// A TCP port that was free a moment ago (bound to 0 on loopback, then released).
-std::uint16_t freeTcpPort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
+using testsupport::freeTcpPort;
 
-class Client {
+// The shared loopback client, connecting as soon as runswift listens (its start-up, up to 10 s),
+// with the commands this test sends.
+class Client : public testsupport::OffNaoClient {
  public:
-  // Connects as soon as runswift listens (its start-up), for up to 10 s.
-  explicit Client(std::uint16_t port) {
-    for (int i = 0; i < 200 && !connected_; ++i) {
-      fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-      sockaddr_in a{};
-      a.sin_family = AF_INET;
-      a.sin_port = htons(port);
-      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-      connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-      if (!connected_) {
-        ::close(fd_);
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      }
-    }
-    timeval tv{5, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
-  ~Client() {
-    if (connected_) ::close(fd_);
-  }
-  bool connected() const { return connected_; }
-  json receive() {
-    std::uint8_t len[4];
-    if (!readAll(len, 4)) return nullptr;
-    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
-    std::vector<std::uint8_t> p(n);
-    if (!readAll(p.data(), n)) return nullptr;
-    return json::from_cbor(p);
-  }
+  explicit Client(std::uint16_t port) : OffNaoClient(port, 200, 5) {}
   json command(const std::string& command, const json& args) {
-    const auto b = offnao::frame(json{{"type", "command"}, {"secret", "e2e"}, {"command", command}, {"args", args}});
-    if (::send(fd_, b.data(), b.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(b.size())) return nullptr;
+    if (!send(json{{"type", "command"}, {"secret", "e2e"}, {"command", command}, {"args", args}})) return nullptr;
     return receive();
   }
-
- private:
-  bool readAll(std::uint8_t* p, std::size_t n) {
-    while (n > 0) {
-      const ssize_t k = ::recv(fd_, p, n, 0);
-      if (k <= 0) return false;
-      p += k;
-      n -= static_cast<std::size_t>(k);
-    }
-    return true;
-  }
-  int fd_ = -1;
-  bool connected_ = false;
 };
 
 }  // namespace

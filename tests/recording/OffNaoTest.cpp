@@ -13,6 +13,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/OffNaoClient.hpp"
 #include "recording/RecordCodec.hpp"
 #include "recording/RecordingFile.hpp"
 #include "recording/RecordingFormat.hpp"
@@ -24,62 +25,11 @@ namespace {
 using namespace offnao;
 using json = nlohmann::json;
 
-// A blocking loopback client with a receive timeout.
-class Client {
- public:
-  explicit Client(std::uint16_t port) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-    timeval tv{3, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
-  ~Client() { ::close(fd_); }
-  bool connected() const { return connected_; }
-  void sendRaw(const std::vector<std::uint8_t>& b) { ASSERT_EQ(::send(fd_, b.data(), b.size(), MSG_NOSIGNAL), static_cast<ssize_t>(b.size())); }
+// The shared loopback client (tests/support/OffNaoClient.hpp); a send that fails fails the test.
+struct Client : testsupport::OffNaoClient {
+  using OffNaoClient::OffNaoClient;
+  void sendRaw(const std::vector<std::uint8_t>& b) { ASSERT_TRUE(OffNaoClient::sendRaw(b)); }
   void send(const json& j) { sendRaw(frame(j)); }
-  // The next message; null on a timeout or when the robot closed the connection.
-  json receive() {
-    std::uint8_t len[4];
-    if (!readAll(len, 4)) return nullptr;
-    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
-    std::vector<std::uint8_t> p(n);
-    if (!readAll(p.data(), n)) return nullptr;
-    return json::from_cbor(p);
-  }
-  // The next message of `type`, skipping stream records.
-  json receiveType(const std::string& type) {
-    for (int i = 0; i < 500; ++i) {
-      json j = receive();
-      if (j.is_null() || j.value("type", "") == type) return j;
-    }
-    return nullptr;
-  }
-  // True if the robot closed the connection (read returns 0) within the timeout.
-  bool closedByPeer() {
-    std::uint8_t b[4096];
-    while (true) {
-      const ssize_t n = ::recv(fd_, b, sizeof b, 0);
-      if (n == 0) return true;
-      if (n < 0) return false;
-    }
-  }
-
- private:
-  bool readAll(std::uint8_t* p, std::size_t n) {
-    while (n > 0) {
-      const ssize_t k = ::recv(fd_, p, n, 0);
-      if (k <= 0) return false;
-      p += k;
-      n -= static_cast<std::size_t>(k);
-    }
-    return true;
-  }
-  int fd_ = -1;
-  bool connected_ = false;
 };
 
 struct Robot {
@@ -112,6 +62,41 @@ struct Robot {
     std::filesystem::remove(recordPath);
   }
   std::uint16_t port() const { return tx->port(); }
+};
+
+// Perception's side of the frame tap: a width x height frame of `fill` handed to the slot every
+// `periodMs` on a thread of its own, until stop() (or the end of the scope).
+class FramePump {
+ public:
+  FramePump(Robot& robot, int width, int height, std::uint8_t fill, int periodMs)
+      : thread_([this, &robot, width, height, fill, periodMs] {
+          std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 2, fill);
+          vision::CameraFrame f;
+          f.yuyv = pixels.data();
+          f.width = width;
+          f.height = height;
+          MotionBlackboard m;
+          PerceptionBlackboard p;
+          loc::LocalisationState l;
+          ActionCommand::All a;
+          gc::GameInfo g;
+          while (!stop_) {
+            f.timestampUs = static_cast<std::int64_t>(++cycles_);
+            robot.slot->perceptionTick({f, true, m, p, l, a, g});
+            std::this_thread::sleep_for(std::chrono::milliseconds(periodMs));
+          }
+        }) {}
+  ~FramePump() { stop(); }
+  void stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  std::uint64_t cycles() const { return cycles_; }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> cycles_{0};
+  std::thread thread_;  // last: it starts once the counters above exist
 };
 
 OffNaoConfig withSecret() {
@@ -163,25 +148,7 @@ TEST(OffNao, StreamsWhatTheClientAsksForAtItsRate) {
 
 TEST(OffNao, CameraFramesComeThroughTheSlotWithoutHoldingPerception) {
   Robot robot(withSecret());
-  std::atomic<bool> stop{false};
-  std::atomic<std::uint64_t> cycles{0};
-  std::thread perception([&] {  // Perception's side: a frame every 10 ms, through the tap
-    std::vector<std::uint8_t> pixels(320 * 240 * 2, 0x55);
-    vision::CameraFrame f;
-    f.yuyv = pixels.data();
-    f.width = 320;
-    f.height = 240;
-    MotionBlackboard m;
-    PerceptionBlackboard p;
-    loc::LocalisationState l;
-    ActionCommand::All a;
-    gc::GameInfo g;
-    while (!stop) {
-      f.timestampUs = static_cast<std::int64_t>(++cycles);
-      robot.slot->perceptionTick({f, true, m, p, l, a, g});
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  });
+  FramePump perception(robot, 320, 240, 0x55, 10);  // a frame every 10 ms, through the tap
   Client c(robot.port());
   c.receive();
   c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 5}});
@@ -196,11 +163,10 @@ TEST(OffNao, CameraFramesComeThroughTheSlotWithoutHoldingPerception) {
     EXPECT_EQ(r.yuyv[100], 0x55);
     ++frames;
   }
-  stop = true;
-  perception.join();
+  perception.stop();
   EXPECT_EQ(frames, 3);
   std::printf("Perception cycles %llu, frames it could not hand over (slot busy) %llu\n",
-              static_cast<unsigned long long>(cycles.load()), static_cast<unsigned long long>(robot.slot->busy()));
+              static_cast<unsigned long long>(perception.cycles()), static_cast<unsigned long long>(robot.slot->busy()));
 }
 
 TEST(OffNao, CommandsNeedTheSecretAndAreRefusedWhileTheGameIsOn) {
@@ -503,23 +469,7 @@ TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
   OffNaoConfig cfg = withSecret();
   cfg.queueKb = 64;
   Robot robot(cfg);
-  std::atomic<bool> stop{false};
-  std::thread perception([&] {
-    std::vector<std::uint8_t> pixels(640 * 480 * 2, 0x10);
-    vision::CameraFrame f;
-    f.yuyv = pixels.data();
-    f.width = 640;
-    f.height = 480;
-    MotionBlackboard m;
-    PerceptionBlackboard p;
-    loc::LocalisationState l;
-    ActionCommand::All a;
-    gc::GameInfo g;
-    while (!stop) {
-      robot.slot->perceptionTick({f, true, m, p, l, a, g});
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  });
+  FramePump perception(robot, 640, 480, 0x10, 5);
   {
     Client c(robot.port());
     c.receive();
@@ -528,8 +478,7 @@ TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
     for (int i = 0; i < 40 && robot.stats->dropped.load() == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  stop = true;
-  perception.join();
+  perception.stop();
   EXPECT_GT(robot.stats->dropped.load(), 0u);
 }
 

@@ -22,22 +22,17 @@ runswift_add_test(NAME test_sim_scenario LABEL simulator
   SOURCES ScenarioTest.cpp SimCameraTest.cpp
   LIBS sim_dcm rs_vision DEFINES ${_sim_loop_defs})
 add_dependencies(test_sim_scenario agent)
-runswift_add_test(NAME test_sim_loop LABEL simulator TIMEOUT 180
-  SOURCES SimLoopTest.cpp
-  LIBS sim_dcm DEFINES ${_sim_loop_defs})
-add_dependencies(test_sim_loop agent runswift)
-runswift_add_test(NAME test_sim_clock LABEL simulator TIMEOUT 120
-  SOURCES SimClockTest.cpp
-  LIBS sim_dcm DEFINES ${_sim_loop_defs})
-add_dependencies(test_sim_clock agent runswift)
-runswift_add_test(NAME test_sim_walk LABEL simulator TIMEOUT 120
-  SOURCES SimWalkTest.cpp
-  LIBS sim_dcm DEFINES ${_sim_loop_defs})
-add_dependencies(test_sim_walk agent runswift)
-runswift_add_test(NAME test_sim_match LABEL simulator TIMEOUT 240
-  SOURCES SimMatchTest.cpp
-  LIBS sim_dcm DEFINES ${_sim_loop_defs})
-add_dependencies(test_sim_match agent runswift)
+# sim_loop_test(<name> <timeout s> <source>): one of those with runswift in the loop.
+function(sim_loop_test name timeout source)
+  runswift_add_test(NAME ${name} LABEL simulator TIMEOUT ${timeout}
+    SOURCES ${source}
+    LIBS sim_dcm DEFINES ${_sim_loop_defs})
+  add_dependencies(${name} agent runswift)
+endfunction()
+sim_loop_test(test_sim_loop 180 SimLoopTest.cpp)
+sim_loop_test(test_sim_clock 120 SimClockTest.cpp)
+sim_loop_test(test_sim_walk 120 SimWalkTest.cpp)
+sim_loop_test(test_sim_match 240 SimMatchTest.cpp)
 
 # Issue 16: the simulator a robot would recognise: latencies, real motors and sensors,
 # robot-to-robot variation, the realistic profile.

@@ -6,16 +6,12 @@
 #include "Scenario.hpp"
 #include "Match.hpp"
 #include "SimLoopSupport.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace {
 
 std::string errorOf(const std::string& text) {
-  try {
-    sim::parseScenario(text, "x.scn");
-  } catch (const sim::ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testsupport::errorText<sim::ScenarioError>([&] { sim::parseScenario(text, "x.scn"); });
 }
 
 TEST(Scenario, ParsesEverySection) {

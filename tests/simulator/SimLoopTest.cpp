@@ -11,15 +11,29 @@
 #include <fstream>
 #include <sstream>
 #include <memory>
+#include <optional>
 #include <atomic>
 #include <thread>
 
+#include "../support/RunswiftSummary.hpp"
 #include "GroundTruth.hpp"
 #include "SimLoopSupport.hpp"
 
 namespace {
 
 std::string runLog(const sim::SimulationOptions& o) { return "runswift's output: " + o.runDir + "/robot0/runswift.out"; }
+
+// The perception thread's row of runswift's exit summary (printed when it ends): its ticks and
+// restarts; none if it printed no such row.
+std::optional<testsupport::ThreadRow> perceptionRow(const sim::SimulationOptions& o) {
+  std::ifstream out(o.runDir + "/robot0/runswift.out");
+  std::stringstream text;
+  text << out.rdbuf();
+  const auto rows = testsupport::threadRows(text.str());
+  const auto it = rows.find("perception");
+  if (it == rows.end()) return std::nullopt;
+  return it->second;
+}
 
 TEST(SimLoop, RealRunswiftHoldsTheRobotStandingForTenSeconds) {
   sim::Scenario sc = simloop::scenario("stand.scn");
@@ -264,16 +278,10 @@ TEST(SimLoop, RunswiftReadsTheSimulatedCamerasThroughSimCamera) {
     EXPECT_GE(frames, 90u);
   }
   // runswift's own summary (printed when it ends): the perception thread's ticks and restarts.
-  std::ifstream out(o.runDir + "/robot0/runswift.out");
-  long ticks = -1, restarts = -1;
-  for (std::string line; std::getline(out, line);) {
-    std::istringstream in(line);
-    std::string name;
-    double rate = 0, mean = 0, max = 0, overruns = 0;
-    if (in >> name && name == "perception") in >> ticks >> rate >> mean >> max >> overruns >> restarts;
-  }
-  ASSERT_GE(ticks, 0) << "no perception line in " << runLog(o);
-  EXPECT_EQ(restarts, 0) << "SimCamera errors restart the perception thread; " << runLog(o);
+  const auto row = perceptionRow(o);
+  ASSERT_TRUE(row) << "no perception line in " << runLog(o);
+  const long ticks = static_cast<long>(row->ticks);
+  EXPECT_EQ(row->restarts, 0u) << "SimCamera errors restart the perception thread; " << runLog(o);
   EXPECT_GE(ticks, static_cast<long>(frames * 8 / 10)) << "one tick per frame of the selected camera";
   EXPECT_LE(ticks, static_cast<long>(frames + 3));
 }
@@ -296,16 +304,10 @@ TEST(SimLoop, PerfectPerceptionFeedsRunswiftsPerceptionWithoutRendering) {
     frames = r.robots[0].cameraFrames;
     EXPECT_GE(frames, 90u);
   }
-  std::ifstream out(o.runDir + "/robot0/runswift.out");
-  long ticks = -1, restarts = -1;
-  for (std::string line; std::getline(out, line);) {
-    std::istringstream in(line);
-    std::string name;
-    double rate = 0, mean = 0, max = 0, overruns = 0;
-    if (in >> name && name == "perception") in >> ticks >> rate >> mean >> max >> overruns >> restarts;
-  }
-  ASSERT_GE(ticks, 0) << "no perception line in " << runLog(o);
-  EXPECT_EQ(restarts, 0) << runLog(o);
+  const auto row = perceptionRow(o);
+  ASSERT_TRUE(row) << "no perception line in " << runLog(o);
+  const long ticks = static_cast<long>(row->ticks);
+  EXPECT_EQ(row->restarts, 0u) << runLog(o);
   // Each tick takes a newer detections frame than the one before (SimCamera never hands the same
   // frame twice), so there are never more ticks than frames. Fewer is timing, not a defect: the
   // lockstep clock waits for Motion only, so a Perception slower than the simulation misses

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "../support/FreePort.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "Match.hpp"
 #include "SimLoopSupport.hpp"
@@ -20,17 +21,7 @@ namespace {
 
 // A UDP port nobody on this host uses now (the kernel's choice), so that side-by-side tests do not
 // hear each other's GameController.
-std::uint16_t freePort() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
+using testsupport::freeUdpPort;
 
 sim::Scenario shortMatch() {
   sim::Scenario sc = simloop::scenario("match.scn");
@@ -40,8 +31,8 @@ sim::Scenario shortMatch() {
   m.rules.readyS = 1;
   m.rules.setS = 1;
   m.rules.halftimeS = 1;
-  m.gcPort = freePort();
-  m.teamPort = freePort();
+  m.gcPort = freeUdpPort();
+  m.teamPort = freeUdpPort();
   sc.duration = 60;  // the match ends itself at about 13 s
   sc.cameras = false;  // match.scn renders cameras; the machinery is the point here (and fast)
   // match.scn's robots play the Python behaviours; these tests are about the referee, the
