@@ -9,32 +9,20 @@
 # 8 s (ground truth). Prints each shot and the saves. Each trial leaves the behaviour trace (trace<seed>.txt) and truth in the work folder.
 #   tests/behaviour/goalie_bench.sh [TRIALS (20)] [FIRST_SEED (1)]
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${RUNSWIFT_BUILD_DIR:-$root/build}"
+source "$(dirname "${BASH_SOURCE[0]}")/bench_lib.sh"
 trials="${1:-20}"; first="${2:-1}"
 shot_at=12
-work="$(mktemp -d /tmp/rs-goalie.XXXXXX)"
+bench_workdir goalie
 echo "goalie_bench: $trials shots, seeds $first.., work in $work"
-cp -r "$root/behaviours" "$work/behaviours"   # a snapshot: runswift reloads on a change (§3.3)
 for ((i = first; i < first + trials; i++)); do
   read -r ty speed vx vy < <(/usr/bin/python3 -c "
 import math, random; r = random.Random(1000 + $i)
 ty = r.uniform(-600, 600); speed = r.uniform(1300, 2000)
 dx, dy = -3000 - (-1200), ty - 0; d = math.hypot(dx, dy)
 print('%.0f %.0f %.0f %.0f' % (ty, speed, speed * dx / d, speed * dy / d))")
-  cat > "$work/g$i.scn" <<SCN
-[scenario]
-duration = $((shot_at + 8))
-clock = lockstep
-cameras = on
-seed = $i
-
-[robot]
-team = red
-player = 1
-pose = -2700 0 0
-runswift = start
-args = --behaviour.path $work/behaviours --behaviour.skill PenaltyKeeper --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --behaviour.trace $work/trace$i.txt
+  bench_scenario "$work/g$i.scn" $((shot_at + 8)) "$i" 1 "-2700 0 0" PenaltyKeeper \
+      "--behaviour.trace $work/trace$i.txt"
+  cat >> "$work/g$i.scn" <<SCN
 
 [ball]
 position = -1200 0
@@ -42,9 +30,7 @@ position = -1200 0
 [events]
 $shot_at ball -1200 0 $vx $vy
 SCN
-  "$build/utils/simulator/simulator" --scenario "$work/g$i.scn" --truth "$work/g$i.csv" \
-      --agent "$build/libagent/core/libagent.so" --runswift "$build/robot/runswift" \
-      --run-dir "$work/run$i" > "$work/g$i.out" 2>&1 || true
+  bench_simulate "g$i" "$i"
   /usr/bin/python3 - "$work/g$i.csv" "$i" "$ty" "$speed" "$shot_at" <<'PY'
 import sys
 path, i, ty, speed, shot_at = sys.argv[1:6]

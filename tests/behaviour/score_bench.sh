@@ -8,40 +8,22 @@
 # utils/localisation/loc_eval) and behaviour trace (trace<seed>.txt) in the work folder.
 #   tests/behaviour/score_bench.sh [TRIALS (20)] [DURATION s (60)] [FIRST_SEED (1)]
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${RUNSWIFT_BUILD_DIR:-$root/build}"
+source "$(dirname "${BASH_SOURCE[0]}")/bench_lib.sh"
 trials="${1:-20}"; duration="${2:-60}"; first="${3:-1}"
-work="$(mktemp -d /tmp/rs-score.XXXXXX)"
+bench_workdir score
 echo "score_bench: $trials trials of $duration s, seeds $first.., work in $work"
-# A snapshot of the behaviours: runswift reloads them when a file changes (§3.3), so an edit
-# in the checkout during a run would otherwise change the trials still to come.
-cp -r "$root/behaviours" "$work/behaviours"
 for ((i = first; i < first + trials; i++)); do
   read -r bx by < <(/usr/bin/python3 -c "
 import random; r = random.Random($i)
 print('%.0f %.0f' % (r.uniform(-2500, 2500), r.uniform(-1800, 1800)))")
-  cat > "$work/t$i.scn" <<SCN
-[scenario]
-duration = $duration
-clock = lockstep
-cameras = on
-seed = $i
-
-[robot]
-team = red
-player = 2
-pose = -300 0 0
-runswift = start
-args = --behaviour.path $work/behaviours --behaviour.skill Striker --gamecontroller.connect false --debug.naoreceiver false --debug.naotransmitter false --debug.log INFO --localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt
+  bench_scenario "$work/t$i.scn" "$duration" "$i" 2 "-300 0 0" Striker \
+      "--localisation.logfile $work/est$i.csv --behaviour.trace $work/trace$i.txt"
+  cat >> "$work/t$i.scn" <<SCN
 
 [ball]
 position = $bx $by
 SCN
-  # The build's own runswift and libagent.so (the simulator's compiled-in defaults name the
-  # tree it was built in), so a copy of a build can be measured while the tree is rebuilt.
-  "$build/utils/simulator/simulator" --scenario "$work/t$i.scn" --truth "$work/t$i.csv" \
-      --agent "$build/libagent/core/libagent.so" --runswift "$build/robot/runswift" \
-      --run-dir "$work/run$i" > "$work/t$i.out" 2>&1 || true
+  bench_simulate "t$i" "$i"
   /usr/bin/python3 - "$work/t$i.csv" "$i" "$bx" "$by" <<'PY'
 import sys
 path, i, bx, by = sys.argv[1:5]

@@ -14,17 +14,12 @@
 
 #include "GcJson.hpp"
 #include "Pcap.hpp"
+#include "StopSignal.hpp"
 #include "transmitter/UdpSocket.hpp"
 #include "utils/options.hpp"
 #include "utils/ReadFile.hpp"
 
 namespace po = boost::program_options;
-
-namespace {
-std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   po::options_description desc("gc_listener: print GameController packets as JSON lines");
@@ -89,10 +84,9 @@ int main(int argc, char** argv) {
     so.bindAddress = bind;
     so.port = static_cast<std::uint16_t>(port);
     net::UdpSocket socket(so);
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    const std::atomic<bool>& stop = gcsim::stopOnSignals();
     rstime::Microseconds lastUs = rstime::nowUs();
-    while (!g_stop.load()) {
+    while (!stop.load()) {
       if (auto d = socket.receive(100'000)) {
         lastUs = d->receivedUs;
         print(d->receivedUs, d->fromAddress, d->fromPort, d->bytes);

@@ -8,14 +8,10 @@
 #include <iostream>
 
 #include "GameControllerSender.hpp"
+#include "StopSignal.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
-
-namespace {
-std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop.store(true); }
-}  // namespace
 
 int main(int argc, char** argv) {
   po::options_description desc("gc_sender: play a game script as a GameController");
@@ -50,9 +46,7 @@ int main(int argc, char** argv) {
     gcsim::GameControllerSender sender(o, gcsim::loadGameScript(script), [](const std::string& line) {
       std::cout << line << std::endl;
     });
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    sender.run(g_stop);
+    sender.run(gcsim::stopOnSignals());
     std::cerr << "gc_sender: " << sender.packetsSent() << " packets sent, "
               << sender.returnsReceived() << " return packets\n";
   } catch (const std::exception& e) {

@@ -6,8 +6,11 @@
 
 #include <sys/resource.h>
 
+#include <boost/program_options.hpp>
 #include <fstream>
 #include <string>
+
+#include "WorldSetup.hpp"
 
 #ifdef SIM_DEFAULT_RUNSWIFT
 #include "Simulation.hpp"
@@ -30,6 +33,27 @@ inline std::string loadAverage() {
   std::getline(std::ifstream("/proc/loadavg"), load);
   return load.substr(0, 14);
 }
+
+// The options simworld_bench and simulator_loop_bench share: --config (the simulator settings
+// file) and --seconds-scale (every case's simulated time multiplied); add_options() goes on
+// from what this returns.
+inline boost::program_options::options_description_easy_init loopOptions(
+    boost::program_options::options_description& desc) {
+  namespace po = boost::program_options;
+  return desc.add_options()("help,h", "print the options and exit")(
+      "config", po::value<std::string>()->default_value(sim::defaultConfigPath()), "simulator settings file")(
+      "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time");
+}
+
+// One case of those two: `robots` robots with `cameras` cameras rendered each, for `seconds` of
+// simulated time, and the speed-up it should reach (x real time; 0: no target).
+struct LoopCase {
+  const char* name;
+  int robots;
+  int cameras;
+  double seconds;
+  double target;
+};
 
 #ifdef SIM_DEFAULT_RUNSWIFT
 // A run of this build's binaries, quiet, in /tmp/<prefix><tag>.

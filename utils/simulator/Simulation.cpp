@@ -456,16 +456,8 @@ void Simulation::applyEvents() {
   const auto& ev = scenario_.events;
   while (nextEvent_ < ev.size() && std::llround(ev[nextEvent_].at * 1e6) <= world_->timeUs()) {
     const ScenarioEvent& e = ev[nextEvent_++];
-    if (e.kind == ScenarioEvent::Kind::Ball) {
-      world_->placeBall(e.x, e.y, e.vx, e.vy);
-      if (options_.verbose)
-        std::printf("  t = %.2f s: event at line %d: the ball to (%.0f, %.0f) mm at (%.0f, %.0f) mm/s\n",
-                    world_->timeUs() / 1e6, e.line, e.x, e.y, e.vx, e.vy);
-      continue;
-    }
-    Robot& r = *robots_[static_cast<std::size_t>(e.robot)];
     switch (e.kind) {
-      case ScenarioEvent::Kind::Ball: break;  // above: no robot
+      case ScenarioEvent::Kind::Ball: world_->placeBall(e.x, e.y, e.vx, e.vy); break;
       case ScenarioEvent::Kind::Press: world_->pressButton(e.robot, e.button, e.seconds); break;
       case ScenarioEvent::Kind::Push: world_->push(e.robot, e.impulse); break;
       case ScenarioEvent::Kind::Kill: killRunswift(e.robot, SIGKILL); break;
@@ -475,7 +467,7 @@ void Simulation::applyEvents() {
         world_->placeRobot(e.robot, e.x, e.y, e.headingDeg * M_PI / 180.0, standPose(1.0f));
         break;
       case ScenarioEvent::Kind::Limp: {
-        r.dcm.setLimp(true);
+        robots_[static_cast<std::size_t>(e.robot)]->dcm.setLimp(true);
         JointValues limp;
         limp.angles = world_->sensors(e.robot).jointAngles;
         limp.stiffnesses.fill(0.0f);
@@ -483,7 +475,11 @@ void Simulation::applyEvents() {
         break;
       }
     }
-    if (options_.verbose)
+    if (!options_.verbose) continue;
+    if (e.kind == ScenarioEvent::Kind::Ball)  // the one event for no robot
+      std::printf("  t = %.2f s: event at line %d: the ball to (%.0f, %.0f) mm at (%.0f, %.0f) mm/s\n",
+                  world_->timeUs() / 1e6, e.line, e.x, e.y, e.vx, e.vy);
+    else
       std::printf("  t = %.2f s: event at line %d for robot%d\n", world_->timeUs() / 1e6, e.line, e.robot);
   }
 }

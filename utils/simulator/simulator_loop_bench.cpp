@@ -44,27 +44,18 @@ sim::Scenario scenario(int robots, bool cameras, double seconds) {
 
 int main(int argc, char** argv) {
   po::options_description desc("simulator_loop_bench options");
-  desc.add_options()("help,h", "print the options and exit")(
-      "config", po::value<std::string>()->default_value(sim::defaultConfigPath()), "simulator settings file")(
-      "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time")(
-      "six", po::bool_switch(), "also 6 robots (6 runswift processes), without and with cameras");
+  sim::bench::loopOptions(desc)("six", po::bool_switch(), "also 6 robots (6 runswift processes), without and with cameras");
   po::variables_map vm;
   if (const auto exit = options::parseToolCommandLine("simulator_loop_bench", argc, argv, desc, vm)) return *exit;
   try {
     const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
     const double k = vm["seconds-scale"].as<double>();
-    struct Case {
-      const char* name;
-      int robots;
-      bool cameras;
-      double seconds;
-      double target;
-    };
-    std::vector<Case> cases = {{"1 robot, no cameras", 1, false, 20 * k, 5.0},
-                               {"1 robot, 2 cameras at 30 fps", 1, true, 5 * k, 0.5}};
+    using Case = sim::bench::LoopCase;  // cameras: 0 or 2 a robot
+    std::vector<Case> cases = {{"1 robot, no cameras", 1, 0, 20 * k, 5.0},
+                               {"1 robot, 2 cameras at 30 fps", 1, 2, 5 * k, 0.5}};
     if (vm["six"].as<bool>()) {
-      cases.push_back({"6 robots, no cameras", 6, false, 5 * k, 0});
-      cases.push_back({"6 robots, 12 cameras at 30 fps", 6, true, 2 * k, 0});
+      cases.push_back({"6 robots, no cameras", 6, 0, 5 * k, 0});
+      cases.push_back({"6 robots, 12 cameras at 30 fps", 6, 2, 2 * k, 0});
     }
     std::printf("simulator_loop_bench: simulator + libagent.so + runswift per robot, lockstep; %d MuJoCo steps per "
                 "cycle (%s); load average %s\n",
@@ -74,7 +65,7 @@ int main(int argc, char** argv) {
       const sim::SimulationOptions o =
           sim::bench::quietRun("bench" + std::to_string(::getpid()) + "-" + std::to_string(n++), "rs-loop-bench-");
       const double self0 = cpuSeconds(RUSAGE_SELF), kids0 = cpuSeconds(RUSAGE_CHILDREN);
-      sim::Simulation s(config, scenario(c.robots, c.cameras, c.seconds), o);
+      sim::Simulation s(config, scenario(c.robots, c.cameras > 0, c.seconds), o);
       const sim::SimulationSummary r = s.run();
       const double self = cpuSeconds(RUSAGE_SELF) - self0, kids = cpuSeconds(RUSAGE_CHILDREN) - kids0;
       std::uint64_t missed = 0, frames = 0;

@@ -53,29 +53,22 @@ Result run(const sim::SimConfig& config, int robots, int cameras, double seconds
 
 int main(int argc, char** argv) {
   po::options_description desc("simworld_bench options");
-  desc.add_options()("help,h", "print the options and exit")(
-      "config", po::value<std::string>()->default_value(sim::defaultConfigPath()), "simulator settings file")(
-      "seconds-scale", po::value<double>()->default_value(1.0), "multiply every run's simulated time");
+  sim::bench::loopOptions(desc);
   po::variables_map vm;
   if (const auto exit = options::parseToolCommandLine("simworld_bench", argc, argv, desc, vm)) return *exit;
   try {
     const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
     const double k = vm["seconds-scale"].as<double>();
-    struct Case {
-      const char* name;
-      int robots;
-      int cameras;
-      double seconds;
-      double target;
-    } cases[] = {{"1 robot, no cameras", 1, 0, 20 * k, 5.0},
-                 {"1 robot, 2 cameras at 30 fps", 1, 2, 5 * k, 0.5},
-                 {"6 robots, no cameras", 6, 0, 5 * k, 0},
-                 {"6 robots, 12 cameras at 30 fps", 6, 2, 2 * k, 0},
-                 {"6 robots, 1 camera each at 30 fps", 6, 1, 2 * k, 0}};
+    const sim::bench::LoopCase cases[] = {
+        {"1 robot, no cameras", 1, 0, 20 * k, 5.0},
+        {"1 robot, 2 cameras at 30 fps", 1, 2, 5 * k, 0.5},
+        {"6 robots, no cameras", 6, 0, 5 * k, 0},
+        {"6 robots, 12 cameras at 30 fps", 6, 2, 2 * k, 0},
+        {"6 robots, 1 camera each at 30 fps", 6, 1, 2 * k, 0}};
     std::printf("simworld_bench: %d MuJoCo steps per 10 ms cycle (%s), %dx%d frames; load average %s\n",
                 config.physics.substeps, config.physics.integrator.c_str(), config.camera.width,
                 config.camera.height, sim::bench::loadAverage().c_str());
-    for (const Case& c : cases) {
+    for (const sim::bench::LoopCase& c : cases) {
       const Result r = run(config, c.robots, c.cameras, c.seconds);
       std::printf("  %-32s %6.2f s simulated in %6.2f s wall: %6.2fx real time (%6.2f sim s per CPU s)", c.name,
                   r.simulated, r.wall, r.simulated / r.wall, r.simulated / r.cpu);
