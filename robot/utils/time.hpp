@@ -17,8 +17,8 @@ inline Microseconds nowUs() {
   return static_cast<Microseconds>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
 }
 
-// The same clock in nanoseconds (latency stamps in the shared block, per-stage timings): the
-// one implementation; nothing else reads CLOCK_MONOTONIC itself.
+// The same clock in nanoseconds (latency stamps in the shared block, per-stage timings). libagent
+// reads it through its own copy, block/BlockClock.hpp; BlockTest checks that both read one clock.
 inline std::uint64_t nowNs() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);

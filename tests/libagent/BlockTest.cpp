@@ -12,6 +12,7 @@
 #include "TestSupport.hpp"
 #include "block/AgentClient.hpp"
 #include "block/AgentEndpoint.hpp"
+#include "block/BlockClock.hpp"
 #include "block/LayoutCheck.hpp"
 #include "utils/time.hpp"
 
@@ -94,6 +95,30 @@ TEST(Block, FramesGoAcrossAndTheNewestWins) {
   EXPECT_EQ(got->writerPid, ::getpid());
   EXPECT_TRUE(got->flags & kRequestControl);
   EXPECT_EQ(agent.takeCommands(), nullptr);  // nothing new
+}
+
+// libagent's clock (block/BlockClock.hpp) and runswift's (utils/time.hpp) are two copies, as
+// libagent may include nothing of runswift's utils; they must read one clock, since each side
+// of the block compares the other's stamps with its own (§3.1): each reading of one lies
+// between two readings of the other.
+TEST(Block, LibagentAndRunswiftReadTheSameClock) {
+  for (int i = 0; i < 100; ++i) {
+    const auto us0 = rstime::nowUs();
+    const auto us = agentblock::nowUs();
+    const auto us1 = rstime::nowUs();
+    EXPECT_LE(us0, us);
+    EXPECT_LE(us, us1);
+    const auto ns0 = agentblock::nowNs();
+    const auto ns = rstime::nowNs();
+    const auto ns1 = agentblock::nowNs();
+    EXPECT_LE(ns0, ns);
+    EXPECT_LE(ns, ns1);
+  }
+  for (const std::int64_t us : {0LL, 999'999LL, 1'000'000LL, 1'234'567'891LL}) {
+    const timespec a = rstime::toTimespec(us), b = agentblock::toTimespec(us);
+    EXPECT_EQ(a.tv_sec, b.tv_sec);
+    EXPECT_EQ(a.tv_nsec, b.tv_nsec);
+  }
 }
 
 TEST(Block, WaitingTimesOutWhenLibagentStops) {
