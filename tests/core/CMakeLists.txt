@@ -47,3 +47,8 @@ add_test(NAME core_layering_libagent
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR}
                  --rules libagent)
 set_tests_properties(core_layering core_layering_selftest core_layering_libagent PROPERTIES LABELS core TIMEOUT 60)
+
+# Perception's stage switching (debug.perception.off): the real stages with some left out produce
+# the outputs of the others and none of their own.
+runswift_add_test(NAME core_perception_stages_test LABEL core SOURCES perception_stages_test.cpp
+                  LIBS rs_perception)
