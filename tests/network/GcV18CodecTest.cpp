@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "DamagedPacket.hpp"
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameInterpreter.hpp"
 
@@ -142,12 +143,8 @@ TEST(GcV18Codec, RejectsMalformed) {
   };
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.end() - 1)), "too_short");
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.begin() + 4)), "too_short");
-  Bytes longer = kPacket;
-  longer.push_back(0);
-  EXPECT_EQ(reason(longer), "too_long");
-  Bytes header = kPacket;
-  header[0] = 'r';
-  EXPECT_EQ(reason(header), "wrong_header");
+  EXPECT_EQ(reason(nettest::withExtraByte(kPacket)), "too_long");
+  EXPECT_EQ(reason(nettest::withByte(kPacket, 0, 'r')), "wrong_header");
   Bytes version = kPacket;
   version[4] = 17;
   EXPECT_EQ(reason(version), "wrong_version");

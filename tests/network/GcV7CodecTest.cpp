@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "DamagedPacket.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "gamecontroller/GameInterpreter.hpp"
 
@@ -112,12 +113,8 @@ TEST(GcV7Codec, RejectsMalformed) {
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.end() - 1)), "too_short");
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.begin() + 7)), "too_short");
   EXPECT_EQ(reason(Bytes{}), "too_short");
-  Bytes longer = kPacket;
-  longer.push_back(0);
-  EXPECT_EQ(reason(longer), "too_long");
-  Bytes header = kPacket;
-  header[3] = 'x';
-  EXPECT_EQ(reason(header), "wrong_header");
+  EXPECT_EQ(reason(nettest::withExtraByte(kPacket)), "too_long");
+  EXPECT_EQ(reason(nettest::withByte(kPacket, 3, 'x')), "wrong_header");
   Bytes version = kPacket;
   version[4] = 6;
   EXPECT_EQ(reason(version), "wrong_version");

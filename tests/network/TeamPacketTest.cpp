@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "DamagedPacket.hpp"
 #include "transmitter/TeamPacket.hpp"
 #include "transmitter/TeamTransmitter.hpp"
 
@@ -84,15 +85,9 @@ TEST(TeamPacket, RejectsMalformed) {
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.end() - 1)), "too_short");
   EXPECT_EQ(reason(Bytes(kPacket.begin(), kPacket.begin() + 50)), "too_short");
   EXPECT_EQ(reason(Bytes{'R', 'S'}), "too_short");
-  Bytes longer = kPacket;
-  longer.push_back(0);
-  EXPECT_EQ(reason(longer), "too_long");
-  Bytes magic = kPacket;
-  magic[3] = 'X';
-  EXPECT_EQ(reason(magic), "wrong_magic");
-  Bytes version = kPacket;
-  version[4] = 2;
-  EXPECT_EQ(reason(version), "wrong_version");
+  EXPECT_EQ(reason(nettest::withExtraByte(kPacket)), "too_long");
+  EXPECT_EQ(reason(nettest::withByte(kPacket, 3, 'X')), "wrong_magic");
+  EXPECT_EQ(reason(nettest::withByte(kPacket, 4, 2)), "wrong_version");
   auto bad = [&](std::size_t at, std::uint8_t v) {
     Bytes b = kPacket;
     b[at] = v;

@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 
+#include "../support/OffNaoClient.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
 
 namespace {
@@ -47,47 +48,26 @@ int main(int argc, char** argv) {
   }
   nlohmann::json parts = nlohmann::json::array();
   for (int i = 4; i < argc; ++i) parts.push_back(argv[i]);
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bool connected = false;
-  for (int i = 0; i < 100 && !connected; ++i) {  // runswift may still be starting
-    connected = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-    if (!connected) ::usleep(100'000);
-  }
-  if (!connected) {
+  // Up to 10 s to connect (runswift may still be starting), then 1 s a read.
+  testsupport::OffNaoClient client(static_cast<std::uint16_t>(port), 200, 1);
+  if (!client.connected()) {
     std::fprintf(stderr, "offnao_probe: cannot connect to 127.0.0.1:%d\n", port);
     return 1;
   }
-  timeval tv{1, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  const auto m = offnao::frame(nlohmann::json{{"type", "subscribe"}, {"parts", parts}, {"rateHz", rate}});
-  if (::send(fd, m.data(), m.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(m.size())) return 1;
-  const auto readAll = [&](std::uint8_t* p, std::size_t n) {
-    while (n > 0) {
-      const ssize_t k = ::recv(fd, p, n, 0);
-      if (k <= 0) return false;
-      p += k;
-      n -= static_cast<std::size_t>(k);
-    }
-    return true;
-  };
+  if (!client.send(nlohmann::json{{"type", "subscribe"}, {"parts", parts}, {"rateHz", rate}})) return 1;
   std::map<std::string, std::pair<long, long>> byType;
   const auto t0 = std::chrono::steady_clock::now();
   double elapsed = 0;
   while ((elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) < seconds) {
-    std::uint8_t len[4];
-    if (!readAll(len, 4)) continue;
-    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
-    std::vector<std::uint8_t> p(n);
-    if (!readAll(p.data(), n)) break;
+    std::vector<std::uint8_t> p;
+    const auto got = client.receivePayload(p);
+    if (got == testsupport::OffNaoClient::Payload::None) continue;
+    if (got == testsupport::OffNaoClient::Payload::Cut) break;
     // The type without decoding the message: the probe shares the robot's cores here, and a
     // decoded frame (nlohmann reads a byte string a byte at a time) would cost more than sending it.
     auto& e = byType[typeOf(p)];
     ++e.first;
-    e.second += 4 + n;
+    e.second += static_cast<long>(4 + p.size());
   }
   long bytes = 0;
   for (const auto& [type, e] : byType) {
@@ -96,6 +76,5 @@ int main(int argc, char** argv) {
     bytes += e.second;
   }
   std::printf("total %.2f MB/s over %.1f s\n", bytes / elapsed / 1e6, elapsed);
-  ::close(fd);
   return 0;
 }

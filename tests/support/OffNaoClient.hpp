@@ -1,6 +1,6 @@
 // A blocking loopback client of the Off-Nao stream (robot/transmitter/OffNaoProtocol.hpp:
 // `length (u32 LE) + CBOR map` each way), for the tests that talk to the transmitter in-process
-// and to the real runswift. One copy for both.
+// and to the real runswift, and for offnao_probe. One copy for all three.
 #pragma once
 
 #include <arpa/inet.h>
@@ -50,13 +50,20 @@ class OffNaoClient {
     return ::send(fd_, b.data(), b.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(b.size());
   }
   bool send(const json& j) { return sendRaw(offnao::frame(j)); }
+  // The next payload as it came, undecoded (offnao_probe counts bytes): Got; None on a timeout
+  // or a closed connection before its length; Cut when the connection ended inside it.
+  enum class Payload { Got, None, Cut };
+  Payload receivePayload(std::vector<std::uint8_t>& p) {
+    std::uint8_t len[4];
+    if (!readAll(len, 4)) return Payload::None;
+    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
+    p.resize(n);
+    return readAll(p.data(), n) ? Payload::Got : Payload::Cut;
+  }
   // The next message; null on a timeout or when the robot closed the connection.
   json receive() {
-    std::uint8_t len[4];
-    if (!readAll(len, 4)) return nullptr;
-    const std::uint32_t n = len[0] | len[1] << 8 | len[2] << 16 | static_cast<std::uint32_t>(len[3]) << 24;
-    std::vector<std::uint8_t> p(n);
-    if (!readAll(p.data(), n)) return nullptr;
+    std::vector<std::uint8_t> p;
+    if (receivePayload(p) != Payload::Got) return nullptr;
     return json::from_cbor(p);
   }
   // The next message of `type`, skipping stream records.

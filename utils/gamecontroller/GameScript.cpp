@@ -9,7 +9,7 @@
 #include "gamecontroller/GameControlV18.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "utils/LineTokenizer.hpp"
-#include "utils/ReadFile.hpp"
+#include "utils/LoadFile.hpp"
 
 namespace gcsim {
 namespace {
@@ -226,11 +226,7 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
 }
 
 GameScript loadGameScript(const std::string& path) {
-  try {
-    return parseGameScript(rsfile::readFile(path, rsfile::kConfigMaxBytes, "game script"), path);
-  } catch (const rsfile::FileError& e) {
-    throw ScriptError(e.what());
-  }
+  return rsfile::loadAs<ScriptError>(path, rsfile::kConfigMaxBytes, "game script", parseGameScript);
 }
 
 void resolvePenalties(GameScript& script, int version) {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include "utils/LineTokenizer.hpp"
-#include "utils/ReadFile.hpp"
+#include "utils/LoadFile.hpp"
 
 namespace sim {
 
@@ -331,11 +331,7 @@ Scenario parseScenario(const std::string& text, const std::string& path) {
 }
 
 Scenario loadScenario(const std::string& path) {
-  try {
-    return parseScenario(rsfile::readFile(path, rsfile::kConfigMaxBytes, "scenario"), path);
-  } catch (const rsfile::FileError& e) {
-    throw ScenarioError(e.what());
-  }
+  return rsfile::loadAs<ScenarioError>(path, rsfile::kConfigMaxBytes, "scenario", parseScenario);
 }
 
 }  // namespace sim

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include "utils/ReadFile.hpp"
+#include "utils/LoadFile.hpp"
 
 namespace sim {
 
@@ -152,11 +152,7 @@ UrdfRobot parseUrdf(const std::string& xmlText, const std::string& where) {
 }
 
 UrdfRobot loadUrdf(const std::string& path) {
-  try {
-    return parseUrdf(rsfile::readFile(path, rsfile::kTextDataMaxBytes, "robot model"), path);
-  } catch (const rsfile::FileError& e) {
-    throw UrdfError(e.what());
-  }
+  return rsfile::loadAs<UrdfError>(path, rsfile::kTextDataMaxBytes, "robot model", parseUrdf);
 }
 
 }  // namespace sim
