@@ -101,15 +101,20 @@ std::vector<std::filesystem::path> filesStartingWith(const std::string& prefix) 
   std::sort(out.begin(), out.end());
   return out;
 }
+// A ring of `files` 1 MiB files BASE-0001.rsrec, ... with none left from an earlier run.
+RecordingConfig ringOf(const std::string& base, int files) {
+  RecordingConfig c;
+  c.path = base + ".rsrec";
+  c.maxMb = 1;
+  c.files = files;
+  for (const auto& f : filesStartingWith(base + "-")) std::filesystem::remove(f);
+  return c;
+}
 }  // namespace
 
 TEST(Recorder, ARingKeepsTheNewestFilesEachReadableOnItsOwn) {
-  RecordingConfig c;
   const std::string base = tempPath("ring");
-  c.path = base + ".rsrec";
-  c.maxMb = 1;
-  c.files = 3;
-  for (const auto& f : filesStartingWith(base + "-")) std::filesystem::remove(f);
+  const RecordingConfig c = ringOf(base, 3);
   Recorder rec(c, "nao1");
   Cycle cy;
   // 40 cycles of a 150 KiB frame and a perception record: ~6 MiB, six 1 MiB files' worth.
@@ -162,12 +167,8 @@ TEST(Recorder, ARingKeepsTheNewestFilesEachReadableOnItsOwn) {
 }
 
 TEST(Recorder, ARingGoesOnAfterTheFilesARunBeforeLeft) {
-  RecordingConfig c;
   const std::string base = tempPath("ring2");
-  c.path = base + ".rsrec";
-  c.maxMb = 1;
-  c.files = 2;
-  for (const auto& f : filesStartingWith(base + "-")) std::filesystem::remove(f);
+  const RecordingConfig c = ringOf(base, 2);
   {
     // A run before this one left -0007 and -0008, and a file that is not the ring's.
     Recorder before(c, "nao1");
