@@ -8,6 +8,10 @@ skill's parameters for the situation:
    accuracy and certainty, so it is quick;
  - Close to Enemy Goal: within 0.75 m of the goal and facing it: dribble ("scored us 4 goals");
  - Enemy Close: a robot right in front: dribble, to take the initiative;
+ - Dribble Forward (runswift's addition, DRIBBLE_FIELD): the robot already behind the ball
+   with respect to the goal and nothing in the way: walk the ball towards the goal instead of
+   stopping to line up a kick. A kick moves the ball ~1.8 m but costs a line-up, a settle,
+   the kick's 3.5 s and a search for the ball afterwards; FastWalk pushes it at ~330 mm/s;
  - Default: line up and kick with the default parameters.
 The ball skill keeps the head on the ball throughout; robot avoidance (§7.6.6) biases the walk.
 """
@@ -26,6 +30,16 @@ ENEMY_CLOSE_MM = 350
 DEFENSIVE_POWER = 1.0
 DRIBBLE_NEAR_MM = 500       # the dribble at the goal starts with the robot this near the ball
 DRIBBLE_KEEP_MM = 300       # and goes on until the ball is this much further out
+DRIBBLE_FIELD = True        # Dribble Forward on
+DRIBBLE_BEHIND = math.radians(30)   # robot->ball within this of ball->goal: "behind the ball"
+DRIBBLE_BEHIND_KEEP = math.radians(50)   # ... and stays a dribble while within this
+DRIBBLE_START_MM = 1200     # the dribble starts with the ball this near
+DRIBBLE_KEEP_FAR_MM = 1600  # and goes on while it is this near
+DRIBBLE_CLEAR_MM = 1000     # no robot ahead this near: the path is clear
+DRIBBLE_SIDE_MM = 250       # not with the ball this near a side line (pushed out)
+DRIBBLE_SHOOT_MM = 1800     # with the ball this near the goal, line up and kick instead: a
+                            # pushed ball drifts off the line (seed 1: 400 mm in 1 m) and
+                            # went past the post; a kick from here is accurate enough
 
 
 class Striker:
@@ -54,9 +68,28 @@ class Striker:
         ahead = robot_ahead(world, within_mm=ENEMY_CLOSE_MM)
         if ahead is not None and math.hypot(*world.ball.rr) < 500:
             return "dribble_enemy"
+        if DRIBBLE_FIELD and self._dribble_forward(world, ball, goal, d_ball):
+            return "dribble_field"
         if ball[0] < 0:
             return "defensive_quick" if abs(heading) < DEFENSIVE_HEADING else "defensive_slow"
         return "default"
+
+    def _dribble_forward(self, world, ball, goal, d_ball):
+        """Behind the ball towards the goal, near it, and the way clear (with hysteresis: the
+        dribble's side-steps take the robot a little off the line)."""
+        keep = self.play == "dribble_field"
+        to_goal = math.atan2(goal[1] - ball[1], goal[0] - ball[0])
+        to_ball = math.atan2(ball[1] - world.pose[1], ball[0] - world.pose[0])
+        behind = abs(math.remainder(to_goal - to_ball, 2 * math.pi))
+        if behind > (DRIBBLE_BEHIND_KEEP if keep else DRIBBLE_BEHIND):
+            return False
+        if d_ball > (DRIBBLE_KEEP_FAR_MM if keep else DRIBBLE_START_MM) or world.ball.rr[0] < 0:
+            return False
+        if dist(ball, goal) < DRIBBLE_SHOOT_MM:
+            return False
+        if abs(ball[1]) > world.field.SIDE_LINE_Y - DRIBBLE_SIDE_MM:
+            return False
+        return robot_ahead(world, within_mm=DRIBBLE_CLEAR_MM) is None
 
     def tick(self, world):
         cmd = self.ball.tick(world)      # head (and a search turn while the ball is lost)
@@ -65,8 +98,11 @@ class Striker:
         ball = to_field(world.pose, *world.ball.rr)
         goal = self.goal(world)
         to_goal = math.atan2(goal[1] - ball[1], goal[0] - ball[0])
-        self.play = self.choose_play(world, ball)
+        # A kick under way plays to its end whatever the play would be now.
+        if self.kick.phase != "kick":
+            self.play = self.choose_play(world, ball)
         if self.play.startswith("dribble"):
+            self.kick.reset()
             body = dribble(world, world.ball.rr, to_goal)
         elif self.play == "defensive_quick":
             body = self.kick.tick(world, goal, careful=False, power=DEFENSIVE_POWER)

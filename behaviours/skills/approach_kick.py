@@ -55,6 +55,13 @@ class ApproachKick:
         self.kind_settling = None
         self.settled = False     # stood still at the spot: the next on-spot frame kicks
 
+    def reset(self):
+        """Another skill has the body: the next tick approaches afresh (a phase left over from
+        before, "kick" or "settle", would otherwise fire a kick at wherever the ball is then)."""
+        self.phase = "approach"
+        self.settled = False
+        self.goto = GotoPoint()
+
     def tick(self, world, target, can_kick=True, kick_mask=("forward", "left", "right"),
              careful=True, power=1.0, accuracy=math.radians(10), foot_mask=("left", "right"),
              certainty=None):

@@ -2,6 +2,7 @@ import math
 import random
 
 from fake_world import FIELD, FakeWorld
+from roles import striker
 from roles.striker import Striker
 
 
@@ -9,7 +10,9 @@ def first_kick(w):
     return bool(w.kicks)
 
 
-def test_striker_lines_up_behind_the_ball_towards_the_goal():
+def test_striker_lines_up_behind_the_ball_towards_the_goal(monkeypatch):
+    # The line-up and kick alone (Dribble Forward would walk some of these balls in).
+    monkeypatch.setattr(striker, "DRIBBLE_FIELD", False)
     rng = random.Random(7)
     goal = (FIELD.GOAL_LINE_X, 0.0)
     for trial in range(12):
@@ -70,7 +73,8 @@ def test_the_dribble_at_the_goal_goes_on_while_the_robot_turns_behind_the_ball()
     assert s.choose_play(w.world_for(r), ball) == "dribble_goal"
 
 
-def test_playbook_defensive_in_our_half():
+def test_playbook_defensive_in_our_half(monkeypatch):
+    monkeypatch.setattr(striker, "DRIBBLE_FIELD", False)
     w = FakeWorld(ball=(-1500.0, 0.0))
     s = Striker()
     w.add(2, (-2000.0, 0.0, 0.0), s)
@@ -81,6 +85,31 @@ def test_playbook_defensive_in_our_half():
     w.add(2, (-1000.0, 0.0, math.pi), s)
     w.run(0.1)
     assert s.play == "defensive_slow"
+
+
+def test_behind_the_ball_with_the_way_clear_the_striker_dribbles_it_forward():
+    w = FakeWorld(ball=(-1500.0, 200.0))
+    s = Striker()
+    r = w.add(2, (-2100.0, 0.0, 0.3), s)
+    w.run(1)
+    assert s.play == "dribble_field"
+    w.run(5)
+    assert not w.kicks
+    assert w.ball[0] > -500.0, w.ball
+
+
+def test_no_dribble_forward_from_in_front_of_the_ball_or_towards_a_robot():
+    w = FakeWorld(ball=(-1500.0, 0.0))
+    s = Striker()
+    r = w.add(2, (-1000.0, 0.0, math.pi), s)      # in front of the ball, facing it
+    w.run(0.1)
+    assert s.play != "dribble_field"
+    w = FakeWorld(ball=(-1500.0, 0.0))
+    s = Striker()
+    r = w.add(2, (-2000.0, 0.0, 0.0), s)
+    world = w.world_for(r)
+    world.obstacles = [(900.0, 50.0)]
+    assert s.choose_play(world, (-1500.0, 0.0)) != "dribble_field"
 
 
 def test_defensive_quick_walks_to_a_ball_beside_it():
