@@ -37,6 +37,9 @@ DRIBBLE_START_MM = 1200     # the dribble starts with the ball this near
 DRIBBLE_KEEP_FAR_MM = 1600  # and goes on while it is this near
 DRIBBLE_CLEAR_MM = 1000     # no robot ahead this near: the path is clear
 DRIBBLE_SIDE_MM = 250       # not with the ball this near a side line (pushed out)
+KICK_LOOK = True            # after a kick, look where it sent the ball before scanning
+KICK_LOOK_MM = 1500         #   this far along the kick's direction from the ball
+KICK_LOOK_S = 5.0           #   for this long from the kick's start (the kick takes 3.5 s)
 DRIBBLE_SHOOT_MM = 1800     # with the ball this near the goal, line up and kick instead: a
                             # pushed ball drifts off the line (seed 1: 400 mm in 1 m) and
                             # went past the post; a kick from here is accurate enough
@@ -110,6 +113,10 @@ class Striker:
             body = self.kick.tick(world, goal, accuracy=math.radians(25), certainty=1500)
         else:
             body = self.kick.tick(world, goal, accuracy=math.radians(10))
+        if KICK_LOOK and self.kick.phase == "kick" and self.kick.kicking_frames == 0:
+            d = body.turn if body.action == "KICK" else 0.0
+            rx, ry = world.ball.rr
+            self.ball.expect_at(world, (rx + KICK_LOOK_MM * math.cos(d), ry + KICK_LOOK_MM * math.sin(d)), KICK_LOOK_S)
         ball_heading = math.atan2(world.ball.rr[1], world.ball.rr[0])
         cmd.body = striker_avoid(world, body, ball_heading)
         return cmd

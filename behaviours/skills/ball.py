@@ -14,7 +14,7 @@ place (the ego or team ball, whichever has the lower variance), then the scan st
 import math
 
 from command import Body, Command, Head
-from geometry import normalise, to_relative
+from geometry import normalise, to_field, to_relative
 from skills.head import aim, choose_camera
 
 # §7.5.2 localisation targets, (sd x, sd y) mm.
@@ -62,6 +62,14 @@ class BallSkill:
         self.turn_sign = 1
         self.camera = "bottom"
         self.turning_to_look = False
+        self.expect = None          # (field (x, y) where the ball should be, until_s)
+
+    def expect_at(self, world, rr, seconds):
+        """A hint of where a lost ball has gone (robot-relative, mm): the striker's kick sent it
+        that way. LookAtBall looks there first instead of at the filtered ball, which stays
+        where the ball was when last seen, at the feet (in the simulator a kicked ball was found
+        again 1-3 s after the kick by the scan)."""
+        self.expect = (to_field(world.pose, *rr), world.now_s + seconds)
 
     # -- what the robot knows --------------------------------------------------------------
     def ball_lost(self, world):
@@ -125,6 +133,12 @@ class BallSkill:
             self._enter("scan")
 
         body = None
+        if self.state in ("look", "scan") and self.expect is not None and world.now_s < self.expect[1]:
+            # Lost, with a hint of where it went: look there (and stand) first.
+            rx, ry = to_relative(world.pose, *self.expect[0])
+            self.camera = choose_camera(self.camera, rx, ry)
+            yaw, pitch = aim(rx, ry, self.camera)
+            return Command(head=Head(yaw, pitch, 0.8, 0.8), camera=self.camera)
         if self.state == "track":
             head = self._track(world)
         elif self.state == "look":

@@ -82,3 +82,31 @@ def test_the_scan_levels_leave_no_blind_ring_on_the_ground():
     for d in range(150, 3001, 25):
         down = math.atan2(CAMERA_HEIGHT_MM, d)
         assert any(lo <= down <= hi for lo, hi in bands), "a ball %d mm away is in no scan level" % d
+
+
+def test_a_lost_ball_with_a_hint_is_looked_for_there_first():
+    """After a kick the filtered ball stays at the feet; the striker's hint (the kick's
+    direction) is where the head looks until it runs out, then LookAtBall and the scan."""
+    from fake_world import FakeWorld
+    from skills.ball import BallSkill
+    w = FakeWorld(ball=(150.0, -60.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    s.tick(w.world_for(r))
+    world = w.world_for(r)
+    s.expect_at(world, (0.0, 1600.0), 2.0)          # a left side kick
+    for _ in range(30):
+        world = w.world_for(r)
+        world.ball.frames_since_seen = 40            # lost
+        world.ball.rr = (150.0, -60.0)               # the filter: where it was
+        world.ball.pos = (150.0, -60.0)
+        cmd = s.tick(world)
+    assert s.state in ("look", "scan")
+    assert cmd.head.yaw > 1.2, cmd.head              # to the left, not at the feet (right)
+    w.t = 3.0                                        # the hint has run out
+    world = w.world_for(r)
+    world.ball.frames_since_seen = 40
+    world.ball.rr = (150.0, -60.0)
+    world.ball.pos = (150.0, -60.0)
+    cmd = s.tick(world)
+    assert cmd.head.yaw < 1.2, cmd.head
