@@ -12,6 +12,8 @@ skill's parameters for the situation:
    with respect to the goal and nothing in the way: walk the ball towards the goal instead of
    stopping to line up a kick. A kick moves the ball ~1.8 m but costs a line-up, a settle,
    the kick's 3.5 s and a search for the ball afterwards; FastWalk pushes it at ~330 mm/s;
+ - Approach Behind (with Dribble Forward): far from the goal and not in front of the ball:
+   approach the point behind it (the forward kick's), whence Dribble Forward starts;
  - Default: line up and kick with the default parameters.
 The ball skill keeps the head on the ball throughout; robot avoidance (§7.6.6) biases the walk.
 """
@@ -37,6 +39,11 @@ DRIBBLE_START_MM = 1200     # the dribble starts with the ball this near
 DRIBBLE_KEEP_FAR_MM = 1600  # and goes on while it is this near
 DRIBBLE_CLEAR_MM = 1000     # no robot ahead this near: the path is clear
 DRIBBLE_SIDE_MM = 250       # not with the ball this near a side line (pushed out)
+DRIBBLE_APPROACH = math.radians(90)   # far from the goal and within this of behind the ball:
+                            # approach the point behind it (forward kick only), whence the
+                            # dribble starts, rather than the nearest of the three points
+KICK_CERTAINTY = 5000       # no kick while localisation has not converged (the bridge's sd
+                            # 1e4): seed 1 kicked the ball out over the side line so
 KICK_LOOK = True            # after a kick, look where it sent the ball before scanning
 KICK_LOOK_MM = 1500         #   this far along the kick's direction from the ball
 KICK_LOOK_S = 5.0           #   for this long from the kick's start (the kick takes 3.5 s)
@@ -73,6 +80,8 @@ class Striker:
             return "dribble_enemy"
         if DRIBBLE_FIELD and self._dribble_forward(world, ball, goal, d_ball):
             return "dribble_field"
+        if self._dribble_approach(world, ball, goal):
+            return "approach_behind"
         if ball[0] < 0:
             return "defensive_quick" if abs(heading) < DEFENSIVE_HEADING else "defensive_slow"
         return "default"
@@ -94,6 +103,15 @@ class Striker:
             return False
         return robot_ahead(world, within_mm=DRIBBLE_CLEAR_MM) is None
 
+    def _dribble_approach(self, world, ball, goal):
+        """Dribble Forward ahead: the robot is not in front of the ball (the way to the point
+        behind it does not cross it) and the ball far enough from the goal to be dribbled."""
+        if not DRIBBLE_FIELD or dist(ball, goal) < DRIBBLE_SHOOT_MM:
+            return False
+        to_goal = math.atan2(goal[1] - ball[1], goal[0] - ball[0])
+        to_ball = math.atan2(ball[1] - world.pose[1], ball[0] - world.pose[0])
+        return abs(math.remainder(to_goal - to_ball, 2 * math.pi)) < DRIBBLE_APPROACH
+
     def tick(self, world):
         cmd = self.ball.tick(world)      # head (and a search turn while the ball is lost)
         if self.ball.ball_gone(world) or (self.ball.ball_lost(world) and self.ball.state == "scan"):
@@ -107,12 +125,15 @@ class Striker:
         if self.play.startswith("dribble"):
             self.kick.reset()
             body = dribble(world, world.ball.rr, to_goal)
+        elif self.play == "approach_behind":
+            body = self.kick.tick(world, goal, kick_mask=("forward",), accuracy=math.radians(25),
+                                  certainty=KICK_CERTAINTY)
         elif self.play == "defensive_quick":
-            body = self.kick.tick(world, goal, careful=False, power=DEFENSIVE_POWER)
+            body = self.kick.tick(world, goal, careful=False, power=DEFENSIVE_POWER, certainty=KICK_CERTAINTY)
         elif self.play == "defensive_slow":
             body = self.kick.tick(world, goal, accuracy=math.radians(25), certainty=1500)
         else:
-            body = self.kick.tick(world, goal, accuracy=math.radians(10))
+            body = self.kick.tick(world, goal, accuracy=math.radians(10), certainty=KICK_CERTAINTY)
         if KICK_LOOK and self.kick.phase == "kick" and self.kick.kicking_frames == 0:
             d = body.turn if body.action == "KICK" else 0.0
             rx, ry = world.ball.rr
