@@ -21,7 +21,7 @@ import math
 
 from command import Command
 from geometry import dist, to_field
-from roles.avoidance import robot_ahead, striker_avoid
+from roles.avoidance import Unstick, robot_ahead, striker_avoid
 from skills.approach_kick import ApproachKick, dribble
 from skills.ball import BallSkill, L_MEDIUM
 
@@ -57,6 +57,7 @@ class Striker:
         self.ball = BallSkill(localise=L_MEDIUM)
         self.kick = ApproachKick()
         self.play = "default"
+        self.unstick = Unstick()
 
     def goal(self, world):
         return (world.field.GOAL_LINE_X, 0.0)
@@ -139,7 +140,7 @@ class Striker:
             rx, ry = world.ball.rr
             self.ball.expect_at(world, (rx + KICK_LOOK_MM * math.cos(d), ry + KICK_LOOK_MM * math.sin(d)), KICK_LOOK_S)
         ball_heading = math.atan2(world.ball.rr[1], world.ball.rr[0])
-        cmd.body = striker_avoid(world, body, ball_heading)
+        cmd.body = self.unstick.tick(world, striker_avoid(world, body, ball_heading))
         return cmd
 
 
