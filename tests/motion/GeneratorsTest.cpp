@@ -112,6 +112,64 @@ TEST(ActionGenerator, ReachesEachKeyframeOnTime) {
   EXPECT_LT(j.angles[LKneePitch], units::deg2rad(1));  // starts again from the measured pose
 }
 
+// Issue 16: a keyframe with a hold waits for the measured angles, not only for its time.
+TEST(ActionGenerator, HoldWaitsUntilTheJointsArriveOrStall) {
+  std::string held = posLine(60, 500);
+  held.insert(held.size() - 1, " 1 800");  // stiffness 1, hold up to 800 ms
+  const auto script = parsePos(held + posLine(20, 250), "t");
+  ASSERT_FLOAT_EQ(script[0].holdMs, 800);
+  Odometry o;
+  JointValues j;
+  {  // The knees lag: still 30 deg short after the 500 ms, moving: the pose is held.
+    ActionGenerator g("t", script);
+    SensorValues s;
+    for (int i = 0; i < 50; ++i) j = g.makeJoints({}, s, o);
+    for (int i = 0; i < 20; ++i) {
+      s.jointAngles[LKneePitch] = s.jointAngles[RKneePitch] = units::deg2rad(30.0f + i);
+      j = g.makeJoints({}, s, o);
+    }
+    EXPECT_EQ(g.keyframe(), 0u);
+    EXPECT_NEAR(j.angles[LKneePitch], units::deg2rad(60), 1e-4);
+    // Arrived (within 2.9 deg, the other joints at their 0 and +-10 deg targets): next keyframe.
+    s.jointAngles[LShoulderRoll] = units::deg2rad(10);
+    s.jointAngles[RShoulderRoll] = units::deg2rad(-10);
+    s.jointAngles[LElbowRoll] = units::deg2rad(-10);
+    s.jointAngles[RElbowRoll] = units::deg2rad(10);
+    s.jointAngles[LKneePitch] = s.jointAngles[RKneePitch] = units::deg2rad(59);
+    j = g.makeJoints({}, s, o);
+    EXPECT_EQ(g.keyframe(), 1u);
+  }
+  {  // Stalled (nothing moves, far from the pose): released after the 50 ms still window.
+    ActionGenerator g("t", script);
+    SensorValues s;
+    int ticks = 0;
+    while (g.keyframe() == 0 && ticks < 200) j = g.makeJoints({}, s, o), ++ticks;
+    EXPECT_GE(ticks, 50 + ActionGenerator::kStillCycles);
+    EXPECT_LE(ticks, 50 + ActionGenerator::kStillCycles + 2);
+  }
+  {  // Still moving at the end of the hold: released by the hold's time (800 ms).
+    ActionGenerator g("t", script);
+    SensorValues s;
+    int ticks = 0;
+    while (g.keyframe() == 0 && ticks < 300) {
+      s.jointAngles[LKneePitch] = units::deg2rad(0.2f * static_cast<float>(ticks % 100));  // 20 deg/s
+      j = g.makeJoints({}, s, o), ++ticks;
+    }
+    EXPECT_EQ(ticks, 50 + 80);
+  }
+}
+
+TEST(PosFile, HoldIsChecked) {
+  std::string bad = posLine(60, 500);
+  bad.insert(bad.size() - 1, " 1 -5");
+  try {
+    parsePos(bad, "h.pos");
+    ADD_FAILURE() << "a negative hold parsed";
+  } catch (const PosFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("h.pos:1: the hold"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StandGenerator, ReachesStandWithoutExceedingItsSpeed) {
   StandGenerator g(500, 0.5f, 1.0f);
   SensorValues s;  // all joints at 0

@@ -179,8 +179,10 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
   // The Motion thread's tree for these actions (makeStandardGenerators without the walks).
   auto dist = std::make_unique<DistributedGenerator>();
   dist->set(Body::STAND, std::make_shared<StandGenerator>(500.0f, 0.5f, 1.0f));
-  dist->set(Body::GETUP_FRONT, std::make_shared<ActionGenerator>("getupFront.pos", scripts.front), true);
-  dist->set(Body::GETUP_BACK, std::make_shared<ActionGenerator>("getupBack.pos", scripts.back), true);
+  const auto frontGen = std::make_shared<ActionGenerator>("getupFront.pos", scripts.front);
+  const auto backGen = std::make_shared<ActionGenerator>("getupBack.pos", scripts.back);
+  dist->set(Body::GETUP_FRONT, frontGen, true);
+  dist->set(Body::GETUP_BACK, backGen, true);
   auto guardOwner = std::make_unique<FallGuardGenerator>(std::move(dist));
   FallGuardGenerator* guard = guardOwner.get();
   ClippedGenerator tree(std::move(guardOwner));
@@ -206,15 +208,16 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
   const long timeout = std::lround(o.timeout * 100);
   long upFor = 0, upSince = -1;
   bool wasDown = false;
-  // Keyframe ends of the running script, in ticks after its start.
-  std::vector<long> ends;
-  long scriptStart = -1;
-  std::size_t nextEnd = 0;
+  // The running script: its generator tells which keyframe it plays (holds make the ends
+  // depend on the joints, not only on the durations).
+  const ActionGenerator* playing = nullptr;
+  std::size_t lastKeyframe = 0;
   std::uint64_t getups = 0;
   // The search's partial credit: the best half second of height times uprightness.
   constexpr int WINDOW = 50;
   std::array<double, WINDOW> q{};
   double best = 0;
+  long sinceGetup = 0;
   double prone = 0;  // how far the torso got onto its front once a get-up ran (a back get-up may roll)
   for (long n = 0; n < timeout; ++n) {
     tick();
@@ -223,17 +226,14 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
       getups = guard->getups();
       res.getups = static_cast<int>(getups);
       const bool front = guard->overriding() == Body::GETUP_FRONT;
-      const std::vector<Keyframe>& s = front ? scripts.front : scripts.back;
-      ends.clear();
-      double acc = 0;
-      for (const Keyframe& k : s) ends.push_back(std::lround((acc += k.durationMs) / 10));
-      scriptStart = now - 1;  // the script's first tick was this one
-      nextEnd = 0;
+      playing = front ? frontGen.get() : backGen.get();
+      lastKeyframe = playing->keyframe();
       if (o.verbose) std::printf("  t %5.2f: %s started\n", now / 100.0, front ? "GETUP_FRONT" : "GETUP_BACK");
     }
-    if (o.verbose && scriptStart >= 0 && nextEnd < ends.size() && now - scriptStart >= ends[nextEnd]) {
-      describe(m, d, torso, static_cast<int>(nextEnd) + 1, now / 100.0);
-      if (++nextEnd == ends.size()) scriptStart = -1;
+    if (o.verbose && playing && playing->keyframe() != lastKeyframe) {
+      describe(m, d, torso, static_cast<int>(playing->keyframe()), now / 100.0);
+      lastKeyframe = playing->keyframe();
+      if (!playing->isActive()) playing = nullptr;
     }
     const bool fallen = w.fallen(0);
     const double z = w.torsoHeight(0);
@@ -245,9 +245,13 @@ TrialResult runGetupTrial(const GetupScripts& scripts, const TrialCondition& c, 
     // Height and uprightness, and (half as much) the centre of mass coming over the feet.
     const double up = std::clamp(d->xmat[9 * torso + 8], 0.0, 1.0) * std::min(z / 0.30, 1.0) +
                       0.5 * std::clamp((feetMargin(m, d, torso, lfoot, rfoot) + 0.3) / 0.3, 0.0, 1.0);
-    q[static_cast<std::size_t>(n % WINDOW)] = up;
-    if (getups > 0) prone = std::max(prone, (1 - d->xmat[9 * torso + 6]) / 2);  // 0 on the back, 1 on the front
-    if (n >= WINDOW) best = std::max(best, *std::min_element(q.begin(), q.end()));
+    // Only once a get-up has run: the half second after the push, before the robot is down,
+    // would otherwise score as well as standing up (and did, capping the search at 2).
+    if (getups > 0) {
+      q[static_cast<std::size_t>(sinceGetup % WINDOW)] = up;
+      prone = std::max(prone, (1 - d->xmat[9 * torso + 6]) / 2);  // 0 on the back, 1 on the front
+      if (++sinceGetup >= WINDOW) best = std::max(best, *std::min_element(q.begin(), q.end()));
+    }
     if (wasDown && !fallen && z > 0.25) {
       if (upFor++ == 0) upSince = now;
       if (upFor >= need) {

@@ -60,7 +60,8 @@ std::string scriptText(const std::vector<Keyframe>& s) {
       o << b;
     }
     o << std::lround(k.durationMs);
-    if (k.stiffness != 1.0f) o << ' ' << k.stiffness;
+    if (k.stiffness != 1.0f || k.holdMs > 0) o << ' ' << k.stiffness;
+    if (k.holdMs > 0) o << ' ' << std::lround(k.holdMs);
     o << '\n';
   }
   return o.str();
@@ -241,6 +242,7 @@ void clampToLimits(Keyframe& k) {
   for (std::size_t j = 0; j < J::NUM; ++j)
     k.angles[j] = std::clamp(k.angles[j], J::limits[j].min, J::limits[j].max);
   k.durationMs = std::clamp(std::round(k.durationMs / 10) * 10, 50.0f, 3000.0f);
+  k.holdMs = std::clamp(std::round(k.holdMs / 10) * 10, 0.0f, 3000.0f);
 }
 
 double evaluate(const GetupScripts& s, const std::vector<TrialCondition>& cs, bool front, double timeout,
@@ -272,6 +274,7 @@ int search(const po::variables_map& vm) {
   const double sigma = units::deg2rad(vm["sigma"].as<double>());
   const double timeout = vm["timeout"].as<double>();
   const bool asym = vm.count("asym") > 0;
+  const bool holds = vm.count("holds") > 0;
   const std::vector<TrialCondition> cs = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
   std::mt19937 rng(vm["search-seed"].as<unsigned>());
   std::normal_distribution<float> n(0, 1);
@@ -291,7 +294,10 @@ int search(const po::variables_map& vm) {
     for (int c = 0; c < changes; ++c) {
       const std::size_t p = rng() % (nl + nr + 1);
       if (p == nl + nr) {
-        cs_[f].durationMs *= std::exp(0.3f * n(rng));
+        if (holds && rng() % 2)  // issue 16: the hold until the joints arrive
+          cs_[f].holdMs = std::max(0.0f, cs_[f].holdMs + 200.0f * n(rng));
+        else
+          cs_[f].durationMs *= std::exp(0.3f * n(rng));
       } else if (p >= nl) {
         cs_[f].angles[kRight[p - nl]] += static_cast<float>(sigma) * n(rng);
       } else {
@@ -336,6 +342,7 @@ int main(int argc, char** argv) {
       "sigma", po::value<double>()->default_value(8), "search: deg, size of a change")(
       "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed")(
       "asym", "search: vary the right side on its own (no mirroring)")(
+      "holds", "search: vary the keyframes' holds too (wait until the joints arrive, issue 16)")(
       "hand-z", po::value<double>()->default_value(0), "squat: mm, the hands at most this high")(
       "min-pitch", po::value<double>()->default_value(0), "squat: deg, the torso pitched at least this")(
       "max-pitch", po::value<double>()->default_value(90), "squat: deg, the torso pitched at most this");

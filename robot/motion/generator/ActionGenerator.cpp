@@ -12,12 +12,29 @@ void ActionGenerator::reset() {
   started_ = false;
   index_ = 0;
   tMs_ = 0;
+  heldMs_ = 0;
+  recentCount_ = 0;
 }
 
 float ActionGenerator::totalDurationMs() const {
   float t = 0;
   for (const Keyframe& k : script_) t += k.durationMs;
   return t;
+}
+
+bool ActionGenerator::arrived(const Keyframe& to, const SensorValues& sensors) {
+  float worst = 0;
+  for (std::size_t j = 0; j < body::Joints::NUM; ++j)
+    worst = std::max(worst, std::fabs(sensors.jointAngles[j] - to.angles[j]));
+  if (worst < kArriveRad) return true;
+  recent_[static_cast<std::size_t>(recentCount_ % (kStillCycles + 1))] = sensors.jointAngles;
+  ++recentCount_;
+  if (recentCount_ <= kStillCycles) return false;
+  // Stalled: every joint within kStillRad of where it was kStillCycles ago.
+  const auto& then = recent_[static_cast<std::size_t>(recentCount_ % (kStillCycles + 1))];
+  for (std::size_t j = 0; j < body::Joints::NUM; ++j)
+    if (std::fabs(sensors.jointAngles[j] - then[j]) > kStillRad) return false;
+  return true;
 }
 
 JointValues ActionGenerator::makeJoints(const ActionCommand::All&, const SensorValues& sensors,
@@ -28,6 +45,8 @@ JointValues ActionGenerator::makeJoints(const ActionCommand::All&, const SensorV
     started_ = running_ = true;
     index_ = 0;
     tMs_ = 0;
+    heldMs_ = 0;
+    recentCount_ = 0;
   }
   JointValues out;
   if (!running_) {  // finished: hold the last pose
@@ -35,16 +54,26 @@ JointValues ActionGenerator::makeJoints(const ActionCommand::All&, const SensorV
     out.stiffnesses.fill(script_.back().stiffness);
     return out;
   }
-  tMs_ += 10.0f;  // one DCM cycle
   const Keyframe& to = script_[index_];
-  const float s = std::min(1.0f, tMs_ / to.durationMs);
-  const float ease = (1.0f - std::cos(units::PI * s)) / 2.0f;
-  for (std::size_t j = 0; j < body::Joints::NUM; ++j)
-    out.angles[j] = from_.angles[j] + (to.angles[j] - from_.angles[j]) * ease;
+  bool done = false;
+  if (tMs_ < to.durationMs) {
+    tMs_ += 10.0f;  // one DCM cycle
+    const float s = std::min(1.0f, tMs_ / to.durationMs);
+    const float ease = (1.0f - std::cos(units::PI * s)) / 2.0f;
+    for (std::size_t j = 0; j < body::Joints::NUM; ++j)
+      out.angles[j] = from_.angles[j] + (to.angles[j] - from_.angles[j]) * ease;
+    done = s >= 1.0f && to.holdMs <= 0;
+  } else {  // holding the pose until the joints arrive
+    out.angles = to.angles;
+    heldMs_ += 10.0f;
+    done = heldMs_ >= to.holdMs || arrived(to, sensors);
+  }
   out.stiffnesses.fill(to.stiffness);
-  if (s >= 1.0f) {
+  if (done) {
     from_ = to;
     tMs_ = 0;
+    heldMs_ = 0;
+    recentCount_ = 0;
     if (++index_ == script_.size()) running_ = false;
   }
   return out;

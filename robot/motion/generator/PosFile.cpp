@@ -31,9 +31,9 @@ std::vector<Keyframe> parsePos(const std::string& text, const std::string& name)
       v.push_back(x);
     }
     const std::string where = lines.where();
-    if (v.size() != body::Joints::NUM + 1 && v.size() != body::Joints::NUM + 2)
+    if (v.size() < body::Joints::NUM + 1 || v.size() > body::Joints::NUM + 3)
       throw PosFileError(where + ": expected 21 joint angles and a duration (and optionally a "
-                         "stiffness), found " + std::to_string(v.size()) + " numbers");
+                         "stiffness and a hold), found " + std::to_string(v.size()) + " numbers");
     Keyframe k;
     for (std::size_t j = 0; j < body::Joints::NUM; ++j) {
       k.angles[j] = units::deg2rad(static_cast<float>(v[j]));
@@ -45,10 +45,14 @@ std::vector<Keyframe> parsePos(const std::string& text, const std::string& name)
     }
     k.durationMs = static_cast<float>(v[body::Joints::NUM]);
     if (k.durationMs <= 0) throw PosFileError(where + ": the duration must be positive (ms)");
-    if (v.size() == body::Joints::NUM + 2) {
+    if (v.size() >= body::Joints::NUM + 2) {
       k.stiffness = static_cast<float>(v[body::Joints::NUM + 1]);
       if (k.stiffness < 0 || k.stiffness > 1)
         throw PosFileError(where + ": stiffness must be 0..1");
+    }
+    if (v.size() == body::Joints::NUM + 3) {
+      k.holdMs = static_cast<float>(v[body::Joints::NUM + 2]);
+      if (k.holdMs < 0 || k.holdMs > 5000) throw PosFileError(where + ": the hold must be 0..5000 ms");
     }
     frames.push_back(k);
   }

@@ -12,7 +12,11 @@ struct FastWalkConfig {
   float cycleS = 0.38f;   // T: one full cycle, two steps (§6.8.4)
   float liftFrac = 0.5f;  // fraction of T spent lifting each foot (100% of its half)
   float movFrac = 0.4f;   // fraction of T spent placing it (80% of its half, centred)
-  float liftMm = 14.0f;   // swing foot's lift at mid-step
+  // Issue 16: 24 mm (was 14) and 80 mm/step (was 70) keep all 10 of variation_bench's
+  // randomised robots up under the realistic simulator profile (14/70: 3 of 10 fell), at
+  // 34.6 cm/s median there (37.5 ideal), and pass stop/start, turning at speed and the kicks
+  // under both profiles (utils/motion/README.md).
+  float liftMm = 24.0f;   // swing foot's lift at mid-step
   float rockMm = 0.0f;    // lateral sway of the torso over the stance foot, mm at mid-step
                           // (0: the foot lift alone rocks the robot, §6.8.3)
   float legBendDeg = 30;  // §6.6.1 legBend (walk.b): the crouch, equal to the STAND pose's
@@ -20,7 +24,7 @@ struct FastWalkConfig {
   float leanPerForward = 0.0f;  // rad of extra lean per mm/step of forward
   // §6.8.1 step 3/4/9 limits, per step ([C] limForwardPatter 60, limLeftPatter 30,
   // limTurnPatter 0.35).
-  float maxForwardMm = 70;
+  float maxForwardMm = 80;  // issue 16 (was 70; see liftMm)
   float maxBackwardMm = 25;
   float maxLeftMm = 30;
   float maxTurnRad = 0.35f;
