@@ -16,7 +16,8 @@
 //   getup_tool search --side front --pos FILE --out FILE [--from 5] [--iters 300] [--tries 4]
 //       a random coordinate search over the keyframes from --from on (angles mirrored left to
 //       right, durations), each candidate scored over --tries pushes in the physics; the best
-//       script so far is written to --out
+//       script so far is written to --out. --holds varies the keyframes' holds too (wait until
+//       the joints arrive, issue 16); --robots 2,3,5 scores on those variation seeds
 //
 // The trials are those of motion_scenarios getup (GetupScenario.cpp): stand 1 s under the tree,
 // a 3-5 N s push at the chest, the tree's fall guard picks the get-up; success is standing (not
@@ -245,20 +246,41 @@ void clampToLimits(Keyframe& k) {
   k.holdMs = std::clamp(std::round(k.holdMs / 10) * 10, 0.0f, 3000.0f);
 }
 
+// The mean score over the pushes, on each of `robots` (variation seeds; empty: base's robot).
 double evaluate(const GetupScripts& s, const std::vector<TrialCondition>& cs, bool front, double timeout,
-                int* stoodOut, const TrialOptions& base) {
+                int* stoodOut, const TrialOptions& base, const std::vector<unsigned>& robots) {
   double score = 0;
-  int stood = 0;
-  for (const TrialCondition& c : cs) {
-    TrialOptions o = base;
-    o.timeout = timeout;
-    o.onlySide = front ? 1 : -1;
-    const TrialResult r = runGetupTrial(s, c, o);
-    score += r.score;
-    stood += r.stood;
-  }
+  int stood = 0, n = 0;
+  const std::vector<unsigned> seeds = robots.empty() ? std::vector<unsigned>{base.robotSeed} : robots;
+  for (const unsigned seed : seeds)
+    for (const TrialCondition& c : cs) {
+      TrialOptions o = base;
+      o.robotSeed = seed;
+      o.timeout = timeout;
+      o.onlySide = front ? 1 : -1;
+      const TrialResult r = runGetupTrial(s, c, o);
+      score += r.score;
+      stood += r.stood;
+      ++n;
+    }
   if (stoodOut) *stoodOut = stood;
-  return score / static_cast<double>(cs.size());
+  return score / n;
+}
+
+// --robots "2,3,5": the variation seeds a search scores each candidate on (issue 16).
+std::vector<unsigned> robotSeedsOf(const po::variables_map& vm) {
+  std::vector<unsigned> out;
+  if (!vm.count("robots")) return out;
+  std::stringstream in(vm["robots"].as<std::string>());
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v > 1000000)
+      throw std::runtime_error("--robots '" + vm["robots"].as<std::string>() + "': expected variation seeds like 2,3,5");
+    out.push_back(static_cast<unsigned>(v));
+  }
+  return out;
 }
 
 int search(const po::variables_map& vm) {
@@ -279,8 +301,10 @@ int search(const po::variables_map& vm) {
   std::mt19937 rng(vm["search-seed"].as<unsigned>());
   std::normal_distribution<float> n(0, 1);
   int bestStood = 0;
-  double bestScore = evaluate(best, cs, front, timeout, &bestStood, simulatorOf(vm));
-  std::printf("start: score %.3f, %d/%zu stood\n", bestScore, bestStood, cs.size());
+  const std::vector<unsigned> robots = robotSeedsOf(vm);
+  const std::size_t trials = cs.size() * std::max<std::size_t>(1, robots.size());
+  double bestScore = evaluate(best, cs, front, timeout, &bestStood, simulatorOf(vm), robots);
+  std::printf("start: score %.3f, %d/%zu stood\n", bestScore, bestStood, trials);
   std::fflush(stdout);
   const int iters = vm["iters"].as<int>();
   for (int it = 0; it < iters; ++it) {
@@ -307,18 +331,18 @@ int search(const po::variables_map& vm) {
     if (!asym) mirror(cs_[f]);
     clampToLimits(cs_[f]);
     int stood = 0;
-    const double score = evaluate(cand, cs, front, timeout, &stood, simulatorOf(vm));
+    const double score = evaluate(cand, cs, front, timeout, &stood, simulatorOf(vm), robots);
     if (score > bestScore) {
       bestScore = score;
       bestStood = stood;
       best = cand;
       std::ofstream(out) << scriptText(script);
       std::printf("iter %d: keyframe %zu -> score %.3f, %d/%zu stood (written to %s)\n", it + 1, f + 1, score, stood,
-                  cs.size(), out.c_str());
+                  trials, out.c_str());
       std::fflush(stdout);
     }
   }
-  std::printf("best: score %.3f, %d/%zu stood\n", bestScore, bestStood, cs.size());
+  std::printf("best: score %.3f, %d/%zu stood\n", bestScore, bestStood, trials);
   std::ofstream(out) << scriptText(script);
   return 0;
 }
@@ -342,6 +366,7 @@ int main(int argc, char** argv) {
       "sigma", po::value<double>()->default_value(8), "search: deg, size of a change")(
       "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed")(
       "asym", "search: vary the right side on its own (no mirroring)")(
+      "robots", po::value<std::string>(), "search: score on these variation seeds, e.g. 2,3,5 (issue 16)")(
       "holds", "search: vary the keyframes' holds too (wait until the joints arrive, issue 16)")(
       "hand-z", po::value<double>()->default_value(0), "squat: mm, the hands at most this high")(
       "min-pitch", po::value<double>()->default_value(0), "squat: deg, the torso pitched at least this")(

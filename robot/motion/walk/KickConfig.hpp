@@ -19,9 +19,12 @@ struct KickConfig {
   // kickPeriod = periodBase - periodPerPower * power. §6.10.1 has 0.9 - 0.5 power, tuned on
   // the 2010 robots; in the simulator 0.7 per power (0.2 s at full power) kicks furthest
   // (motion_scenarios kick: 0.5 -> 0.55 m, 0.65 -> 2.1 m, 0.7 -> 2.2 m, 0.75 -> 1.5 m, where the
-  // leg's joint speed limit makes the foot lag the swing).
+  // leg's joint speed limit makes the foot lag the swing). Issue 16: under the realistic
+  // profile the motors' torque-speed line makes the 0.2 s swing lag too (0.80 m); 0.6 per power
+  // (0.3 s) kicks 1.37 m there (median of 10 robots; 1.72 m ideal, was 2.21) and the sideways
+  // kick 0.68 m (was 0.34; ideal 0.71, was 1.05). 0.55 made the ideal robot fall 4 of 4.
   float periodBase = 0.9f;
-  float periodPerPower = 0.7f;
+  float periodPerPower = 0.6f;
   float torsoLeanDeg = 0;
   float armCounter = 0.006f;  // rad of shoulder pitch per mm of the kicking foot's forward
   // Backward kick (§6.10.2: the other foot moves next to the ball, the kicking foot steps over
