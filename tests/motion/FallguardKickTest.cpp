@@ -118,7 +118,8 @@ TEST(Kick, ForwardKickPlaysItsPhasesAndReturns) {
   }
   EXPECT_FALSE(k.isActive());
   EXPECT_EQ(k.kicks(), 1u);
-  EXPECT_NEAR(k.kickPeriod(), 0.2, 1e-6);
+  const walk::KickConfig kc;  // kickPeriod = base - perPower * power, at full power
+  EXPECT_NEAR(k.kickPeriod(), kc.periodBase - kc.periodPerPower, 1e-6);
   EXPECT_GT(ticks, 200);  // rock, lift, draw, kick, replace, lower, rock back: about 3.4 s
   EXPECT_LT(ticks, 400);
   EXPECT_LT(swingMin, -0.9);  // leg forward of the stand's -30 degrees
@@ -141,6 +142,6 @@ TEST(Kick, TurnAndLeftChooseTheKick) {
     Odometry o;
     k.makeJoints(a, standing, o);
     EXPECT_EQ(k.kind(), want[i]) << i;
-    EXPECT_NEAR(k.kickPeriod(), 0.9 - 0.7 * 0.5, 1e-6);
+    EXPECT_NEAR(k.kickPeriod(), walk::KickConfig{}.periodBase - walk::KickConfig{}.periodPerPower * 0.5f, 1e-6);
   }
 }
