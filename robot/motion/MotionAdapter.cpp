@@ -25,6 +25,7 @@ void MotionAdapter::tick() {
 
   state_.sensors = frame.sensors;
   state_.sensorTimestamp = frame.timestamp;
+  state_.jointHistory.push(frame.timestamp, frame.sensors.jointAngles);
   state_.missedFrames += frame.missedFrames;
   ++state_.ticks;
   state_.activeAction = request.body.actionType;

@@ -14,10 +14,15 @@ constexpr float kUnknownVarRad2 = 4 * 3.15f * 3.15f;  // any heading
 
 namespace stage {
 
-// §4.3: the kinematic chain from the support foot to both cameras, for this cycle's joints.
+// §4.3: the kinematic chain from the support foot to both cameras, for the joints as they were
+// when the frame was taken (types/JointHistory.hpp): the newest angles are up to a few cycles
+// younger than the frame, and a turning head moves them by degrees. Without a frame (no camera),
+// the newest. The support foot changes once a step, so the newest FSRs decide it.
 void Kinematics::run(PerceptionCycle& c) {
-  kinematics_.update(c.motion.sensors.jointAngles, kinematics::supportFootFromFsrs(c.motion.sensors),
-                     c.perception.geometry);
+  std::array<float, body::Joints::NUM> joints = c.motion.sensors.jointAngles;
+  if (c.frame.timestampUs > 0)
+    c.motion.jointHistory.at(c.frame.timestampUs + 1000 * std::int64_t{kinematics_.config().jointDelayMs}, joints);
+  kinematics_.update(joints, kinematics::supportFootFromFsrs(c.motion.sensors), c.perception.geometry);
 }
 
 Vision::Vision(std::shared_ptr<const vision::ColourTable> colourTable, const vision::VisionParams& params) {

@@ -1,11 +1,12 @@
 // The motion section's payload (written by Motion every DCM cycle, §6.3): the newest sensor
-// frame, what Motion is doing and how far it has moved. Plain data, header-only (rs_types), so
+// frame and the last cycles' joint angles, what Motion is doing and how far it has moved. Plain data, header-only (rs_types), so
 // every reader sees it without linking Motion.
 #pragma once
 
 #include <cstdint>
 
 #include "types/ActionCommand.hpp"
+#include "types/JointHistory.hpp"
 #include "types/Odometry.hpp"
 #include "types/SensorValues.hpp"
 
@@ -16,4 +17,5 @@ struct MotionBlackboard {
   std::uint64_t missedFrames = 0;  // DCM cycles Motion did not see, in total
   ActionCommand::Body::ActionType activeAction = ActionCommand::Body::NONE;
   Odometry odometry{};  // accumulated since start
+  JointHistory jointHistory{};  // the last kSize cycles' joint angles, for a frame's kinematics
 };

@@ -28,3 +28,6 @@ runswift_add_test(NAME kinematics_cli_test LABEL kinematics
 target_include_directories(kinematics_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/utils/kinematics)
 target_compile_definitions(kinematics_cli_test PRIVATE KINEMATICS_TOOL="$<TARGET_FILE:kinematics>")
 add_dependencies(kinematics_cli_test kinematics)
+runswift_add_test(NAME kinematics_joint_history_test LABEL kinematics
+  SOURCES JointHistoryTest.cpp
+  LIBS rs_perception)

@@ -57,3 +57,15 @@ TEST(KinematicsConfig, BadValuesNameTheKey) {
   }
   EXPECT_THROW(kinematicsConfig(parse("[kinematics]\ncameraoffsetYbottom=nan\n")), std::invalid_argument);
 }
+
+TEST(KinematicsConfig, JointDelayDefaultsToTheDcmsAndIsBounded) {
+  EXPECT_EQ(kinematicsConfig(parse("")).jointDelayMs, 10);
+  EXPECT_EQ(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=0\n")).jointDelayMs, 0);
+  try {
+    kinematicsConfig(parse("[kinematics]\njoint_delay_ms=500\n"));
+    FAIL() << "500 ms accepted (the history holds 160)";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematics.joint_delay_ms"), std::string::npos);
+  }
+  EXPECT_THROW(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=-10\n")), std::invalid_argument);
+}

@@ -238,6 +238,11 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
   a.push_back(std::to_string(config_.field.borderLength));
   a.emplace_back("--localisation.edge.widthoffset");
   a.push_back(std::to_string(config_.field.borderWidth));
+  // A sensor frame's joint angles are latency.sensor_ms older than its stamp here (SimDcm), so
+  // that is the delay runswift's kinematics must look a frame's joints up with; the robot's
+  // default (10 ms) is the realistic profile's, the ideal profile has none.
+  a.emplace_back("--kinematics.joint_delay_ms");
+  a.push_back(std::to_string(config_.latency.sensorMs));
   if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect) {
     for (const char* s : {"--camera", "perfect", "--vision.sim_shm_name"}) a.emplace_back(s);
     a.push_back(cameraName(robot));

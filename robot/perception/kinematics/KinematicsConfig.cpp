@@ -12,6 +12,8 @@ namespace po = boost::program_options;
 namespace {
 constexpr double DEG = 3.14159265358979323846 / 180.0;
 constexpr float MAX_OFFSET_DEG = 45;
+constexpr const char* kJointDelayKey = "kinematics.joint_delay_ms";
+constexpr int kMaxJointDelayMs = 100;  // the history holds 160 ms (types/JointHistory.hpp)
 
 struct Key {
   const char* name;
@@ -44,6 +46,9 @@ void addKinematicsOptions(po::options_description& desc) {
   auto add = desc.add_options();
   for (const Key& k : KEYS)
     add(k.name, po::value<float>()->default_value(defaults.*(k.field)), k.help);
+  add(kJointDelayKey, po::value<int>()->default_value(defaults.jointDelayMs),
+      "how much older a sensor frame's joint angles are than its stamp (ms, 0..100): a camera "
+      "frame's kinematics use the angles of its capture time plus this");
 }
 
 KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
@@ -55,6 +60,13 @@ KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
       throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) +
                                   ": must be an angle in degrees within +-45");
     c.*(k.field) = v;
+  }
+  if (vm.count(kJointDelayKey)) {
+    const int v = vm[kJointDelayKey].as<int>();
+    if (v < 0 || v > kMaxJointDelayMs)
+      throw std::invalid_argument(std::string(kJointDelayKey) + " = " + std::to_string(v) +
+                                  ": must be 0..100 ms (the joint history holds 160 ms)");
+    c.jointDelayMs = v;
   }
   return c;
 }

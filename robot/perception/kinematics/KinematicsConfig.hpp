@@ -34,6 +34,13 @@ struct KinematicsConfig {
   float cameraOffsetXBottom = 0;  // deg, kinematics.cameraoffsetXbottom
   float cameraOffsetYBottom = 0;  // deg, kinematics.cameraoffsetYbottom
   float bodyPitchOffset = 0;      // deg, kinematics.bodyPitchOffset
+  // ms, kinematics.joint_delay_ms: how much older a sensor frame's joint angles are than its
+  // DCM stamp (the motor boards' read-back over the chest board's bus). Perception computes a
+  // frame's kinematics from the angles at the frame's stamp plus this (JointHistory.hpp). 10 ms
+  // is the realistic simulator profile's (utils/simulator/README.md, Profiles); the simulator
+  // passes its own value. Calibrate a robot by sweeping the head over a line: the right delay
+  // keeps the line still on the field.
+  int jointDelayMs = 10;
 
   CameraMountOffsets mountOffsets() const;  // in radians
   double bodyPitchOffsetRad() const;
