@@ -63,8 +63,10 @@ for t in "$work"/*.trace; do
   name="$(basename "$t" .trace)"
   total=$(grep -c 'inet_addr\|inet_pton' "$t" || true)
   bad=$(off_loopback "$t")
-  team=$(grep -cE 'htons\(13371\).*inet_addr\("127\.255\.255\.255"\)' "$t" || true)
-  echo "$name: $total addressed sends/connects, $team team packets to 127.255.255.255:13371"
+  # Team packets ("RSTM", TeamPacket.hpp) to the loopback broadcast: on 13371 by runswift's
+  # default, on the simulation's own port in the simulator (Simulation.cpp: freeUdpPorts).
+  team=$(grep -cE '"RSTM.*inet_addr\("127\.255\.255\.255"\)' "$t" || true)
+  echo "$name: $total addressed sends/connects, $team team packets to 127.255.255.255"
   if [ -n "$bad" ]; then
     echo "FAIL: $name sent beyond loopback:"; printf '%s\n' "$bad" | head -n 20
     status=1

@@ -27,8 +27,11 @@ struct MatchRules {
 
 struct MatchSetup {
   MatchRules rules;
-  std::uint16_t gcPort = 3838;      // GameController data and (v7) return packets
-  std::uint16_t teamPort = 13371;   // team packets
+  // GameController data and (v7) return packets, and team packets. 0 (the default): a free port
+  // of this simulation's own (Simulation picks it), so that two simulations on one host do not
+  // hear each other; the scenario's gc_port / team_port name one (a real GameController's 3838).
+  std::uint16_t gcPort = 0;
+  std::uint16_t teamPort = 0;
   std::vector<std::string> args;    // for every robot's runswift
   std::vector<std::string> redArgs, blueArgs;  // then these for one team's (e.g. a team that stands)
 };

@@ -2,7 +2,12 @@
 
 #include <signal.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -103,6 +108,31 @@ void removeStaleBlocks() {
     std::filesystem::remove(e.path(), ec);
   }
 }
+// Two UDP ports no socket on this host holds now, different from each other (both are held
+// until both are chosen). The kernel hands out ephemeral ports at random, so the next
+// simulation's are others.
+std::pair<std::uint16_t, std::uint16_t> freeUdpPorts() {
+  int fds[2] = {-1, -1};
+  std::uint16_t ports[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    fds[i] = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (fds[i] < 0 || ::bind(fds[i], reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::getsockname(fds[i], reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+      const int err = errno;
+      for (int fd : fds)
+        if (fd >= 0) ::close(fd);
+      throw std::runtime_error(std::string("simulator: no free UDP port for the GameController and team packets: ") +
+                               std::strerror(err));
+    }
+    ports[i] = ntohs(a.sin_port);
+  }
+  for (int fd : fds) ::close(fd);
+  return {ports[0], ports[1]};
+}
 }  // namespace
 
 Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOptions options)
@@ -125,6 +155,17 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
   }
   world_ = std::make_unique<SimWorld>(config_, setups);
   world_->placeBall(scenario_.ballX, scenario_.ballY, scenario_.ballVx, scenario_.ballVy);
+  // The GameController's and the team's ports: this simulation's own unless the scenario names
+  // them. On the fixed 3838 and 13371 a tour running beside someone's match took that match's
+  // GameController packets (its goal colours: the tour then localised at the mirrored spot)
+  // and its robots' team packets as its team-mates'.
+  const auto [freeGc, freeTeam] = freeUdpPorts();
+  gcPort_ = scenario_.match && scenario_.match->gcPort ? scenario_.match->gcPort : freeGc;
+  teamPort_ = scenario_.match && scenario_.match->teamPort ? scenario_.match->teamPort : freeTeam;
+  if (scenario_.match) {
+    scenario_.match->gcPort = gcPort_;
+    scenario_.match->teamPort = teamPort_;
+  }
   if (scenario_.match) match_ = std::make_unique<Match>(*scenario_.match, config_.field, config_.ball.radius, scenario_);
   if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect)
     perfect_ = std::make_unique<PerfectVision>(config_.field, config_.ball.radius, PerfectVisionModel{}, scenario_.seed);
@@ -205,17 +246,18 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
                                 "--motion.path", options_.sourceDir + "/config/pos",
                                 "--debug.logpath", dir + "/log",
                                 "--speech.output", "log"};
+  // The GameController and team packets on this simulation's own ports (with or without a
+  // match), so that two simulations or tests on one host do not hear each other.
+  std::vector<std::pair<const char*, int>> net = {{"--gamecontroller.port", gcPort_},
+                                                  {"--gamecontroller.returnport", gcPort_},
+                                                  {"--transmitter.port", teamPort_}};
   if (scenario_.match) {
-    // The match's GameController and team packets on this simulation's own ports, so that two
-    // matches (or tests) on one host do not hear each other.
-    const MatchSetup& m = *scenario_.match;
-    for (const auto& [k, v] : std::vector<std::pair<const char*, int>>{
-             {"--gamecontroller.port", m.gcPort}, {"--gamecontroller.returnport", m.gcPort},
-             {"--gamecontroller.version", m.rules.gcVersion}, {"--transmitter.port", m.teamPort},
-             {"--receiver.players", m.rules.playersPerTeam}}) {
-      a.emplace_back(k);
-      a.push_back(std::to_string(v));
-    }
+    net.emplace_back("--gamecontroller.version", scenario_.match->rules.gcVersion);
+    net.emplace_back("--receiver.players", scenario_.match->rules.playersPerTeam);
+  }
+  for (const auto& [k, v] : net) {
+    a.emplace_back(k);
+    a.push_back(std::to_string(v));
   }
   if (!scenario_.realNetwork) {
     // Issue 22: nothing a simulated robot sends may leave this machine, and nothing from the
@@ -366,6 +408,9 @@ void Simulation::start() {
   if (options_.verbose)
     std::printf("  every runswift has control after %llu start-up cycles (%.2f s wall): t = 0\n",
                 static_cast<unsigned long long>(startupCycles_), (wallScenarioUs_ - wallStartUs_) / 1e6);
+  if (options_.verbose)
+    std::printf("  GameController packets on UDP port %u, team packets on %u (gc_listener --port %u)\n", gcPort_,
+                teamPort_, gcPort_);
 }
 
 void Simulation::dcmCycle(bool stepWorld) {

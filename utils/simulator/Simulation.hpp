@@ -132,6 +132,8 @@ class Simulation {
   SimulationOptions options_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Match> match_;
+  // This simulation's GameController and team ports (MatchSetup's, or free ones without a match).
+  std::uint16_t gcPort_ = 0, teamPort_ = 0;
   std::unique_ptr<PerfectVision> perfect_;  // cameras = perfect
   vision::VisionFrame detections_{};
   std::unique_ptr<dcmhost::AgentLibrary> library_;
