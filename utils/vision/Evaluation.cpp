@@ -14,7 +14,7 @@ std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
   std::istringstream in = rsfile::openFile(path, rsfile::kTextDataMaxBytes, "labels");
   std::map<std::string, FrameLabels> out;
   std::string line;
-  int n = 0;
+  int n = 0, heldFirst = -1, heldLast = -1;
   while (std::getline(in, line)) {
     ++n;
     if (const auto h = line.find('#'); h != std::string::npos) line.resize(h);
@@ -22,6 +22,13 @@ std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
     std::string frame, kind;
     if (!(ss >> frame)) continue;
     auto fail = [&](const std::string& what) { throw std::runtime_error(path + ":" + std::to_string(n) + ": " + what); };
+    if (frame == "held-out") {
+      // `held-out <first> <last>`: frames named by these numbers (inclusive) are held out.
+      std::string extra;
+      if (!(ss >> heldFirst >> heldLast) || heldFirst < 0 || heldLast < heldFirst || (ss >> extra))
+        fail("held-out needs first and last frame numbers, first <= last");
+      continue;
+    }
     if (!(ss >> kind)) fail("expected a label kind after the frame");
     FrameLabels& f = out[frame];
     if (kind == "ball") {
@@ -60,12 +67,47 @@ std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
       std::array<float, 4> e{};
       if (!(ss >> e[0] >> e[1] >> e[2] >> e[3]) || e[0] == e[2]) fail("edge needs u0 v0 u1 v1 with u0 != u1");
       f.edge = e;
+    } else if (kind == "robot") {
+      FrameLabels::Robot r{};
+      std::string band;
+      if (!(ss >> r.u0 >> r.v0 >> r.u1 >> r.v1 >> band)) fail("robot needs u0 v0 u1 v1 band");
+      if (r.u1 < r.u0 || r.v1 < r.v0) fail("robot box needs u0 <= u1 and v0 <= v1");
+      using Band = FrameLabels::Robot::Band;
+      if (band == "red") r.band = Band::Red;
+      else if (band == "blue") r.band = Band::Blue;
+      else if (band == "none") r.band = Band::None;
+      else if (band == "ignore") r.band = Band::Ignore;
+      else fail("robot band must be red, blue, none or ignore");
+      f.robots.push_back(r);
+      f.robotsJudged = true;
+    } else if (kind == "robots") {
+      std::string a;
+      if (!(ss >> a) || a != "none") fail("expected \"robots none\"");
+      f.robotsJudged = true;
     } else {
       fail("unknown label kind \"" + kind + "\"");
     }
     std::string extra;
     if (ss >> extra) fail("unexpected \"" + extra + "\"");
   }
+  if (heldFirst >= 0)
+    for (auto& [name, f] : out) {
+      int k = -1;
+      try {
+        std::size_t used = 0;
+        k = std::stoi(name, &used);
+        if (used != name.size()) k = -1;
+      } catch (const std::exception&) {
+      }
+      f.heldOut = k >= heldFirst && k <= heldLast;
+    }
+  return out;
+}
+
+std::map<std::string, FrameLabels> selectBlock(const std::map<std::string, FrameLabels>& labels, bool heldOut) {
+  std::map<std::string, FrameLabels> out;
+  for (const auto& [name, f] : labels)
+    if (f.heldOut == heldOut) out.emplace(name, f);
   return out;
 }
 
@@ -135,6 +177,47 @@ Evaluation evaluate(const std::map<std::string, FrameLabels>& labels,
         e.edgeErrors.push_back(sum / static_cast<float>(n));
       }
     }
+    if (L.robotsJudged) {
+      using Band = FrameLabels::Robot::Band;
+      ++e.robotFrames;
+      std::vector<bool> used(L.robots.size(), false);
+      for (const auto& r : L.robots) e.labelledRobots += r.band != Band::Ignore;
+      e.robotsReported += d.numRobots;
+      for (int i = 0; i < d.numRobots; ++i) {
+        const RobotDetection& rd = d.robots[static_cast<std::size_t>(i)];
+        const float u = 0.5f * static_cast<float>(rd.box.left + rd.box.right);
+        const float v = 0.5f * static_cast<float>(rd.box.top + rd.box.bottom);
+        auto inside = [&](const FrameLabels::Robot& r, float grow) {
+          const float gw = grow * (r.u1 - r.u0), gh = grow * (r.v1 - r.v0);
+          return u >= r.u0 - gw && u <= r.u1 + gw && v >= r.v0 - gh && v <= r.v1 + gh;
+        };
+        int match = -1;
+        bool ignored = false, beside = false;
+        for (std::size_t k = 0; k < L.robots.size(); ++k) {
+          const auto& r = L.robots[k];
+          if (!inside(r, 0)) {
+            beside |= r.band != Band::Ignore && inside(r, 0.5f);
+            continue;
+          }
+          if (r.band == Band::Ignore) ignored = true;
+          else if (!used[k] && match < 0) match = static_cast<int>(k);
+        }
+        if (match >= 0) {
+          used[static_cast<std::size_t>(match)] = true;
+          ++e.robotsFound;
+          const Band b = L.robots[static_cast<std::size_t>(match)].band;
+          if (b == Band::Red || b == Band::Blue) {
+            ++e.bandLabelled;
+            e.bandRight += (b == Band::Red) == (rd.team == Red);
+          }
+        } else if (ignored) {
+          ++e.robotsIgnored;
+        } else {
+          ++e.robotsFalse;
+          e.robotsBeside += beside;
+        }
+      }
+    }
   }
   return e;
 }
@@ -174,6 +257,13 @@ std::string Evaluation::report() const {
   s += buf;
   std::snprintf(buf, sizeof buf, "field edge: found in %d/%d labelled frames, mean row error per frame %s\n", edgeFound,
                 edgeFrames, stats(edgeErrors, " px").c_str());
+  s += buf;
+  std::snprintf(buf, sizeof buf,
+                "robots: recall %d/%d = %.1f%%, precision %d/%d = %.1f%% (%d false, %d of them beside a robot; "
+                "%d in ignore boxes not counted), band right %d/%d, %d frames judged\n",
+                robotsFound, labelledRobots, pct(robotsFound, labelledRobots), robotsFound,
+                robotsReported - robotsIgnored, 100.0 * robotPrecision(), robotsFalse, robotsBeside, robotsIgnored,
+                bandRight, bandLabelled, robotFrames);
   s += buf;
   return s;
 }

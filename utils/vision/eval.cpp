@@ -1,5 +1,7 @@
 // vision_eval: runs the pipeline over a frame directory and compares the detections with hand
-// labels, printing precision, recall and position error per object type.
+// labels, printing precision, recall and position error per object type: over all labelled
+// frames, then the tuned frames and the held-out block (the labels file's `held-out` line)
+// separately.
 //   vision_eval --frames DIR --table FILE.ctable --labels FILE.labels
 #include <boost/program_options.hpp>
 #include <cstdio>
@@ -33,6 +35,14 @@ int main(int argc, char** argv) {
     }
     std::printf("%zu frames, %zu labelled\n%s", frames.size(), labels.size(),
                 vision::tools::evaluate(labels, dets).report().c_str());
+    const auto held = vision::tools::selectBlock(labels, true);
+    if (!held.empty()) {
+      const auto tuned = vision::tools::selectBlock(labels, false);
+      std::printf("\n== tuned block: %zu labelled frames ==\n%s", tuned.size(),
+                  vision::tools::evaluate(tuned, dets).report().c_str());
+      std::printf("\n== held-out block: %zu labelled frames (%s..%s) ==\n%s", held.size(), held.begin()->first.c_str(),
+                  held.rbegin()->first.c_str(), vision::tools::evaluate(held, dets).report().c_str());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_eval: %s\n", e.what());
     return 1;
