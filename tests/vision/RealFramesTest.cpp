@@ -1,12 +1,15 @@
 // The real B-Human 2009 frames (RUNSWIFT_SHARED_DIR/data/bhuman2009) through the committed
 // colour table, against the hand-checked labels (tests/vision/bhuman2009.labels). Guards the
 // accuracy measured when they were made (config/vision/README.md); vision_eval prints it all.
+// Robots (issue 17): recall and precision on the tuned frames and on the held-out block
+// (tests/vision/README) separately.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
 #include "Evaluation.hpp"
 #include "FrameSet.hpp"
@@ -14,19 +17,39 @@
 
 using namespace vision;
 
-TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
-  const char* shared = std::getenv("RUNSWIFT_SHARED_DIR");
-  ASSERT_NE(shared, nullptr) << "ctest sets RUNSWIFT_SHARED_DIR";
-  const auto frames = tools::loadFrameSet(std::string(shared) + "/data/bhuman2009");
-  ASSERT_EQ(frames.size(), 160u);
-  const auto labels = tools::loadLabels(RUNSWIFT_SOURCE_DIR "/tests/vision/bhuman2009.labels");
-  auto table = std::make_shared<const ColourTable>(ColourTable::load(RUNSWIFT_SOURCE_DIR "/config/vision/bhuman2009.ctable"));
-  Vision vis(table);
+namespace {
+
+// The 160 frames through the pipeline once for all tests here.
+struct Run {
+  std::map<std::string, tools::FrameLabels> labels;
   std::map<std::string, VisionFrame> dets;
-  for (const auto& f : frames) {
-    ASSERT_TRUE(f.geometry.has_value()) << f.name;
-    vis.process(f.image(), *f.geometry, dets[f.name]);
-  }
+};
+
+const Run& run() {
+  static const Run r = [] {
+    Run out;
+    const char* shared = std::getenv("RUNSWIFT_SHARED_DIR");
+    if (!shared) throw std::runtime_error("ctest sets RUNSWIFT_SHARED_DIR");
+    const auto frames = tools::loadFrameSet(std::string(shared) + "/data/bhuman2009");
+    if (frames.size() != 160u) throw std::runtime_error("expected 160 real frames");
+    out.labels = tools::loadLabels(RUNSWIFT_SOURCE_DIR "/tests/vision/bhuman2009.labels");
+    auto table =
+        std::make_shared<const ColourTable>(ColourTable::load(RUNSWIFT_SOURCE_DIR "/config/vision/bhuman2009.ctable"));
+    Vision vis(table);
+    for (const auto& f : frames) {
+      if (!f.geometry) throw std::runtime_error(f.name + ": no camera pose");
+      vis.process(f.image(), *f.geometry, out.dets[f.name]);
+    }
+    return out;
+  }();
+  return r;
+}
+
+}  // namespace
+
+TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
+  const auto& labels = run().labels;
+  const auto& dets = run().dets;
   const tools::Evaluation e = tools::evaluate(labels, dets);
   std::printf("%s", e.report().c_str());
   EXPECT_GE(e.wholeFrames, 90);
@@ -48,4 +71,23 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
   }
   EXPECT_EQ(e.postsMatched, e.postsReported) << "a post where the labels have none";
   EXPECT_EQ(e.edgeFound, e.edgeFrames);
+}
+
+// Issue 17's goals: recall >= 80% and precision >= 90% on both blocks, band right where
+// visible. Recall meets it and is asserted as the goal; precision and the band do not yet
+// (figures in tests/vision/README), so they are asserted as floors at today's values, to fail
+// on a regression; raise them to the goal once it is met.
+TEST(RealFrames, RobotsAgainstLabels) {
+  const auto& labels = run().labels;
+  const auto& dets = run().dets;
+  const auto tuned = tools::evaluate(tools::selectBlock(labels, false), dets);
+  const auto held = tools::evaluate(tools::selectBlock(labels, true), dets);
+  std::printf("tuned block:\n%sheld-out block:\n%s", tuned.report().c_str(), held.report().c_str());
+  ASSERT_EQ(tuned.labelledRobots, 52);
+  ASSERT_EQ(held.labelledRobots, 22);
+  EXPECT_GE(tuned.robotRecall(), 0.80);
+  EXPECT_GE(held.robotRecall(), 0.80);
+  EXPECT_GE(tuned.robotPrecision(), 0.58);  // floor; goal 0.90
+  EXPECT_GE(held.robotPrecision(), 0.85);   // floor; goal 0.90
+  EXPECT_GE(tuned.bandRight + held.bandRight, 34);  // floor of 64 matched with a visible band
 }

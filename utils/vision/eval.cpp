@@ -19,7 +19,8 @@ namespace po = boost::program_options;
 int main(int argc, char** argv) {
   po::options_description desc("vision_eval --frames DIR --table FILE.ctable --labels FILE.labels");
   vision::tools::addFrameOptions(desc);
-  desc.add_options()("labels", po::value<std::string>()->required(), "hand labels (.labels)");
+  desc.add_options()("labels", po::value<std::string>()->required(), "hand labels (.labels)")(
+      "robots", po::bool_switch(), "also print each frame's robot detections and labels");
   po::variables_map vm;
   if (const auto exit = options::parseToolCommandLine("vision_eval", argc, argv, desc, vm)) return *exit;
   const auto arg = [&](const char* key) { return vm[key].as<std::string>(); };
@@ -33,6 +34,19 @@ int main(int argc, char** argv) {
       if (!f.geometry) throw std::runtime_error(f.path + ": no camera pose in the recording");
       vis.process(f.image(), *f.geometry, dets[f.name]);
     }
+    if (vm["robots"].as<bool>())
+      for (const auto& [name, d] : dets) {
+        const auto it = labels.find(name);
+        std::printf("%s robots:", name.c_str());
+        for (int i = 0; i < d.numRobots; ++i) {
+          const auto& r = d.robots[static_cast<std::size_t>(i)];
+          std::printf(" [%s %d %d %d %d]", vision::colourNames[r.team].data(), r.box.left, r.box.top, r.box.right,
+                      r.box.bottom);
+        }
+        if (it != labels.end())
+          for (const auto& r : it->second.robots) std::printf(" label(%.0f %.0f %.0f %.0f)", r.u0, r.v0, r.u1, r.v1);
+        std::printf("\n");
+      }
     std::printf("%zu frames, %zu labelled\n%s", frames.size(), labels.size(),
                 vision::tools::evaluate(labels, dets).report().c_str());
     const auto held = vision::tools::selectBlock(labels, true);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 
 namespace vision {
 
@@ -98,38 +100,247 @@ void detectRobotsStage1(const Saliency& s, const FieldEdgeResult& edge, const Re
         unite(out.robots[static_cast<std::size_t>(k)].sal, removed[static_cast<std::size_t>(i)].sal);
 }
 
-void detectRobotsStage2(const RobotStage1& in, const VisionFrame& det, int salRows,
-                        const kinematics::CameraGeometry& g, VisionFrame& out) {
+namespace {
+
+// Stage 2's blobs: vertical runs of one robot colour in a saliency column, joined with the runs
+// of the two columns before that they overlap (union-find; bounded, nothing allocated a frame).
+struct ColourRun {
+  std::int16_t x, y0, y1;
+  Colour c;
+  std::int16_t parent;
+};
+struct Blob {
+  int minX, minY, maxX, maxY, count;
+  Colour c;
+  int group;
+  int red, blue;  // pixels of each robot colour (a group's)
+};
+constexpr int kMaxRuns = 768, kMaxBlobs = 96;
+
+int findRoot(std::array<ColourRun, kMaxRuns>& runs, int i) {
+  while (runs[static_cast<std::size_t>(i)].parent != i) {
+    ColourRun& r = runs[static_cast<std::size_t>(i)];
+    r.parent = runs[static_cast<std::size_t>(r.parent)].parent;
+    i = r.parent;
+  }
+  return i;
+}
+
+}  // namespace
+
+void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const VisionFrame& det,
+                        const kinematics::CameraGeometry& g, const VisionParams& p, VisionFrame& out) {
   out.numRobots = 0;
-  for (int k = 0; k < in.num && out.numRobots < VisionFrame::MAX_ROBOTS; ++k) {
-    const RobotCandidate& c = in.robots[static_cast<std::size_t>(k)];
-    if (c.team != Red && c.team != Blue) continue;
-    const ImageBox col = {c.robotColours.left * 4, c.robotColours.top * 4, c.robotColours.right * 4 + 3,
-                          c.robotColours.bottom * 4 + 3};
-    bool drop = false;
-    // §4.13.2: blue inside a goal post is the post (goal blue and robot blue are one class).
-    for (int i = 0; i < det.numPosts && c.team == Blue; ++i) {
-      const ImageBox& pb = det.posts[static_cast<std::size_t>(i)].box;
-      drop |= col.left >= pb.left - 4 && col.right <= pb.right + 4 && col.top >= pb.top - 4 &&
-              col.bottom <= pb.bottom + 4;
+  const int cols = s.cols, rows = s.rows, D = SALIENCY_DENSITY;
+  std::array<ColourRun, kMaxRuns> runs;
+  std::array<int, MAX_SAL_COLS + 1> colStart{};
+  // Goal-post columns: a long vertical blue run and a column either side. Their blue is the
+  // post, whole or broken by noise into shorter runs (it would join the crossbar and the
+  // robots in front of the goal into one blob): not a robot part.
+  std::array<bool, MAX_SAL_COLS + 2> postCol{};
+  for (int x = 0; x < cols; ++x) {
+    if (s.xHist[Blue][static_cast<std::size_t>(x)] < static_cast<unsigned>(p.robotPostMinRows)) continue;
+    const std::uint8_t* col = s.column(x);
+    for (int y = 0, run = 0; y < rows; ++y) {
+      run = col[y] == Blue ? run + 1 : 0;
+      if (run >= p.robotPostMinRows) {
+        for (int k = std::max(0, x - 1); k <= x + 1; ++k) postCol[static_cast<std::size_t>(k)] = true;
+        break;
+      }
     }
-    // Colours all in the left or right fifth: more likely a post beside the robot.
-    const int w = c.sal.right - c.sal.left + 1;
-    if (c.robotColours.right >= c.robotColours.left && w >= 5)
-      drop |= c.robotColours.right < c.sal.left + w / 5 || c.robotColours.left > c.sal.right - w / 5;
-    // Colours inside the ball: an orange ball with reddish pixels.
+  }
+  int numRuns = 0;
+  for (int x = 0; x < cols; ++x) {
+    const auto xs = static_cast<std::size_t>(x);
+    colStart[xs] = numRuns;
+    if (s.xHist[Blue][xs] + s.xHist[Red][xs] == 0) continue;  // most columns: nothing to scan
+    const bool post = postCol[xs];
+    const int joinFrom = colStart[static_cast<std::size_t>(std::max(0, x - 2))];
+    const std::uint8_t* col = s.column(x);
+    for (int y = 0; y < rows && numRuns < kMaxRuns; ++y) {
+      const auto c = static_cast<Colour>(col[y]);
+      if (c != Blue && c != Red) continue;
+      int y1 = y;
+      // One pixel of another colour inside a run is JPEG noise at saliency resolution.
+      for (;;) {
+        if (y1 + 1 < rows && col[y1 + 1] == c) ++y1;
+        else if (y1 + 2 < rows && col[y1 + 2] == c) y1 += 2;
+        else break;
+      }
+      if (post && c == Blue) {
+        y = y1;
+        continue;
+      }
+      const int me = numRuns++;
+      runs[static_cast<std::size_t>(me)] = {static_cast<std::int16_t>(x), static_cast<std::int16_t>(y),
+                                            static_cast<std::int16_t>(y1), c, static_cast<std::int16_t>(me)};
+      for (int k = joinFrom; k < colStart[xs]; ++k) {
+        const ColourRun& q = runs[static_cast<std::size_t>(k)];
+        if (q.c != c || q.y0 > y1 + 1 || q.y1 + 1 < y) continue;
+        const int a = findRoot(runs, k), b = findRoot(runs, me);
+        if (a != b) runs[static_cast<std::size_t>(std::max(a, b))].parent = static_cast<std::int16_t>(std::min(a, b));
+      }
+      y = y1;
+    }
+  }
+  // Blobs; goal posts (tall and narrow) and crossbars (wide and flat) are not robot parts
+  // (§4.13.2: goal blue and robot blue are one class).
+  std::array<Blob, kMaxBlobs> blobs;
+  std::array<std::int16_t, kMaxRuns> blobOf;
+  int numBlobs = 0;
+  for (int i = 0; i < numRuns; ++i) {
+    const ColourRun& r = runs[static_cast<std::size_t>(i)];
+    const int k = findRoot(runs, i);
+    if (k == i) {
+      blobOf[static_cast<std::size_t>(i)] = static_cast<std::int16_t>(numBlobs < kMaxBlobs ? numBlobs : -1);
+      if (numBlobs < kMaxBlobs) blobs[static_cast<std::size_t>(numBlobs++)] = {r.x, r.y0, r.x, r.y1, 0, r.c, -1, 0, 0};
+    } else {
+      blobOf[static_cast<std::size_t>(i)] = blobOf[static_cast<std::size_t>(k)];
+    }
+    const int b = blobOf[static_cast<std::size_t>(i)];
+    if (b < 0) continue;
+    Blob& o = blobs[static_cast<std::size_t>(b)];
+    o.minX = std::min<int>(o.minX, r.x), o.maxX = std::max<int>(o.maxX, r.x);
+    o.minY = std::min<int>(o.minY, r.y0), o.maxY = std::max<int>(o.maxY, r.y1);
+    o.count += r.y1 - r.y0 + 1;
+    (r.c == Red ? o.red : o.blue) += r.y1 - r.y0 + 1;
+  }
+  int numGroups = 0;
+  for (int i = 0; i < numBlobs; ++i) {
+    Blob& b = blobs[static_cast<std::size_t>(i)];
+    const int w = b.maxX - b.minX + 1, h = b.maxY - b.minY + 1;
+    const bool post = h >= p.robotPostMinRows && h >= 3 * w;
+    const bool bar = w >= p.robotBarMinCols && w >= 8 * h;  // a waistband is shorter
+    b.group = post || bar ? -2 : -1;
+  }
+  // Groups: the parts of one robot (head, chest, shoulders, feet trim; or a band) lie close.
+  // Both robot colours join one group: the 2009 Naos' dark blue trim is partly classed red
+  // where it is shaded (joints, hips), and the team is the colour most of the group has.
+  std::array<Blob, kMaxBlobs> groups;
+  for (int i = 0; i < numBlobs; ++i) {
+    Blob& b = blobs[static_cast<std::size_t>(i)];
+    if (b.group != -1) continue;
+    b.group = numGroups;
+    Blob gr = b;
+    for (bool grown = true; grown;) {
+      grown = false;
+      for (int j = 0; j < numBlobs; ++j) {
+        Blob& o = blobs[static_cast<std::size_t>(j)];
+        if (o.group != -1) continue;
+        if (o.minX > gr.maxX + p.robotGroupGapCols || o.maxX < gr.minX - p.robotGroupGapCols ||
+            o.minY > gr.maxY + p.robotGroupGapRows || o.maxY < gr.minY - p.robotGroupGapRows)
+          continue;
+        o.group = numGroups;
+        gr.minX = std::min(gr.minX, o.minX), gr.maxX = std::max(gr.maxX, o.maxX);
+        gr.minY = std::min(gr.minY, o.minY), gr.maxY = std::max(gr.maxY, o.maxY);
+        gr.count += o.count;
+        gr.red += o.red, gr.blue += o.blue;
+        grown = true;
+      }
+    }
+    gr.c = gr.red > gr.blue ? Red : Blue;
+    groups[static_cast<std::size_t>(numGroups++)] = gr;
+  }
+  for (int k = 0; k < numGroups && out.numRobots < VisionFrame::MAX_ROBOTS; ++k) {
+    const Blob& gr = groups[static_cast<std::size_t>(k)];
+    if (gr.count < p.minRobotColourPixels || gr.maxY == gr.minY) continue;
+    // Flat: a crossbar in pieces, a coloured strip along the top border.
+    const int gw = gr.maxX - gr.minX + 1, gh = gr.maxY - gr.minY + 1;
+    if (gw >= p.robotBarMinCols && gw >= 8 * gh) continue;
+    // The feet: the first two greens under the colours on or below the field edge (above it
+    // green is background, or the robot's own shaded shell, which the table calls green), the
+    // median over the group's columns (arms and shoulders end higher, a line under a foot
+    // runs on lower).
+    std::array<std::int16_t, MAX_SAL_COLS> feetOf;
+    int nFeet = 0;
+    for (int x = gr.minX; x <= gr.maxX; ++x) {
+      const std::uint8_t* col = s.column(x);
+      const int fieldFrom = edge.edgeRow[static_cast<std::size_t>(x)] - p.robotFeetAboveEdgeRows;
+      int y = gr.maxY + 1;
+      while (y < rows && col[y] != Background &&
+             !(y >= fieldFrom && col[y] == Green && (y + 1 >= rows || col[y + 1] == Green)))
+        ++y;
+      feetOf[static_cast<std::size_t>(nFeet++)] = static_cast<std::int16_t>(y);
+    }
+    std::nth_element(feetOf.begin(), feetOf.begin() + nFeet / 2, feetOf.begin() + nFeet);
+    const int feet = feetOf[static_cast<std::size_t>(nFeet / 2)];
+    // A robot hides the field from its colours up to the field edge (it is taller than the
+    // camera, so its head reaches the horizon): colours with green above them are on the
+    // field (the ball's reddish rim, the observer's own arm and feet).
+    const int cx = (gr.minX + gr.maxX) / 2;
+    const int edgeRow = edge.edgeRow[static_cast<std::size_t>(cx)];
+    if (gr.minY > edgeRow + 1) {
+      int green = 0;
+      const std::uint8_t* col = s.column(cx);
+      for (int y = edgeRow; y < gr.minY; ++y) green += col[y] == Green;
+      if (green * 10 > (gr.minY - edgeRow) * p.robotMaxGreenAboveTenths) continue;
+    }
+    // The distance the feet give, and a robot's height there.
+    const float u = static_cast<float>((gr.minX + gr.maxX + 1) * D) * 0.5f;
+    const float vFeet = static_cast<float>(std::min(feet, rows) * D);
+    const auto ground = g.pixelToPlane(u, vFeet);
+    if (!ground) continue;  // feet above the horizon
+    const auto top = g.robotToPixel({ground->x, ground->y, p.robotHeightMm});
+    if (!top) continue;
+    const float expH = vFeet - top->v;
+    if (expH <= 0) continue;
+    // From the feet the colours reach at least to a band's height and at most to the head
+    // (cut by the top border too: a robot whose feet are this far down would end in view).
+    const float span = vFeet - static_cast<float>(gr.minY * D);
+    const bool cutAtTop = gr.minY <= 0;
+    // Cut by the top border, the robot must reach beyond it: its head would be in view if
+    // its feet are less than its height down, and colours at the top row above its head.
+    if ((!cutAtTop && span < p.robotMinSpan * expH) || span > p.robotMaxSpan * expH || (cutAtTop && vFeet > expH)) continue;
+    const float widthPx = static_cast<float>((gr.maxX - gr.minX + 1) * D);
+    if (widthPx > p.robotMaxWidth * expH || widthPx < p.robotMinWidth * expH) continue;
+    // What lies between the colours and the feet: a robot's shell is white (grey where
+    // shaded, which the table calls green); much black is a case or cables beyond the field
+    // whose dark parts the table calls red, much orange is the ball (its reddish rim).
+    int black = 0, orange = 0, area = 0;
+    for (int x = gr.minX; x <= gr.maxX; ++x) {
+      const std::uint8_t* col = s.column(x);
+      for (int y = gr.minY; y < std::min(feet, rows); ++y) black += col[y] == Black, orange += col[y] == Orange;
+      area += std::max(0, std::min(feet, rows) - gr.minY);
+    }
+    if (black * 100 > area * p.robotMaxBlackPercent || orange * 100 > area * p.robotMaxOrangePercent) continue;
+    const ImageBox colours = {gr.minX * D, gr.minY * D, gr.maxX * D + D - 1, gr.maxY * D + D - 1};
+    bool drop = false;
+    // §4.13.2: blue inside a goal post is the post.
+    for (int i = 0; i < det.numPosts && gr.c == Blue; ++i) {
+      const ImageBox& pb = det.posts[static_cast<std::size_t>(i)].box;
+      drop |= colours.left >= pb.left - 4 && colours.right <= pb.right + 4 && colours.top >= pb.top - 4 &&
+              colours.bottom <= pb.bottom + 4;
+    }
+    // §4.13.2: colours inside the ball: an orange ball with reddish pixels.
     if (det.ballSeen) {
       const float r = det.ball.radiusPx;
-      drop |= col.left >= det.ball.centreU - r && col.right <= det.ball.centreU + r &&
-              col.top >= det.ball.centreV - r && col.bottom <= det.ball.centreV + r;
+      drop |= static_cast<float>(colours.left) >= det.ball.centreU - r &&
+              static_cast<float>(colours.right) <= det.ball.centreU + r &&
+              static_cast<float>(colours.top) >= det.ball.centreV - r &&
+              static_cast<float>(colours.bottom) <= det.ball.centreV + r;
     }
     if (drop) continue;
+    const int halfW = std::max((colours.right - colours.left + 1) / 2, static_cast<int>(0.35f * expH));
+    const int mid = (colours.left + colours.right) / 2;
+    ImageBox box = {std::max(0, mid - halfW), std::max(0, std::min(colours.top, static_cast<int>(vFeet - expH))),
+                    std::min(cols * D - 1, mid + halfW), std::min(rows * D - 1, static_cast<int>(vFeet) + D - 1)};
+    // Two groups of one robot (a band split by an arm): one detection.
+    bool merged = false;
+    for (int i = 0; i < out.numRobots && !merged; ++i) {
+      RobotDetection& o = out.robots[static_cast<std::size_t>(i)];
+      const int ou = (o.box.left + o.box.right) / 2;
+      if (o.team == gr.c && std::abs(ou - mid) * 2 < std::max(o.box.right - o.box.left, box.right - box.left) &&
+          box.top <= o.box.bottom && o.box.top <= box.bottom) {
+        unite(o.box, box);
+        merged = true;
+      }
+    }
+    if (merged) continue;
     RobotDetection& d = out.robots[static_cast<std::size_t>(out.numRobots++)];
-    d.team = c.team;
-    d.box = {c.sal.left * 4, c.sal.top * 4, c.sal.right * 4 + 3, c.sal.bottom * 4 + 3};
-    d.touchesBottom = c.sal.bottom >= salRows - 1;
-    const float u = 0.5f * static_cast<float>(d.box.left + d.box.right), v = static_cast<float>(d.box.bottom);
-    const auto rr = g.pixelToRR(u, v);
+    d.team = gr.c;
+    d.box = box;
+    d.touchesBottom = feet >= rows;
+    const auto rr = g.pixelToRR(u, vFeet);
     d.rrValid = rr.has_value();
     if (rr) {
       d.rr = *rr;

@@ -80,7 +80,7 @@ void Vision::process(const YuvImage& im, const kinematics::CameraGeometry& g, Vi
   lap(GoalStage);
   detectFieldLines(*regions_, g, out);
   lap(LineStage);
-  detectRobotsStage2(robots_, out, rows, g, out);
+  detectRobotsStage2(*saliency_, edge_, out, g, params_, out);
   out.numEdges = edge_.numLines;
   for (int i = 0; i < edge_.numLines; ++i)
     edgeToGround(edge_.lines[static_cast<std::size_t>(i)], g, im.width, out.edges[static_cast<std::size_t>(i)]);

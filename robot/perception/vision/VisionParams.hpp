@@ -37,6 +37,21 @@ struct VisionParams {
   int robotRowsAbove = 15;             // [C] NUM_ROWS_ABOVE
   int minRobotWidth = 4;               // [C] MIN_ROBOT_REGION_WIDTH
   int minWhiteInRobot = 5;             // [C] MIN_NUM_WHITE_IN_ROBOT
+  // Stage 2's blobs of band colour (RobotDetector.hpp; [T] on frames 000-119 only, issue 17).
+  int robotPostMinRows = 8;            // [T] a blob this tall and 3x taller than wide: a post
+  int robotBarMinCols = 16;            // [T] this wide and 8x wider than tall: a crossbar
+  int robotGroupGapCols = 6;           // [T] blobs this close (saliency px) are one robot
+  int robotGroupGapRows = 8;           // [T]
+  int minRobotColourPixels = 3;        // [T] saliency pixels of band colour in a robot (2 rows+)
+  int robotFeetAboveEdgeRows = 2;      // [T] feet (green) from this far above the field edge
+  int robotMaxGreenAboveTenths = 3;    // [T] at most 3/10 green between colours and field edge
+  int robotMaxBlackPercent = 10;       // [T] of the pixels from the colours down to the feet
+  int robotMaxOrangePercent = 20;      // [T]
+  float robotHeightMm = 580;           // digest §3.1: a standing Nao V3 (573 mm) and its hair
+  float robotMinSpan = 0.3f;           // [T] colours reach this part of the height above the feet
+  float robotMaxSpan = 1.1f;           // [T] colours higher than this: not the robot (crossbar)
+  float robotMaxWidth = 1.3f;          // [T] colours wider than this times the height
+  float robotMinWidth = 0.12f;         // [T] narrower: a curtain's or a post's edge
 
   // §4.14 ball.
   int fineScanThreshold = 15;      // [C] FINE_SCAN_THRESHOLD (region pixels)
