@@ -258,6 +258,7 @@ std::string Evaluation::report() const {
   std::snprintf(buf, sizeof buf, "field edge: found in %d/%d labelled frames, mean row error per frame %s\n", edgeFound,
                 edgeFrames, stats(edgeErrors, " px").c_str());
   s += buf;
+  if (robotFrames == 0) return s;  // no robot labels (the simulator's labels file)
   std::snprintf(buf, sizeof buf,
                 "robots: recall %d/%d = %.1f%%, precision %d/%d = %.1f%% (%d false, %d of them beside a robot; "
                 "%d in ignore boxes not counted), band right %d/%d, %d frames judged\n",

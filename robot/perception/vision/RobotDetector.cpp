@@ -243,7 +243,7 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
   }
   for (int k = 0; k < numGroups && out.numRobots < VisionFrame::MAX_ROBOTS; ++k) {
     const Blob& gr = groups[static_cast<std::size_t>(k)];
-    if (gr.count < p.minRobotColourPixels || gr.maxY == gr.minY) continue;
+    if (gr.count < p.minRobotColourPixels || (gr.maxY == gr.minY && gr.minY == 0)) continue;
     // Flat: a crossbar in pieces, a coloured strip along the top border.
     const int gw = gr.maxX - gr.minX + 1, gh = gr.maxY - gr.minY + 1;
     if (gw >= p.robotBarMinCols && gw >= 8 * gh) continue;

@@ -45,7 +45,8 @@ struct VisionParams {
   int minRobotColourPixels = 3;        // [T] saliency pixels of band colour in a robot (2 rows+)
   int robotFeetAboveEdgeRows = 2;      // [T] feet (green) from this far above the field edge
   int robotMaxGreenAboveTenths = 3;    // [T] at most 3/10 green between colours and field edge
-  int robotMaxBlackPercent = 10;       // [T] of the pixels from the colours down to the feet
+  int robotMaxBlackPercent = 25;       // [T] of the pixels from the colours down to the feet (a dark
+                                       // wall shows between the legs)
   int robotMaxOrangePercent = 20;      // [T]
   float robotHeightMm = 580;           // digest §3.1: a standing Nao V3 (573 mm) and its hair
   float robotMinSpan = 0.3f;           // [T] colours reach this part of the height above the feet
