@@ -1,5 +1,10 @@
 #include "perception/vision/RobotDetector.hpp"
 
+#if defined(__SSE2__) && !defined(RUNSWIFT_VISION_NO_SIMD)
+#define RS_ROBOT_SSE2 1
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -117,6 +122,22 @@ struct Blob {
 };
 constexpr int kMaxRuns = 768, kMaxBlobs = 96;
 
+// The first row from y on holding a robot colour (rows if none). Most of a column that has
+// some is other colours: with SSE2, 16 rows a step (MAX_SAL_ROWS leaves the reads in the
+// saliency image).
+int nextRobotColour(const std::uint8_t* col, int y, int rows) {
+#ifdef RS_ROBOT_SSE2
+  const __m128i blue = _mm_set1_epi8(static_cast<char>(Blue)), red = _mm_set1_epi8(static_cast<char>(Red));
+  for (; y + 16 <= rows; y += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + y));
+    const int m = _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, blue), _mm_cmpeq_epi8(v, red)));
+    if (m) return y + __builtin_ctz(static_cast<unsigned>(m));
+  }
+#endif
+  while (y < rows && col[y] != Blue && col[y] != Red) ++y;
+  return y;
+}
+
 int findRoot(std::array<ColourRun, kMaxRuns>& runs, int i) {
   while (runs[static_cast<std::size_t>(i)].parent != i) {
     ColourRun& r = runs[static_cast<std::size_t>(i)];
@@ -157,9 +178,11 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     const bool post = postCol[xs];
     const int joinFrom = colStart[static_cast<std::size_t>(std::max(0, x - 2))];
     const std::uint8_t* col = s.column(x);
-    for (int y = 0; y < rows && numRuns < kMaxRuns; ++y) {
+    // The column's histogram says how many robot colours it holds: stop after the last.
+    int left = s.xHist[Blue][xs] + s.xHist[Red][xs];
+    for (int y = nextRobotColour(col, 0, rows); y < rows && numRuns < kMaxRuns && left > 0;
+         y = nextRobotColour(col, y + 1, rows)) {
       const auto c = static_cast<Colour>(col[y]);
-      if (c != Blue && c != Red) continue;
       int y1 = y;
       // One pixel of another colour inside a run is JPEG noise at saliency resolution.
       for (;;) {
@@ -167,6 +190,7 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
         else if (y1 + 2 < rows && col[y1 + 2] == c) y1 += 2;
         else break;
       }
+      for (int k = y; k <= y1; ++k) left -= col[k] == Blue || col[k] == Red;
       if (post && c == Blue) {
         y = y1;
         continue;
@@ -247,6 +271,17 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     // Flat: a crossbar in pieces, a coloured strip along the top border.
     const int gw = gr.maxX - gr.minX + 1, gh = gr.maxY - gr.minY + 1;
     if (gw >= p.robotBarMinCols && gw >= 8 * gh) continue;
+    // A robot hides the field from its colours up to the field edge (it is taller than the
+    // camera, so its head reaches the horizon): colours with green above them are on the
+    // field (the ball's reddish rim, the observer's own arm and feet).
+    const int cx = (gr.minX + gr.maxX) / 2;
+    const int edgeRow = edge.edgeRow[static_cast<std::size_t>(cx)];
+    if (gr.minY > edgeRow + 1) {
+      int green = 0;
+      const std::uint8_t* col = s.column(cx);
+      for (int y = edgeRow; y < gr.minY; ++y) green += col[y] == Green;
+      if (green * 10 > (gr.minY - edgeRow) * p.robotMaxGreenAboveTenths) continue;
+    }
     // The feet: the first two greens under the colours on or below the field edge (above it
     // green is background, or the robot's own shaded shell, which the table calls green), the
     // median over the group's columns (arms and shoulders end higher, a line under a foot
@@ -264,17 +299,6 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     }
     std::nth_element(feetOf.begin(), feetOf.begin() + nFeet / 2, feetOf.begin() + nFeet);
     const int feet = feetOf[static_cast<std::size_t>(nFeet / 2)];
-    // A robot hides the field from its colours up to the field edge (it is taller than the
-    // camera, so its head reaches the horizon): colours with green above them are on the
-    // field (the ball's reddish rim, the observer's own arm and feet).
-    const int cx = (gr.minX + gr.maxX) / 2;
-    const int edgeRow = edge.edgeRow[static_cast<std::size_t>(cx)];
-    if (gr.minY > edgeRow + 1) {
-      int green = 0;
-      const std::uint8_t* col = s.column(cx);
-      for (int y = edgeRow; y < gr.minY; ++y) green += col[y] == Green;
-      if (green * 10 > (gr.minY - edgeRow) * p.robotMaxGreenAboveTenths) continue;
-    }
     // The distance the feet give, and a robot's height there.
     const float u = static_cast<float>((gr.minX + gr.maxX + 1) * D) * 0.5f;
     const float vFeet = static_cast<float>(std::min(feet, rows) * D);
