@@ -210,7 +210,7 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
   // Blobs; goal posts (tall and narrow) and crossbars (wide and flat) are not robot parts
   // (§4.13.2: goal blue and robot blue are one class).
   std::array<Blob, kMaxBlobs> blobs;
-  std::array<std::int16_t, kMaxRuns> blobOf;
+  std::array<std::int16_t, kMaxRuns> blobOf{};
   int numBlobs = 0;
   for (int i = 0; i < numRuns; ++i) {
     const ColourRun& r = runs[static_cast<std::size_t>(i)];
@@ -286,7 +286,7 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     // green is background, or the robot's own shaded shell, which the table calls green), the
     // median over the group's columns (arms and shoulders end higher, a line under a foot
     // runs on lower).
-    std::array<std::int16_t, MAX_SAL_COLS> feetOf;
+    std::array<std::int16_t, MAX_SAL_COLS> feetOf{};
     int nFeet = 0;
     for (int x = gr.minX; x <= gr.maxX; ++x) {
       const std::uint8_t* col = s.column(x);
