@@ -154,8 +154,8 @@ void describe(const mjModel* m, const mjData* d, int torso, int keyframe, double
     angles += b;
   }
   on += " | SP HYP HR HP KP AP AR" + angles;
-  std::printf("  kf %2d t %5.2f: torso %3.0f mm x-up %+.2f pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull, %+5.0f in feet's | on %s%s%s\n",
-              keyframe, t, d->xpos[3 * torso + 2] * 1000, R[6], pitch, roll, com[2] * 1000, margin * 1000, footMargin * 1000,
+  std::printf("  kf %2d t %5.2f: torso %3.0f mm x-up %+.2f y-up %+.2f pitch %4.0f roll %4.0f | CoM z %3.0f, %+4.0f mm in hull, %+5.0f in feet's | on %s%s%s\n",
+              keyframe, t, d->xpos[3 * torso + 2] * 1000, R[6], R[7], pitch, roll, com[2] * 1000, margin * 1000, footMargin * 1000,
               on.empty() ? "-" : on.c_str(), sat.empty() ? "" : " | at torque limit:", sat.c_str());
 }
 

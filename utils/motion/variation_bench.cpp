@@ -11,7 +11,7 @@
 //     times: falls and the distance.
 //
 //   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick]
-//                   [--getup-tries 5] [--kick-tries 5] [--random-seconds 60]
+//                   [--getup-tries 5] [--getup-sides front,back] [--kick-tries 5] [--random-seconds 60]
 // Every simulator key (--latency.command_ms 40, ...) and walk option is taken over each profile.
 #include <boost/program_options.hpp>
 #include <algorithm>
@@ -174,6 +174,7 @@ int main(int argc, char** argv) {
       "profiles", po::value<std::string>()->default_value("ideal,realistic"), "simulator profiles, comma-separated")(
       "what", po::value<std::string>()->default_value("walk,random,getup,kick"), "the measurements, comma-separated")(
       "getup-tries", po::value<int>()->default_value(5), "pushes per side per robot")(
+      "getup-sides", po::value<std::string>()->default_value("front,back"), "get-up: the sides pushed onto, comma-separated")(
       "kick-tries", po::value<int>()->default_value(5), "kicks per robot")(
       "random-seconds", po::value<double>()->default_value(60), "s of random omni-directional walking per robot")(
       "seed", po::value<unsigned>()->default_value(1), "sensor-noise, push, ball-placement and command seed");
@@ -191,6 +192,10 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--what: '" + w + "' is not one of walk, random, getup, kick");
     auto wants = [&](const char* w) { return std::find(what.begin(), what.end(), w) != what.end(); };
     const int getupTries = vm["getup-tries"].as<int>(), kickTries = vm["kick-tries"].as<int>();
+    const std::vector<std::string> sides = split(vm["getup-sides"].as<std::string>());
+    for (const std::string& s : sides)
+      if (s != "front" && s != "back") throw std::invalid_argument("--getup-sides: '" + s + "' is not front or back");
+    auto wantsSide = [&](bool front) { return std::find(sides.begin(), sides.end(), front ? "front" : "back") != sides.end(); };
     const double randomSeconds = vm["random-seconds"].as<double>();
     const unsigned seed = vm["seed"].as<unsigned>();
     const GetupScripts scripts = loadGetupScripts(defaultPosDir());
@@ -227,6 +232,7 @@ int main(int argc, char** argv) {
           t.robotSeed = f.seed;
           f.frontUp = f.backUp = 0;
           for (const bool front : {true, false}) {
+            if (!wantsSide(front)) continue;  // its count stays 0 and is not printed
             for (const TrialCondition& c : scenarioConditions(seed, getupTries, front))
               (front ? f.frontUp : f.backUp) += runGetupTrial(scripts, c, t).stood;
           }
@@ -236,7 +242,8 @@ int main(int argc, char** argv) {
                     f.minStrength, f.maxStrength);
         if (wants("walk")) std::printf(" forward %s %.1f cm/s |", f.walkFell ? "FELL" : "", f.speed);
         if (wants("random")) std::printf(" random %.0f s: %d fall(s) |", randomSeconds, f.randomFalls);
-        if (wants("getup")) std::printf(" get-up front %d/%d back %d/%d |", f.frontUp, getupTries, f.backUp, getupTries);
+        if (wants("getup") && wantsSide(true)) std::printf(" get-up front %d/%d |", f.frontUp, getupTries);
+        if (wants("getup") && wantsSide(false)) std::printf(" get-up back %d/%d |", f.backUp, getupTries);
         if (wants("kick")) std::printf(" kick %d/%d fell, median %.2f m", f.kickFalls, kickTries, f.kickMedian);
         std::printf("\n");
         std::fflush(stdout);
@@ -267,9 +274,12 @@ int main(int argc, char** argv) {
       if (wants("getup")) {
         const std::vector<double> fr = column([](const RobotFigures& f) { return f.frontUp; });
         const std::vector<double> bk = column([](const RobotFigures& f) { return f.backUp; });
-        std::printf("  get-up front: median %.1f/%d, worst %.0f/%d; back: median %.1f/%d, worst %.0f/%d\n", median(fr),
-                    getupTries, *std::min_element(fr.begin(), fr.end()), getupTries, median(bk), getupTries,
-                    *std::min_element(bk.begin(), bk.end()), getupTries);
+        if (wantsSide(true))
+          std::printf("  get-up front: median %.1f/%d, worst %.0f/%d\n", median(fr), getupTries,
+                      *std::min_element(fr.begin(), fr.end()), getupTries);
+        if (wantsSide(false))
+          std::printf("  get-up back: median %.1f/%d, worst %.0f/%d\n", median(bk), getupTries,
+                      *std::min_element(bk.begin(), bk.end()), getupTries);
       }
       if (wants("kick")) {
         const std::vector<double> kf = column([](const RobotFigures& f) { return f.kickFalls; });
