@@ -14,6 +14,6 @@ runswift_add_test(NAME motion_slowwalk_test LABEL motion SOURCES SlowWalkTest.cp
 # Get-ups (§6.11) in the simulator: pushed over, the fall guard's script stands the robot up.
 runswift_add_test(NAME motion_getup_sim_test LABEL motion SOURCES GetupSimTest.cpp
                   LIBS rs_motion_sim TIMEOUT 300)
-# Issue 16: the realistic simulator profile, nominal robot: the walk's defaults and the front get-up.
+# Issue 16: the realistic simulator profile, nominal robot: the walk's defaults and the get-ups.
 runswift_add_test(NAME motion_realistic_test LABEL motion SOURCES RealisticMotionTest.cpp
                   LIBS rs_motion_sim TIMEOUT 120)

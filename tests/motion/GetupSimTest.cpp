@@ -35,8 +35,8 @@ TEST(GetupSim, FromTheFrontMostTriesStandAndStayUp) {
   EXPECT_GE(stood, 2);    // 20/20 in motion_scenarios; 2 of 3 leaves a margin
 }
 
-// From the back (config/pos/getupBack.pos): the fall is seen, GETUP_BACK sits the robot up and
-// tips it onto its face, and the front get-up, started by the guard, stands it up.
+// From the back (config/pos/getupBack.pos): the fall is seen, GETUP_BACK rolls the robot over
+// its right side onto its face, and the front get-up, started by the guard, stands it up.
 TEST(GetupSim, FromTheBackMostTriesStandAndStayUp) {
   int landed = 0, started = 0;
   const int stood = stoodOf(false, 3, &landed, &started);

@@ -53,3 +53,22 @@ TEST(RealisticMotion, FrontGetupStandsTheNominalRobotUp) {
   }
   EXPECT_GE(stood, 1);
 }
+
+// getupBack.pos (issue 16): a roll onto the front, then the guard's front get-up. The sit-up
+// and tuck it replaced stood 0 of 20 on every robot under this profile; the roll stands 20 of
+// 20 on each of variation_bench's 10 robots (utils/motion/README.md, *The back get-up: a
+// roll*). The script ends face down, so standing means the roll worked and the guard's front
+// get-up followed.
+TEST(RealisticMotion, BackGetupRollsOverAndStandsTheNominalRobotUp) {
+  const GetupScripts scripts = loadGetupScripts(defaultPosDir());
+  int stood = 0;
+  for (const TrialCondition& c : scenarioConditions(1, 2, false)) {
+    TrialOptions t;
+    t.config = realistic();
+    t.timeout = 20;
+    const TrialResult r = runGetupTrial(scripts, c, t);
+    EXPECT_EQ(r.landed, -1);  // the push laid it on its back
+    stood += r.stood;
+  }
+  EXPECT_GE(stood, 1);
+}
