@@ -42,5 +42,5 @@ TEST(GetupSim, FromTheBackMostTriesStandAndStayUp) {
   const int stood = stoodOf(false, 3, &landed, &started);
   EXPECT_EQ(landed, 3);
   EXPECT_EQ(started, 3);
-  EXPECT_GE(stood, 2);  // 20/20 in motion_scenarios (also with --seed 2); 2 of 3 leaves a margin
+  EXPECT_GE(stood, 2);  // 20/20 in motion_scenarios (the roll, 25 Dec); 2 of 3 leaves a margin
 }
