@@ -225,7 +225,7 @@ SimWorld::SimWorld(const SimConfig& config, const std::vector<RobotSetup>& setup
       if (root == r->torso) geomRobot_[g] = r->index;
   }
 
-  mj_forward(m_, d_);
+  forward();
   placeBall(0, 0);
   for (std::size_t i = 0; i < setups.size(); ++i)
     placeRobot(static_cast<int>(i), setups[i].x, setups[i].y, setups[i].theta, setups[i].pose);
@@ -386,7 +386,9 @@ void SimWorld::step10ms() {
       for (int i = 0; i < 3; ++i) f[i] = pushing ? r.pushForce[i] : 0;
     }
     const double stepStart = d_->time;  // a diverged step resets d_->time with the state
-    mj_step(m_, d_);
+    bool anyHeld = false;
+    for (const auto& r : robots_) anyHeld |= r->held;
+    physicsStep(k == 0 && forwarded_ && !anyHeld);
     // MuJoCo quietly resets a diverged simulation to its initial state; a teleported robot
     // would poison every test, so divergence is an error here. (The caller prefixes
     // "simulator: ", so the message does not.)
@@ -400,7 +402,7 @@ void SimWorld::step10ms() {
   ++cycle_;
   // mj_step leaves positions integrated past the forces and contacts it computed; one more
   // forward pass makes every sensor below read the same instant, the end of the cycle.
-  mj_forward(m_, d_);
+  forward();
   const double cycleS = 0.01;
   for (auto& rp : robots_) {
     Robot& r = *rp;
@@ -421,6 +423,37 @@ void SimWorld::step10ms() {
     publishSample(*robots_[i], true);
   }
   if (truthWriter_) truthWriter_->write(groundTruth());
+}
+
+void SimWorld::forward() {
+  mj_forward(m_, d_);
+  forwarded_ = true;
+}
+
+// mj_step with two savings (issue 15's match speed), the physics unchanged (PhysicsStepTest
+// compares with plain mj_step: the state agrees to 1e-14, rounding):
+// - no sensor stage: a cycle's sensors are read once, after its closing forward(), so computing
+//   them in each of its steps was waste (the accelerometer alone costs a pass of
+//   mj_rnePostConstraint over every body);
+// - reuseForward: d_ holds a forward pass at this qpos and qvel (the previous cycle's closing
+//   forward(), nothing moved since), so the position and velocity stages (kinematics, inertia,
+//   collision, making the constraints) are not redone: only the controls, the applied forces and
+//   the constraint solve change. (Not bit for bit: a forward pass writes its renormalised
+//   free-joint quaternions back into qpos, so mj_step's extra pass moves the last bits.)
+void SimWorld::physicsStep(bool reuseForward) {
+  forwarded_ = false;
+  if (m_->opt.integrator == mjINT_EULER) {
+    mj_checkPos(m_, d_);
+    mj_checkVel(m_, d_);
+    mj_forwardSkip(m_, d_, reuseForward ? mjSTAGE_VEL : mjSTAGE_NONE, 1);
+    mj_checkAcc(m_, d_);
+    mj_Euler(m_, d_);
+    return;
+  }
+  // MuJoCo 2.2's API has no mj_implicit of its own: the whole mj_step, its sensors switched off.
+  m_->opt.disableflags |= mjDSBL_SENSOR;
+  mj_step(m_, d_);
+  m_->opt.disableflags &= ~mjDSBL_SENSOR;
 }
 
 void SimWorld::publishSample(Robot& r, bool newCycle) {
@@ -673,7 +706,7 @@ void SimWorld::placeRobot(int robot, double x, double y, double theta, const Joi
   applyCommand(r, stiff, timeUs());
   r.pushUntil = -1;
   r.held = false;
-  mj_forward(m_, d_);
+  forward();
   sampleSonar(robot);
   sampleSensors(robot, false);
   r.history.clear();
@@ -693,7 +726,7 @@ void SimWorld::liftRobot(int robot, double x, double y, double heightMm) {
   for (int i = 0; i < 6; ++i) d_->qvel[r.rootDof + i] = 0;
   r.held = true;
   r.pushUntil = -1;
-  mj_forward(m_, d_);
+  forward();
 }
 
 bool SimWorld::held(int robot) const { return robots_.at(robot)->held; }
@@ -714,7 +747,7 @@ void SimWorld::placeBall(double x, double y, double vx, double vy) {
   v[3] = -v[1] / r;
   v[4] = v[0] / r;
   v[5] = 0;
-  mj_forward(m_, d_);
+  forward();
 }
 
 ObjectTruth SimWorld::robotTruth(int robot) const {

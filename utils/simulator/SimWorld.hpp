@@ -150,12 +150,17 @@ class SimWorld {
   // For tests and tools that need MuJoCo itself, and the generated MJCF text.
   const mjModel_* model() const { return m_; }
   const std::string& mjcf() const { return xml_; }
+  // Read through it (or reset its timers): a write to qpos or qvel would leave the next step
+  // reusing a stale forward pass (physicsStep).
   mjData_* data() { return d_; }
 
  private:
   struct Robot;
   void sampleSensors(int robot, bool newCycle);
   void publishSample(Robot& r, bool newCycle);
+  // mj_forward, remembering that d_ now matches its qpos and qvel (physicsStep may reuse it).
+  void forward();
+  void physicsStep(bool reuseForward);
   void applyCommand(Robot& r, const JointValues& joints, std::int64_t reachUs);
   void setupVariation(Robot& r, unsigned seed);
   void sampleSonar(int robot);
@@ -168,6 +173,7 @@ class SimWorld {
   std::mt19937 rng_;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
+  bool forwarded_ = false;  // d_'s derived quantities are those of its qpos and qvel
   std::vector<std::unique_ptr<Robot>> robots_;
   int ballBody_ = -1;
   int ballQpos_ = -1, ballDof_ = -1;
