@@ -396,6 +396,11 @@ void SimWorld::step10ms() {
         d_->warning[mjWARN_BADQVEL].number > 0)
       throw std::runtime_error("the physics diverged at t = " + std::to_string(stepStart + m_->opt.timestep) +
                                " s (lower physics.substeps' step or stiffen the model)");
+    if (d_->warning[mjWARN_CNSTRFULL].number > 0 || d_->warning[mjWARN_CONTACTFULL].number > 0)
+      throw std::runtime_error("the physics ran out of room at t = " + std::to_string(stepStart + m_->opt.timestep) +
+                               " s: " + std::to_string(d_->nefc) + " constraint rows of " + std::to_string(m_->njmax) +
+                               ", " + std::to_string(d_->ncon) + " contacts of " + std::to_string(m_->nconmax) +
+                               " (WorldXml.hpp's maxConstraintRows / maxContacts)");
     for (auto& r : robots_)
       for (std::size_t j = 0; j < J::NUM; ++j) r->torqueSum[j] += std::fabs(d_->actuator_force[r->actuator[j]]);
   }

@@ -29,7 +29,12 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
     << (config.physics.integrator == "implicit" ? "implicit" : "Euler") << "\""
     << " cone=\"elliptic\" solver=\"Newton\" iterations=\"" << config.physics.solverIterations
     << "\" gravity=\"0 0 -9.81\"/>\n";
-  o << "  <size njmax=\"" << 600 + 500 * n << "\" nconmax=\"" << 100 + 120 * n << "\"/>\n";
+  // Room for the constraint rows and contacts: a robot lying on the carpet makes ~100 rows
+  // (elliptic contacts, joint limits, friction loss), and a 6-robot match used 336 at most
+  // (simworld_bench --physics-profile's figures). MuJoCo's memory grows with njmax squared
+  // (its dense matrices and stack): 600 + 500 n took 572 MB and 1.9 s to start for 6 robots.
+  // Running out is an error (SimWorld::step10ms), never silently dropped contacts.
+  o << "  <size njmax=\"" << maxConstraintRows(n) << "\" nconmax=\"" << maxContacts(n) << "\"/>\n";
   // Extent 1 makes the clip distances below absolute metres.
   o << "  <statistic extent=\"1\" center=\"0 0 0.3\"/>\n";
   o << "  <visual>\n"
