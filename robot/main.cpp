@@ -338,6 +338,7 @@ class Runswift {
     rs.realTime = c_.recording.replayRealTime;
     rs.sensors = c_.core.touch == "Replay" && c_.core.motion;
     rs.frames = c_.vision.camera == "replay" && c_.core.perception;
+    rs.inputs = rs.frames && c_.recording.replayTeamAndGame;
     rs.onEnd = [] { ::kill(::getpid(), SIGTERM); };  // main's wait takes it: the normal shutdown
     replay_ = std::make_shared<recording::ReplaySource>(rs);
     llog(INFO) << "replaying " << rs.path << (rs.realTime ? " at its pace" : " as fast as it goes");
@@ -396,6 +397,8 @@ class Runswift {
                                                                    c_.core.playerNumber, c_.core.teamNumber};
                             s.defaultBody = c_.core.defaultBody;
                             s.tap = taps_;
+                            if (replay_ && c_.vision.camera == "replay" && c_.recording.replayTeamAndGame)
+                              s.recordedInputs = replay_;
                             s.off = c_.core.perceptionOff;
                             return std::make_unique<PerceptionAdapter>(bb.motion, camera_,
                                                                        makePerceptionStages(bb, *clock_, s));
@@ -460,6 +463,9 @@ void Runswift::printRecordingAndStreams() const {
     std::printf("  replay: %s, %llu sensor frames and %llu camera frames played%s%s\n", replay_->path().c_str(),
                 static_cast<unsigned long long>(r.sensors), static_cast<unsigned long long>(r.frames),
                 r.ended ? "; " : "", r.endReason.c_str());
+    if (c_.recording.replayTeamAndGame && r.frames > 0)
+      std::printf("  replay: %llu of the frames came with their recorded team and game\n",
+                  static_cast<unsigned long long>(r.inputs));
   }
 }
 

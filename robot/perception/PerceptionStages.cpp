@@ -47,6 +47,12 @@ void PublishPerception::run(PerceptionCycle& c) {
 }
 
 void TeamAndGame::run(PerceptionCycle& c) {
+  // A replay: what the robot heard when it saw this frame. Without it for a frame (none
+  // recorded), the last cycle's stays: a replay never mixes in what the receivers hear now.
+  if (recorded_) {
+    recorded_->teamAndGame(c.team, c.game, c.nowUs);
+    return;
+  }
   c.team = team_.read();
   c.nowUs = clock_.nowUs();
   c.game = game_.read();
@@ -136,7 +142,7 @@ void Behaviour::run(PerceptionCycle& c) {
 }
 
 void Taps::run(PerceptionCycle& c) {
-  if (tap_) tap_->perceptionTick({c.frame, c.newFrame, c.motion, c.perception, c.localisation, c.request, c.game});
+  if (tap_) tap_->perceptionTick({c.frame, c.newFrame, c.motion, c.perception, c.localisation, c.request, c.game, c.team, c.nowUs});
 }
 
 }  // namespace stage
@@ -162,7 +168,7 @@ std::vector<std::unique_ptr<PerceptionStage>> makePerceptionStages(Blackboard& b
   all.push_back(std::make_unique<stage::Kinematics>(s.kinematics));
   all.push_back(std::make_unique<stage::Vision>(s.colourTable, s.visionParams));
   all.push_back(std::make_unique<stage::PublishPerception>(bb.perception));
-  all.push_back(std::make_unique<stage::TeamAndGame>(bb.team, bb.game, clock));
+  all.push_back(std::make_unique<stage::TeamAndGame>(bb.team, bb.game, clock, s.recordedInputs));
   all.push_back(std::make_unique<stage::Localisation>(s.localisation, bb.localisation));
   all.push_back(std::make_unique<stage::TeamReport>(bb.own));
   all.push_back(std::make_unique<stage::Behaviour>(s.behaviour, s.defaultBody, bb.buttons, bb.behaviour, s.tap));

@@ -4,7 +4,8 @@
 //   Vision            cycle.frame, geometry -> cycle.perception.vision/.frames, cycle.newFrame
 //                     (§4.8-4.15; perfect perception's detections in place of pixels)
 //   PublishPerception cycle.perception (+1 cycle) -> the perception section
-//   TeamAndGame       the team and game sections -> cycle.team, cycle.game, cycle.nowUs
+//   TeamAndGame       the team and game sections (a replay's: the recorded ones) -> cycle.team,
+//                     cycle.game, cycle.nowUs
 //   Localisation      motion, new frame, team balls, game's goal colour -> cycle.localisation and
 //                     the localisation section (chapter 5)
 //   TeamReport        localisation, the new frame's ball -> the own section (§3.4.2)
@@ -72,11 +73,14 @@ class PublishPerception final : public PerceptionStage {
   Section<PerceptionBlackboard>& out_;
 };
 
-// `clock`: the injected clock the team's packets are stamped on (utils/Clock.hpp).
+// `clock`: the injected clock the team's packets are stamped on (utils/Clock.hpp). `recorded`
+// (a replay with replay.teamandgame; may be null): the team, game and time recorded with the
+// cycle's frame instead of the sections and the clock (issue 18).
 class TeamAndGame final : public PerceptionStage {
  public:
-  TeamAndGame(const Section<teamcomm::TeamData>& team, const Section<gc::GameInfo>& game, const rstime::Clock& clock)
-      : team_(team), game_(game), clock_(clock) {}
+  TeamAndGame(const Section<teamcomm::TeamData>& team, const Section<gc::GameInfo>& game, const rstime::Clock& clock,
+              std::shared_ptr<const recording::RecordedInputs> recorded = nullptr)
+      : team_(team), game_(game), clock_(clock), recorded_(std::move(recorded)) {}
   void run(PerceptionCycle& c) override;
   const char* name() const override { return "teamandgame"; }
 
@@ -84,6 +88,7 @@ class TeamAndGame final : public PerceptionStage {
   const Section<teamcomm::TeamData>& team_;
   const Section<gc::GameInfo>& game_;
   const rstime::Clock& clock_;
+  std::shared_ptr<const recording::RecordedInputs> recorded_;
 };
 
 class Localisation final : public PerceptionStage {
@@ -149,6 +154,7 @@ struct PerceptionStageSettings {
   behaviour::StageSettings behaviour{};
   ActionCommand::Body defaultBody{};
   std::shared_ptr<recording::PerceptionTap> tap;  // may be null
+  std::shared_ptr<const recording::RecordedInputs> recordedInputs;  // a replay's team and game; may be null
   std::vector<std::string> off;
 };
 

@@ -20,6 +20,8 @@ struct PerceptionTick {
   const loc::LocalisationState& localisation;
   const ActionCommand::All& action;  // behaviour's request this cycle
   const gc::GameInfo& game;
+  const teamcomm::TeamData& team;     // the team section as this cycle read it
+  rstime::Microseconds teamNowUs;     // the injected clock's time the cycle aged it by
 };
 
 class PerceptionTap {
@@ -33,6 +35,18 @@ class PerceptionTap {
     (void)command;
     (void)game;
   }
+};
+
+// Where a replay's Perception takes the team and game from (issue 18): the team-mates' data and
+// the GameController's state recorded with each frame, handed to behaviour and localisation in
+// place of what the receiver threads hear now, so a replay decides on what the robot heard then.
+// Called on the Perception thread after the camera's read() of the cycle's frame.
+class RecordedInputs {
+ public:
+  virtual ~RecordedInputs() = default;
+  // False when the recording has none for this frame (a 1.0 file has no team; a perception
+  // record dropped by a full queue): the caller keeps what it had.
+  virtual bool teamAndGame(teamcomm::TeamData& team, gc::GameInfo& game, rstime::Microseconds& nowUs) const = 0;
 };
 
 // Several taps as one.

@@ -476,18 +476,81 @@ struct Fields<PerceptionRecord> {
     io.map("detections", p.detections);
     io.map("localisation", p.localisation);
     io.map("action", p.action);
-    io.group("game", [&](IO& g) {
-      g("state", p.gameState);
-      g("phase", p.gamePhase);
-      g("setPlay", p.setPlay);
-      g("kickoff", p.kickoff);
-      g("secsRemaining", p.secsRemaining);
-      g("penalised", p.penalised);
-      g("firstHalf", p.firstHalf);
-      g("ourScore", p.ourScore);
-      g("opponentScore", p.opponentScore);
-      g("source", p.gameSource);
-    });
+    io.map("game", p.game);
+  }
+};
+
+template <>
+struct Fields<gc::GameInfo> {  // the 1.0 keys first (state .. source), then 1.1's
+  template <typename IO, typename G>
+  static void visit(IO& io, G& g) {
+    io.enumeration("state", g.state, 6);
+    io.enumeration("phase", g.phase, 4);
+    io.enumeration("setPlay", g.setPlay, 6);
+    io.enumeration("kickoff", g.kickoff, 3);
+    io("secsRemaining", g.secsRemaining);
+    io("penalised", g.penalised);
+    io("firstHalf", g.firstHalf);
+    io("ourScore", g.ourScore);
+    io("opponentScore", g.opponentScore);
+    io.enumeration("source", g.source, 3);
+    io("protocolVersion", g.protocolVersion);
+    io("setPlayOurs", g.setPlayOurs);
+    io("secondaryTime", g.secondaryTime);
+    io("playersPerTeam", g.playersPerTeam);
+    io("packetNumber", g.packetNumber);
+    io("ourTeam", g.ourTeam);
+    io("opponentTeam", g.opponentTeam);
+    io.enumeration("ourColour", g.ourColour, 10);
+    io.enumeration("opponentColour", g.opponentColour, 10);
+    io.enumeration("ourGoalColour", g.ourGoalColour, 3);
+    io("goalkeeper", g.goalkeeper);
+    io("messageBudget", g.messageBudget);
+    io("penalty", g.penalty);
+    io("secsTillUnpenalised", g.secsTillUnpenalised);
+    io("manualRequestPending", g.manualRequestPending);
+    io("manualRequestPenalise", g.manualRequestPenalise);
+    io("gameControllerAddress", g.gameControllerAddress);
+    io("lastPacketUs", g.lastPacketUs);
+    io("accepted", g.accepted);
+    io("dropped", g.dropped);
+    io("returnsSent", g.returnsSent);
+  }
+};
+
+template <>
+struct Fields<teamcomm::TeamPacket> {  // transmitter/TeamPacket.hpp's fields, as they arrived
+  template <typename IO, typename T>
+  static void visit(IO& io, T& p) {
+    io("team", p.team);
+    io("player", p.player);
+    io("flags", p.flags);
+    io("seq", p.sequence);
+    io("uptimeMs", p.uptimeMs);
+    io("pose", p.pose);
+    io("poseVar", p.poseVar);
+    io("ball", p.ball);
+    io("ballVar", p.ballVar);
+    io("ballRr", p.ballRr);
+    io("ballRrVar", p.ballRrVar);
+    io("ballAgeMs", p.ballAgeMs);
+    io("action", p.action);
+  }
+};
+
+template <>
+struct Fields<teamcomm::Teammate> {
+  template <typename IO, typename M>
+  static void visit(IO& io, M& m) {
+    io("present", m.present);
+    io.map("packet", m.packet);
+    io("receivedUs", m.receivedUs);
+    io("sentUs", m.sentUs);
+    io("accepted", m.accepted);
+    io("lost", m.lost);
+    io("duplicates", m.duplicates);
+    io("old", m.old);
+    io("late", m.late);
   }
 };
 
@@ -499,6 +562,41 @@ json header(const std::string& robot, const std::string& note) {
 }
 
 json encode(const SensorValues& s) { return encodeFields(s); }
+
+json encode(const gc::GameInfo& g) { return encodeFields(g); }
+void decode(const json& j, gc::GameInfo& g) { decodeFields(j, g); }
+
+// {"accepted", "dropped": [per Rejection], "mates": [{"number": player, ...Teammate}]}: only the
+// players ever heard, so a record of a lone robot carries a few bytes, not 20 empty entries.
+json encode(const teamcomm::TeamData& t) {
+  json mates = json::array();
+  for (std::size_t n = 1; n < t.mates.size(); ++n) {
+    if (t.mates[n].accepted == 0 && !t.mates[n].present) continue;
+    json m = encodeFields(t.mates[n]);
+    m["number"] = n;
+    mates.push_back(std::move(m));
+  }
+  return {{"accepted", t.accepted}, {"dropped", array(t.dropped)}, {"mates", std::move(mates)}};
+}
+void decode(const json& j, teamcomm::TeamData& t) {
+  if (!j.is_object()) bad("team", "a map");
+  get(j, "accepted", t.accepted);
+  getArray(j, "dropped", t.dropped);
+  const auto it = j.find("mates");
+  if (it == j.end() || it->is_null()) return;
+  if (!it->is_array()) bad("mates", "an array");
+  for (const json& m : *it) {
+    if (!m.is_object()) bad("mates", "an array of maps");
+    std::size_t n = 0;
+    get(m, "number", n);
+    if (n < 1 || n >= t.mates.size())
+      throw FieldError("field 'number' is " + std::to_string(n) + ", not a player number 1.." +
+                       std::to_string(t.mates.size() - 1));
+    teamcomm::Teammate mate;
+    decodeFields(m, mate);
+    t.mates[n] = mate;
+  }
+}
 void decode(const json& j, SensorValues& s) { decodeFields(j, s); }
 
 json encode(const TouchFrame& f) {
@@ -559,7 +657,7 @@ void decode(const json& j, ActionCommand::All& a) { decodeFields(j, a); }
 PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const MotionBlackboard& motion,
                                   const PerceptionBlackboard& perception, bool newFrame, std::int64_t frameUs,
                                   const loc::LocalisationState& localisation, const ActionCommand::All& action,
-                                  const gc::GameInfo& game) {
+                                  const gc::GameInfo& game, const teamcomm::TeamData& team, std::int64_t teamNowUs) {
   PerceptionRecord p;
   p.timestampUs = timestampUs;
   p.cycle = perception.cycles;
@@ -575,28 +673,27 @@ PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const Motion
   p.detections = perception.vision;
   p.localisation = localisation;
   p.action = action;
-  p.gameState = static_cast<int>(game.state);
-  p.gamePhase = static_cast<int>(game.phase);
-  p.setPlay = static_cast<int>(game.setPlay);
-  p.kickoff = static_cast<int>(game.kickoff);
-  p.secsRemaining = game.secsRemaining;
-  p.penalised = game.penalised;
-  p.firstHalf = game.firstHalf;
-  p.ourScore = game.ourScore;
-  p.opponentScore = game.opponentScore;
-  p.gameSource = static_cast<int>(game.source);
+  p.game = game;
+  p.team = team;
+  p.teamNowUs = teamNowUs;
   return p;
 }
 
 json encode(const PerceptionRecord& p) {
   json j = encodeFields(p);
   j["type"] = "perception";
+  j["team"] = encode(p.team);
+  j["team"]["nowUs"] = p.teamNowUs;
   return j;
 }
 
 PerceptionRecord decodePerception(const json& j) {
   PerceptionRecord p;
   decodeFields(j, p);
+  if (const json* t = objectAt(j, "team")) {
+    decode(*t, p.team);
+    get(*t, "nowUs", p.teamNowUs);
+  }
   return p;
 }
 

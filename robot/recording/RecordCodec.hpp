@@ -10,7 +10,8 @@
 //   camera      one camera frame, raw YUV422 (YUYV) pixels as Perception read it (§4.1)
 //   perception  one Perception cycle's inputs from Motion and its outputs: kinematics (§4.3),
 //               detections (§4.8-4.15), localisation (chapter 5), behaviour's ActionCommand
-//               (§6.3.1) and the game state it acted on (§3.4.1)
+//               (§6.3.1), the game state it acted on (§3.4.1) and what the team-mates had
+//               said (§3.4.2; since 1.1): the inputs a replay feeds back (ReplaySource.hpp)
 #pragma once
 
 #include <cstdint>
@@ -60,11 +61,14 @@ struct PerceptionRecord {
   vision::VisionFrame detections{};
   loc::LocalisationState localisation{};
   ActionCommand::All action{};
-  // The game as behaviour saw it (GameInfo's fields that decide what a robot does).
-  int gameState = 0, gamePhase = 0, setPlay = 0, kickoff = 0, secsRemaining = 0;
-  bool penalised = false, firstHalf = true;
-  int ourScore = 0, opponentScore = 0;
-  int gameSource = 0;
+  // The game as behaviour saw it (all of GameInfo since 1.1; 1.0 files hold state, phase,
+  // setPlay, kickoff, secsRemaining, penalised, firstHalf, the scores and the source).
+  gc::GameInfo game{};
+  // The team section as the cycle read it (since 1.1; a 1.0 file has none): every team-mate
+  // ever heard (accepted > 0), and the injected clock's time the cycle compared their stamps
+  // with (PerceptionCycle::nowUs), so a replay gives behaviour the same ages.
+  teamcomm::TeamData team{};
+  std::int64_t teamNowUs = 0;
 };
 
 json header(const std::string& robot, const std::string& note);
@@ -75,7 +79,8 @@ json encode(const PerceptionRecord& p);
 PerceptionRecord perceptionRecord(rstime::Microseconds timestampUs, const MotionBlackboard& motion,
                                   const PerceptionBlackboard& perception, bool newFrame,
                                   std::int64_t frameUs, const loc::LocalisationState& localisation,
-                                  const ActionCommand::All& action, const gc::GameInfo& game);
+                                  const ActionCommand::All& action, const gc::GameInfo& game,
+                                  const teamcomm::TeamData& team, std::int64_t teamNowUs);
 
 // Throw FieldError naming the field on a field of the wrong kind.
 TouchFrame decodeSensors(const json& j);
@@ -88,6 +93,10 @@ json encode(const vision::VisionFrame& v);
 json encode(const loc::LocalisationState& l);
 json encode(const ActionCommand::All& a);
 json encode(const SensorValues& s);
+json encode(const gc::GameInfo& g);
+json encode(const teamcomm::TeamData& t);  // the team-mates ever heard (accepted > 0) only
+void decode(const json& j, gc::GameInfo& g);
+void decode(const json& j, teamcomm::TeamData& t);
 void decode(const json& j, vision::VisionFrame& v);
 void decode(const json& j, loc::LocalisationState& l);
 void decode(const json& j, ActionCommand::All& a);

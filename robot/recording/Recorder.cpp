@@ -169,7 +169,7 @@ void Recorder::perceptionTick(const PerceptionTick& t) {
   if (t.frame.yuyv && config_.frameEvery > 0 && frameCount_.fetch_add(1) % static_cast<std::uint64_t>(config_.frameEvery) == 0)
     enqueue(encodeRecord(encode(t.frame)), true);
   const PerceptionRecord p = perceptionRecord(t.motion.sensorTimestamp, t.motion, t.perception, t.newFrame,
-                                              t.frame.timestampUs, t.localisation, t.action, t.game);
+                                              t.frame.timestampUs, t.localisation, t.action, t.game, t.team, t.teamNowUs);
   enqueue(encodeRecord(encode(p)), false);
 }
 

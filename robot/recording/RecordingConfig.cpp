@@ -24,7 +24,10 @@ void addRecordingOptions(po::options_description& desc) {
       ("replay.path", po::value<std::string>()->default_value(d.replayPath),
        "the recording that --camera replay and --touch Replay play")
       ("replay.realtime", po::value<bool>()->default_value(d.replayRealTime),
-       "replay at the recording's pace (false: as fast as Perception and Motion go)");
+       "replay at the recording's pace (false: as fast as Perception and Motion go)")
+      ("replay.teamandgame", po::value<bool>()->default_value(d.replayTeamAndGame),
+       "with --camera replay: Perception takes the team-mates' data and the game state recorded with "
+       "each frame, not what the receiver threads hear now (false: the live ones)");
 }
 
 RecordingConfig recordingConfig(const po::variables_map& vm) {
@@ -38,6 +41,7 @@ RecordingConfig recordingConfig(const po::variables_map& vm) {
   c.queueMb = static_cast<int>(options::inRange(options::valueOr(vm, "record.queuemb", c.queueMb), 1, 1024, "record.queuemb"));
   c.replayPath = options::valueOr(vm, "replay.path", c.replayPath);
   c.replayRealTime = options::valueOr(vm, "replay.realtime", c.replayRealTime);
+  c.replayTeamAndGame = options::valueOr(vm, "replay.teamandgame", c.replayTeamAndGame);
   return c;
 }
 

@@ -19,6 +19,7 @@ struct RecordingConfig {
 
   std::string replayPath;     // replay.path: the recording --camera replay / --touch Replay read
   bool replayRealTime = false;  // replay.realtime: at the recording's pace (else as fast as it can)
+  bool replayTeamAndGame = true;  // replay.teamandgame: Perception gets the recorded team and game
 };
 
 void addRecordingOptions(options::po::options_description& desc);

@@ -25,7 +25,7 @@ namespace recording {
 
 inline constexpr char kMagic[8] = {'R', 'S', 'W', 'R', 'E', 'C', '\r', '\n'};
 inline constexpr int kMajorVersion = 1;
-inline constexpr int kMinorVersion = 0;
+inline constexpr int kMinorVersion = 1;  // 1.1: the perception record's team and whole game
 inline constexpr const char* kFormatName = "runswift-recording";
 inline constexpr std::size_t kFrameHeaderBytes = 8;  // length + crc32
 // The largest payload a reader accepts: a 640x480 YUV422 frame is 600 KiB; anything near 16 MiB

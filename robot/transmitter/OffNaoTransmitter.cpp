@@ -314,7 +314,7 @@ void OffNaoTransmitter::stream() {
         const PerceptionBlackboard p = bb_.perception.read();
         const recording::PerceptionRecord r = recording::perceptionRecord(
             m.sensorTimestamp, m, p, true, p.vision.timestampUs, bb_.localisation.read(), bb_.behaviour.read().request,
-            bb_.game.read());
+            bb_.game.read(), bb_.team.read(), m.sensorTimestamp);  // the stream's "now": Motion's newest stamp
         perception = message(recording::encode(r));
       }
       send(c, perception);

@@ -23,3 +23,17 @@ runswift_add_test(NAME test_offnao_live LABEL offnao TIMEOUT 60
   LIBS offnao_core rs_offnao Qt5::Gui
   DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}" OFFNAO_PATH="$<TARGET_FILE:offnao>")
 add_dependencies(test_offnao_live offnao)
+# The field view's team-mates, on the recording test_team_replay makes (tests/recording).
+runswift_add_test(NAME test_offnao_team LABEL offnao TIMEOUT 60
+  SOURCES TeamFieldViewTest.cpp
+  LIBS offnao_core Qt5::Gui
+  DEFINES SOURCE_DIR="${PROJECT_SOURCE_DIR}" OFFNAO_PATH="$<TARGET_FILE:offnao>"
+          TEAM_RECORDING="${CMAKE_BINARY_DIR}/tests/recording/team2.rsrec")
+if(TARGET test_offnao_team)
+  add_dependencies(test_offnao_team offnao)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/test_offnao_team_fixture.cmake"
+    "if(DEFINED test_offnao_team_TESTS)\n"
+    "  set_tests_properties(\${test_offnao_team_TESTS} PROPERTIES FIXTURES_REQUIRED offnao_team_recording)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/test_offnao_team_fixture.cmake")
+endif()

@@ -242,6 +242,33 @@ TEST(FieldView, ObstaclesAreRobotRelative) {
   EXPECT_TRUE(f.ballValid);
 }
 
+TEST(FieldView, TeamMatesAreThosePresentAsTheirPacketsSay) {
+  const offnao::test::Scene s;
+  teamcomm::TeamData team;
+  auto& m = team.mates[4];
+  m.present = true;
+  m.packet.player = 4;
+  m.packet.pose = {-2000, 900, 1.0f};
+  m.packet.ball = {300, -200};
+  m.packet.ballAgeMs = 500;
+  m.packet.flags = teamcomm::kFlagPenalised;
+  m.sentUs = 9'000'000;
+  team.mates[5].accepted = 3;  // heard once, but not present any more
+  team.mates[5].packet.pose = {100, 100, 0};
+  const FieldScene f = fieldScene(s.perception.localisation, team, 10'000'000);
+  ASSERT_EQ(f.teammates.size(), 1u);
+  EXPECT_EQ(f.teammates[0].player, 4);
+  EXPECT_FLOAT_EQ(f.teammates[0].x, -2000);
+  EXPECT_FLOAT_EQ(f.teammates[0].theta, 1.0f);
+  EXPECT_TRUE(f.teammates[0].ballValid);
+  EXPECT_FLOAT_EQ(f.teammates[0].ballAgeS, 1.5f);  // 0.5 s at sending + 1 s since
+  EXPECT_TRUE(f.teammates[0].penalised);
+  EXPECT_FALSE(f.teammates[0].fallen);
+  m.packet.ballAgeMs = teamcomm::kBallNeverSeen;
+  EXPECT_FALSE(fieldScene(s.perception.localisation, team, 10'000'000).teammates[0].ballValid);
+  EXPECT_TRUE(fieldScene(s.perception.localisation).teammates.empty());
+}
+
 // --- Camera tuning (§4.16) ---
 
 TEST(CameraTuning, EntropyOfKnownHistograms) {

@@ -103,6 +103,8 @@ TEST_F(GuiRun, TheFieldViewShowsTheRecordedPoseAndBall) {
   const tool::PixelF p = t.toField(static_cast<float>(ball.x), static_cast<float>(ball.y));
   EXPECT_NEAR(p.x, s.perception.localisation.ballEgo.x, 1.5f * mmPerPx);
   EXPECT_NEAR(p.y, s.perception.localisation.ballEgo.y, 1.5f * mmPerPx);
+  // The fixture's robot heard nobody: no team-mate marker (TeamFieldViewTest.cpp draws one).
+  EXPECT_EQ(test::centroidOf(im, 0x7878FF).count, 0);
 }
 
 TEST_F(GuiRun, TheKinematicTabProjectsTheFieldLinesThroughTheChain) {

@@ -47,9 +47,10 @@ TEST(Live, OffnaoReceivesFramesFromTheTransmitter) {
     const loc::LocalisationState& l = scene.perception.localisation;
     ActionCommand::All a;
     gc::GameInfo g;
+    teamcomm::TeamData team;
     while (!stop) {
       f.timestampUs = static_cast<std::int64_t>(++cycles) * 33'333;
-      slot->perceptionTick({f, true, m, p, l, a, g});
+      slot->perceptionTick({f, true, m, p, l, a, g, team, 0});
       ActionCommand::All steered;  // Perception's own hook: remote control in place of behaviour
       remote->steer(steered, g);
       if (steered.body.actionType == ActionCommand::Body::WALK && steered.body.forward > steeredForward)

@@ -80,9 +80,10 @@ class FramePump {
           loc::LocalisationState l;
           ActionCommand::All a;
           gc::GameInfo g;
+          teamcomm::TeamData team;
           while (!stop_) {
             f.timestampUs = static_cast<std::int64_t>(++cycles_);
-            robot.slot->perceptionTick({f, true, m, p, l, a, g});
+            robot.slot->perceptionTick({f, true, m, p, l, a, g, team, 0});
             std::this_thread::sleep_for(std::chrono::milliseconds(periodMs));
           }
         }) {}

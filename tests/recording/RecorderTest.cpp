@@ -27,12 +27,13 @@ struct Cycle {
   loc::LocalisationState localisation;
   ActionCommand::All action;
   gc::GameInfo game;
+  teamcomm::TeamData team;
   Cycle() {
     frame.yuyv = pixels.data();
     frame.width = 320;
     frame.height = 240;
   }
-  PerceptionTick tick() const { return {frame, true, motion, perception, localisation, action, game}; }
+  PerceptionTick tick() const { return {frame, true, motion, perception, localisation, action, game, team, 0}; }
 };
 
 TEST(Recorder, RecordsMotionAndPerceptionInOrderAndCountsThem) {

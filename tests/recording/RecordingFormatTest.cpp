@@ -66,8 +66,17 @@ PerceptionRecord somePerception() {
   p.action.body.forward = 80;
   p.action.leds.leftEye = {true, false, true};
   p.kinematics.cameraToRobot[1].t.z = 480;
-  p.gameState = static_cast<int>(gc::GameState::Playing);
-  p.ourScore = 2;
+  p.game.state = gc::GameState::Playing;
+  p.game.ourScore = 2;
+  p.game.ourGoalColour = gc::GoalColour::Yellow;
+  p.team.accepted = 12;
+  p.team.mates[3].present = true;
+  p.team.mates[3].accepted = 12;
+  p.team.mates[3].sentUs = 1'180'000;
+  p.team.mates[3].packet.player = 3;
+  p.team.mates[3].packet.pose = {1500, -400, 0.5f};
+  p.team.mates[3].packet.ballAgeMs = 250;
+  p.teamNowUs = 1'200'000;
   return p;
 }
 
@@ -129,8 +138,15 @@ TEST(RecordingFormat, RecordsSurviveTheRoundTrip) {
   EXPECT_EQ(p.action.body.forward, 80);
   EXPECT_EQ(p.action.leds.leftEye, want.action.leds.leftEye);
   EXPECT_FLOAT_EQ(p.kinematics.cameraToRobot[1].t.z, 480);
-  EXPECT_EQ(p.gameState, static_cast<int>(gc::GameState::Playing));
-  EXPECT_EQ(p.ourScore, 2);
+  EXPECT_EQ(p.game.state, gc::GameState::Playing);
+  EXPECT_EQ(p.game.ourScore, 2);
+  EXPECT_EQ(p.game.ourGoalColour, gc::GoalColour::Yellow);
+  EXPECT_EQ(p.team.accepted, 12u);
+  EXPECT_TRUE(p.team.mates[3].present);
+  EXPECT_EQ(p.team.mates[3].packet, want.team.mates[3].packet);
+  EXPECT_EQ(p.team.mates[3].sentUs, 1'180'000);
+  EXPECT_FALSE(p.team.mates[2].present);
+  EXPECT_EQ(p.teamNowUs, 1'200'000);
   EXPECT_FALSE(r.next());
   std::filesystem::remove(path);
 }
@@ -192,7 +208,7 @@ TEST(RecordingFormat, ANewerMajorVersionIsRefusedNamingFileAndVersions) {
   } catch (const RecordingError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path), std::string::npos) << m;
-    EXPECT_NE(m.find("version " + std::to_string(kMajorVersion + 1) + ".0"), std::string::npos) << m;
+    EXPECT_NE(m.find("version " + std::to_string(kMajorVersion + 1) + "." + std::to_string(kMinorVersion)), std::string::npos) << m;
     EXPECT_NE(m.find("reads version " + std::to_string(kMajorVersion) + ".x"), std::string::npos) << m;
   }
   writeBytes(path, {'n', 'o', 't', ' ', 'o', 'n', 'e', '!', 0, 0});

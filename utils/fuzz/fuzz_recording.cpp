@@ -2,7 +2,7 @@
 // decoders (RecordCodec.hpp) on any bytes as a recording file. Properties: no crash, no
 // sanitizer report, no exception but RecordingError (the file's damage, at an offset inside it)
 // and FieldError (a record's field of the wrong kind); a decoded sensor record re-encodes to one
-// that decodes the same.
+// that decodes the same, and so does a perception record's team and game.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -35,7 +35,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                      p.detections.numLinePoints <= vision::VisionFrame::MAX_FIELD_LINE_POINTS);
           FUZZ_CHECK(p.localisation.numObstacles >= 0 &&
                      p.localisation.numObstacles <= loc::LocalisationState::MAX_OBSTACLES);
-          (void)encode(p);
+          // The team and game (1.1) survive a round trip as they were read.
+          const PerceptionRecord q = decodePerception(encode(p));
+          // (As CBOR bytes: a NaN the fuzzer put in a pose is not equal to itself as a json value.)
+          FUZZ_CHECK(json::to_cbor(encode(q.team)) == json::to_cbor(encode(p.team)) &&
+                     json::to_cbor(encode(q.game)) == json::to_cbor(encode(p.game)) && q.teamNowUs == p.teamNowUs);
         }
       } catch (const FieldError&) {
       }

@@ -42,6 +42,12 @@ int main(int argc, char** argv) {
   p.detections.numPosts = 1;
   p.detections.numLinePoints = 2;
   p.localisation.numObstacles = 1;
+  p.game.state = gc::GameState::Playing;
+  p.team.accepted = 4;
+  p.team.mates[3].present = true;
+  p.team.mates[3].accepted = 4;
+  p.team.mates[3].packet.player = 3;
+  p.teamNowUs = 20'000;
   add(encode(p));
   put(out / "recording", "whole", file);
   put(out / "recording", "cut", {file.begin(), file.end() - 7});

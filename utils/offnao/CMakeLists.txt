@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(offnao_core STATIC Stream.cpp Overlay.cpp FieldView.cpp CameraTuning.cpp PlotBuffer.cpp
             RemoteControl.cpp Calibration.cpp)
 target_include_directories(offnao_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(offnao_core PUBLIC rs_recording rs_offnao_protocol rs_vision rs_kinematics
+target_link_libraries(offnao_core PUBLIC rs_recording rs_offnao_protocol rs_gamecontroller_codec rs_vision rs_kinematics
                       nlohmann_json::nlohmann_json PRIVATE runswift_warnings)
 
 # The tool's stream parser has a libFuzzer target too (architecture.md: every parser), built with

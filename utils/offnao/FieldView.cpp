@@ -49,4 +49,27 @@ FieldScene fieldScene(const loc::LocalisationState& l) {
   return s;
 }
 
+FieldScene fieldScene(const loc::LocalisationState& l, const teamcomm::TeamData& team, std::int64_t nowUs) {
+  FieldScene s = fieldScene(l);
+  for (std::size_t n = 1; n < team.mates.size(); ++n) {
+    const teamcomm::Teammate& m = team.mates[n];
+    if (!m.present) continue;
+    FieldScene::Teammate t;
+    t.player = static_cast<int>(n);
+    t.x = m.packet.pose[0];
+    t.y = m.packet.pose[1];
+    t.theta = m.packet.pose[2];
+    const rstime::Microseconds ballAge = m.ballAgeUs(nowUs);
+    t.ballValid = ballAge >= 0;
+    t.ballX = m.packet.ball[0];
+    t.ballY = m.packet.ball[1];
+    t.ballAgeS = t.ballValid ? static_cast<float>(ballAge) / 1e6f : 0;
+    t.fallen = (m.packet.flags & teamcomm::kFlagFallen) != 0;
+    t.penalised = (m.packet.flags & teamcomm::kFlagPenalised) != 0;
+    t.action = m.packet.action;
+    s.teammates.push_back(t);
+  }
+  return s;
+}
+
 }  // namespace offnao::tool

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "perception/localisation/LocalisationTypes.hpp"
+#include "receiver/TeamData.hpp"
 
 namespace offnao::tool {
 
@@ -48,12 +49,21 @@ struct FieldScene {
     loc::ObstacleType type = loc::ObstacleType::Unknown;
   };
   std::vector<Obstacle> obstacles;
+  // What a team-mate's newest packet said (§3.4.2: its pose, its ball, fallen/penalised; the
+  // packet has no role), for the team-mates the robot counted as present.
   struct Teammate {
     int player = 0;
-    float x = 0, y = 0, theta = 0;
+    float x = 0, y = 0, theta = 0;  // its own estimate, field mm and rad
+    bool ballValid = false;         // it has seen the ball (any age; ballAgeS says how long ago)
+    float ballX = 0, ballY = 0, ballAgeS = 0;
+    bool fallen = false, penalised = false;
+    int action = 0;                 // ActionCommand::Body::ActionType it reports
   };
-  std::vector<Teammate> teammates;  // none in a perception record yet (README: not done)
+  std::vector<Teammate> teammates;
 };
 FieldScene fieldScene(const loc::LocalisationState& l);
+// With the team-mates of `team` (a perception record's, 1.1 on); `nowUs`: the time the record's
+// cycle aged them by (PerceptionRecord::teamNowUs).
+FieldScene fieldScene(const loc::LocalisationState& l, const teamcomm::TeamData& team, std::int64_t nowUs);
 
 }  // namespace offnao::tool

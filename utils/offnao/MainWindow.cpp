@@ -395,7 +395,7 @@ void MainWindow::refresh() {
   std::vector<Shape> shapes;
   if (f && d) shapes = detectionShapes(*d, kDetectionLayers, f->width, f->height);
   overviewImage_->show(f, shapes);
-  field_->show(state_.perception ? std::optional<FieldScene>(fieldScene(state_.perception->localisation)) : std::nullopt);
+  field_->show(state_.perception ? std::optional<FieldScene>(fieldScene(state_.perception->localisation, state_.perception->team, state_.perception->teamNowUs)) : std::nullopt);
   fillDataList();
 }
 
@@ -439,7 +439,29 @@ void MainWindow::fillDataList() {
                                                                .arg(num(static_cast<double>(l.ballEgo.y), 0))
                                                          : QString("none"));
     rows.emplace_back("obstacles", QString::number(l.numObstacles));
-    rows.emplace_back("game state, score", QString("%1, %2:%3").arg(p.gameState).arg(p.ourScore).arg(p.opponentScore));
+    const auto text = [](std::string_view v) { return QString::fromUtf8(v.data(), static_cast<int>(v.size())); };
+    rows.emplace_back("game state, score", QString("%1%2, %3:%4 (%5)").arg(text(gc::name(p.game.state)))
+                                               .arg(p.game.penalised ? ", penalised" : "").arg(p.game.ourScore)
+                                               .arg(p.game.opponentScore).arg(text(gc::name(p.game.source))));
+    // What each team-mate's newest packet said (§3.4.2).
+    int heard = 0;
+    for (std::size_t n = 1; n < p.team.mates.size(); ++n) {
+      const teamcomm::Teammate& m = p.team.mates[n];
+      if (!m.present) continue;
+      ++heard;
+      const double ageS = static_cast<double>(m.ageUs(p.teamNowUs)) / 1e6;
+      rows.emplace_back(QString("team-mate %1").arg(n),
+                        QString("%1, %2, %3 deg; %4; %5 s old")
+                            .arg(num(static_cast<double>(m.packet.pose[0]), 0)).arg(num(static_cast<double>(m.packet.pose[1]), 0))
+                            .arg(num(static_cast<double>(m.packet.pose[2] / kDeg)))
+                            .arg(m.packet.flags & teamcomm::kFlagPenalised ? "penalised"
+                                 : m.packet.flags & teamcomm::kFlagFallen  ? "fallen"
+                                 : m.packet.action < ActionCommand::Body::NUMBER_OF_ACTION_TYPES
+                                     ? text(ActionCommand::name(static_cast<ActionCommand::Body::ActionType>(m.packet.action)))
+                                     : QString("action %1").arg(m.packet.action))
+                            .arg(num(ageS, 2)));
+    }
+    if (!heard) rows.emplace_back("team-mates", "none heard");
     rows.emplace_back("action", QString::fromStdString(std::string(ActionCommand::name(p.action.body.actionType))));
   }
   if (state_.sensors) {
@@ -605,7 +627,7 @@ std::vector<std::string> MainWindow::screenshots(const std::string& dir, const s
     if (t == "overview") {
       save(overviewImage_->image(), "overview-image");
       std::optional<FieldScene> scene;
-      if (state_.perception) scene = fieldScene(state_.perception->localisation);
+      if (state_.perception) scene = fieldScene(state_.perception->localisation, state_.perception->team, state_.perception->teamNowUs);
       save(renderField(scene ? &*scene : nullptr, 740, 540), "overview-field");
     }
     if (t == "vision") save(visionImage_->image(), "vision-image");

@@ -15,6 +15,7 @@ QColor rgb(std::uint32_t c) { return QColor((c >> 16) & 0xFF, (c >> 8) & 0xFF, c
 // test finds its centre), the ball the one pure orange.
 constexpr std::uint32_t kCarpetRgb = 0x1E7A28, kRobotRgb = 0xFF00FF, kFieldBallRgb = 0xFF8000;
 constexpr std::uint32_t kTeamBallRgb = 0xFFC060, kEllipseRgb = 0xFFFF00, kHeadingRgb = 0x000000;
+constexpr std::uint32_t kTeammateRgb = 0x7878FF, kTeammateDownRgb = 0x3C3C80, kTeammateBallRgb = 0x00C8C8;
 }  // namespace
 
 std::uint32_t classRgb(vision::Colour c) {
@@ -103,10 +104,27 @@ QImage renderField(const FieldScene* scene, int width, int height) {
     p.setBrush(Qt::NoBrush);
     p.drawEllipse(pt(o.x, o.y), o.radius * t.scale(), o.radius * t.scale());
   }
+  // Team-mates (§3.4.2, what their packets said): a marker of their own colour (a penalised or
+  // fallen one darker) with its heading, its player number beside it, and the ball it reports as
+  // a cyan ring; drawn without antialiasing, so the tests find the pure colours.
   for (const auto& m : scene->teammates) {
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, false);
+    const QColor c = rgb(m.penalised || m.fallen ? kTeammateDownRgb : kTeammateRgb);
+    if (m.ballValid) {
+      p.setPen(QPen(rgb(kTeammateBallRgb), 2));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(pt(m.ballX, m.ballY), 60 * t.scale(), 60 * t.scale());
+    }
     p.setPen(Qt::NoPen);
-    p.setBrush(QColor(120, 120, 255));
+    p.setBrush(c);
     p.drawEllipse(pt(m.x, m.y), robotR, robotR);
+    const float mc = std::cos(m.theta), ms = std::sin(m.theta);
+    p.setPen(QPen(rgb(kHeadingRgb), 3));
+    p.drawLine(pt(m.x + 160 * mc, m.y + 160 * ms), pt(m.x + 450 * mc, m.y + 450 * ms));
+    p.setPen(Qt::white);
+    p.drawText(pt(m.x + 180, m.y + 180), QString::number(m.player) + (m.penalised ? " pen" : m.fallen ? " fallen" : ""));
+    p.restore();
   }
   // The pose's uncertainty (2 sigma), then the robot on top.
   p.save();
