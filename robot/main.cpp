@@ -180,6 +180,7 @@ struct Configs {
   teamcomm::TeamCommConfig teamComm;
   recording::RecordingConfig recording;
   offnao::OffNaoConfig offNao;
+  std::string offsetsFile;  // where Off-Nao's camera offsets are saved ("" never): CameraCalibration.hpp
   options::Loaded loaded;
 
   bool replays() const { return vision.camera == "replay" || core.touch == "Replay"; }
@@ -216,6 +217,7 @@ std::optional<int> loadConfigs(int argc, char** argv, Configs& c) {
     const options::Loaded& l = c.loaded;
     c.core = coreConfig(l);
     c.kinematics = kinematics::kinematicsConfig(l.values);
+    c.offsetsFile = kinematics::applySavedOffsets(l, c.kinematics);  // a calibration Off-Nao saved (§4.7)
     c.walk = walk::walkConfig(l.values);
     c.vision = vision::visionConfig(l.values);
     c.localisation = loc::localisationConfig(l.values);
@@ -268,6 +270,10 @@ class Runswift {
     // The Off-Nao remote control: the transmitter drives it, Perception applies it (steer()).
     if (c.core.offnaoTransmitter && c.core.perception) remoteControl_ = std::make_shared<offnao::RemoteControl>();
     taps_->add(remoteControl_);
+    // Camera offsets sent from Off-Nao (§4.7): the transmitter hands them in, Perception's
+    // kinematics takes them, kinematics.offsetsfile keeps them.
+    calibration_ = std::make_shared<kinematics::CameraCalibration>(kinematics::offsetsOf(c.kinematics), c.offsetsFile,
+                                                                    c.loaded.robotName);
   }
 
   // Every thread starts here, so debug.crash reaches whichever it names.
@@ -321,7 +327,7 @@ class Runswift {
                             [this, &bb] {
                               return std::make_unique<offnao::OffNaoTransmitter>(
                                   c_.offNao, bb, offNaoFrames_, recorder_, offNaoStats_, c_.loaded.robotName,
-                                  remoteControl_, camera_);
+                                  remoteControl_, camera_, c_.core.perception ? calibration_ : nullptr);
                             },
                             0, kNetworkBudgetUs, 0});
   }
@@ -390,6 +396,7 @@ class Runswift {
                           [this, &bb] {
                             PerceptionStageSettings s;
                             s.kinematics = c_.kinematics;
+                            s.calibration = calibration_;
                             s.colourTable = camera_ ? colourTable_ : nullptr;  // no camera: no pixel vision
                             s.visionParams = c_.vision.params;
                             s.localisation = c_.localisation;
@@ -423,6 +430,7 @@ class Runswift {
   std::shared_ptr<offnao::OffNaoFrameSlot> offNaoFrames_ = std::make_shared<offnao::OffNaoFrameSlot>();
   std::shared_ptr<offnao::OffNaoStats> offNaoStats_ = std::make_shared<offnao::OffNaoStats>();
   std::shared_ptr<offnao::RemoteControl> remoteControl_;  // null without Off-Nao or Perception
+  std::shared_ptr<kinematics::CameraCalibration> calibration_;
   std::unique_ptr<Seams> seams_;
   std::shared_ptr<vision::Camera> camera_;
   std::shared_ptr<const vision::ColourTable> colourTable_;

@@ -8,6 +8,6 @@ target_link_libraries(rs_perception_types INTERFACE rs_kinematics_types rs_visio
 
 add_library(rs_perception STATIC PerceptionAdapter.cpp PerceptionStages.cpp)
 target_include_directories(rs_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rs_perception PUBLIC rs_types rs_utils rs_blackboard rs_thread rs_kinematics rs_vision
+target_link_libraries(rs_perception PUBLIC rs_types rs_utils rs_blackboard rs_thread rs_kinematics rs_camera_calibration rs_vision
                       rs_localisation rs_behaviour
                       PRIVATE runswift_warnings)

@@ -19,6 +19,10 @@ namespace stage {
 // younger than the frame, and a turning head moves them by degrees. Without a frame (no camera),
 // the newest. The support foot changes once a step, so the newest FSRs decide it.
 void Kinematics::run(PerceptionCycle& c) {
+  if (calibration_ && calibration_->pending()) {  // §4.7: offsets sent while running
+    kinematics::KinematicsConfig config = kinematics_.config();
+    if (calibration_->take(config)) kinematics_ = kinematics::Kinematics(config);
+  }
   std::array<float, body::Joints::NUM> joints = c.motion.sensors.jointAngles;
   if (c.frame.timestampUs > 0)
     c.motion.jointHistory.at(c.frame.timestampUs + 1000 * std::int64_t{kinematics_.config().jointDelayMs}, joints);
@@ -165,7 +169,7 @@ std::vector<std::unique_ptr<PerceptionStage>> makePerceptionStages(Blackboard& b
                                                                    const PerceptionStageSettings& s) {
   checkPerceptionStageNames(s.off);
   std::vector<std::unique_ptr<PerceptionStage>> all;
-  all.push_back(std::make_unique<stage::Kinematics>(s.kinematics));
+  all.push_back(std::make_unique<stage::Kinematics>(s.kinematics, s.calibration));
   all.push_back(std::make_unique<stage::Vision>(s.colourTable, s.visionParams));
   all.push_back(std::make_unique<stage::PublishPerception>(bb.perception));
   all.push_back(std::make_unique<stage::TeamAndGame>(bb.team, bb.game, clock, s.recordedInputs));

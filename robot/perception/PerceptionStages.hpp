@@ -25,6 +25,7 @@
 #include "blackboard/Section.hpp"
 #include "perception/PerceptionStage.hpp"
 #include "perception/behaviour/BehaviourStage.hpp"
+#include "perception/kinematics/CameraCalibration.hpp"
 #include "perception/kinematics/Kinematics.hpp"
 #include "perception/localisation/LocalisationConfig.hpp"
 #include "perception/localisation/LocalisationLog.hpp"
@@ -40,14 +41,19 @@ struct Blackboard;
 
 namespace stage {
 
+// `calibration` (may be null): camera offsets sent while running (Off-Nao's calibration command),
+// taken at the start of a cycle.
 class Kinematics final : public PerceptionStage {
  public:
-  explicit Kinematics(const kinematics::KinematicsConfig& config) : kinematics_(config) {}
+  explicit Kinematics(const kinematics::KinematicsConfig& config,
+                      std::shared_ptr<kinematics::CameraCalibration> calibration = nullptr)
+      : kinematics_(config), calibration_(std::move(calibration)) {}
   void run(PerceptionCycle& c) override;
   const char* name() const override { return "kinematics"; }
 
  private:
   kinematics::Kinematics kinematics_;
+  std::shared_ptr<kinematics::CameraCalibration> calibration_;
 };
 
 // `colourTable` null: no pixel vision (perfect perception, or no table); detections a camera
@@ -148,6 +154,7 @@ class Taps final : public PerceptionStage {
 // What runs: every stage in the order above; `off` names stages to leave out (debug.perception.off).
 struct PerceptionStageSettings {
   kinematics::KinematicsConfig kinematics{};
+  std::shared_ptr<kinematics::CameraCalibration> calibration;  // may be null
   std::shared_ptr<const vision::ColourTable> colourTable;  // null: no pixel vision
   vision::VisionParams visionParams{};                     // vision.edge.*, vision.regions.*, ...
   loc::LocalisationConfig localisation{};

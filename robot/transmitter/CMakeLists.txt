@@ -22,5 +22,5 @@ target_include_directories(rs_offnao_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(rs_offnao_protocol PUBLIC rs_recording nlohmann_json::nlohmann_json PRIVATE runswift_warnings)
 add_library(rs_offnao STATIC OffNaoConfig.cpp OffNaoTransmitter.cpp)
 target_include_directories(rs_offnao PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rs_offnao PUBLIC rs_offnao_protocol rs_recording rs_udp rs_blackboard rs_gamecontroller_codec rs_thread rs_utils
+target_link_libraries(rs_offnao PUBLIC rs_offnao_protocol rs_camera_calibration rs_recording rs_udp rs_blackboard rs_gamecontroller_codec rs_thread rs_utils
                       Boost::boost Boost::program_options Threads::Threads PRIVATE runswift_warnings)

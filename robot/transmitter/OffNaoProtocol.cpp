@@ -3,6 +3,7 @@
 #include <linux/videodev2.h>
 
 #include <climits>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <utility>
@@ -149,6 +150,44 @@ std::optional<RemoteArgs> parseRemoteArgs(const json& args, std::string* why) {
   r.body.power = static_cast<float>(power);
   r.holdMs = static_cast<std::int64_t>(hold);
   return r;
+}
+
+std::optional<CalibrationArgs> parseCalibrationArgs(const json& args, std::string* why) {
+  CalibrationArgs c;
+  if (!args.is_object()) {
+    *why = "calibration args are not a map";
+    return std::nullopt;
+  }
+  bool any = false;
+  for (const auto& [key, value] : args.items()) {
+    if (key == "save" || key == "relative") {
+      if (!value.is_boolean()) {
+        *why = "calibration " + key + " is not true or false";
+        return std::nullopt;
+      }
+      (key == "save" ? c.save : c.relative) = value.get<bool>();
+      continue;
+    }
+    std::size_t i = 0;
+    while (i < CalibrationArgs::kKeys.size() && key != CalibrationArgs::kKeys[i]) ++i;
+    if (i == CalibrationArgs::kKeys.size()) {
+      *why = "calibration key '" + key.substr(0, 24) +
+             "' is not one of cameraoffsetXtop, cameraoffsetYtop, cameraoffsetXbottom, cameraoffsetYbottom, relative, save";
+      return std::nullopt;
+    }
+    const double v = value.is_number() ? value.get<double>() : std::nan("");
+    if (!std::isfinite(v) || std::fabs(v) > kCalibrationMaxDeg) {
+      *why = "calibration " + key + " is not an angle in degrees within +-45";
+      return std::nullopt;
+    }
+    c.offsetDeg[i] = static_cast<float>(v);
+    any = true;
+  }
+  if (!any) {
+    *why = "calibration needs at least one of cameraoffsetXtop, cameraoffsetYtop, cameraoffsetXbottom, cameraoffsetYbottom";
+    return std::nullopt;
+  }
+  return c;
 }
 
 std::optional<CameraArgs> parseCameraArgs(const json& args, std::string* why) {

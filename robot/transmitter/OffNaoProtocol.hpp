@@ -9,7 +9,7 @@
 //   to each command.
 // Client -> robot (at most kMaxClientMessage bytes):
 //   "subscribe" {parts: [names], rateHz}  what to stream and how often (0 stops it)
-//   "command" {secret, command, args}     record, remote, camera: needs offnao.secret, refused while
+//   "command" {secret, command, args}     record, remote, camera, calibration: needs offnao.secret, refused while
 //                                         the game is on (README.md in this folder has the args)
 //   "ping"                                answered by a reply
 // Anything else, a message longer than the limit, damaged CBOR or a field of the wrong kind is
@@ -94,6 +94,22 @@ struct CameraArgs {
   std::string name;         // as the client gave it ("exposure", or the number)
 };
 std::optional<CameraArgs> parseCameraArgs(const nlohmann::json& args, std::string* why);
+
+// A "calibration" command's args (§4.7: Off-Nao's Kinematic calibration tab): any of the four
+// camera mount offsets in degrees under runswift's own key names (cameraoffsetXtop, ...Ytop,
+// ...Xbottom, ...Ybottom; an absent one keeps its value), within +-45 and finite; "relative"
+// (default false: the values replace the robot's; true: they are added to them, as Off-Nao's tab
+// sends the change it previewed over the robot's streamed pose); "save" (default true: written to
+// kinematics.offsetsfile). Any other key is refused.
+struct CalibrationArgs {
+  static constexpr std::array<const char*, 4> kKeys = {"cameraoffsetXtop", "cameraoffsetYtop", "cameraoffsetXbottom",
+                                                       "cameraoffsetYbottom"};
+  std::array<std::optional<float>, 4> offsetDeg{};  // in kKeys' order
+  bool relative = false;
+  bool save = true;
+};
+inline constexpr float kCalibrationMaxDeg = 45;
+std::optional<CalibrationArgs> parseCalibrationArgs(const nlohmann::json& args, std::string* why);
 
 using Message = std::variant<Subscribe, Command, Ping>;
 struct Parsed {

@@ -4,6 +4,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 
@@ -47,13 +48,15 @@ OffNaoTransmitter::OffNaoTransmitter(const OffNaoConfig& config, const Blackboar
                                      std::shared_ptr<OffNaoFrameSlot> frames,
                                      std::shared_ptr<recording::Recorder> recorder,
                                      std::shared_ptr<OffNaoStats> stats, std::string robotName,
-                                     std::shared_ptr<RemoteControl> remote, std::shared_ptr<vision::Camera> camera)
+                                     std::shared_ptr<RemoteControl> remote, std::shared_ptr<vision::Camera> camera,
+                                     std::shared_ptr<kinematics::CameraCalibration> calibration)
     : config_(config),
       bb_(bb),
       frames_(std::move(frames)),
       recorder_(std::move(recorder)),
       remote_(std::move(remote)),
       camera_(std::move(camera)),
+      calibration_(std::move(calibration)),
       stats_(stats ? std::move(stats) : std::make_shared<OffNaoStats>()),
       robot_(std::move(robotName)),
       io_(std::make_unique<Io>()) {
@@ -243,6 +246,29 @@ void OffNaoTransmitter::handle(const std::shared_ptr<Client>& c, const std::vect
           std::string("camera ") + (a->bottom ? "bottom " : "top ") + a->name + "=" + std::to_string(a->value);
       if (!refused.empty())
         return no(camera_->hasControls() ? Rejection::CommandFailed : Rejection::Unsupported, what + ": " + refused);
+      stats_->commands.fetch_add(1);
+      llog(INFO) << "Off-Nao: client " << c->peer << ": " << what;
+      reply(c, "command", true, what);
+    } else if (cmd->command == "calibration") {  // §4.7: camera offsets from the Kinematic calibration tab
+      std::string why;
+      const std::optional<CalibrationArgs> a = parseCalibrationArgs(cmd->args, &why);
+      if (!a) return no(Rejection::BadField, why);
+      if (!calibration_) return no(Rejection::Unsupported, "no Perception thread to apply camera offsets to");
+      kinematics::CameraOffsetsDeg o = calibration_->current();
+      float* fields[] = {&o.xTop, &o.yTop, &o.xBottom, &o.yBottom};
+      for (std::size_t i = 0; i < a->offsetDeg.size(); ++i)
+        if (a->offsetDeg[i]) *fields[i] = a->relative ? *fields[i] + *a->offsetDeg[i] : *a->offsetDeg[i];
+      for (const float* f : fields)
+        if (std::fabs(*f) > kCalibrationMaxDeg)
+          return no(Rejection::BadField, "the offsets would be beyond +-45 degrees: " + std::to_string(*f));
+      const bool save = a->save && !calibration_->file().empty();
+      const std::string failed = calibration_->set(o, save);
+      if (!failed.empty()) return no(Rejection::CommandFailed, "offsets not applied: " + failed);
+      char text[200];
+      std::snprintf(text, sizeof text, "calibration top yaw %.2f pitch %.2f, bottom yaw %.2f pitch %.2f deg, applied",
+                    static_cast<double>(o.xTop), static_cast<double>(o.yTop), static_cast<double>(o.xBottom),
+                    static_cast<double>(o.yBottom));
+      const std::string what = std::string(text) + (save ? ", saved to " + calibration_->file() : ", not saved");
       stats_->commands.fetch_add(1);
       llog(INFO) << "Off-Nao: client " << c->peer << ": " << what;
       reply(c, "command", true, what);

@@ -12,7 +12,8 @@
 //  - Rates are wall time (a person watches the stream), like a socket wait's bound (Clock.hpp).
 // Reads: motion, perception, localisation, behaviour, game; the frame slot. Writes: no blackboard
 // section; the "record" command starts and stops the Recorder, "remote" drives the RemoteControl
-// (which Perception applies to behaviour's command), "camera" sets a control on the Camera.
+// (which Perception applies to behaviour's command), "camera" sets a control on the Camera,
+// "calibration" hands camera offsets to Perception's kinematics (and saves them).
 #pragma once
 
 #include <array>
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "blackboard/Blackboard.hpp"
+#include "perception/kinematics/CameraCalibration.hpp"
 #include "perception/vision/camera/Camera.hpp"
 #include "recording/Recorder.hpp"
 #include "thread/Module.hpp"
@@ -58,7 +60,8 @@ class OffNaoTransmitter : public Module {
   OffNaoTransmitter(const OffNaoConfig& config, const Blackboard& bb, std::shared_ptr<OffNaoFrameSlot> frames,
                     std::shared_ptr<recording::Recorder> recorder, std::shared_ptr<OffNaoStats> stats,
                     std::string robotName, std::shared_ptr<RemoteControl> remote = nullptr,
-                    std::shared_ptr<vision::Camera> camera = nullptr);
+                    std::shared_ptr<vision::Camera> camera = nullptr,
+                    std::shared_ptr<kinematics::CameraCalibration> calibration = nullptr);
   ~OffNaoTransmitter() override;
   // Serves the sockets for up to ~50 ms, then streams what is due.
   void tick() override;
@@ -85,6 +88,7 @@ class OffNaoTransmitter : public Module {
   std::shared_ptr<recording::Recorder> recorder_;
   std::shared_ptr<RemoteControl> remote_;
   std::shared_ptr<vision::Camera> camera_;
+  std::shared_ptr<kinematics::CameraCalibration> calibration_;
   std::shared_ptr<OffNaoStats> stats_;
   std::string robot_;
   std::unique_ptr<Io> io_;

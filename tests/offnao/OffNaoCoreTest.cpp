@@ -403,6 +403,26 @@ TEST(RemoteControl, TheRobotsParsersAcceptWhatTheToolSends) {
   }
 }
 
+// The Kinematic calibration tab's "Send to the robot": the change in degrees, relative, through
+// the robot's own parser (roll is not sent: runswift has no roll offset).
+TEST(KinematicCalibration, TheRobotsParserAcceptsTheOffsetsTheToolSends) {
+  std::array<CameraOffsets, 2> change{};
+  change[0].pitch = 2.5f * 3.14159265f / 180;
+  change[1].yaw = -1.0f * 3.14159265f / 180;
+  change[1].roll = 0.1f;
+  const nlohmann::json args = calibrationArgs(change);
+  EXPECT_FALSE(args.contains("roll"));
+  std::string why;
+  const auto a = offnao::parseCalibrationArgs(args, &why);
+  ASSERT_TRUE(a) << why;
+  EXPECT_TRUE(a->relative);
+  EXPECT_TRUE(a->save);
+  EXPECT_NEAR(*a->offsetDeg[0], 0, 1e-5);
+  EXPECT_NEAR(*a->offsetDeg[1], 2.5, 1e-4);
+  EXPECT_NEAR(*a->offsetDeg[2], -1.0, 1e-4);
+  EXPECT_NEAR(*a->offsetDeg[3], 0, 1e-5);
+}
+
 // --- Calibration (§4.8) ---
 
 TEST(Calibration, TrainingARectangleClassifiesItsColour) {

@@ -3,7 +3,7 @@ runswift_add_test(NAME test_recording_format LABEL recording
   SOURCES RecordingFormatTest.cpp RecorderTest.cpp
   LIBS rs_recording)
 runswift_add_test(NAME test_offnao LABEL recording
-  SOURCES OffNaoTest.cpp OffNaoRunswiftTest.cpp
+  SOURCES OffNaoTest.cpp OffNaoRunswiftTest.cpp CalibrationCommandTest.cpp
   LIBS rs_offnao
   DEFINES RUNSWIFT_PATH="$<TARGET_FILE:runswift>")
 add_dependencies(test_offnao runswift)

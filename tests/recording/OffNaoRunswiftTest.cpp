@@ -11,6 +11,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <memory>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -113,5 +118,120 @@ TEST(OffNaoRunswift, RemoteControlReachesWhatPerceptionHandsToMotionAndStopsWhen
   ASSERT_EQ(walk + 2, runs.size()) << "the walk, then STAND to the end: " << seen;
   EXPECT_EQ(runs.back().first, ActionCommand::Body::STAND) << seen;
   EXPECT_GE(runs.back().second, 30) << seen;
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The top camera's camera-to-robot rotation in the next perception record the stream sends.
+std::array<float, 9> topCameraRotation(Client& c) {
+  for (int i = 0; i < 50; ++i) {
+    const json p = c.receiveType("perception");
+    if (p.is_null()) break;
+    const json& t = p["kinematics"]["topCamera"];
+    if (!t.is_array() || t.size() != 12) continue;
+    std::array<float, 9> r{};
+    for (std::size_t k = 0; k < 9; ++k) r[k] = t[k].get<float>();
+    return r;
+  }
+  ADD_FAILURE() << "no perception record with the top camera's pose";
+  return {};
+}
+
+// The angle (degrees) of the rotation between two row-major rotation matrices: acos((tr(A^T B) - 1) / 2).
+double degreesBetween(const std::array<float, 9>& a, const std::array<float, 9>& b) {
+  double trace = 0;
+  for (std::size_t i = 0; i < 9; ++i) trace += static_cast<double>(a[i]) * static_cast<double>(b[i]);
+  return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+}
+
+}  // namespace
+
+// §4.7 live: offsets sent with the calibration command move Perception's camera pose from the next
+// cycle, are saved (kinematics.offsetsfile, by default <config-dir>/<robot>-camera-offsets.cfg)
+// and read back by the next runswift; a bad one is refused, the command line wins over the file.
+TEST(OffNaoRunswift, CameraOffsetsSentFromOffNaoApplyAtOnceAndSurviveARestart) {
+  const fs::path dir = fs::temp_directory_path() / ("rs-offnao-calib-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "config");
+  const fs::path saved = dir / "config" / "testbot-camera-offsets.cfg";
+  const auto start = [&](std::uint16_t port, std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        RUNSWIFT_PATH, "--config-dir", (dir / "config").string(), "--robot", "testbot", "--touch", "Null", "--effector",
+        "Null", "--camera", "none", "--debug.logpath", (dir / "log").string(), "--speech.output", "log",
+        "--debug.gamecontroller", "false", "--debug.naotransmitter", "false", "--debug.naoreceiver", "false",
+        "--debug.shutdowntime", "20", "--offnao.port", std::to_string(port), "--offnao.secret", "e2e"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return std::make_unique<testsupport::ChildProcess>(args, dir / "runswift.out");
+  };
+  std::array<float, 9> before{}, after{};
+  {
+    const std::uint16_t port = freeTcpPort();
+    auto rs = start(port, {});
+    ASSERT_TRUE(rs->started());
+    Client c(port);
+    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port;
+    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
+    ASSERT_TRUE(c.receiveType("reply").value("ok", false));
+    before = topCameraRotation(c);
+    json r = c.command("calibration", {{"cameraoffsetYtop", 50}});
+    EXPECT_FALSE(r.value("ok", true));
+    EXPECT_NE(r.value("reason", "").find("bad field: calibration cameraoffsetYtop is not an angle"), std::string::npos) << r.dump();
+    r = c.command("calibration", {{"cameraoffsetYtop", 4.0}, {"cameraoffsetXbottom", -1.5}});
+    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    EXPECT_NE(r.value("reason", "").find("top yaw 0.00 pitch 4.00, bottom yaw -1.50 pitch 0.00 deg, applied, saved to " +
+                                         saved.string()),
+              std::string::npos)
+        << r.dump();
+    // A relative change on top of it (Off-Nao's tab sends what it previewed over the streamed pose).
+    r = c.command("calibration", {{"cameraoffsetYtop", 1.0}, {"relative", true}});
+    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    EXPECT_NE(r.value("reason", "").find("top yaw 0.00 pitch 5.00"), std::string::npos) << r.dump();
+    // Records already queued may still be of the old pose: the newest one after a short wait.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (int i = 0; i < 5; ++i) after = topCameraRotation(c);
+    EXPECT_NEAR(degreesBetween(before, after), 5.0, 0.05);
+    rs->signal(SIGTERM);
+    ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
+  }
+  ASSERT_TRUE(fs::exists(saved));
+  const std::string text = [&] {
+    std::ifstream in(saved);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_NE(text.find("cameraoffsetYtop=5.0000"), std::string::npos) << text;
+  for (const auto& e : fs::directory_iterator(dir / "config"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  {  // The next runswift starts with the saved offsets.
+    const std::uint16_t port = freeTcpPort();
+    auto rs = start(port, {});
+    ASSERT_TRUE(rs->started());
+    Client c(port);
+    ASSERT_TRUE(c.connected());
+    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
+    EXPECT_NEAR(degreesBetween(after, topCameraRotation(c)), 0.0, 0.05);
+    rs->signal(SIGTERM);
+    ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
+  }
+  {  // The command line over the saved file.
+    const std::uint16_t port = freeTcpPort();
+    auto rs = start(port, {"--kinematics.cameraoffsetYtop", "0"});
+    ASSERT_TRUE(rs->started());
+    Client c(port);
+    ASSERT_TRUE(c.connected());
+    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
+    EXPECT_NEAR(degreesBetween(before, topCameraRotation(c)), 0.0, 0.05);
+    rs->signal(SIGTERM);
+    ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
+  }
+  // A damaged saved file: runswift refuses to start, naming the file and the line.
+  std::ofstream(saved) << "[kinematics]\ncameraoffsetYtop=far\n";
+  auto bad = start(freeTcpPort(), {});
+  EXPECT_EQ(bad->wait(30'000), 2);
+  EXPECT_NE(bad->output().find(saved.string() + ":2: kinematics.cameraoffsetYtop = 'far'"), std::string::npos)
+      << bad->output();
   fs::remove_all(dir);
 }

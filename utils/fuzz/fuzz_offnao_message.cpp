@@ -3,8 +3,9 @@
 // varying size (its first byte picks them); every whole message goes to parseClientMessage.
 // Properties: no crash or sanitizer report; a message is accepted or refused with a reason;
 // an accepted subscription has known parts and a rate in 0..30; a command's args go through the
-// remote and camera parsers, which accept only what is within their limits or say why not; a
+// remote, camera and calibration parsers, which accept only what is within their limits or say why not; a
 // length over the limit breaks the stream for good.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -48,6 +49,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         why.clear();
         if (!parseCameraArgs(cmd->args, &why)) FUZZ_CHECK(!why.empty());
+        why.clear();
+        if (const auto c = parseCalibrationArgs(cmd->args, &why)) {
+          bool any = false;
+          for (const auto& o : c->offsetDeg) {
+            any |= o.has_value();
+            if (o) FUZZ_CHECK(std::isfinite(*o) && *o >= -kCalibrationMaxDeg && *o <= kCalibrationMaxDeg);
+          }
+          FUZZ_CHECK(any);
+        } else {
+          FUZZ_CHECK(!why.empty());
+        }
       }
     }
     if (s.broken()) {

@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
                              {"args", {{"control", "exposure"}, {"value", 40}, {"camera", "bottom"}}}},
                         json{{"type", "command"}, {"secret", "x"}, {"command", "camera"},
                              {"args", {{"control", 19}, {"value", -3}}}},
+                        json{{"type", "command"}, {"secret", "x"}, {"command", "calibration"},
+                             {"args", {{"cameraoffsetYtop", 1.5}, {"cameraoffsetXbottom", -0.4}, {"relative", true}}}},
                         json{{"type", "nonsense"}}}) {
     const auto f = offnao::frame(m);
     stream.insert(stream.end(), f.begin(), f.end());

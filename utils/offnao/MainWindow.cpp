@@ -245,9 +245,26 @@ QWidget* MainWindow::makeKinematics() {
   auto* save = new QPushButton("Save offsets");
   QObject::connect(save, &QPushButton::clicked, this, [this] { saveOffsets(); });
   form->addRow(save);
-  form->addRow(new QLabel("The robot's stream has no calibration command:\n"
-                          "the offsets go to a file in runswift's config form\n"
-                          "(kinematics.cameraoffsetX/Y, §4.7)."));
+  // §4.7 live: the robot adds the change to its offsets, applies them from its next frame and
+  // keeps them in its kinematics.offsetsfile; its stream then shows the new poses, so the
+  // preview's change goes back to 0 (roll stays: runswift has no roll offset).
+  auto* sendOffsets = new QPushButton("Send to the robot");
+  QObject::connect(sendOffsets, &QPushButton::clicked, this, [this] {
+    if (!connected()) return status_->setText("calibration: not connected to a robot");
+    sendCommand("calibration", calibrationArgs(offsets_));
+    for (CameraOffsets& o : offsets_) o.yaw = o.pitch = 0;
+    for (auto* b : {offsetBoxes_[0], offsetBoxes_[1]}) {
+      b->blockSignals(true);
+      b->setValue(0);
+      b->blockSignals(false);
+    }
+    refreshKinematics();
+  });
+  form->addRow(sendOffsets);
+  form->addRow(new QLabel("The offsets move the robot's recorded or streamed camera pose.\n"
+                          "Send: the robot adds the yaw and pitch change to its offsets\n"
+                          "at once and saves them (kinematics.cameraoffsetX/Y, §4.7).\n"
+                          "Save: a file in runswift's config form (roll as a comment)."));
   h->addLayout(form);
   return w;
 }

@@ -201,4 +201,13 @@ std::vector<std::uint8_t> yuyvToRgb(const std::vector<std::uint8_t>& yuyv, int w
   return rgb;
 }
 
+nlohmann::json calibrationArgs(const std::array<CameraOffsets, 2>& change) {
+  constexpr double kToDeg = 180.0 / 3.14159265358979323846;
+  return {{"relative", true},
+          {"cameraoffsetXtop", change[0].yaw * kToDeg},
+          {"cameraoffsetYtop", change[0].pitch * kToDeg},
+          {"cameraoffsetXbottom", change[1].yaw * kToDeg},
+          {"cameraoffsetYbottom", change[1].pitch * kToDeg}};
+}
+
 }  // namespace offnao::tool

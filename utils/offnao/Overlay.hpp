@@ -53,6 +53,11 @@ struct CameraOffsets {
   float roll = 0;   // positive turns the image clockwise
 };
 
+// The stream's "calibration" command's args for the change previewed over the robot's streamed
+// camera poses (robot/transmitter/README.md): the yaw and pitch offsets of both cameras in
+// degrees, relative (added to the robot's). Roll has no runswift option and is not sent.
+nlohmann::json calibrationArgs(const std::array<CameraOffsets, 2>& change);
+
 // The camera's geometry from a perception record's kinematics for an image of the frame's size.
 kinematics::CameraGeometry geometryFor(const recording::KinematicsRecord& k, kinematics::Camera c, int width,
                                        int height, const CameraOffsets& offsets = {});

@@ -20,3 +20,9 @@ target_include_directories(rs_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../.
 target_link_libraries(rs_kinematics
   PUBLIC rs_kinematics_types rs_types Eigen3::Eigen
   PRIVATE Boost::program_options runswift_warnings)
+
+# The offsets changed while runswift runs (Off-Nao's calibration command, issue 18): the hand-over
+# to Perception and the saved file.
+add_library(rs_camera_calibration STATIC CameraCalibration.cpp)
+target_include_directories(rs_camera_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_link_libraries(rs_camera_calibration PUBLIC rs_kinematics PRIVATE rs_utils runswift_warnings)

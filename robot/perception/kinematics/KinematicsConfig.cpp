@@ -49,6 +49,9 @@ void addKinematicsOptions(po::options_description& desc) {
   add(kJointDelayKey, po::value<int>()->default_value(defaults.jointDelayMs),
       "how much older a sensor frame's joint angles are than its stamp (ms, 0..100): a camera "
       "frame's kinematics use the angles of its capture time plus this");
+  add("kinematics.offsetsfile", po::value<std::string>()->default_value(defaults.offsetsFile),
+      "where camera offsets sent from Off-Nao are saved (write + rename) and read back at start-up, "
+      "over the config files' (empty: <config-dir>/<robot>-camera-offsets.cfg; none: never)");
 }
 
 KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
@@ -68,6 +71,7 @@ KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
                                   ": must be 0..100 ms (the joint history holds 160 ms)");
     c.jointDelayMs = v;
   }
+  if (vm.count("kinematics.offsetsfile")) c.offsetsFile = vm["kinematics.offsetsfile"].as<std::string>();
   return c;
 }
 

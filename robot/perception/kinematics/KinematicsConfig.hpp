@@ -12,6 +12,7 @@
 // torso on the support leg: positive leans it forward, so the cameras look further down too.
 #pragma once
 
+#include <string>
 
 namespace boost::program_options {
 class options_description;
@@ -41,6 +42,9 @@ struct KinematicsConfig {
   // passes its own value. Calibrate a robot by sweeping the head over a line: the right delay
   // keeps the line still on the field.
   int jointDelayMs = 10;
+  // kinematics.offsetsfile: where a calibration sent from Off-Nao is saved and read back at
+  // start-up (CameraCalibration.hpp); "" = <config-dir>/<robot>-camera-offsets.cfg, "none" = never.
+  std::string offsetsFile;
 
   CameraMountOffsets mountOffsets() const;  // in radians
   double bodyPitchOffsetRad() const;
