@@ -160,13 +160,16 @@ Simulation::Simulation(const SimConfig& config, Scenario scenario, SimulationOpt
   // GameController packets (its goal colours: the tour then localised at the mirrored spot)
   // and its robots' team packets as its team-mates'.
   const auto [freeGc, freeTeam] = freeUdpPorts();
-  gcPort_ = scenario_.match && scenario_.match->gcPort ? scenario_.match->gcPort : freeGc;
-  teamPort_ = scenario_.match && scenario_.match->teamPort ? scenario_.match->teamPort : freeTeam;
+  gcPort_ = freeGc;
+  teamPort_ = freeTeam;
   if (scenario_.match) {
-    scenario_.match->gcPort = gcPort_;
-    scenario_.match->teamPort = teamPort_;
+    MatchSetup& m = *scenario_.match;
+    if (m.gcPort) gcPort_ = m.gcPort;
+    if (m.teamPort) teamPort_ = m.teamPort;
+    m.gcPort = gcPort_;
+    m.teamPort = teamPort_;
+    match_ = std::make_unique<Match>(m, config_.field, config_.ball.radius, scenario_);
   }
-  if (scenario_.match) match_ = std::make_unique<Match>(*scenario_.match, config_.field, config_.ball.radius, scenario_);
   if (scenario_.cameras && scenario_.cameraMode == CameraMode::Perfect)
     perfect_ = std::make_unique<PerfectVision>(config_.field, config_.ball.radius, PerfectVisionModel{}, scenario_.seed);
   library_ = std::make_unique<dcmhost::AgentLibrary>(options_.agentLibrary);
