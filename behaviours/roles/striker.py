@@ -42,6 +42,7 @@ DRIBBLE_SIDE_MM = 250       # not with the ball this near a side line (pushed ou
 DRIBBLE_APPROACH = math.radians(90)   # far from the goal and within this of behind the ball:
                             # approach the point behind it (forward kick only), whence the
                             # dribble starts, rather than the nearest of the three points
+DRIBBLE_GLANCE = True       # Dribble Forward glances at the goal to keep localised
 KICK_CERTAINTY = 5000       # no kick while localisation has not converged (the bridge's sd
                             # 1e4): seed 1 kicked the ball out over the side line so
 KICK_LOOK = True            # after a kick, look where it sent the ball before scanning
@@ -114,6 +115,8 @@ class Striker:
         return abs(math.remainder(to_goal - to_ball, 2 * math.pi)) < DRIBBLE_APPROACH
 
     def tick(self, world):
+        # Glance at the goal now and then while dribbling it on (skills/ball.py GLANCE_EVERY).
+        self.ball.glance_at = self.goal(world) if DRIBBLE_GLANCE and self.play == "dribble_field" else None
         cmd = self.ball.tick(world)      # head (and a search turn while the ball is lost)
         if self.ball.ball_gone(world) or (self.ball.ball_lost(world) and self.ball.state == "scan"):
             return cmd

@@ -34,6 +34,22 @@ LOCALISE_FRAMES = 25       # a look towards the goals before the sweep
 LOCALISE_MAX_FRAMES = 45   # the longest glance away from the ball
 LOCALISE_EVERY = 150       # tracking frames between glances while un-localised
 FRAME_S = 1 / 30.0
+# Glances ahead while dribbling (issue 14): with the head down on the ball for a long dribble
+# only the lines at the feet are seen and the pose drifts unnoticed (seed 14: 330 mm off in
+# 2 s with sd 100, 900 mm and "not converged" 8 s later); the striker asks for a glance at
+# the goal every GLANCE_EVERY tracking frames whatever the sd says. Level with the top camera
+# (16.9 deg either side) a whole post is in view from 1.6 m (camera 480 mm up, posts 800 mm).
+GLANCE_EVERY = 75          # frames of tracking between glances (2.5 s)
+GLANCE_FRAMES = 18         # a glance's length (the head needs ~0.3 s up and back)
+GLANCE_PITCH = 0.0
+# Not converged (the bridge's sd 1e4) at the ball, the kick is held (striker KICK_CERTAINTY):
+# localising is then the only way on, so the sweep starts at once, often, and long (seed 14
+# stood 24 s at the ball with a glance every 5 s of at most 1.5 s toward where the goal was
+# thought to be).
+UNCONVERGED_SD = 5000
+UNCONVERGED_NEAR_MM = 600
+UNCONVERGED_EVERY = 30     # tracking frames between sweeps
+UNCONVERGED_FRAMES = 105   # a sweep's length (3.5 s)
 TURN_RATE = 1.6            # rad/s, FastWalk's turn at 0.35 rad/step (walk-turn.scn: 92.6 deg/s)
 
 # (pitch rad, yaw limit rad, camera): near the feet, in between, far, high (posts). The first
@@ -63,6 +79,7 @@ class BallSkill:
         self.camera = "bottom"
         self.turning_to_look = False
         self.expect = None          # (field (x, y) where the ball should be, until_s)
+        self.glance_at = None       # field (x, y) to glance at now and then (set by the role)
 
     def expect_at(self, world, rr, seconds):
         """A hint of where a lost ball has gone (robot-relative, mm): the striker's kick sent it
@@ -121,12 +138,23 @@ class BallSkill:
         if not self.ball_lost(world):
             if self.state in ("scan", "look"):
                 self._enter("track")
-            if self.state == "track" and not self.localised(world) and world.ball.frames_since_seen == 0 \
-                    and self.frames_in_state > LOCALISE_EVERY:
-                self._enter("localise")       # a glance up now and then (§7.5.2 Localise)
+            if self.state == "track" and world.ball.frames_since_seen == 0:
+                if self._unconverged_at_ball(world) and self.frames_in_state > UNCONVERGED_EVERY:
+                    self._enter("localise")
+                elif not self.localised(world) and self.frames_in_state > LOCALISE_EVERY:
+                    self._enter("localise")       # a glance up now and then (§7.5.2 Localise)
+                elif self.glance_at is not None and self.frames_in_state > GLANCE_EVERY:
+                    self._enter("glance")
         elif self.state == "track":
             self._enter("look")
-        if self.state == "localise" and (self.localised(world) or self.frames_in_state > LOCALISE_MAX_FRAMES):
+        if self.state == "localise":
+            if self._unconverged_at_ball(world):
+                done = self.frames_in_state > UNCONVERGED_FRAMES
+            else:
+                done = self.localised(world) or self.frames_in_state > LOCALISE_MAX_FRAMES
+            if done:
+                self._enter("look" if self.ball_lost(world) else "track")
+        if self.state == "glance" and (self.glance_at is None or self.frames_in_state > GLANCE_FRAMES):
             self._enter("look" if self.ball_lost(world) else "track")
         if self.state == "look" and self.frames_in_state > LOOK_FRAMES and \
                 not ((self._at_feet(world) or self._behind(world)) and self.frames_in_state < AT_FEET_FRAMES):
@@ -145,6 +173,8 @@ class BallSkill:
             head, body = self._look(world)
         elif self.state == "localise":
             head = self._localise(world)
+        elif self.state == "glance":
+            head = self._glance(world)
         else:
             head, body = self._scan(world)
         cmd = Command(head=head, camera=self.camera)
@@ -198,7 +228,23 @@ class BallSkill:
         u = 1.0 - phase if phase < 1.0 else phase - 1.0                               # 1..0..1
         return side * NEAR_SWEEP_YAW * (2.0 * u - 1.0)
 
+    def _unconverged_at_ball(self, world):
+        return world.pose_sd[0] >= UNCONVERGED_SD and world.ball.known and \
+            math.hypot(*world.ball.rr) < UNCONVERGED_NEAR_MM
+
+    def _glance(self, world):
+        rx, ry = to_relative(world.pose, *self.glance_at)
+        self.camera = "top"
+        yaw = max(-1.2, min(1.2, math.atan2(ry, rx)))
+        return Head(yaw, GLANCE_PITCH, 0.6, 0.6)
+
     def _localise(self, world):
+        if self._unconverged_at_ball(world):
+            # Where the goal "should be" means nothing unconverged: sweep level at once.
+            self.camera = "top"
+            phase = (self.frames_in_state * FRAME_S * 1.2) % 4.0   # left-right, 3.3 s a period
+            yaw = 2.0 * (phase - 1 if phase < 2 else 3 - phase)
+            return Head(yaw, GLANCE_PITCH, 0.5, 0.5)
         # Look towards where the opponent goal should be, then sweep high (full_scan: at once).
         gx = world.field.GOAL_POST_X if world.field else 2975
         pitch, limit, cam = LEVELS[3]

@@ -15,7 +15,8 @@ from geometry import clamp, normalise, to_relative
 
 CLOSE_MM = 600      # §7.5.1: state A below this
 FAR_MM = 1500       # §7.5.1: state B above this
-MAX_FORWARD = 70    # mm/step, FastWalkConfig.maxForwardMm
+MAX_FORWARD = 80    # mm/step, FastWalkConfig.maxForwardMm (issue 16: 80 with the 24 mm lift,
+                    # no fall in 300 s of random walking on 10 varied robots, realistic profile)
 MAX_BACKWARD = 25   # mm/step
 MAX_LEFT = 30       # mm/step
 MAX_TURN = 0.35     # rad/step
