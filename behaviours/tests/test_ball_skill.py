@@ -110,3 +110,58 @@ def test_a_lost_ball_with_a_hint_is_looked_for_there_first():
     world.ball.pos = (150.0, -60.0)
     cmd = s.tick(world)
     assert cmd.head.yaw < 1.2, cmd.head
+
+
+def test_a_role_asked_glance_looks_up_at_the_point_now_and_then_and_comes_back():
+    """Dribbling (striker DRIBBLE_GLANCE) the head leaves the ball for a level look at the goal
+    every GLANCE_EVERY frames, however small the pose's sd, and goes back to the ball."""
+    from skills.ball import GLANCE_EVERY, GLANCE_FRAMES, GLANCE_PITCH
+    w = FakeWorld(ball=(600.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    s.glance_at = (3000.0, 0.0)
+    states = []
+    for _ in range(3 * (GLANCE_EVERY + GLANCE_FRAMES)):
+        cmd = s.tick(w.world_for(r))
+        w.apply(r, cmd)
+        states.append(s.state)
+        if s.state == "glance":
+            assert cmd.camera == "top" and abs(cmd.head.pitch - GLANCE_PITCH) < 1e-9
+    starts = sum(1 for a, b in zip(states, states[1:]) if a != "glance" and b == "glance")
+    assert starts >= 2, starts
+    assert states.count("glance") <= starts * (GLANCE_FRAMES + 2)
+    s.glance_at = None                      # the role no longer asks: no more glances
+    for _ in range(3 * GLANCE_EVERY):
+        w.apply(r, s.tick(w.world_for(r)))
+        assert s.state != "glance"
+
+
+def test_unconverged_at_the_ball_sweeps_at_once_and_long():
+    """Localisation not converged (the bridge's sd 1e4) with the ball at the feet, where the
+    striker holds its kick: the level sweep starts within a second and lasts seconds, not
+    the 1.5 s glance every 5 s of an un-localised robot elsewhere."""
+    import dataclasses
+    from skills.ball import UNCONVERGED_EVERY, UNCONVERGED_FRAMES
+    w = FakeWorld(ball=(300.0, 0.0))
+    s = BallSkill()
+    r = w.add(2, (0.0, 0.0, 0.0), None)
+    states, yaws = [], []
+    for _ in range(UNCONVERGED_EVERY + UNCONVERGED_FRAMES + 30):
+        world = dataclasses.replace(w.world_for(r), pose_sd=(1e4, 1e4, 3.0))
+        cmd = s.tick(world)
+        w.apply(r, cmd)
+        states.append(s.state)
+        if s.state == "localise":
+            yaws.append(cmd.head.yaw)
+    first = states.index("localise")
+    assert first <= UNCONVERGED_EVERY + 2, first
+    assert states.count("localise") >= UNCONVERGED_FRAMES - 5
+    assert max(yaws) > 1.5 and min(yaws) < -1.5          # the sweep goes round both sides
+    # Far from the ball the old rhythm holds: no sweep within the first second.
+    w2 = FakeWorld(ball=(2500.0, 0.0))
+    s2 = BallSkill()
+    r2 = w2.add(2, (0.0, 0.0, 0.0), None)
+    for _ in range(40):
+        world = dataclasses.replace(w2.world_for(r2), pose_sd=(1e4, 1e4, 3.0))
+        w2.apply(r2, s2.tick(world))
+        assert s2.state != "localise"
