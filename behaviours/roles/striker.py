@@ -17,7 +17,6 @@ skill's parameters for the situation:
  - Default: line up and kick with the default parameters.
 The ball skill keeps the head on the ball throughout; robot avoidance (§7.6.6) biases the walk.
 """
-import dataclasses
 import math
 
 from command import Command
@@ -43,7 +42,6 @@ DRIBBLE_SIDE_MM = 250       # not with the ball this near a side line (pushed ou
 DRIBBLE_APPROACH = math.radians(90)   # far from the goal and within this of behind the ball:
                             # approach the point behind it (forward kick only), whence the
                             # dribble starts, rather than the nearest of the three points
-OFF_FIELD_MM = 250          # a pose estimate this far outside the field lines is not believed
 DRIBBLE_GLANCE = True       # Dribble Forward glances at the goal to keep localised
 KICK_CERTAINTY = 5000       # no kick while localisation has not converged (the bridge's sd
                             # 1e4): seed 1 kicked the ball out over the side line so
@@ -117,13 +115,6 @@ class Striker:
         return abs(math.remainder(to_goal - to_ball, 2 * math.pi)) < DRIBBLE_APPROACH
 
     def tick(self, world):
-        # A pose well off the field is a localisation jump, not where the robot is: in the
-        # bench's traces the estimate jumped to the carpet's edge ((3425, -2425), (3377, 2201),
-        # (-1552, -2348)) with sd 250 while the robot stood at a ball well inside, and seed 15
-        # kicked the ball back towards its own half from such a pose. The striker treats it as
-        # not converged: the kick is held and the ball skill sweeps for landmarks.
-        if off_field(world):
-            world = dataclasses.replace(world, pose_sd=(1e4, 1e4, 3.0))
         # Glance at the goal now and then while dribbling it on (skills/ball.py GLANCE_EVERY).
         self.ball.glance_at = self.goal(world) if DRIBBLE_GLANCE and self.play == "dribble_field" else None
         cmd = self.ball.tick(world)      # head (and a search turn while the ball is lost)
@@ -154,12 +145,6 @@ class Striker:
         ball_heading = math.atan2(world.ball.rr[1], world.ball.rr[0])
         cmd.body = self.unstick.tick(world, striker_avoid(world, body, ball_heading))
         return cmd
-
-
-def off_field(world):
-    f = world.field
-    return abs(world.pose[0]) > f.GOAL_LINE_X + OFF_FIELD_MM or \
-        abs(world.pose[1]) > f.SIDE_LINE_Y + OFF_FIELD_MM
 
 
 def as_command(body, head_cmd):

@@ -236,28 +236,3 @@ def test_a_side_kick_goes_on_the_filtered_ball_the_cameras_cannot_see():
     actions = [k.tick(world, (0.0, 2000.0), careful=False, kick_mask=("left",)).action
                for _ in range(SETTLE_FRAMES + 3)]
     assert actions[0] == "STAND" and "KICK" in actions, actions
-
-
-def test_a_pose_off_the_field_holds_the_kick():
-    """A pose estimate beyond the field lines (a localisation jump to the carpet's edge) is
-    not believed: the striker at a ball ready to kick holds it, as when not converged."""
-    import dataclasses
-    goal = (FIELD.GOAL_LINE_X, 0.0)
-
-    def kicks_with(shift):
-        ball = (1000.0, 0.0)
-        w = FakeWorld(ball=ball, seed=1)
-        s = Striker()
-        r = w.add(2, (600.0, 0.0, 0.0), s)
-        real = w.world_for
-
-        def shifted(rr):
-            world = real(rr)
-            # The estimate is displaced by `shift` (the robot itself is where it is).
-            return dataclasses.replace(world, pose=(world.pose[0] + shift[0], world.pose[1] + shift[1], world.pose[2]))
-        w.world_for = shifted
-        return w.run(20, until=first_kick)
-    assert kicks_with((0.0, 0.0))
-    assert kicks_with((0.0, 1500.0))                  # wrong but on the field: kicks
-    assert not kicks_with((0.0, FIELD.SIDE_LINE_Y + 400.0))
-    assert not kicks_with((FIELD.GOAL_LINE_X + 400.0, 0.0))
