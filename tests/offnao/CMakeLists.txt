@@ -37,3 +37,10 @@ if(TARGET test_offnao_team)
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/test_offnao_team_fixture.cmake")
 endif()
+# Auto Tune end to end against the simulator, in a network namespace of its own (the script says why).
+if(TARGET simulator AND TARGET runswift AND TARGET agent)
+  add_test(NAME offnao_autotune_in_simulator
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/autotune_in_simulator.sh $<TARGET_FILE:simulator> $<TARGET_FILE:offnao>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(offnao_autotune_in_simulator PROPERTIES LABELS offnao TIMEOUT 90 SKIP_RETURN_CODE 77)
+endif()

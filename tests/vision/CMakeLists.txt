@@ -28,3 +28,6 @@ runswift_add_test(NAME test_vision_sim_frames LABEL vision TIMEOUT 60
   DEFINES RUNSWIFT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 runswift_add_test(NAME test_vision_robots LABEL vision
   SOURCES RobotDetectorTest.cpp LIBS rs_vision)
+# The simulated camera's controls (issue 18: Off-Nao's Auto Tune against the simulator).
+runswift_add_test(NAME test_vision_sim_camera_controls LABEL vision
+  SOURCES SimCameraControlsTest.cpp LIBS rs_vision)

@@ -566,9 +566,36 @@ void MainWindow::refreshCamera() {
   if (f) entropy_->setText(QString("entropy of the newest frame: %1 bits").arg(imageEntropy(f->yuyv.data(), f->width, f->height), 0, 'f', 3));
 }
 
+void MainWindow::startAutoTune(const std::vector<std::pair<std::string, int>>& start) {
+  for (std::size_t i = 0; i < controls_.size(); ++i) controls_[i].value = controlBoxes_[i]->value();
+  for (const auto& [name, value] : start) {
+    auto it = std::find_if(controls_.begin(), controls_.end(), [&](const CameraControl& c) { return c.name == name; });
+    if (it == controls_.end()) throw std::invalid_argument("--autotune: no camera control '" + name + "'");
+    if (value < it->min || value > it->max)
+      throw std::invalid_argument("--autotune: " + name + " is " + std::to_string(it->min) + ".." + std::to_string(it->max));
+    it->value = value;
+    controlBoxes_[static_cast<std::size_t>(it - controls_.begin())]->setValue(value);
+  }
+  // The camera the robot streams now is the one tuned.
+  if (const auto f = state_.lastFrame()) settingsCamera_->setCurrentIndex(f->which == kinematics::Camera::Top ? 0 : 1);
+  sendCameraSettings(controls_, true);
+  climb_ = std::make_unique<HillClimb>(controls_);
+  climbFrameUs_ = -1;
+  tune_ = {};
+  tune_.started = true;
+  autoTuneStep();
+}
+
 void MainWindow::autoTuneStep() {
-  // One step per new frame: measure what the last settings gave, send the next candidate.
-  const auto f = state_.lastFrame();
+  // One step per settled frame: measure what the last settings gave, send the next candidate.
+  // The frames that arrive right after a send were mostly taken before the robot applied it
+  // (the command's trip, the camera's and the stream's queues: measured against the simulator,
+  // every trial then measured the old settings and the climb never moved), so the next
+  // kSettleFrames new frames are skipped first.
+  constexpr int kSettleFrames = 3;
+  // The frames of the camera being tuned (the other camera's, when the robot streams both or
+  // switches, say nothing about these settings).
+  const auto& f = state_.frame[static_cast<std::size_t>(settingsCamera_->currentIndex() == 0 ? 0 : 1)];
   if (!climb_ || !f || !connected()) {
     if (climb_ && !connected()) {
       entropy_->setText("Auto Tune needs a robot: a recording's settings cannot change");
@@ -577,11 +604,25 @@ void MainWindow::autoTuneStep() {
     return;
   }
   if (f->timestampUs == climbFrameUs_) return;
-  if (climbFrameUs_ >= 0) climb_->report(imageEntropy(f->yuyv.data(), f->width, f->height));
+  if (climbFrameUs_ >= 0 && climbSettle_ > 0) {
+    climbFrameUs_ = f->timestampUs;
+    --climbSettle_;
+    return;
+  }
+  if (climbFrameUs_ >= 0) {
+    const double e = imageEntropy(f->yuyv.data(), f->width, f->height);
+    if (climb_->trials() == 0) tune_.startEntropy = e;
+    climb_->report(e);
+  }
   climbFrameUs_ = f->timestampUs;
+  tune_.trials = climb_->trials();
+  tune_.bestEntropy = climb_->bestEntropy();
+  tune_.best = climb_->best();
+  tune_.done = climb_->done();
   const auto& c = climb_->done() ? climb_->best() : climb_->candidate();
   for (std::size_t i = 0; i < c.size(); ++i) controlBoxes_[i]->setValue(c[i].value);
   sendCameraSettings(c, false);
+  climbSettle_ = kSettleFrames;
   entropy_->setText(QString("Auto Tune: %1 trials, best %2 bits%3")
                         .arg(climb_->trials())
                         .arg(climb_->bestEntropy(), 0, 'f', 3)

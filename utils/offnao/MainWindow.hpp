@@ -62,6 +62,17 @@ class MainWindow : public QMainWindow {
   void pressKeys(const std::string& keys) {
     for (char k : keys) remote_.keyDown(static_cast<unsigned char>(k));
   }
+  // The scripted mode's --autotune: the controls named in `start` set to their values and sent to
+  // the robot (all of them), then Auto Tune from there, as the Camera tab's button. Throws
+  // std::invalid_argument on a name that is no control or a value outside its range.
+  void startAutoTune(const std::vector<std::pair<std::string, int>>& start);
+  struct AutoTuneSummary {
+    bool started = false, done = false;
+    int trials = 0;
+    double startEntropy = -1, bestEntropy = -1;  // bits: the first frame measured, the best
+    std::vector<CameraControl> best;
+  };
+  const AutoTuneSummary& autoTune() const { return tune_; }
   const StreamCounts& counts() const { return counts_; }
   const RobotState& state() const { return state_; }
   bool connected() const;
@@ -107,7 +118,9 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<vision::ColourTable> trained_;
   float cloudYaw_ = 0.6f, cloudPitch_ = 0.4f;
   std::unique_ptr<HillClimb> climb_;
+  AutoTuneSummary tune_;
   std::int64_t climbFrameUs_ = 0;
+  int climbSettle_ = 0;  // new frames still to skip before measuring the settings sent last
   std::string lastError_;
 
   QTabWidget* tabs_ = nullptr;

@@ -2,15 +2,22 @@
 //   offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]
 //          [--colour-table FILE] [--offsets-file FILE]
 //          [--screenshot-dir DIR [--tab all|NAME,...]] [--frames N] [--seconds S] [--keys KEYS]
+//          [--autotune START]
 // The scripted mode (--screenshot-dir): opens the recording (at --frame) or waits for --frames
 // camera frames from the stream (at most --seconds; --frames 0: for --seconds), shows each tab,
 // saves a PNG of each, prints what it received (frames/s, MB/s) and exits: 0 if everything asked
-// for was there, 1 if not, 2 on bad arguments.
+// for was there, 1 if not, 2 on bad arguments. --autotune START (live, scripted): at the first
+// frame, sets the camera controls START names ("exposure=60,gain=64", "-": none) on the robot and
+// runs the Camera tab's Auto Tune for --seconds (or until it is done), then prints its trials, the
+// entropy it started from and the best, and the best settings.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +31,8 @@ int usage(const std::string& why) {
                "usage: offnao [--connect HOST:PORT] [--secret S] [--rate HZ] [--open FILE] [--frame N]\n"
                "              [--colour-table FILE] [--offsets-file FILE]\n"
                "              [--screenshot-dir DIR [--tab all|overview,vision,...]] [--frames N] [--seconds S]\n"
-               "              [--keys KEYS]   (remote-control keys held from the start, e.g. RW)\n",
+               "              [--keys KEYS]   (remote-control keys held from the start, e.g. RW)\n"
+               "              [--autotune START]   (live: Auto Tune from START, e.g. exposure=60,gain=64 or -)\n",
                why.c_str());
   return 2;
 }
@@ -56,6 +64,24 @@ std::vector<std::string> splitTabs(const std::string& s) {
   return out;
 }
 
+// "name=value,name=value" ("-" or "": none).
+std::vector<std::pair<std::string, int>> parseControls(const std::string& s) {
+  std::vector<std::pair<std::string, int>> out;
+  if (s.empty() || s == "-") return out;
+  std::size_t at = 0;
+  while (at <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', at), s.size());
+    const std::string item = s.substr(at, comma - at);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--autotune: \"" + item + "\" is not name=value");
+    out.emplace_back(item.substr(0, eq), static_cast<int>(number("--autotune " + item.substr(0, eq), item.substr(eq + 1),
+                                                                 -1e6, 1e6)));
+    at = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,6 +90,7 @@ int main(int argc, char** argv) {
   offnao::tool::WindowOptions options;
   std::string open, connect, shotDir, tabs = "all", keys;
   std::size_t frame = 0, wantFrames = 1;
+  std::optional<std::vector<std::pair<std::string, int>>> autotune;
   double seconds = 10;
   try {
     for (int i = 1; i < args.size(); ++i) {
@@ -82,6 +109,7 @@ int main(int argc, char** argv) {
       else if (a == "--screenshot-dir") shotDir = value();
       else if (a == "--tab") tabs = value();
       else if (a == "--keys") keys = value();
+      else if (a == "--autotune") autotune = parseControls(value());
       else if (a == "--frame") frame = static_cast<std::size_t>(number(a, value(), 0, 1e9));
       else if (a == "--frames") wantFrames = static_cast<std::size_t>(number(a, value(), 0, 1e9));
       else if (a == "--seconds") seconds = number(a, value(), 0.1, 1e6);
@@ -93,6 +121,8 @@ int main(int argc, char** argv) {
     return usage(e.what());
   }
   if (!open.empty() && !connect.empty()) return usage("--open and --connect: one source at a time");
+  if (autotune && (connect.empty() || shotDir.empty()))
+    return usage("--autotune needs --connect (a recording's settings cannot change) and --screenshot-dir");
   QString host;
   quint16 port = 0;
   if (!connect.empty()) {
@@ -129,8 +159,19 @@ int main(int argc, char** argv) {
   QTimer poll;
   QObject::connect(&poll, &QTimer::timeout, &app, [&] {
     const bool live = !connect.empty();
-    // --frames 0: stream for the whole --seconds (the throughput figures).
-    const bool enough = !live || (wantFrames > 0 && w.counts().frames >= wantFrames);
+    if (autotune && !w.autoTune().started && w.counts().frames > 0) {
+      try {
+        w.startAutoTune(*autotune);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "offnao: %s\n", e.what());
+        poll.stop();
+        QApplication::exit(2);
+        return;
+      }
+    }
+    // --frames 0: stream for the whole --seconds (the throughput figures); --autotune: until done.
+    const bool enough = !live || (autotune ? w.autoTune().done
+                                           : wantFrames > 0 && w.counts().frames >= wantFrames);
     if (!enough && clock.elapsed() < static_cast<qint64>(seconds * 1000)) return;
     poll.stop();
     const double s = static_cast<double>(clock.elapsed()) / 1000;
@@ -149,6 +190,15 @@ int main(int argc, char** argv) {
                      w.lastError().c_str());
         rc = 1;
       }
+    }
+    if (autotune) {
+      const auto& t = w.autoTune();
+      std::string best;
+      for (const auto& ctl : t.best) best += (best.empty() ? "" : ",") + ctl.name + "=" + std::to_string(ctl.value);
+      std::printf("offnao: auto tune: %s, %d trials, entropy %.3f -> %.3f bits; best %s\n",
+                  !t.started ? "never started (no frame)" : t.done ? "done" : "stopped at --seconds", t.trials,
+                  t.startEntropy, t.bestEntropy, best.c_str());
+      if (!t.started || t.trials < 2) rc = 1;
     }
     for (const std::string& f : w.screenshots(shotDir, splitTabs(tabs))) std::printf("offnao: wrote %s\n", f.c_str());
     std::fflush(stdout);

@@ -21,6 +21,7 @@ add_library(rs_vision STATIC
   VisionConfig.cpp
   camera/CameraSettings.cpp
   camera/NaoCamera.cpp
-  camera/SimCamera.cpp)
+  camera/SimCamera.cpp
+  camera/SimCameraControls.cpp)
 target_include_directories(rs_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(rs_vision PUBLIC rs_vision_types rs_kinematics rs_types PRIVATE Boost::program_options runswift_warnings)

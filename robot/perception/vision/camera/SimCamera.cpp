@@ -114,6 +114,7 @@ bool SimCamera::take(int k, CameraFrame& out, bool& torn) {
       if (n > prev + 1) skipped_ += n - prev - 1;
       lastRead_[k] = n;
       lastStampUs_ = t;
+      controls_[static_cast<std::size_t>(k)].apply(frame_.data(), frame_.size());  // issue 18: Auto Tune's controls
       out.yuyv = frame_.data();
       out.width = static_cast<int>(block_->width);
       out.height = static_cast<int>(block_->height);

@@ -27,6 +27,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -38,6 +39,7 @@
 
 #include "perception/vision/VisionTypes.hpp"
 #include "perception/vision/camera/Camera.hpp"
+#include "perception/vision/camera/SimCameraControls.hpp"
 
 namespace vision {
 
@@ -131,9 +133,17 @@ class SimCamera : public Camera {
   CameraFrame read() override;
   // Also tells the simulator (Selected and Detections modes render or detect only this one).
   void select(kinematics::Camera which) override;
-  // The simulator renders its image with its own settings: no V4L2 control to set (issue 18).
-  std::string setControl(kinematics::Camera, std::uint32_t, std::int32_t) override {
-    return "the camera is the simulator's: it renders its own image, there is no V4L2 control to set";
+  // Issue 18: the controls Auto Tune turns, as a transform of the rendered pixels
+  // (SimCameraControls.hpp), per camera, from the next frame read. Perfect perception has no
+  // pixels: refused.
+  std::string setControl(kinematics::Camera which, std::uint32_t id, std::int32_t value) override {
+    if (mode_ == simcam::kModeDetections)
+      return "the camera is the simulator's perfect perception: detections, no pixels a control could change";
+    return controls_[which == kinematics::Camera::Top ? 0 : 1].set(id, value);
+  }
+  bool hasControls() const override { return mode_ != simcam::kModeDetections; }
+  SimCameraControls::Values controls(kinematics::Camera which) const {
+    return controls_[which == kinematics::Camera::Top ? 0 : 1].values();
   }
 
   // Frames the simulator wrote after this reader opened that it never delivered (it was slower
@@ -160,6 +170,7 @@ class SimCamera : public Camera {
   std::uint32_t mode_ = simcam::kModeBoth;
   std::vector<std::uint8_t> frame_;
   VisionFrame detections_{};
+  std::array<SimCameraControls, 2> controls_;  // by camera
   std::uint64_t skipped_ = 0;
 };
 

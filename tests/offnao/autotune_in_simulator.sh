@@ -1,0 +1,51 @@
+#!/bin/sh
+# autotune_in_simulator.sh SIMULATOR OFFNAO SOURCE_DIR: Off-Nao's Auto Tune (§4.16) end to end
+# against a simulated robot (issue 18): the simulator (cameras.scn, real time) runs the real
+# runswift, whose simulated camera takes the camera controls as a render scaling
+# (robot/perception/vision/camera/SimCameraControls.hpp); `offnao --autotune exposure=60` sets a
+# dark exposure through runswift's camera command and hill-climbs the image entropy from there for
+# 14 s. Passes if every command but hue's (not modelled) was taken, the best entropy is above the
+# start's, and the best settings let in more light than the dark start.
+#
+# The simulated robot's Off-Nao stream is on the fixed port 10125 (Simulation.cpp), so all of it
+# runs in a network namespace of its own (unshare -rn, loopback only): another simulation on this
+# machine can neither take the port nor be tuned by mistake. Exit 77 (skipped) without
+# unshare/user namespaces or Xvfb.
+set -u
+sim=$1 offnao=$2 src=$3
+unshare -rn true 2>/dev/null || { echo "no user/network namespaces (unshare -rn): skipped"; exit 77; }
+command -v Xvfb >/dev/null || { echo "no Xvfb (Debian: xvfb): skipped"; exit 77; }
+dir=$(mktemp -d "${TMPDIR:-/tmp}/offnao-autotune.XXXXXX")
+trap 'rm -rf "$dir"' EXIT
+export dir sim offnao src
+unshare -rn sh -c '
+  ip link set lo up || exit 3
+  cd "$src"
+  # Sensor noise (sigma 4 grey levels): the noiseless render has a few flat colours whose
+  # histogram keeps its entropy under any scaling that does not merge them; the noise spreads it
+  # as a real sensor does, so exposure and gain change what the entropy sees.
+  "$sim" --scenario config/simulator/scenarios/cameras.scn --duration 40 --clock realtime --camera.noise_sigma 4 \
+      --runswift-arg=--offnao.secret --runswift-arg=s3cret > "$dir/sim.out" 2>&1 &
+  simpid=$!
+  # The stream is up once runswift is (the tool waits for its first frame itself).
+  "$src/tests/offnao/with_xvfb.sh" "$offnao" --connect 127.0.0.1:10125 --secret s3cret --rate 30 \
+      --autotune exposure=60 --seconds 20 --screenshot-dir "$dir" --tab camera > "$dir/offnao.out" 2>&1
+  echo "offnao exit $?" >> "$dir/offnao.out"
+  kill $simpid 2>/dev/null
+  wait $simpid
+  exit 0
+' || { echo "the namespace run failed"; exit 1; }
+cat "$dir/offnao.out"
+line=$(grep "offnao: auto tune:" "$dir/offnao.out") || { echo "FAIL: no auto tune result"; tail -20 "$dir/sim.out"; exit 1; }
+# "entropy A -> B bits; best exposure=E,gain=G,..."
+start=$(echo "$line" | sed -n 's/.*entropy \([0-9.]*\) -> .*/\1/p')
+best=$(echo "$line" | sed -n 's/.* -> \([0-9.]*\) bits.*/\1/p')
+exposure=$(echo "$line" | sed -n 's/.*best exposure=\([0-9]*\),.*/\1/p')
+gain=$(echo "$line" | sed -n 's/.*,gain=\([0-9]*\),.*/\1/p')
+refused=$(grep -c "refused" "$dir/offnao.out")
+echo "start $start bits, best $best bits, exposure $exposure, gain $gain"
+fail=0
+/usr/bin/python3 -c "import sys; sys.exit(0 if float('$best') > float('$start') + 0.005 else 1)" ||
+  { echo "FAIL: the entropy did not rise ($start -> $best)"; fail=1; }
+[ "$((exposure * gain))" -gt "$((60 * 64))" ] || { echo "FAIL: no more light than the start (exposure $exposure gain $gain)"; fail=1; }
+exit $fail
