@@ -236,12 +236,15 @@ int stopStart(Context& c) {
     sumStop += stopped;
     maxStop = std::max(maxStop, stopped);
     sumDist += b.x - a.x;
-    // Back to the start, standing, so that ten runs fit on the field.
+    // Back to the start, standing, so that ten runs fit on the field, and settled as at the
+    // first start. The teleport sets the robot down in poses::stand(), not the walk's crouch:
+    // walking off 0.5 s later made variation seeds 1 and 8 fall under the realistic profile
+    // (40 ms latency, the torque-speed line) in their second or third start, never in a stop.
     JointValues stand;
     stand.angles = poses::stand();
     stand.stiffnesses.fill(1);
     if (!rig->fallen()) rig->world().placeRobot(0, c.rig.x, c.rig.y, 0, stand);
-    rig->run(standRequest(), 0.5);
+    settle(*rig);
   }
   std::printf("stop/start x%d from %.0f mm/step: %s; the walk took %.2f s on average (max %.2f s) and %.0f mm to "
               "stop\n",
