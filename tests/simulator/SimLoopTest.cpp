@@ -319,4 +319,26 @@ TEST(SimLoop, PerfectPerceptionFeedsRunswiftsPerceptionWithoutRendering) {
   EXPECT_LE(ticks, static_cast<long>(frames + 3)) << "at most one tick per detections frame";
 }
 
+// A camera calibration Off-Nao sends to a simulated robot is saved in that robot's run folder,
+// not in the checkout's config/ where every later simulation on the host would read it back;
+// a scenario that names its own file keeps it (and the option is not given twice, which
+// runswift's command line refuses).
+TEST(SimLoop, CameraCalibrationsStayInTheRobotsRunFolder) {
+  sim::Scenario sc = simloop::scenario("cameras.scn");
+  const sim::SimulationOptions o = simloop::options("offsets");
+  auto offsetsFiles = [](const std::vector<std::string>& cmd) {
+    std::vector<std::string> files;
+    for (std::size_t i = 0; i + 1 < cmd.size(); ++i)
+      if (cmd[i] == "--kinematics.offsetsfile") files.push_back(cmd[i + 1]);
+    return files;
+  };
+  {
+    sim::Simulation s(simloop::config(), sc, o);
+    EXPECT_EQ(offsetsFiles(s.runswiftCommand(0)), std::vector<std::string>{o.runDir + "/robot0/camera-offsets.cfg"});
+  }
+  sc.robots.at(0).args = {"--kinematics.offsetsfile", "/tmp/mine.cfg"};
+  sim::Simulation s(simloop::config(), sc, o);
+  EXPECT_EQ(offsetsFiles(s.runswiftCommand(0)), std::vector<std::string>{"/tmp/mine.cfg"});
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <cmath>
@@ -315,6 +316,17 @@ std::vector<std::string> Simulation::runswiftCommand(int robot) const {
   };
   for (const std::string& s : r.args) a.push_back(expand(s));
   for (const std::string& s : options_.runswiftArgs) a.push_back(expand(s));
+  // A camera calibration sent from Off-Nao is saved on the simulated robot's own disk, its run
+  // folder: by default it would land in the checkout's config/ (the host's name is the robot's)
+  // and every later simulation on that host would read it back. A restart within this
+  // simulation (a kill event) still finds it, as a robot would.
+  const bool named = std::any_of(a.begin(), a.end(), [](const std::string& s) {
+    return s.rfind("--kinematics.offsetsfile", 0) == 0;
+  });
+  if (!named) {
+    a.emplace_back("--kinematics.offsetsfile");
+    a.push_back(dir + "/camera-offsets.cfg");
+  }
   return a;
 }
 
