@@ -123,11 +123,14 @@ TEST(OffNaoRunswift, RemoteControlReachesWhatPerceptionHandsToMotionAndStopsWhen
 
 namespace {
 
-// The top camera's camera-to-robot rotation in the next perception record the stream sends.
+// The top camera's camera-to-robot rotation in the next perception record the stream sends
+// after Perception's first cycles.
 std::array<float, 9> topCameraRotation(Client& c) {
   for (int i = 0; i < 50; ++i) {
     const json p = c.receiveType("perception");
     if (p.is_null()) break;
+    // Streamed before Perception's first cycles: the section's initial geometry, not the stage's.
+    if (p.value("cycle", 0) < 2) continue;
     const json& t = p["kinematics"]["topCamera"];
     if (!t.is_array() || t.size() != 12) continue;
     std::array<float, 9> r{};
