@@ -25,7 +25,9 @@ void MotionAdapter::tick() {
 
   state_.sensors = frame.sensors;
   state_.sensorTimestamp = frame.timestamp;
-  state_.jointHistory.push(frame.timestamp, frame.sensors.jointAngles);
+  state_.jointHistory.push(frame.timestamp, frame.sensors.jointAngles,
+                           frame.sensors.sensors[body::Sensors::InertialAngleX],
+                           frame.sensors.sensors[body::Sensors::InertialAngleY]);
   state_.missedFrames += frame.missedFrames;
   ++state_.ticks;
   state_.activeAction = request.body.actionType;

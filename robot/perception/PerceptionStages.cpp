@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <span>
 #include <stdexcept>
 
@@ -18,15 +19,63 @@ namespace stage {
 // when the frame was taken (types/JointHistory.hpp): the newest angles are up to a few cycles
 // younger than the frame, and a turning head moves them by degrees. Without a frame (no camera),
 // the newest. The support foot changes once a step, so the newest FSRs decide it.
+// The IMU's torso angles come from the same history, of the same time (kinematics.torso=imu or
+// fused, KinematicsConfig.hpp).
+Kinematics::Kinematics(const kinematics::KinematicsConfig& config,
+                       std::shared_ptr<kinematics::CameraCalibration> calibration)
+    : kinematics_(config), calibration_(std::move(calibration)), tiltFilter_(config.imuBlendS) {
+  if (config.logFile.empty()) return;
+  log_.reset(std::fopen(config.logFile.c_str(), "w"));
+  if (!log_) throw std::runtime_error("kinematics.logfile: cannot write " + config.logFile);
+  std::fprintf(log_.get(), "frame_us,camera,support");
+  for (const char* w : {"legs", "imu", "fused"})
+    std::fprintf(log_.get(), ",%s_x_mm,%s_y_mm,%s_z_mm,%s_pitch_rad,%s_roll_rad,%s_yaw_rad", w, w, w, w, w, w);
+  std::fprintf(log_.get(), ",imu_angle_x_rad,imu_angle_y_rad\n");
+}
+
 void Kinematics::run(PerceptionCycle& c) {
   if (calibration_ && calibration_->pending()) {  // §4.7: offsets sent while running
     kinematics::KinematicsConfig config = kinematics_.config();
     if (calibration_->take(config)) kinematics_ = kinematics::Kinematics(config);
   }
-  std::array<float, body::Joints::NUM> joints = c.motion.sensors.jointAngles;
+  using kinematics::TorsoTilt;
+  const MotionBlackboard& m = c.motion;
+  std::array<float, body::Joints::NUM> joints = m.sensors.jointAngles;
+  std::array<float, 2> imu = {m.sensors.sensors[body::Sensors::InertialAngleX],
+                              m.sensors.sensors[body::Sensors::InertialAngleY]};
   if (c.frame.timestampUs > 0)
-    c.motion.jointHistory.at(c.frame.timestampUs + 1000 * std::int64_t{kinematics_.config().jointDelayMs}, joints);
-  kinematics_.update(joints, kinematics::supportFootFromFsrs(c.motion.sensors), c.perception.geometry);
+    m.jointHistory.at(c.frame.timestampUs + 1000 * std::int64_t{kinematics_.config().jointDelayMs}, joints, imu[0],
+                      imu[1]);
+  const kinematics::SupportFoot support = kinematics::supportFootFromFsrs(m.sensors);
+  const TorsoTilt mode = kinematics_.config().torsoTilt;
+  kinematics::RobotGeometry& out = c.perception.geometry;
+  kinematics_.update(joints, support, out, nullptr, TorsoTilt::Legs);
+  if (mode == TorsoTilt::Legs && !log_) return;
+  const std::array<float, 2> legsTilt = kinematics::rollPitchOf(out.torsoToRobot);
+  const std::int64_t t = c.frame.timestampUs > 0 ? c.frame.timestampUs : m.sensorTimestamp;
+  const std::array<float, 2> fused = tiltFilter_.update(t, imu, legsTilt);
+  const kinematics::RobotGeometry legs = out;
+  if (mode == TorsoTilt::Imu) kinematics_.update(joints, support, out, &imu, TorsoTilt::Imu);
+  if (mode == TorsoTilt::Fused) kinematics_.update(joints, support, out, &fused, TorsoTilt::Imu);
+  if (log_ && c.frame.timestampUs > 0) log(c, joints, support, legs, imu, fused);
+}
+
+// The frame's camera, three ways: pitch of the optical axis below the horizontal, roll about it
+// (+: the image's left side up), yaw; the simulator's --camera-truth uses the same angles.
+void Kinematics::log(const PerceptionCycle& c, const std::array<float, body::Joints::NUM>& joints,
+                     kinematics::SupportFoot support, const kinematics::RobotGeometry& legs,
+                     const std::array<float, 2>& imu, const std::array<float, 2>& fused) {
+  std::fprintf(log_.get(), "%lld,%d,%c", static_cast<long long>(c.frame.timestampUs),
+               c.frame.which == kinematics::Camera::Top ? 0 : 1, support == kinematics::SupportFoot::Left ? 'L' : 'R');
+  for (const std::array<float, 2>* tilt : {static_cast<const std::array<float, 2>*>(nullptr), &imu, &fused}) {
+    kinematics::RobotGeometry g = legs;
+    if (tilt) kinematics_.update(joints, support, g, tilt, kinematics::TorsoTilt::Imu);
+    const kinematics::RigidTransform& p = g.cameraOf(c.frame.which).cameraToRobot;
+    const float pitch = -std::asin(std::clamp(p.R[2][0], -1.0f, 1.0f));
+    std::fprintf(log_.get(), ",%.1f,%.1f,%.1f,%.6f,%.6f,%.6f", p.t.x, p.t.y, p.t.z, pitch,
+                 std::atan2(p.R[2][1], p.R[2][2]), std::atan2(p.R[1][0], p.R[0][0]));
+  }
+  std::fprintf(log_.get(), ",%.6f,%.6f\n", imu[0], imu[1]);
 }
 
 Vision::Vision(std::shared_ptr<const vision::ColourTable> colourTable, const vision::VisionParams& params) {

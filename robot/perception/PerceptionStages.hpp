@@ -18,6 +18,7 @@
 // else of the blackboard.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "perception/behaviour/BehaviourStage.hpp"
 #include "perception/kinematics/CameraCalibration.hpp"
 #include "perception/kinematics/Kinematics.hpp"
+#include "perception/kinematics/TorsoTiltFilter.hpp"
 #include "perception/localisation/LocalisationConfig.hpp"
 #include "perception/localisation/LocalisationLog.hpp"
 #include "perception/localisation/Localiser.hpp"
@@ -42,18 +44,24 @@ struct Blackboard;
 namespace stage {
 
 // `calibration` (may be null): camera offsets sent while running (Off-Nao's calibration command),
-// taken at the start of a cycle.
+// taken at the start of a cycle. config.logFile non-empty: writes there each frame's camera pose
+// from the legs, the IMU and both fused (throws std::runtime_error naming the file if it cannot).
 class Kinematics final : public PerceptionStage {
  public:
   explicit Kinematics(const kinematics::KinematicsConfig& config,
-                      std::shared_ptr<kinematics::CameraCalibration> calibration = nullptr)
-      : kinematics_(config), calibration_(std::move(calibration)) {}
+                      std::shared_ptr<kinematics::CameraCalibration> calibration = nullptr);
   void run(PerceptionCycle& c) override;
   const char* name() const override { return "kinematics"; }
 
  private:
+  void log(const PerceptionCycle& c, const std::array<float, body::Joints::NUM>& joints,
+           kinematics::SupportFoot support, const kinematics::RobotGeometry& legs, const std::array<float, 2>& imu,
+           const std::array<float, 2>& fused);
+
   kinematics::Kinematics kinematics_;
   std::shared_ptr<kinematics::CameraCalibration> calibration_;
+  kinematics::TorsoTiltFilter tiltFilter_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> log_{nullptr, &std::fclose};
 };
 
 // `colourTable` null: no pixel vision (perfect perception, or no table); detections a camera

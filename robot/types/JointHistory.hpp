@@ -16,6 +16,9 @@
 struct JointSample {
   std::int64_t timestampUs = 0;  // the sensor frame's DCM stamp
   std::array<float, body::Joints::NUM> angles{};
+  // The inertial unit's torso roll and pitch (InertialAngleX/Y, rad) of the same frame: the
+  // kinematics stage may tilt the torso by them instead of standing it on a flat support foot.
+  float torsoRoll = 0, torsoPitch = 0;
 };
 
 struct JointHistory {
@@ -25,10 +28,13 @@ struct JointHistory {
   std::array<JointSample, kSize> samples{};
   std::uint64_t pushed = 0;  // samples ever pushed; the newest is at (pushed - 1) % kSize
 
-  void push(std::int64_t timestampUs, const std::array<float, body::Joints::NUM>& angles) {
+  void push(std::int64_t timestampUs, const std::array<float, body::Joints::NUM>& angles, float torsoRoll = 0,
+            float torsoPitch = 0) {
     JointSample& s = samples[pushed % kSize];
     s.timestampUs = timestampUs;
     s.angles = angles;
+    s.torsoRoll = torsoRoll;
+    s.torsoPitch = torsoPitch;
     ++pushed;
   }
 
@@ -41,11 +47,19 @@ struct JointHistory {
   // sensor frame). Returns the stamp of the sample that bounds t from above (t itself when it
   // lies inside), or 0 with `out` untouched when the history is empty.
   std::int64_t at(std::int64_t t, std::array<float, body::Joints::NUM>& out) const {
+    float roll = 0, pitch = 0;
+    return at(t, out, roll, pitch);
+  }
+  // The same with the torso's roll and pitch (interpolated alike).
+  std::int64_t at(std::int64_t t, std::array<float, body::Joints::NUM>& out, float& torsoRoll,
+                  float& torsoPitch) const {
     const std::size_t n = size();
     if (n == 0) return 0;
     const JointSample& top = newest();
     if (t >= top.timestampUs) {
       out = top.angles;
+      torsoRoll = top.torsoRoll;
+      torsoPitch = top.torsoPitch;
       return top.timestampUs;
     }
     for (std::size_t i = 1; i < n; ++i) {
@@ -55,9 +69,14 @@ struct JointHistory {
       const double span = static_cast<double>(newer.timestampUs - older.timestampUs);
       const float w = span > 0 ? static_cast<float>((t - older.timestampUs) / span) : 1.0f;
       for (std::size_t j = 0; j < out.size(); ++j) out[j] = older.angles[j] + w * (newer.angles[j] - older.angles[j]);
+      torsoRoll = older.torsoRoll + w * (newer.torsoRoll - older.torsoRoll);
+      torsoPitch = older.torsoPitch + w * (newer.torsoPitch - older.torsoPitch);
       return t;
     }
-    out = newest(n - 1).angles;  // older than all we hold
-    return newest(n - 1).timestampUs;
+    const JointSample& oldest = newest(n - 1);  // older than all we hold
+    out = oldest.angles;
+    torsoRoll = oldest.torsoRoll;
+    torsoPitch = oldest.torsoPitch;
+    return oldest.timestampUs;
   }
 };

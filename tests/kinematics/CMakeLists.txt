@@ -31,3 +31,6 @@ add_dependencies(kinematics_cli_test kinematics)
 runswift_add_test(NAME kinematics_joint_history_test LABEL kinematics
   SOURCES JointHistoryTest.cpp
   LIBS rs_perception)
+runswift_add_test(NAME kinematics_torso_tilt_test LABEL kinematics
+  SOURCES TorsoTiltTest.cpp
+  LIBS rs_perception)

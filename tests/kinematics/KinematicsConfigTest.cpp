@@ -69,3 +69,29 @@ TEST(KinematicsConfig, JointDelayDefaultsToTheDcmsAndIsBounded) {
   }
   EXPECT_THROW(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=-10\n")), std::invalid_argument);
 }
+
+TEST(KinematicsConfig, TorsoTiltIsLegsOrImu) {
+  EXPECT_EQ(kinematicsConfig(parse("")).torsoTilt, TorsoTilt::Legs);
+  EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=imu\n")).torsoTilt, TorsoTilt::Imu);
+  EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=legs\n")).torsoTilt, TorsoTilt::Legs);
+  try {
+    kinematicsConfig(parse("[kinematics]\ntorso=gyro\n"));
+    FAIL() << "torso=gyro accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematics.torso"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("gyro"), std::string::npos);
+  }
+}
+
+TEST(KinematicsConfig, FusedAndItsTimeConstant) {
+  const KinematicsConfig c = kinematicsConfig(parse("[kinematics]\ntorso=fused\nimu_blend_s=0.25\n"));
+  EXPECT_EQ(c.torsoTilt, TorsoTilt::Fused);
+  EXPECT_DOUBLE_EQ(c.imuBlendS, 0.25);
+  EXPECT_DOUBLE_EQ(kinematicsConfig(parse("")).imuBlendS, 0.1);
+  try {
+    kinematicsConfig(parse("[kinematics]\nimu_blend_s=-1\n"));
+    FAIL() << "a negative time constant accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematics.imu_blend_s"), std::string::npos);
+  }
+}

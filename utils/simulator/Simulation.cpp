@@ -408,6 +408,11 @@ void Simulation::start() {
   // The DCM clock is dcmNowUs_ now and world time 0, and both go on 10 ms a cycle: the file
   // says by how much they differ, so estimates compare with ground truth exactly.
   if (!options_.truthPath.empty()) world_->recordGroundTruth(options_.truthPath, dcmNowUs_ - world_->timeUs());
+  if (!options_.cameraTruthPath.empty()) {
+    cameraTruth_ = std::make_unique<std::ofstream>(options_.cameraTruthPath);
+    if (!*cameraTruth_) throw std::runtime_error("cannot write the camera truth file " + options_.cameraTruthPath);
+    *cameraTruth_ << "dcm_us,robot,camera,x_mm,y_mm,z_mm,pitch_rad,roll_rad,yaw_rad\n";
+  }
   {
     const GroundTruthFrame f = world_->groundTruth();
     for (int i = 0; i < robotCount(); ++i) {
@@ -549,6 +554,21 @@ void Simulation::applyEvents() {
   }
 }
 
+// One row per rendered frame, on the DCM clock the frame carries: the camera centre in the field
+// (mm) and its optical axis's pitch below the horizontal, its roll about that axis (+: the
+// image's left side up) and its yaw (rad), the frame runswift's CameraGeometry uses (x optical
+// axis, y left, z up; MuJoCo's columns are right, up, backward).
+void Simulation::writeCameraTruth(int robot, int camera) {
+  const CameraPose p = world_->cameraPose(robot, camera == 0 ? Camera::Top : Camera::Bottom);
+  const Mat3& m = p.rotation;  // row-major
+  const double axis[3] = {-m[2], -m[5], -m[8]}, left[3] = {-m[0], -m[3], -m[6]}, up[3] = {m[1], m[4], m[7]};
+  char line[256];
+  std::snprintf(line, sizeof line, "%lld,%d,%d,%.1f,%.1f,%.1f,%.6f,%.6f,%.6f\n", static_cast<long long>(dcmNowUs_),
+                robot, camera, 1000 * p.position[0], 1000 * p.position[1], 1000 * p.position[2],
+                -std::asin(std::clamp(axis[2], -1.0, 1.0)), std::atan2(left[2], up[2]), std::atan2(axis[1], axis[0]));
+  *cameraTruth_ << line;
+}
+
 void Simulation::renderCameras() {
   if (!frameClock_ || !frameClock_->due(dcmNowUs_)) return;
   for (int i = 0; i < robotCount(); ++i) {
@@ -564,6 +584,7 @@ void Simulation::renderCameras() {
       if (r.camera->mode() == CameraFeed::Mode::Selected && k != r.camera->selected()) continue;
       YuvFrame f = world_->render(i, k == 0 ? Camera::Top : Camera::Bottom);
       f.timestampUs = dcmNowUs_;  // the DCM clock runswift's sensor frames carry
+      if (cameraTruth_) writeCameraTruth(i, k);
       r.camera->publish(k, f);
     }
   }

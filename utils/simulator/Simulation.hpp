@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,9 @@ struct SimulationOptions {
   std::string runDir;        // runswift logs, one folder per robot
   std::string tag;           // IPC names: /rs-sim-<tag>-r<i>-{memory,semaphore,camera}
   std::string truthPath;     // ground truth CSV ("" none)
+  // Each rendered frame's true camera pose (CSV, "" none): issue 13 compares runswift's
+  // kinematic camera pose with it (utils/localisation/camera_pose_error.py).
+  std::string cameraTruthPath;
   std::vector<std::string> runswiftArgs;  // for every started runswift, after the scenario's
   libagent::AgentConfig agent;            // names are set per robot
   rstime::Microseconds lockstepTimeoutUs = 2'000'000;  // generous: a loaded 2-core box
@@ -125,6 +129,7 @@ class Simulation {
   void dcmCycle(bool stepWorld);
   void applyEvents();
   void renderCameras();
+  void writeCameraTruth(int robot, int camera);
   pid_t runswiftPid(int robot) const;
 
   SimConfig config_;
@@ -139,6 +144,7 @@ class Simulation {
   std::unique_ptr<dcmhost::AgentLibrary> library_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::optional<FrameClock> frameClock_;
+  std::unique_ptr<std::ofstream> cameraTruth_;  // options_.cameraTruthPath
   std::size_t nextEvent_ = 0;
   std::vector<libagent::AgentStatus> endStatus_;  // as the scenario ended, before stop()
   rstime::Microseconds dcmNowUs_ = 0;

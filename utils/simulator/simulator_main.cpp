@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
       "source-dir", po::value<std::string>()->default_value(SIM_SOURCE_DIR), "tree holding config/ (for runswift)")(
       "run-dir", po::value<std::string>(), "runswift logs go here (default /tmp/runswift-sim.<pid>)")(
       "truth", po::value<std::string>(), "write the ground truth (CSV, GroundTruth.hpp) to this file")(
+      "camera-truth", po::value<std::string>(),
+      "write each rendered frame's true camera pose (CSV: DCM stamp, robot, camera 0 top / 1 bottom, "
+      "field x/y/z mm, pitch below horizontal, roll, yaw rad) to this file")(
       "results", po::value<std::string>(), "a [match] scenario: write the match's results (JSON) to this file")(
       "half", po::value<double>(), "a [match] scenario: seconds of PLAYING a half")(
       "players", po::value<int>(), "a [match] scenario: players a team, 1..5")(
@@ -167,6 +170,7 @@ int main(int argc, char** argv) {
     o.runDir = vm.count("run-dir") ? vm["run-dir"].as<std::string>() : "/tmp/runswift-sim." + std::to_string(::getpid());
     if (vm.count("tag")) o.tag = vm["tag"].as<std::string>();
     if (vm.count("truth")) o.truthPath = vm["truth"].as<std::string>();
+    if (vm.count("camera-truth")) o.cameraTruthPath = vm["camera-truth"].as<std::string>();
     if (vm.count("runswift-arg")) o.runswiftArgs = vm["runswift-arg"].as<std::vector<std::string>>();
     o.agent = libagent::agentConfig(vm);
     const int timeoutMs = vm["lockstep-timeout-ms"].as<int>();

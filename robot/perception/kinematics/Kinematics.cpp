@@ -1,5 +1,6 @@
 #include "perception/kinematics/Kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -47,7 +48,27 @@ Isometry3d robotInSupportSole(const Isometry3d& otherInSupport) {
   return r;
 }
 
+// The torso with the inertial unit's roll and pitch instead of the legs' (TorsoTilt::Imu): the
+// Aldebaran angles are the Z-Y-X Euler angles of the torso over the ground (R = Rz Ry(pitch)
+// Rx(roll)), so the legs' yaw is kept and the tilt replaced. The torso pivots about the support
+// sole's origin, which stays where the legs put it on the ground.
+Isometry3d tiltedByImu(const Isometry3d& torsoToRobot, const Isometry3d& soleInTorso, double roll,
+                       double pitch) {
+  const Eigen::Matrix3d& R = torsoToRobot.linear();
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  Isometry3d t = Isometry3d::Identity();
+  t.linear() = rotZ(yaw) * rotY(pitch) * rotX(roll);
+  const Vector3d soleOnGround = torsoToRobot * soleInTorso.translation();
+  t.translation() = soleOnGround - t.linear() * soleInTorso.translation();
+  return t;
+}
+
 }  // namespace
+
+std::array<float, 2> rollPitchOf(const RigidTransform& torsoToRobot) {
+  const auto& R = torsoToRobot.R;
+  return {std::atan2(R[2][1], R[2][2]), -std::asin(std::clamp(R[2][0], -1.0f, 1.0f))};
+}
 
 SupportFoot supportFootFromFsrs(const SensorValues& s) {
   using S = body::Sensors::SensorCode;
@@ -66,7 +87,12 @@ Kinematics::Kinematics(const KinematicsConfig& config, const CameraIntrinsics& t
 }
 
 void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
-                        RobotGeometry& out) const {
+                        RobotGeometry& out, const std::array<float, 2>* imuTilt) const {
+  update(joints, support, out, imuTilt, config_.torsoTilt);
+}
+
+void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
+                        RobotGeometry& out, const std::array<float, 2>* imuTilt, TorsoTilt tilt) const {
   using J = body::Joints::JointCode;
   // §4.7 bodyPitchOffset: the torso leans forward on its legs by that much more than the
   // joint sensors say. Forward lean is a smaller (more negative) HipPitch with the feet fixed.
@@ -80,7 +106,9 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
   const Side other = s == Side::Left ? Side::Right : Side::Left;
   const Isometry3d torsoInSupport = body.soleOf(s).inverse();
   const Isometry3d robotInSupport = robotInSupportSole(torsoInSupport * body.soleOf(other));
-  const Isometry3d torsoToRobot = robotInSupport.inverse() * torsoInSupport;
+  Isometry3d torsoToRobot = robotInSupport.inverse() * torsoInSupport;
+  if (tilt != TorsoTilt::Legs && imuTilt && std::isfinite((*imuTilt)[0]) && std::isfinite((*imuTilt)[1]))
+    torsoToRobot = tiltedByImu(torsoToRobot, body.soleOf(s), (*imuTilt)[0], (*imuTilt)[1]);
 
   out.support = support;
   out.torsoToRobot = toPlain(torsoToRobot);
@@ -98,7 +126,9 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
 
 RobotGeometry Kinematics::update(const SensorValues& sensors) const {
   RobotGeometry g;
-  update(sensors.jointAngles, supportFootFromFsrs(sensors), g);
+  const std::array<float, 2> imu = {sensors.sensors[body::Sensors::InertialAngleX],
+                                    sensors.sensors[body::Sensors::InertialAngleY]};
+  update(sensors.jointAngles, supportFootFromFsrs(sensors), g, &imu);
   return g;
 }
 

@@ -5,7 +5,9 @@
 // torso and the centre of mass, all robot-relative.
 //
 // §4.3 assumes the support foot is flat on the ground; if it is tilted "all of the calculations
-// fall apart" (nothing here estimates that tilt).
+// fall apart". With kinematics.torso=imu the inertial unit's torso roll and pitch replace the
+// legs' (KinematicsConfig.hpp, TorsoTilt): the leg chain then gives only the torso's yaw and
+// where the support sole stands.
 #pragma once
 
 #include <array>
@@ -23,6 +25,9 @@ namespace kinematics {
 // unloaded) the left, since either is then flat.
 SupportFoot supportFootFromFsrs(const SensorValues& s);
 
+// The torso's {roll, pitch} over the ground (rad; the Z-Y-X Euler angles, as InertialAngleX/Y).
+std::array<float, 2> rollPitchOf(const RigidTransform& torsoToRobot);
+
 class Kinematics {
  public:
   // Throws std::invalid_argument on intrinsics it cannot hold (width 1..MAX_WIDTH, height
@@ -30,9 +35,14 @@ class Kinematics {
   explicit Kinematics(const KinematicsConfig& config = {}, const CameraIntrinsics& top = {},
                       const CameraIntrinsics& bottom = {});
 
-  // Everything for one frame. Angles in body::Joints order (rad).
+  // Everything for one frame. Angles in body::Joints order (rad). `imuTilt`, the inertial
+  // unit's torso {roll, pitch} (InertialAngleX/Y, rad), is used if given and the config says
+  // kinematics.torso=imu; `tilt` overrides the config's choice. (Fused is the stage's: it
+  // passes the filtered tilt as `imuTilt`; here it is the same as Imu.)
   void update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
-              RobotGeometry& out) const;
+              RobotGeometry& out, const std::array<float, 2>* imuTilt = nullptr) const;
+  void update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
+              RobotGeometry& out, const std::array<float, 2>* imuTilt, TorsoTilt tilt) const;
   RobotGeometry update(const SensorValues& sensors) const;
 
   const KinematicsConfig& config() const { return config_; }

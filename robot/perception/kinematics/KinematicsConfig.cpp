@@ -13,6 +13,9 @@ namespace {
 constexpr double DEG = 3.14159265358979323846 / 180.0;
 constexpr float MAX_OFFSET_DEG = 45;
 constexpr const char* kJointDelayKey = "kinematics.joint_delay_ms";
+constexpr const char* kTorsoKey = "kinematics.torso";
+constexpr const char* kLogKey = "kinematics.logfile";
+constexpr const char* kBlendKey = "kinematics.imu_blend_s";
 constexpr int kMaxJointDelayMs = 100;  // the history holds 160 ms (types/JointHistory.hpp)
 
 struct Key {
@@ -52,6 +55,14 @@ void addKinematicsOptions(po::options_description& desc) {
   add("kinematics.offsetsfile", po::value<std::string>()->default_value(defaults.offsetsFile),
       "where camera offsets sent from Off-Nao are saved (write + rename) and read back at start-up, "
       "over the config files' (empty: <config-dir>/<robot>-camera-offsets.cfg; none: never)");
+  add(kTorsoKey, po::value<std::string>()->default_value("legs"),
+      "the torso's roll and pitch over the ground: legs (the support foot flat, §4.3), imu (the inertial "
+      "unit's InertialAngleX/Y) or fused (the IMU's quick changes on the legs' slow tilt)");
+  add(kBlendKey, po::value<double>()->default_value(defaults.imuBlendS),
+      "kinematics.torso=fused: time constant (s, 0..10) of the low-passed IMU - legs difference");
+  add(kLogKey, po::value<std::string>()->default_value(""),
+      "CSV of each camera frame's camera pose, from the legs and from the IMU (for issue 13's comparison "
+      "with the simulator's --camera-truth); empty: none");
 }
 
 KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
@@ -72,6 +83,24 @@ KinematicsConfig kinematicsConfig(const po::variables_map& vm) {
     c.jointDelayMs = v;
   }
   if (vm.count("kinematics.offsetsfile")) c.offsetsFile = vm["kinematics.offsetsfile"].as<std::string>();
+  if (vm.count(kTorsoKey)) {
+    const std::string v = vm[kTorsoKey].as<std::string>();
+    if (v == "legs")
+      c.torsoTilt = TorsoTilt::Legs;
+    else if (v == "imu")
+      c.torsoTilt = TorsoTilt::Imu;
+    else if (v == "fused")
+      c.torsoTilt = TorsoTilt::Fused;
+    else
+      throw std::invalid_argument(std::string(kTorsoKey) + " = '" + v + "': must be legs, imu or fused");
+  }
+  if (vm.count(kBlendKey)) {
+    const double v = vm[kBlendKey].as<double>();
+    if (!std::isfinite(v) || v < 0 || v > 10)
+      throw std::invalid_argument(std::string(kBlendKey) + " = " + std::to_string(v) + ": must be 0..10 s");
+    c.imuBlendS = v;
+  }
+  if (vm.count(kLogKey)) c.logFile = vm[kLogKey].as<std::string>();
   return c;
 }
 

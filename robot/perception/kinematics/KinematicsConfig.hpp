@@ -29,6 +29,15 @@ struct CameraMountOffsets {
   double topYaw = 0, topPitch = 0, bottomYaw = 0, bottomPitch = 0;
 };
 
+// Where the torso's roll and pitch over the ground come from (issue 13). Legs: the report's
+// §4.3 chain, the support foot flat on the carpet. Imu: the inertial unit's filtered torso
+// angles (InertialAngleX/Y, as the DCM gives them), the torso pivoting about the support sole
+// so its yaw and the foot's place on the ground stay the legs'. Backlash in six leg joints
+// adds up to a degree or more of torso tilt that the encoders do not see, and a foot that rolls
+// onto its edge tilts the whole chain; the IMU sees both but has its own bias and lag. Fused:
+// the IMU's quick changes on the legs' slow tilt (TorsoTiltFilter.hpp).
+enum class TorsoTilt { Legs, Imu, Fused };
+
 struct KinematicsConfig {
   float cameraOffsetXTop = 0;     // deg, kinematics.cameraoffsetXtop
   float cameraOffsetYTop = 0;     // deg, kinematics.cameraoffsetYtop
@@ -45,6 +54,13 @@ struct KinematicsConfig {
   // kinematics.offsetsfile: where a calibration sent from Off-Nao is saved and read back at
   // start-up (CameraCalibration.hpp); "" = <config-dir>/<robot>-camera-offsets.cfg, "none" = never.
   std::string offsetsFile;
+  TorsoTilt torsoTilt = TorsoTilt::Legs;  // kinematics.torso: legs | imu | fused
+  // s, kinematics.imu_blend_s: fused's time constant (0..10; TorsoTiltFilter.hpp). 0.1 s had
+  // the smallest camera pitch and roll error on the realistic simulator profile.
+  double imuBlendS = 0.1;
+  // kinematics.logfile: one CSV row per camera frame with the camera's pose both ways (legs and
+  // IMU) and the IMU's angles, to compare with the simulator's --camera-truth ("" none).
+  std::string logFile;
 
   CameraMountOffsets mountOffsets() const;  // in radians
   double bodyPitchOffsetRad() const;

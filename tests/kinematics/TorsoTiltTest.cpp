@@ -1,0 +1,192 @@
+// Issue 13: kinematics.torso=imu takes the torso's roll and pitch over the ground from the
+// inertial unit (InertialAngleX/Y) instead of the legs' flat support foot. A known IMU tilt must
+// give the known camera pose: the standing robot as a rigid body tipped about its support sole.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "perception/PerceptionStages.hpp"
+#include "perception/kinematics/ForwardKinematics.hpp"
+#include "perception/kinematics/Kinematics.hpp"
+#include "perception/kinematics/TorsoTiltFilter.hpp"
+
+namespace {
+
+using kinematics::Camera;
+using kinematics::RigidTransform;
+using kinematics::RobotGeometry;
+using kinematics::SupportFoot;
+using kinematics::TorsoTilt;
+using Angles = std::array<float, body::Joints::NUM>;
+
+Eigen::Isometry3d toEigen(const RigidTransform& r) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.linear()(i, j) = r.R[i][j];
+  t.translation() = Eigen::Vector3d(r.t.x, r.t.y, r.t.z);
+  return t;
+}
+
+double pitchOf(const RigidTransform& cam) { return -std::asin(cam.R[2][0]); }  // below horizontal
+
+RobotGeometry geometry(const Angles& j, TorsoTilt tilt, std::array<float, 2> imu,
+                       SupportFoot support = SupportFoot::Left) {
+  kinematics::KinematicsConfig config;
+  config.torsoTilt = tilt;
+  RobotGeometry g;
+  kinematics::Kinematics(config).update(j, support, g, &imu);
+  return g;
+}
+
+// The flat robot tipped by Ry(pitch) Rx(roll) about the support sole's origin (on the ground).
+Eigen::Isometry3d tipped(const RobotGeometry& flat, const Eigen::Isometry3d& cameraToRobot, SupportFoot s,
+                         double roll, double pitch) {
+  const Eigen::Vector3d pivot = toEigen(flat.sole[s == SupportFoot::Left ? 0 : 1]).translation();
+  Eigen::Isometry3d about = Eigen::Isometry3d::Identity();
+  about.linear() = kinematics::rotY(pitch) * kinematics::rotX(roll);
+  about.translation() = pivot - about.linear() * pivot;
+  return about * cameraToRobot;
+}
+
+void expectNear(const Eigen::Isometry3d& got, const Eigen::Isometry3d& want, double mm, double rot) {
+  EXPECT_LT((got.translation() - want.translation()).norm(), mm)
+      << "got " << got.translation().transpose() << " want " << want.translation().transpose();
+  EXPECT_LT((got.linear() - want.linear()).cwiseAbs().maxCoeff(), rot);
+}
+
+TEST(TorsoTilt, LevelImuOnStraightLegsIsTheLegsPose) {
+  const Angles j{};
+  const RobotGeometry legs = geometry(j, TorsoTilt::Legs, {0, 0});
+  const RobotGeometry imu = geometry(j, TorsoTilt::Imu, {0, 0});
+  for (Camera c : {Camera::Top, Camera::Bottom})
+    expectNear(toEigen(imu.cameraOf(c).cameraToRobot), toEigen(legs.cameraOf(c).cameraToRobot), 0.01, 1e-5);
+}
+
+// 2 degrees forward and 1.5 degrees of roll (+ lifts the left side), straight legs, head turned: each camera is where the standing
+// robot tipped by exactly that about its support sole puts it, and the top camera's pitch below
+// the horizontal grows by the 2 degrees (head yaw 0).
+TEST(TorsoTilt, KnownImuTiltGivesTheTippedRobotsCameras) {
+  const double roll = 1.5 * M_PI / 180, pitch = 2.0 * M_PI / 180;
+  for (SupportFoot s : {SupportFoot::Left, SupportFoot::Right}) {
+    Angles j{};
+    j[body::Joints::HeadYaw] = 0.6f;
+    j[body::Joints::HeadPitch] = 0.2f;
+    const RobotGeometry flat = geometry(j, TorsoTilt::Legs, {0, 0}, s);
+    const RobotGeometry imu = geometry(j, TorsoTilt::Imu, {static_cast<float>(roll), static_cast<float>(pitch)}, s);
+    for (Camera c : {Camera::Top, Camera::Bottom}) {
+      const Eigen::Isometry3d want = tipped(flat, toEigen(flat.cameraOf(c).cameraToRobot), s, roll, pitch);
+      expectNear(toEigen(imu.cameraOf(c).cameraToRobot), want, 0.05, 1e-5);
+    }
+    // The support sole stays where it was on the ground.
+    const int si = s == SupportFoot::Left ? 0 : 1;
+    EXPECT_NEAR(imu.sole[si].t.x, flat.sole[si].t.x, 1e-3);
+    EXPECT_NEAR(imu.sole[si].t.y, flat.sole[si].t.y, 1e-3);
+    EXPECT_NEAR(imu.sole[si].t.z, 0.0, 1e-3);
+  }
+  Angles j{};
+  const RobotGeometry flat = geometry(j, TorsoTilt::Legs, {0, 0});
+  const RobotGeometry fwd = geometry(j, TorsoTilt::Imu, {0, static_cast<float>(pitch)});
+  EXPECT_NEAR(pitchOf(fwd.cameraOf(Camera::Top).cameraToRobot),
+              pitchOf(flat.cameraOf(Camera::Top).cameraToRobot) + pitch, 1e-5);
+  // Leaning forward lowers the camera and moves it forward.
+  EXPECT_LT(fwd.cameraOf(Camera::Top).cameraToRobot.t.z, flat.cameraOf(Camera::Top).cameraToRobot.t.z);
+  EXPECT_GT(fwd.cameraOf(Camera::Top).cameraToRobot.t.x, flat.cameraOf(Camera::Top).cameraToRobot.t.x + 10);
+}
+
+// The legs still give the yaw: a robot turned on its support leg (hip yaw-pitch) keeps the
+// legs' camera yaw under the IMU's tilt, and the legs' tilt is replaced, not added to: a
+// leaning leg (ankle pitch) with an IMU that says "level" gives a level torso.
+TEST(TorsoTilt, ImuReplacesTheLegsTiltAndKeepsTheirYaw) {
+  Angles j{};
+  j[body::Joints::LHipYawPitch] = -0.3f;
+  j[body::Joints::LAnklePitch] = -0.1f;
+  j[body::Joints::RAnklePitch] = -0.1f;
+  const RobotGeometry legs = geometry(j, TorsoTilt::Legs, {0, 0});
+  const RobotGeometry imu = geometry(j, TorsoTilt::Imu, {0, 0});
+  const auto yawOf = [](const RigidTransform& t) { return std::atan2(t.R[1][0], t.R[0][0]); };
+  EXPECT_NEAR(yawOf(imu.torsoToRobot), yawOf(legs.torsoToRobot), 1e-5);
+  EXPECT_GT(std::abs(legs.torsoToRobot.R[2][0]), 0.05);  // the legs lean the torso
+  EXPECT_NEAR(imu.torsoToRobot.R[2][0], 0.0, 1e-6);      // the IMU says level
+  EXPECT_NEAR(imu.torsoToRobot.R[2][1], 0.0, 1e-6);
+}
+
+TEST(TorsoTilt, NonFiniteImuFallsBackToTheLegs) {
+  Angles j{};
+  j[body::Joints::LAnklePitch] = -0.1f;
+  const RobotGeometry legs = geometry(j, TorsoTilt::Legs, {0, 0});
+  const RobotGeometry imu = geometry(j, TorsoTilt::Imu, {NAN, 0.02f});
+  expectNear(toEigen(imu.cameraOf(Camera::Top).cameraToRobot), toEigen(legs.cameraOf(Camera::Top).cameraToRobot),
+             1e-3, 1e-6);
+}
+
+// The stage takes the IMU's angles from the joint history at the frame's time, like the joints.
+TEST(TorsoTilt, StageUsesTheImuAnglesOfTheFramesTime) {
+  kinematics::KinematicsConfig config;
+  config.jointDelayMs = 0;
+  config.torsoTilt = TorsoTilt::Imu;
+  stage::Kinematics st(config);
+  PerceptionCycle c;
+  for (int i = 0; i <= 10; ++i)
+    c.motion.jointHistory.push(1'000'000 + 10'000 * i, Angles{}, 0.0f, 0.002f * static_cast<float>(i));
+  c.motion.sensors.sensors[body::Sensors::InertialAngleY] = 0.02f;  // the newest
+  c.frame.timestampUs = 1'050'000;                                  // pitch 0.010 then
+  st.run(c);
+  const RobotGeometry flat = geometry(Angles{}, TorsoTilt::Legs, {0, 0});
+  EXPECT_NEAR(pitchOf(c.perception.geometry.cameraOf(Camera::Top).cameraToRobot),
+              pitchOf(flat.cameraOf(Camera::Top).cameraToRobot) + 0.010, 1e-5);
+}
+
+}  // namespace
+
+namespace {
+
+// kinematics.torso=fused: the IMU's slow drift comes out, its quick changes stay.
+TEST(TorsoTiltFilter, TakesOutTheImusSlowOffsetAndKeepsItsQuickChanges) {
+  kinematics::TorsoTiltFilter f(0.1);
+  const std::array<float, 2> legs = {0.0f, 0.0f};
+  std::array<float, 2> out{};
+  // The IMU 3 degrees off for 2 s at 30 frames/s: after 10 time constants the offset is gone.
+  for (int i = 0; i <= 60; ++i) out = f.update(1'000'000 + 33'333 * i, {0.05f, -0.05f}, legs);
+  EXPECT_NEAR(out[0], 0.0f, 1e-4);
+  EXPECT_NEAR(out[1], 0.0f, 1e-4);
+  // A sudden 1 degree of sway the legs do not see: the next frame shows two thirds of it
+  // (k = 33 ms / 100 ms of it goes into the offset).
+  out = f.update(1'000'000 + 33'333 * 61, {0.05f + 0.0175f, -0.05f}, legs);
+  EXPECT_NEAR(out[0], 0.0175f * (1 - 0.33333f), 1e-4);
+  EXPECT_NEAR(out[1], 0.0f, 1e-4);
+}
+
+TEST(TorsoTiltFilter, StartsOnTheLegsAndFallsBackToThemOnBadInput) {
+  kinematics::TorsoTiltFilter f(0.1);
+  const std::array<float, 2> legs = {0.01f, 0.02f};
+  std::array<float, 2> out = f.update(5'000'000, {0.3f, -0.2f}, legs);
+  EXPECT_FLOAT_EQ(out[0], 0.01f);
+  EXPECT_FLOAT_EQ(out[1], 0.02f);
+  out = f.update(5'033'000, {NAN, 0.0f}, legs);
+  EXPECT_FLOAT_EQ(out[0], 0.01f);
+  kinematics::TorsoTiltFilter zero(0.0);  // time constant 0: the legs alone
+  zero.update(0, {0.3f, 0.3f}, legs);
+  out = zero.update(33'000, {0.5f, 0.1f}, legs);
+  EXPECT_FLOAT_EQ(out[0], 0.01f);
+  EXPECT_FLOAT_EQ(out[1], 0.02f);
+}
+
+// The stage in fused mode: a constant IMU offset goes, and the camera ends up on the legs'.
+TEST(TorsoTilt, FusedStageForgetsAConstantImuOffset) {
+  kinematics::KinematicsConfig config;
+  config.jointDelayMs = 0;
+  config.torsoTilt = TorsoTilt::Fused;
+  stage::Kinematics st(config);
+  PerceptionCycle c;
+  const RobotGeometry flat = geometry(Angles{}, TorsoTilt::Legs, {0, 0});
+  for (int i = 0; i < 40; ++i) {
+    const std::int64_t t = 1'000'000 + 33'333 * i;
+    c.motion.jointHistory.push(t, Angles{}, 0.04f, 0.04f);
+    c.frame.timestampUs = t;
+    st.run(c);
+  }
+  EXPECT_NEAR(pitchOf(c.perception.geometry.cameraOf(Camera::Top).cameraToRobot),
+              pitchOf(flat.cameraOf(Camera::Top).cameraToRobot), 1e-4);
+}
+
+}  // namespace
