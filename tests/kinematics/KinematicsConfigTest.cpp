@@ -70,8 +70,8 @@ TEST(KinematicsConfig, JointDelayDefaultsToTheDcmsAndIsBounded) {
   EXPECT_THROW(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=-10\n")), std::invalid_argument);
 }
 
-TEST(KinematicsConfig, TorsoTiltIsLegsOrImu) {
-  EXPECT_EQ(kinematicsConfig(parse("")).torsoTilt, TorsoTilt::Legs);
+TEST(KinematicsConfig, TorsoTiltIsLegsImuOrFused) {
+  EXPECT_EQ(kinematicsConfig(parse("")).torsoTilt, TorsoTilt::Fused);
   EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=imu\n")).torsoTilt, TorsoTilt::Imu);
   EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=legs\n")).torsoTilt, TorsoTilt::Legs);
   try {

@@ -107,7 +107,7 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
   const Isometry3d torsoInSupport = body.soleOf(s).inverse();
   const Isometry3d robotInSupport = robotInSupportSole(torsoInSupport * body.soleOf(other));
   Isometry3d torsoToRobot = robotInSupport.inverse() * torsoInSupport;
-  if (tilt != TorsoTilt::Legs && imuTilt && std::isfinite((*imuTilt)[0]) && std::isfinite((*imuTilt)[1]))
+  if (tilt == TorsoTilt::Imu && imuTilt && std::isfinite((*imuTilt)[0]) && std::isfinite((*imuTilt)[1]))
     torsoToRobot = tiltedByImu(torsoToRobot, body.soleOf(s), (*imuTilt)[0], (*imuTilt)[1]);
 
   out.support = support;

@@ -37,8 +37,9 @@ class Kinematics {
 
   // Everything for one frame. Angles in body::Joints order (rad). `imuTilt`, the inertial
   // unit's torso {roll, pitch} (InertialAngleX/Y, rad), is used if given and the config says
-  // kinematics.torso=imu; `tilt` overrides the config's choice. (Fused is the stage's: it
-  // passes the filtered tilt as `imuTilt`; here it is the same as Imu.)
+  // kinematics.torso=imu; `tilt` overrides the config's choice. Fused needs a filter over
+  // frames, which the Perception stage keeps (PerceptionStages.cpp): it passes the filtered
+  // tilt here with TorsoTilt::Imu. Called alone with Fused, this uses the legs.
   void update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
               RobotGeometry& out, const std::array<float, 2>* imuTilt = nullptr) const;
   void update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,

@@ -55,7 +55,7 @@ void addKinematicsOptions(po::options_description& desc) {
   add("kinematics.offsetsfile", po::value<std::string>()->default_value(defaults.offsetsFile),
       "where camera offsets sent from Off-Nao are saved (write + rename) and read back at start-up, "
       "over the config files' (empty: <config-dir>/<robot>-camera-offsets.cfg; none: never)");
-  add(kTorsoKey, po::value<std::string>()->default_value("legs"),
+  add(kTorsoKey, po::value<std::string>()->default_value("fused"),
       "the torso's roll and pitch over the ground: legs (the support foot flat, §4.3), imu (the inertial "
       "unit's InertialAngleX/Y) or fused (the IMU's quick changes on the legs' slow tilt)");
   add(kBlendKey, po::value<double>()->default_value(defaults.imuBlendS),

@@ -54,7 +54,10 @@ struct KinematicsConfig {
   // kinematics.offsetsfile: where a calibration sent from Off-Nao is saved and read back at
   // start-up (CameraCalibration.hpp); "" = <config-dir>/<robot>-camera-offsets.cfg, "none" = never.
   std::string offsetsFile;
-  TorsoTilt torsoTilt = TorsoTilt::Legs;  // kinematics.torso: legs | imu | fused
+  // kinematics.torso: legs | imu | fused. Fused by default: on the whole-field tour it had the
+  // smallest camera error and the best localisation on both simulator profiles
+  // (utils/localisation/README.md, "The camera's tilt"); legs is the report's §4.3.
+  TorsoTilt torsoTilt = TorsoTilt::Fused;
   // s, kinematics.imu_blend_s: fused's time constant (0..10; TorsoTiltFilter.hpp). 0.1 s had
   // the smallest camera pitch and roll error on the realistic simulator profile.
   double imuBlendS = 0.1;
