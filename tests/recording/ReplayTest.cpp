@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/ReplayCommand.hpp"
 #include "SimLoopSupport.hpp"
 #include "recording/RecordCodec.hpp"
 #include "recording/RecordingFile.hpp"
@@ -37,13 +38,7 @@ std::string slurp(const std::string& path) {
 Replayed replay(const std::string& recording, const std::string& out, const std::string& dir,
                 const std::string& extra = "") {
   const std::string log = out + ".out";
-  const std::string cmd = std::string(RUNSWIFT_PATH) + " --config-dir " + SOURCE_DIR + "/config" +
-                          " --camera replay --touch Replay --effector Null --replay.path " + recording +
-                          " --record.path " + out + " --record.frameevery 0" +
-                          " --vision.colour_table " + SOURCE_DIR + "/config/vision/sim.ctable" +
-                          " --debug.gamecontroller false --debug.naotransmitter false --debug.naoreceiver false"
-                          " --debug.offnaotransmitter false --speech.output none --debug.log WARNING"
-                          " --debug.logpath " + dir + " " + extra + " > " + log + " 2>&1";
+  const std::string cmd = testsupport::replayCommand(RUNSWIFT_PATH, SOURCE_DIR, recording, out, dir, extra);
   Replayed r;
   const auto t0 = std::chrono::steady_clock::now();
   const int status = std::system(cmd.c_str());

@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "../support/ReplayCommand.hpp"
 #include "SimLoopSupport.hpp"
 #include "recording/RecordCodec.hpp"
 #include "recording/RecordingFile.hpp"
@@ -50,13 +51,7 @@ struct Replayed {
 
 Replayed replay(const std::string& recording, const std::string& out, const std::string& dir, const std::string& extra) {
   const std::string log = out + ".out";
-  const std::string cmd = std::string(RUNSWIFT_PATH) + " --config-dir " + SOURCE_DIR + "/config" +
-                          " --camera replay --touch Replay --effector Null --replay.path " + recording +
-                          " --record.path " + out + " --record.frameevery 0" +
-                          " --vision.colour_table " + SOURCE_DIR + "/config/vision/sim.ctable" +
-                          " --debug.gamecontroller false --debug.naotransmitter false --debug.naoreceiver false"
-                          " --debug.offnaotransmitter false --speech.output none --debug.log WARNING"
-                          " --player.number 2 --debug.logpath " + dir + " " + extra + " > " + log + " 2>&1";
+  const std::string cmd = testsupport::replayCommand(RUNSWIFT_PATH, SOURCE_DIR, recording, out, dir, "--player.number 2 " + extra);
   Replayed r;
   const int status = std::system(cmd.c_str());
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
