@@ -28,6 +28,10 @@ unshare -rn sh -c '
       --runswift-arg=--offnao.secret --runswift-arg=s3cret > "$dir/sim.out" 2>&1 &
   simpid=$!
   # The stream is up once runswift is (the tool waits for its first frame itself).
+  # Sanitizer builds: the suppressions of the GUI tests for the uninstrumented Qt and X threads and
+  # allocations (tests/offnao/OffNaoRun.hpp); findings in the app itself still count.
+  LSAN_OPTIONS="suppressions=$src/tests/offnao/qt-lsan.supp:print_suppressions=0" \
+  TSAN_OPTIONS="suppressions=$src/tests/offnao/qt-tsan.supp:print_suppressions=0" \
   "$src/tests/offnao/with_xvfb.sh" "$offnao" --connect 127.0.0.1:10125 --secret s3cret --rate 30 \
       --autotune exposure=60 --seconds 20 --screenshot-dir "$dir" --tab camera > "$dir/offnao.out" 2>&1
   echo "offnao exit $?" >> "$dir/offnao.out"
