@@ -42,5 +42,5 @@ if(TARGET simulator AND TARGET runswift AND TARGET agent)
   add_test(NAME offnao_autotune_in_simulator
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/autotune_in_simulator.sh $<TARGET_FILE:simulator> $<TARGET_FILE:offnao>
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(offnao_autotune_in_simulator PROPERTIES LABELS offnao TIMEOUT 90 SKIP_RETURN_CODE 77)
+  set_tests_properties(offnao_autotune_in_simulator PROPERTIES LABELS offnao TIMEOUT 200 SKIP_RETURN_CODE 77)
 endif()

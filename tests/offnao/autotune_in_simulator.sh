@@ -24,10 +24,20 @@ unshare -rn sh -c '
   # Sensor noise (sigma 4 grey levels): the noiseless render has a few flat colours whose
   # histogram keeps its entropy under any scaling that does not merge them; the noise spreads it
   # as a real sensor does, so exposure and gain change what the entropy sees.
-  "$sim" --scenario config/simulator/scenarios/cameras.scn --duration 40 --clock realtime --camera.noise_sigma 4 \
+  "$sim" --scenario config/simulator/scenarios/cameras.scn --duration 200 --clock realtime --camera.noise_sigma 4 \
       --runswift-arg=--offnao.secret --runswift-arg=s3cret > "$dir/sim.out" 2>&1 &
   simpid=$!
-  # The stream is up once runswift is (the tool waits for its first frame itself).
+  # The stream is up once runswift is: wait for its listening port (a TSan build beside other
+  # tests took over 20 s to start, and offnao --seconds counts from its own start), 120 s at most.
+  n=0
+  until ss -Htln "sport = :10125" | grep -q .; do
+    n=$((n + 1))
+    if [ "$n" -gt 600 ] || ! kill -0 $simpid 2>/dev/null; then
+      echo "no Off-Nao stream on 127.0.0.1:10125 after $((n / 5)) s" >> "$dir/offnao.out"; kill $simpid 2>/dev/null; wait $simpid; exit 0
+    fi
+    sleep 0.2
+  done
+  echo "the stream listened after $((n / 5)) s" >> "$dir/offnao.out"
   # Sanitizer builds: the suppressions of the GUI tests for the uninstrumented Qt and X threads and
   # allocations (tests/offnao/OffNaoRun.hpp); findings in the app itself still count.
   LSAN_OPTIONS="suppressions=$src/tests/offnao/qt-lsan.supp:print_suppressions=0" \
@@ -41,6 +51,7 @@ unshare -rn sh -c '
 ' || { echo "the namespace run failed"; exit 1; }
 cat "$dir/offnao.out"
 line=$(grep "offnao: auto tune:" "$dir/offnao.out") || { echo "FAIL: no auto tune result"; tail -20 "$dir/sim.out"; exit 1; }
+case $line in *"never started"*) echo "FAIL: the tune never started; the simulator said:"; tail -20 "$dir/sim.out"; exit 1 ;; esac
 # "entropy A -> B bits; best exposure=E,gain=G,..."
 start=$(echo "$line" | sed -n 's/.*entropy \([0-9.]*\) -> .*/\1/p')
 best=$(echo "$line" | sed -n 's/.* -> \([0-9.]*\) bits.*/\1/p')

@@ -173,23 +173,23 @@ TEST(OffNaoRunswift, CameraOffsetsSentFromOffNaoApplyAtOnceAndSurviveARestart) {
     auto rs = start(port, {});
     ASSERT_TRUE(rs->started());
     Client c(port);
-    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port;
-    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port << ":\n" << rs->output();
+    ASSERT_EQ(c.receive().value("type", ""), "hello") << rs->output();
     ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
-    ASSERT_TRUE(c.receiveType("reply").value("ok", false));
+    ASSERT_TRUE(c.receiveType("reply").value("ok", false)) << rs->output();
     before = topCameraRotation(c);
     json r = c.command("calibration", {{"cameraoffsetYtop", 50}});
     EXPECT_FALSE(r.value("ok", true));
     EXPECT_NE(r.value("reason", "").find("bad field: calibration cameraoffsetYtop is not an angle"), std::string::npos) << r.dump();
     r = c.command("calibration", {{"cameraoffsetYtop", 4.0}, {"cameraoffsetXbottom", -1.5}});
-    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    ASSERT_TRUE(r.value("ok", false)) << r.dump() << "\n" << rs->output();
     EXPECT_NE(r.value("reason", "").find("top yaw 0.00 pitch 4.00, bottom yaw -1.50 pitch 0.00 deg, applied, saved to " +
                                          saved.string()),
               std::string::npos)
         << r.dump();
     // A relative change on top of it (Off-Nao's tab sends what it previewed over the streamed pose).
     r = c.command("calibration", {{"cameraoffsetYtop", 1.0}, {"relative", true}});
-    ASSERT_TRUE(r.value("ok", false)) << r.dump();
+    ASSERT_TRUE(r.value("ok", false)) << r.dump() << "\n" << rs->output();
     EXPECT_NE(r.value("reason", "").find("top yaw 0.00 pitch 5.00"), std::string::npos) << r.dump();
     // Records already queued may still be of the old pose: the newest one after a short wait.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -211,8 +211,8 @@ TEST(OffNaoRunswift, CameraOffsetsSentFromOffNaoApplyAtOnceAndSurviveARestart) {
     auto rs = start(port, {});
     ASSERT_TRUE(rs->started());
     Client c(port);
-    ASSERT_TRUE(c.connected());
-    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port << ":\n" << rs->output();
+    ASSERT_EQ(c.receive().value("type", ""), "hello") << rs->output();
     ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
     EXPECT_NEAR(degreesBetween(after, topCameraRotation(c)), 0.0, 0.05);
     rs->signal(SIGTERM);
@@ -223,8 +223,8 @@ TEST(OffNaoRunswift, CameraOffsetsSentFromOffNaoApplyAtOnceAndSurviveARestart) {
     auto rs = start(port, {"--kinematics.cameraoffsetYtop", "0"});
     ASSERT_TRUE(rs->started());
     Client c(port);
-    ASSERT_TRUE(c.connected());
-    ASSERT_EQ(c.receive().value("type", ""), "hello");
+    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port << ":\n" << rs->output();
+    ASSERT_EQ(c.receive().value("type", ""), "hello") << rs->output();
     ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
     EXPECT_NEAR(degreesBetween(before, topCameraRotation(c)), 0.0, 0.05);
     rs->signal(SIGTERM);
