@@ -5,6 +5,7 @@
 // (tests/vision/README) separately.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -18,6 +19,8 @@
 using namespace vision;
 
 namespace {
+
+constexpr float BHUMAN2009_BALL_RADIUS_MM = 41.5f;
 
 // The 160 frames through the pipeline once for all tests here.
 struct Run {
@@ -35,7 +38,12 @@ const Run& run() {
     out.labels = tools::loadLabels(RUNSWIFT_SOURCE_DIR "/tests/vision/bhuman2009.labels");
     auto table =
         std::make_shared<const ColourTable>(ColourTable::load(RUNSWIFT_SOURCE_DIR "/config/vision/bhuman2009.ctable"));
-    Vision vis(table);
+    // The ball of these frames is larger than the 2010 ball (28 mm): through the kinematics
+    // its image radius gives 41.5 mm (median of the tuned frames 000-119, p10-p90 40.2-44.3;
+    // tests/vision/README). The radius distance needs the right size.
+    VisionParams params;
+    params.ballRadiusMm = BHUMAN2009_BALL_RADIUS_MM;
+    Vision vis(table, params);
     for (const auto& f : frames) {
       if (!f.geometry) throw std::runtime_error(f.name + ": no camera pose");
       vis.process(f.image(), *f.geometry, out.dets[f.name]);
@@ -69,6 +77,14 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
     ASSERT_TRUE(d.ballSeen);
     EXPECT_LT(std::hypot(d.ball.centreU - l.ballU, d.ball.centreV - l.ballV), 2.0f);
   }
+  // Issue 17: every whole ball's centre within 2 px and radius within 1.5 px of its label.
+  for (const auto& [name, l] : labels) {
+    if (l.ball != tools::FrameLabels::Ball::Whole) continue;
+    const VisionFrame& d = dets.at(name);
+    if (!d.ballSeen) continue;  // recall is asserted above
+    EXPECT_LT(std::hypot(d.ball.centreU - l.ballU, d.ball.centreV - l.ballV), 2.0f) << "frame " << name;
+    EXPECT_LT(std::abs(d.ball.radiusPx - l.ballR), 1.5f) << "frame " << name;
+  }
   EXPECT_EQ(e.postsMatched, e.postsReported) << "a post where the labels have none";
   EXPECT_EQ(e.edgeFound, e.edgeFrames);
 }
@@ -90,4 +106,20 @@ TEST(RealFrames, RobotsAgainstLabels) {
   EXPECT_GE(tuned.robotPrecision(), 0.55);  // floor; goal 0.90
   EXPECT_GE(held.robotPrecision(), 0.80);   // floor; goal 0.90
   EXPECT_GE(tuned.bandRight + held.bandRight, 34);  // floor of 64 matched with a visible band
+}
+
+// Issue 17: the radius distance was 0 for the near balls (frames 046-111): the report's
+// Pythagoras with the camera height has no answer when the radius puts the ball nearer the
+// camera than the camera is above it. Now taken along the centre pixel's ray, it is never 0
+// and agrees with the kinematic distance (the balls of the tuned frames: median 1.3%).
+TEST(RealFrames, BallRadiusDistance) {
+  const auto& labels = run().labels;
+  const auto& dets = run().dets;
+  const auto tuned = tools::evaluate(tools::selectBlock(labels, false), dets);
+  const auto all = tools::evaluate(labels, dets);
+  EXPECT_EQ(all.radiusDistanceZero, 0);
+  std::vector<float> r = tuned.radiusDistanceErrors;
+  ASSERT_GE(r.size(), 70u);
+  std::sort(r.begin(), r.end());
+  EXPECT_LT(r[r.size() / 2], 5.0f) << "median |radius distance - kinematic| / kinematic, %";
 }

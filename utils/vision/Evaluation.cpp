@@ -127,6 +127,10 @@ Evaluation evaluate(const std::map<std::string, FrameLabels>& labels,
           ++e.wholeFound;
           e.centreErrors.push_back(err);
           e.radiusErrors.push_back(std::abs(d.ball.radiusPx - L.ballR));
+          if (d.ball.radiusDistanceMm <= 0) ++e.radiusDistanceZero;
+          else if (d.ball.rr.distance > 0)
+            e.radiusDistanceErrors.push_back(100.0f * std::abs(d.ball.radiusDistanceMm - d.ball.rr.distance) /
+                                             d.ball.rr.distance);
         } else {
           ++e.misplaced;
         }
@@ -245,10 +249,12 @@ std::string Evaluation::report() const {
   std::snprintf(buf, sizeof buf,
                 "ball: recall %d/%d = %.1f%% (whole balls found), misplaced %d, false positives %d/%d ball-free frames\n"
                 "      precision %.1f%%, centre error %s, under 2 px: %d/%zu\n"
-                "      radius error %s\n",
+                "      radius error %s\n"
+                "      radius distance vs kinematic: %d at 0 mm, error %s\n",
                 wholeFound, wholeFrames, pct(wholeFound, wholeFrames), misplaced, falsePositives, noneFrames,
                 pct(wholeFound, wholeFound + misplaced + falsePositives), stats(centreErrors, " px").c_str(), under2,
-                centreErrors.size(), stats(radiusErrors, " px").c_str());
+                centreErrors.size(), stats(radiusErrors, " px").c_str(),
+                radiusDistanceZero, stats(radiusDistanceErrors, "%").c_str());
   s += buf;
   std::snprintf(buf, sizeof buf,
                 "posts: recall %d/%d = %.1f%%, precision %d/%d = %.1f%%, side right %d/%d, base error %s\n",

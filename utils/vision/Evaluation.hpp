@@ -44,6 +44,10 @@ struct Evaluation {
   int noneFrames = 0, falsePositives = 0;  // a ball reported in a ball-free frame
   int misplaced = 0;                     // reported, but not on the labelled ball
   std::vector<float> centreErrors, radiusErrors;  // px, found balls only
+  // Found balls: |radius distance - kinematic distance| / kinematic distance (%), and how
+  // many had no radius distance at all (0).
+  std::vector<float> radiusDistanceErrors;
+  int radiusDistanceZero = 0;
   // Posts.
   int labelledPosts = 0, postsFound = 0, postsReported = 0, postsMatched = 0, sidesRight = 0;
   std::vector<float> postErrors;  // px, base position

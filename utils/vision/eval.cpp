@@ -19,6 +19,7 @@ namespace po = boost::program_options;
 int main(int argc, char** argv) {
   po::options_description desc("vision_eval --frames DIR --table FILE.ctable --labels FILE.labels");
   vision::tools::addFrameOptions(desc);
+  vision::tools::addBallRadiusOption(desc);
   desc.add_options()("labels", po::value<std::string>()->required(), "hand labels (.labels)")(
       "robots", po::bool_switch(), "also print each frame's robot detections and labels");
   po::variables_map vm;
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     const auto labels = vision::tools::loadLabels(arg("labels"));
     auto table = std::make_shared<const vision::ColourTable>(vision::ColourTable::load(arg("table")));
     const auto frames = vision::tools::loadFrameSet(arg("frames"));
-    vision::Vision vis(table);
+    vision::Vision vis(table, vision::tools::paramsFrom(vm));
     std::map<std::string, vision::VisionFrame> dets;
     for (const auto& f : frames) {
       if (!f.geometry) throw std::runtime_error(f.path + ": no camera pose in the recording");

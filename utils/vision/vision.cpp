@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
   namespace po = boost::program_options;
   po::options_description desc("vision --frames DIR --table FILE.ctable --out OUTDIR [options]");
   tools::addFrameOptions(desc);
+  tools::addBallRadiusOption(desc);
   desc.add_options()
       ("out", po::value<std::string>()->required(), "folder for the overlays and detections.json")
       ("only", po::value<std::string>(), "only the frame of this name")
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
     auto table = std::make_shared<const ColourTable>(ColourTable::load(vm["table"].as<std::string>()));
     const auto frames = tools::loadFrameSet(vm["frames"].as<std::string>());
     std::filesystem::create_directories(outDir);
-    Vision vis(table);
+    Vision vis(table, tools::paramsFrom(vm));
     nlohmann::json all = nlohmann::json::array();
     VisionFrame det;
     for (const auto& f : frames) {

@@ -300,13 +300,24 @@ void BallDetector::detect(const FullRes& img, const Saliency& s, const SaliencyG
     const float t = static_cast<float>(rg.minY * D), bt = static_cast<float>(rg.maxY * D + D - 1);
     if (cu + r < l || cu - r > rt || cv + r < t || cv - r > bt) return reject("circle outside its region");
   }
-  // Distance: kinematics to the ball-centre plane; the radius gives a second estimate
-  // (camera distance reduced to the feet by Pythagoras) for the variance.
+  // Distance: kinematics to the ball-centre plane; the radius gives a second estimate for the
+  // variance (§4.14.3). The report reduces the camera distance to the feet by Pythagoras with
+  // the camera height, sqrt(d^2 - dz^2): that is 0 whenever the radius makes the ball nearer
+  // the camera than the camera is above it, which a ball a little larger in the image than
+  // ballRadiusMm predicts (blur, §4.14.3; or a bigger ball) does in every near frame (46-111
+  // of the real frames), and it magnifies a 7% radius error to 40% at the feet. The ball's
+  // centre lies on the ray through its centre pixel, so the radius distance is taken along
+  // that ray instead: the same figure when the sizes agree, never 0, and a radius error stays
+  // the same fraction of the distance.
   BallDetection& b = out.ball;
   b.centreU = cu, b.centreV = cv, b.radiusPx = r, b.edgePoints = dbg_.numPoints;
-  const float camDist = p.ballRadiusMm * g.focalPx / r;
-  const float dz = g.heightMm() - p.ballRadiusMm;
-  b.radiusDistanceMm = camDist > std::abs(dz) ? std::sqrt(camDist * camDist - dz * dz) : 0.0f;
+  {
+    const float camDist = p.ballRadiusMm * g.focalPx / r;
+    const auto ray = g.pixelToRay(cu, cv);
+    const float len = std::sqrt(ray.x * ray.x + ray.y * ray.y + ray.z * ray.z);
+    const float x = g.cameraToRobot.t.x + camDist * ray.x / len, y = g.cameraToRobot.t.y + camDist * ray.y / len;
+    b.radiusDistanceMm = std::hypot(x, y);
+  }
   const auto rrk = g.pixelToRR(cu, cv, p.ballRadiusMm);
   b.rrValid = rrk.has_value();
   if (rrk) {
