@@ -123,3 +123,20 @@ TEST(RealFrames, BallRadiusDistance) {
   std::sort(r.begin(), r.end());
   EXPECT_LT(r[r.size() / 2], 5.0f) << "median |radius distance - kinematic| / kinematic, %";
 }
+
+// Issue 17: frame 112 looks down at carpet only, a ball cut by the top border. The lower rim
+// of the ball made a "field edge" under which nothing was looked at; with the edge gone the
+// ball's shadowed rim, classed red, made a "red robot" the ball was rejected inside. Now
+// the columns green from their top down to a line outvote it, and a red robot narrower than
+// two balls is the ball's rim. The centre: the V-U half-level circle (tests/vision/README).
+TEST(RealFrames, BallCutByTheTopBorderOverCarpetOnly) {
+  const auto& dets = run().dets;
+  const VisionFrame& d = dets.at("112");
+  EXPECT_EQ(d.numEdges, 0) << "a field edge in a frame of carpet only";
+  ASSERT_TRUE(d.ballSeen);
+  EXPECT_LT(std::hypot(d.ball.centreU - 502.0f, d.ball.centreV - 25.9f), 4.0f);
+  // Frames 045 and 048 look at the centre circle's arc at the top with carpet beyond it: the
+  // arc made a "field edge" too.
+  EXPECT_EQ(dets.at("045").numEdges, 0);
+  EXPECT_EQ(dets.at("048").numEdges, 0);
+}

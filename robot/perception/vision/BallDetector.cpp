@@ -280,6 +280,9 @@ void BallDetector::detect(const FullRes& img, const Saliency& s, const SaliencyG
     const RobotCandidate& b = robots.robots[static_cast<std::size_t>(k)];
     if (b.team != Red) continue;
     const float l = static_cast<float>(b.sal.left * D), rt = static_cast<float>(b.sal.right * D + D - 1);
+    // A Nao is three to four balls wide at any distance; a "red robot" less than two wide is
+    // the ball's own shadowed rim classed red (frame 112: a ball cut by the top border).
+    if (rt - l < 4 * r) continue;
     const float t = static_cast<float>(b.sal.top * D), bt = static_cast<float>(b.sal.bottom * D + D - 1);
     if (cu >= l && cu <= rt && cv >= t && cv <= t + 0.75f * (bt - t)) return reject("inside a red robot");
   }

@@ -71,6 +71,7 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
                      FieldEdgeResult& r) {
   const int cols = s.cols, rows = s.rows;
   std::array<std::int16_t, MAX_SAL_COLS> px{}, py{};
+  std::array<bool, MAX_SAL_COLS> greenTop{};
   int n = 0, greenAtTop = 0;
   for (int x = 0; x < cols; ++x) {
     const std::uint8_t* col = s.column(x);
@@ -123,6 +124,7 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
       // head looks down at the carpet, which localisation read as a field edge 0.4-1.5 m
       // away (the striker's pose jumped metres in the simulator).
       ++greenAtTop;
+      greenTop[static_cast<std::size_t>(x)] = true;
     }
   }
   r.numCandidates = n;
@@ -197,6 +199,29 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     EdgeLineSal l;
     if (!fitLine(px.data(), py.data(), inl.data(), n, l) || std::abs(l.t2) < 0.3f) break;  // steeper than ~73 deg: not a field edge
     l.inliers = best;
+    // A column green from its first searched row on says the field reaches above its view;
+    // an edge line crossing that column inside the view contradicts it. More such columns
+    // than the line's own points: the points are the lower rim of something on the carpet
+    // (frame 112: a ball cut by the top border of an all-carpet view, whose lower rim made a
+    // "field edge" under which nothing, the ball included, was looked at), not an edge.
+    // Only columns green (nine pixels in ten) from their top all the way down to where the
+    // line crosses them: a real edge with green clutter beyond the field above it (frames
+    // 029-036: the floor behind the field classified green in the top rows, a wall and cases
+    // under it) has non-green between that clutter and itself, and must keep its line.
+    // Counted only when such columns could outnumber the line's points.
+    int contradicted = 0;
+    if (greenAtTop > best)
+      for (int x = 0; x < cols; ++x) {
+        if (!greenTop[static_cast<std::size_t>(x)]) continue;
+        const int top = geo.horizon[static_cast<std::size_t>(x)];
+        const int to = std::min(rows, static_cast<int>(l.rowAt(static_cast<float>(x))));
+        if (to - top <= p.ransacInlierSal) continue;
+        const std::uint8_t* col = s.column(x);
+        int green = 0;
+        for (int y = top; y < to; ++y) green += col[y] == Green;
+        contradicted += green * 10 >= (to - top) * 9;
+      }
+    if (contradicted > best) break;
     r.lines[static_cast<std::size_t>(r.numLines++)] = l;
     for (int i = 0; i < n; ++i)
       if (inl[static_cast<std::size_t>(i)]) {
