@@ -11,7 +11,7 @@ runswift_add_test(NAME test_sim_referee LABEL simulator
   SOURCES RefereeTest.cpp
   LIBS sim_dcm)
 runswift_add_test(NAME test_sim_camera LABEL simulator TIMEOUT 300
-  SOURCES CameraTest.cpp CameraEffectsTest.cpp
+  SOURCES CameraTest.cpp CameraEffectsTest.cpp VenueTest.cpp
   LIBS sim_world)
 
 # The whole loop: the real runswift and libagent.so in the simulator (SimDcm, scenarios,

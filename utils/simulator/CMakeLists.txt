@@ -12,7 +12,7 @@ target_include_directories(sim_urdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_urdf PUBLIC rs_types PRIVATE Boost::boost runswift_warnings)
 
 add_library(sim_world STATIC
-  SimConfig.cpp FieldXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
+  SimConfig.cpp FieldXml.cpp VenueXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
   GroundTruth.cpp YuvFrame.cpp CameraRenderer.cpp SimWorld.cpp WorldSetup.cpp Png.cpp)
 target_include_directories(sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sim_world SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})

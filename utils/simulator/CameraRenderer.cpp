@@ -111,14 +111,36 @@ void boxBlur(std::vector<std::uint8_t>& img, std::vector<std::uint8_t>& tmp, int
 
 }  // namespace
 
+void rollingShutter(std::vector<std::uint8_t>& rgb, std::vector<std::uint8_t>& tmp, int w, int h, double f,
+                    double rateRight, double rateUp, double readout) {
+  if (readout <= 0 || h < 2) return;
+  const double perRow = readout / (h - 1), mid = (h - 1) / 2.0;
+  const double kx = f * rateUp * perRow, ky = f * rateRight * perRow;  // pixels of shift per row from the middle
+  if (std::fabs(kx) * mid < 0.5 && std::fabs(ky) * mid < 0.5) return;
+  tmp = rgb;
+  const std::size_t row = static_cast<std::size_t>(w) * 3;
+  for (int y = 0; y < h; ++y) {
+    const int dx = static_cast<int>(std::lround(kx * (y - mid)));
+    const int sy = std::clamp(y - static_cast<int>(std::lround(ky * (y - mid))), 0, h - 1);
+    const std::uint8_t* src = &tmp[row * sy];
+    std::uint8_t* dst = &rgb[row * y];
+    for (int x = 0; x < w; ++x) {
+      const std::size_t sx = static_cast<std::size_t>(std::clamp(x - dx, 0, w - 1)) * 3;
+      dst[3 * x] = src[sx], dst[3 * x + 1] = src[sx + 1], dst[3 * x + 2] = src[sx + 2];
+    }
+  }
+}
+
 void CameraRenderer::applyEffects(const mjModel* m, mjData* d, int camId, std::vector<std::uint8_t>& rgb) {
   const int w = gl_->width, h = gl_->height;
+  const double f = (w / 2.0) / std::tan(config_.hfovDeg * M_PI / 360.0);
+  mjtNum vel[6] = {0, 0, 0, 0, 0, 0};  // the camera's angular (then linear) velocity in its own frame
+  if (config_.blurExposure > 0 || config_.rollingShutter > 0) mj_objectVelocity(m, d, mjOBJ_CAMERA, camId, vel, 1);
+  // The rows are read one after another while the head turns (the V3's sensor has no global shutter).
+  rollingShutter(rgb, scratch_, w, h, f, vel[0], vel[1], config_.rollingShutter);
   if (config_.blurExposure > 0) {
     // The image smears by the angle the camera turns during the exposure: rotation about the
     // camera's up axis moves the image sideways, about its right axis up and down.
-    mjtNum vel[6];
-    mj_objectVelocity(m, d, mjOBJ_CAMERA, camId, vel, 1);
-    const double f = (w / 2.0) / std::tan(config_.hfovDeg * M_PI / 360.0);
     const int blurX = static_cast<int>(std::lround(f * std::fabs(vel[1]) * config_.blurExposure));
     const int blurY = static_cast<int>(std::lround(f * std::fabs(vel[0]) * config_.blurExposure));
     boxBlur(rgb, scratch_, w, h, std::min(blurX, w / 4), true);

@@ -1,6 +1,6 @@
 // Offscreen rendering of MuJoCo cameras with OSMesa (software GL, no display, no EGL), and
-// the optional camera realism: pixel noise, blur while the head turns, brightness and
-// white-balance drift.
+// the optional camera realism: pixel noise, blur while the head turns, a rolling shutter,
+// brightness and white-balance drift.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,14 @@ struct mjModel_;
 struct mjData_;
 
 namespace sim {
+
+// A rolling shutter's skew on an RGB image rendered at the frame's middle instant (issue 16): row
+// y is read (y - (h-1)/2) / (h-1) * readout seconds from then, when a camera turning at
+// (right, up) rad/s about its own axes saw the scene shifted by f * rate * t pixels, down and
+// right (positive rates: looking up and turning left). Rows and columns from outside the image
+// repeat its edge. `tmp` is scratch.
+void rollingShutter(std::vector<std::uint8_t>& rgb, std::vector<std::uint8_t>& tmp, int width, int height,
+                    double focalPx, double rateRight, double rateUp, double readoutS);
 
 class CameraRenderer {
  public:

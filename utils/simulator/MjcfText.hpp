@@ -45,5 +45,6 @@ inline constexpr int GROUP_FLOOR = 1;   // carpet and floor
 inline constexpr int GROUP_ROBOT = 2;   // robot shells and bands
 inline constexpr int GROUP_BALL = 3;
 inline constexpr int GROUP_MARKINGS = 4;  // painted lines: seen by cameras only
+inline constexpr int GROUP_VENUE = 5;     // the hall around the field (VenueXml): cameras only
 
 }  // namespace sim::mjcf

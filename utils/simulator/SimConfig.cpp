@@ -102,7 +102,17 @@ std::vector<Setting> settings(SimConfig& c) {
       {"camera.blur_exposure", &c.camera.blurExposure, "s of exposure smeared while the head moves"},
       {"camera.brightness_drift", &c.camera.brightnessDrift, "random-walk step of the gain per frame"},
       {"camera.white_balance_drift", &c.camera.whiteBalanceDrift, "random-walk step of U/V per frame"},
+      {"camera.rolling_shutter", &c.camera.rollingShutter, "s from the top row's exposure to the bottom row's (0: global shutter)"},
       {"camera.seed", &c.camera.seed, "noise seed"},
+      {"venue.enabled", &c.venue.enabled, "a hall around the field: walls, windows, boards, tables, people, lamps"},
+      {"venue.seed", &c.venue.seed, "which hall (its layout, colours and lamps)"},
+      {"venue.wall_distance", &c.venue.wallDistance, "m from the carpet's edge to the walls"},
+      {"venue.wall_height", &c.venue.wallHeight, "m"},
+      {"venue.people", &c.venue.people, "people standing round the field"},
+      {"venue.tables", &c.venue.tables, "tables beside the field"},
+      {"venue.lamps", &c.venue.lamps, "ceiling spot lights"},
+      {"venue.lamp_spread", &c.venue.lampSpread, "+- fraction of a lamp's brightness"},
+      {"venue.shadows", &c.venue.shadows, "the lamps cast shadows"},
       {"physics.substeps", &c.physics.substeps, "MuJoCo steps per 10 ms DCM cycle"},
       {"physics.solver_iterations", &c.physics.solverIterations, "constraint solver iterations"},
       {"physics.integrator", &c.physics.integrator, "euler or implicit"},
@@ -392,6 +402,13 @@ void validate(const SimConfig& c, const std::string& where) {
   if (c.camera.noiseSigma < 0 || c.camera.blurExposure < 0 || c.camera.brightnessDrift < 0 ||
       c.camera.whiteBalanceDrift < 0)
     fail("camera noise, blur and drift settings must be >= 0");
+  if (c.camera.rollingShutter < 0 || c.camera.rollingShutter > 0.1f) fail("camera.rolling_shutter must be 0..0.1 s");
+  if (c.venue.wallDistance < 0.5f || c.venue.wallDistance > 20) fail("venue.wall_distance must be 0.5..20 m");
+  if (c.venue.wallHeight < 1 || c.venue.wallHeight > 20) fail("venue.wall_height must be 1..20 m");
+  if (c.venue.people < 0 || c.venue.people > 200) fail("venue.people must be 0..200");
+  if (c.venue.tables < 0 || c.venue.tables > 50) fail("venue.tables must be 0..50");
+  if (c.venue.lamps < 0 || c.venue.lamps > 6) fail("venue.lamps must be 0..6 (the renderer lights 8 at most: these, the sun and the headlight)");
+  if (c.venue.lampSpread < 0 || c.venue.lampSpread >= 1) fail("venue.lamp_spread must be 0..1");
   if (c.physics.substeps < 1 || c.physics.substeps > 100) fail("physics.substeps must be 1..100");
   if (c.physics.solverIterations < 1) fail("physics.solver_iterations must be >= 1");
   if (c.physics.integrator != "euler" && c.physics.integrator != "implicit")

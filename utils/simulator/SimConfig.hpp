@@ -195,7 +195,25 @@ struct CameraConfig {
   float blurExposure = 0;       // s of exposure to smear over while the head moves (0: no blur)
   float brightnessDrift = 0;    // random-walk step of the gain per frame (fraction)
   float whiteBalanceDrift = 0;  // random-walk step of the U/V offsets per frame (grey levels)
+  // Rolling shutter (issue 16): s from the top row's exposure to the bottom row's; each row sees
+  // the scene where the turning head pointed when that row was read (0: a global shutter).
+  float rollingShutter = 0;
   unsigned seed = 1;
+};
+
+// The hall around the field (issue 16): walls with windows, advertising boards, tables and
+// people around the carpet, ceiling lamps of uneven strength and, optionally, their shadows.
+// Everything is seen by the cameras only (no collisions); one seed gives one hall.
+struct VenueConfig {
+  bool enabled = false;
+  unsigned seed = 1;
+  float wallDistance = 2.5f;  // m from the carpet's edge to the hall's walls
+  float wallHeight = 4.0f;    // m
+  int people = 14;            // standing round the field, between the boards and the walls
+  int tables = 4;
+  int lamps = 5;              // ceiling spot lights over the field (with the sun and the headlight: 8, GL's limit)
+  float lampSpread = 0.35f;   // +- fraction of a lamp's brightness: uneven light
+  bool shadows = false;       // the lamps cast shadows (a shadow map each: slower rendering)
 };
 
 struct PhysicsConfig {
@@ -219,6 +237,7 @@ struct SimConfig {
   PowerConfig power;
   SensorConfig sensors;
   CameraConfig camera;
+  VenueConfig venue;
   PhysicsConfig physics;
   LatencyConfig latency;
   ContactConfig contact;

@@ -4,6 +4,7 @@
 
 #include "FieldXml.hpp"
 #include "MjcfText.hpp"
+#include "VenueXml.hpp"
 
 namespace sim {
 
@@ -39,13 +40,14 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
   o << "  <statistic extent=\"1\" center=\"0 0 0.3\"/>\n";
   o << "  <visual>\n"
     << "    <global offwidth=\"" << cam.width << "\" offheight=\"" << cam.height << "\"/>\n"
-    << "    <quality shadowsize=\"0\" offsamples=\"" << cam.multisamples << "\" numslices=\"20\" numstacks=\"10\"/>\n"
+    // Shadow maps only for a venue whose lamps cast shadows (each costs a render pass).
+    << "    <quality shadowsize=\"" << (config.venue.enabled && config.venue.shadows ? 2048 : 0) << "\" offsamples=\"" << cam.multisamples << "\" numslices=\"20\" numstacks=\"10\"/>\n"
     << "    <map znear=\"" << num(cam.nearClip) << "\" zfar=\"" << num(cam.farClip) << "\"/>\n"
     // A hall's diffuse light: enough ambient that upright surfaces (posts, bands) keep their colour.
     << "    <headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "  </visual>\n";
-  o << "  <asset>\n" << materialsXml(config.colours) << "  </asset>\n";
-  o << "  <worldbody>\n" << fieldXml(config) << ballXml(config);
+  o << "  <asset>\n" << materialsXml(config.colours) << venueMaterialsXml(config) << "  </asset>\n";
+  o << "  <worldbody>\n" << fieldXml(config) << venueXml(config) << ballXml(config);
   for (const RobotXml& r : parts) o << r.body;
   o << "  </worldbody>\n";
   o << "  <actuator>\n";
