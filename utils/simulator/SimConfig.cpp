@@ -112,7 +112,7 @@ std::vector<Setting> settings(SimConfig& c) {
       {"venue.tables", &c.venue.tables, "tables beside the field"},
       {"venue.lamps", &c.venue.lamps, "ceiling spot lights"},
       {"venue.lamp_spread", &c.venue.lampSpread, "+- fraction of a lamp's brightness"},
-      {"venue.shadows", &c.venue.shadows, "the lamps cast shadows"},
+      {"venue.shadows", &c.venue.shadows, "how many lamps cast shadows (each costs a render pass)"},
       {"physics.substeps", &c.physics.substeps, "MuJoCo steps per 10 ms DCM cycle"},
       {"physics.solver_iterations", &c.physics.solverIterations, "constraint solver iterations"},
       {"physics.integrator", &c.physics.integrator, "euler or implicit"},
@@ -408,6 +408,7 @@ void validate(const SimConfig& c, const std::string& where) {
   if (c.venue.people < 0 || c.venue.people > 200) fail("venue.people must be 0..200");
   if (c.venue.tables < 0 || c.venue.tables > 50) fail("venue.tables must be 0..50");
   if (c.venue.lamps < 0 || c.venue.lamps > 6) fail("venue.lamps must be 0..6 (the renderer lights 8 at most: these, the sun and the headlight)");
+  if (c.venue.shadows < 0 || c.venue.shadows > c.venue.lamps) fail("venue.shadows must be 0..venue.lamps");
   if (c.venue.lampSpread < 0 || c.venue.lampSpread >= 1) fail("venue.lamp_spread must be 0..1");
   if (c.physics.substeps < 1 || c.physics.substeps > 100) fail("physics.substeps must be 1..100");
   if (c.physics.solverIterations < 1) fail("physics.solver_iterations must be >= 1");

@@ -213,7 +213,9 @@ struct VenueConfig {
   int tables = 4;
   int lamps = 5;              // ceiling spot lights over the field (with the sun and the headlight: 8, GL's limit)
   float lampSpread = 0.35f;   // +- fraction of a lamp's brightness: uneven light
-  bool shadows = false;       // the lamps cast shadows (a shadow map each: slower rendering)
+  // How many lamps (the first ones) cast shadows: each adds a shadow-map pass to every frame,
+  // about 10 ms of OSMesa a frame on this machine (7 without), so one is the useful setting.
+  int shadows = 0;
 };
 
 struct PhysicsConfig {

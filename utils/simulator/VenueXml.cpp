@@ -175,9 +175,12 @@ class Hall {
     for (int i = 0; i < v_.lamps; ++i) {
       const double x = v_.lamps == 1 ? 0 : -cx_ * 0.8 + 1.6 * cx_ * i / (v_.lamps - 1);
       const double y = uniform(-cy_ * 0.5, cy_ * 0.5);
-      const double b = 0.22 * (1 + v_.lampSpread * uniform(-1, 1));
+      // Together about as bright on the field as the even side light they replace (the colour
+      // tables were calibrated under that light, as a team calibrates at each venue, §4.8);
+      // where they overlap, and with their own strengths, the field is lit unevenly.
+      const double b = 0.07 * (1 + v_.lampSpread * uniform(-1, 1));
       o_ << "    <light name=\"venue_lamp" << i << "\" directional=\"false\" castshadow=\""
-         << (v_.shadows ? "true" : "false") << "\" pos=\"" << nums({x, y, z}) << "\" dir=\""
+         << (i < v_.shadows ? "true" : "false") << "\" pos=\"" << nums({x, y, z}) << "\" dir=\""
          << nums({uniform(-0.2, 0.2), uniform(-0.2, 0.2), -1}) << "\" cutoff=\"60\" exponent=\"2\" diffuse=\""
          << nums({b, b, b * 0.95}) << "\" specular=\"0 0 0\"/>\n";
     }

@@ -41,7 +41,7 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
   o << "  <visual>\n"
     << "    <global offwidth=\"" << cam.width << "\" offheight=\"" << cam.height << "\"/>\n"
     // Shadow maps only for a venue whose lamps cast shadows (each costs a render pass).
-    << "    <quality shadowsize=\"" << (config.venue.enabled && config.venue.shadows ? 2048 : 0) << "\" offsamples=\"" << cam.multisamples << "\" numslices=\"20\" numstacks=\"10\"/>\n"
+    << "    <quality shadowsize=\"" << (config.venue.enabled && config.venue.shadows > 0 ? 1024 : 0) << "\" offsamples=\"" << cam.multisamples << "\" numslices=\"20\" numstacks=\"10\"/>\n"
     << "    <map znear=\"" << num(cam.nearClip) << "\" zfar=\"" << num(cam.farClip) << "\"/>\n"
     // A hall's diffuse light: enough ambient that upright surfaces (posts, bands) keep their colour.
     << "    <headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
