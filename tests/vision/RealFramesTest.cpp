@@ -90,9 +90,10 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
 }
 
 // Issue 17's goals: recall >= 80% and precision >= 90% on both blocks, band right where
-// visible. Recall meets it and is asserted as the goal; precision and the band do not yet
-// (figures in tests/vision/README), so they are asserted as floors at today's values, to fail
-// on a regression; raise them to the goal once it is met.
+// visible. Recall meets it on both blocks, precision on the held-out block (since the second
+// pass's colour samples, tests/vision/README), so those are asserted as the goal; the tuned
+// block's precision does not yet, so it is a floor at today's value, to fail on a
+// regression; raise it to the goal once it is met.
 TEST(RealFrames, RobotsAgainstLabels) {
   const auto& labels = run().labels;
   const auto& dets = run().dets;
@@ -103,9 +104,9 @@ TEST(RealFrames, RobotsAgainstLabels) {
   ASSERT_EQ(held.labelledRobots, 22);
   EXPECT_GE(tuned.robotRecall(), 0.80);
   EXPECT_GE(held.robotRecall(), 0.80);
-  EXPECT_GE(tuned.robotPrecision(), 0.55);  // floor; goal 0.90
-  EXPECT_GE(held.robotPrecision(), 0.80);   // floor; goal 0.90
-  EXPECT_GE(tuned.bandRight + held.bandRight, 34);  // floor of 64 matched with a visible band
+  EXPECT_GE(tuned.robotPrecision(), 0.58);  // floor (58.8%); goal 0.90
+  EXPECT_GE(held.robotPrecision(), 0.90);
+  EXPECT_GE(tuned.bandRight + held.bandRight, 62);  // 63 of the 67 matched with a visible band
 }
 
 // Issue 17: the radius distance was 0 for the near balls (frames 046-111): the report's
