@@ -39,6 +39,21 @@ int firstOf(const std::uint8_t* col, int y, int end, std::uint8_t a, std::uint8_
   return end;
 }
 
+// How many rows in [y, end) of a saliency column are not colour c, stopping once more than
+// `allow` are found (16 rows at a time where SSE2 is there).
+int countOther(const std::uint8_t* col, int y, int end, std::uint8_t c, int allow) {
+  int n = 0;
+#if RS_FIELD_EDGE_SSE2
+  const __m128i vc = _mm_set1_epi8(static_cast<char>(c));
+  for (; y + 16 <= end && n <= allow; y += 16) {
+    const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + y));
+    n += 16 - std::popcount(static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(w, vc))));
+  }
+#endif
+  for (; y < end && n <= allow; ++y) n += col[y] != c;
+  return n;
+}
+
 // Total least squares through the points flagged in `use`: the line through their centroid
 // along the principal direction.
 bool fitLine(const std::int16_t* xs, const std::int16_t* ys, const bool* use, int n,
@@ -209,18 +224,18 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
     // 029-036: the floor behind the field classified green in the top rows, a wall and cases
     // under it) has non-green between that clutter and itself, and must keep its line.
     // Counted only when such columns could outnumber the line's points.
-    int contradicted = 0;
-    if (greenAtTop > best)
-      for (int x = 0; x < cols; ++x) {
-        if (!greenTop[static_cast<std::size_t>(x)]) continue;
-        const int top = geo.horizon[static_cast<std::size_t>(x)];
-        const int to = std::min(rows, static_cast<int>(l.rowAt(static_cast<float>(x))));
-        if (to - top <= p.ransacInlierSal) continue;
-        const std::uint8_t* col = s.column(x);
-        int green = 0;
-        for (int y = top; y < to; ++y) green += col[y] == Green;
-        contradicted += green * 10 >= (to - top) * 9;
-      }
+    // Stops as soon as the answer is known (vision_bench: the full count cost 1.1 us a frame).
+    int contradicted = 0, left = greenAtTop;
+    for (int x = 0; x < cols && contradicted <= best && contradicted + left > best; ++x) {
+      if (!greenTop[static_cast<std::size_t>(x)]) continue;
+      --left;
+      const int top = geo.horizon[static_cast<std::size_t>(x)];
+      const int to = std::min(rows, static_cast<int>(l.rowAt(static_cast<float>(x))));
+      if (to - top <= p.ransacInlierSal) continue;
+      const std::uint8_t* col = s.column(x);
+      const int allow = (to - top) / 10;
+      contradicted += countOther(col, top, to, Green, allow) <= allow;
+    }
     if (contradicted > best) break;
     r.lines[static_cast<std::size_t>(r.numLines++)] = l;
     for (int i = 0; i < n; ++i)
