@@ -17,3 +17,18 @@ runswift_add_test(NAME motion_getup_sim_test LABEL motion SOURCES GetupSimTest.c
 # Issue 16: the realistic simulator profile, nominal robot: the walk's defaults and the get-ups.
 runswift_add_test(NAME motion_realistic_test LABEL motion SOURCES RealisticMotionTest.cpp
                   LIBS rs_motion_sim TIMEOUT 120)
+# Issue 16: variation_bench's kick options. One SlowWalk kick (SLOW with power, §6.10) on
+# variation seed 1 under the realistic profile: it must not fall and roll the ball 1-2 m
+# (utils/motion/README.md: 1.35-1.56 m on that robot); a misspelt action is refused by name.
+add_test(NAME motion_variation_bench_slow_kick
+         COMMAND variation_bench --robots 1 --profiles realistic --what kick --kick-tries 1
+                 --kick-kinds forward --kick-actions slow)
+set_tests_properties(motion_variation_bench_slow_kick PROPERTIES LABELS motion TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "robot  1:[^\n]* kick forward/slow 0/1 fell, median 1\\.[0-9][0-9] m")
+add_test(NAME motion_variation_bench_bad_kick_action
+         COMMAND variation_bench --robots 1 --what kick --kick-actions slowly)
+set_tests_properties(motion_variation_bench_bad_kick_action PROPERTIES LABELS motion TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "--kick-actions: 'slowly': must be kick or slow")
+runswift_sanitizer_environment(motion_variation_bench_slow_kick motion_variation_bench_bad_kick_action)
+set_property(TEST motion_variation_bench_slow_kick motion_variation_bench_bad_kick_action APPEND PROPERTY
+             ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}")

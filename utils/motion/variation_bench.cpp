@@ -7,11 +7,15 @@
 //   - FastWalk under random omni-directional commands (held 1-3 s) for --random-seconds: falls;
 //   - get-ups: --getup-tries pushes onto the front and onto the back (GetupTrial, as
 //     `motion_scenarios getup`): how many stood up for good within 20 s;
-//   - the forward kick, full power, right foot, ball within +-15 mm of its spot, --kick-tries
-//     times: falls and the distance.
+//   - kicks at full power, ball within +-15 mm of its spot, --kick-tries times each (KickTrial,
+//     as `motion_scenarios kick`): each of --kick-kinds (forward, side, backward) asked for each
+//     of --kick-actions (kick: KICK, the kick generator; slow: SLOW with power, SlowWalk's kick,
+//     §6.10; backward is always SLOW), with --kick-foot: falls and the distances, per robot and
+//     pooled over the robots (issue 16: "distances reported as distributions").
 //
 //   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick]
 //                   [--getup-tries 5] [--getup-sides front,back] [--kick-tries 5] [--random-seconds 60]
+//                   [--kick-kinds forward,side,backward] [--kick-actions kick,slow] [--kick-foot right|left]
 // Every simulator key (--latency.command_ms 40, ...) and walk option is taken over each profile.
 #include <boost/program_options.hpp>
 #include <algorithm>
@@ -24,10 +28,10 @@
 #include <vector>
 
 #include "GetupTrial.hpp"
+#include "KickTrial.hpp"
 #include "SimRig.hpp"
 #include "WorldSetup.hpp"
 #include "motion/generator/Poses.hpp"
-#include "motion/walk/KickGenerator.hpp"
 #include "utils/options.hpp"
 
 namespace po = boost::program_options;
@@ -53,8 +57,7 @@ struct RobotFigures {
   bool walkFell = false;
   int randomFalls = -1;
   int frontUp = -1, backUp = -1;
-  int kickFalls = -1;
-  double kickMedian = NAN;  // m
+  std::vector<std::vector<KickResult>> kicks;  // per kick spec
 };
 
 double median(std::vector<double> v) {
@@ -62,6 +65,15 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// The q-quantile (0..1) by linear interpolation between the sorted values.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(at);
+  return i + 1 < v.size() ? v[i] + (v[i + 1] - v[i]) * (at - static_cast<double>(i)) : v.back();
 }
 
 // FastWalk forward over 5 m from the own half, speed measured once it is 1 m in.
@@ -122,38 +134,21 @@ int randomWalk(RigOptions o, double seconds) {
   return falls;
 }
 
-// Forward kicks, right foot, full power (as `motion_scenarios kick`).
-void kicks(RigOptions o, int tries, RobotFigures& out) {
-  const std::array<double, 2> spot = walk::KickGenerator::ballSpot(walk::KickGenerator::Kind::ForwardRight);
+// --kick-tries kicks of one spec; the sensor noise and ball placement from the bench's seed.
+std::vector<KickResult> kicks(const RigOptions& o, const KickSpec& k, int tries) {
   std::mt19937 rng(o.seed);
-  std::uniform_real_distribution<double> u(-15, 15);
-  o.x = -2000;
-  std::vector<double> dist;
-  int falls = 0;
-  for (int i = 0; i < tries; ++i) {
-    o.seed = static_cast<unsigned>(rng());
-    SimRig rig(o);
-    rig.run(request(Body::STAND), 1.0);
-    const sim::ObjectTruth r = rig.truth();
-    const double bx = spot[0] + u(rng), by = spot[1] + u(rng);
-    const double c = std::cos(r.heading), s = std::sin(r.heading);
-    rig.world().placeBall(r.x + bx * c - by * s, r.y + bx * s + by * c);
-    rig.run(request(Body::STAND), 0.2);
-    const sim::ObjectTruth b0 = rig.world().ballTruth();
-    int ticks = 0;
-    rig.run(request(Body::KICK, bx, by, 0, 1), 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
-    bool fell = rig.fallen();
-    rig.run(request(Body::STAND), 12.0, [&] {
-      fell = fell || rig.fallen();
-      const sim::ObjectTruth b = rig.world().ballTruth();
-      return std::hypot(b.vx, b.vy) < 2;
-    });
-    const sim::ObjectTruth b1 = rig.world().ballTruth();
-    falls += fell;
-    dist.push_back(std::hypot(b1.x - b0.x, b1.y - b0.y) / 1000);
-  }
-  out.kickFalls = falls;
-  out.kickMedian = median(dist);
+  std::vector<KickResult> out;
+  for (int i = 0; i < tries; ++i) out.push_back(runKickTrial(o, k, rng));
+  return out;
+}
+
+int falls(const std::vector<KickResult>& v) {
+  return static_cast<int>(std::count_if(v.begin(), v.end(), [](const KickResult& r) { return r.fell; }));
+}
+std::vector<double> metres(const std::vector<KickResult>& v) {
+  std::vector<double> m;
+  for (const KickResult& r : v) m.push_back(r.distanceMm / 1000);
+  return m;
 }
 
 std::vector<std::string> split(const std::string& s) {
@@ -175,7 +170,11 @@ int main(int argc, char** argv) {
       "what", po::value<std::string>()->default_value("walk,random,getup,kick"), "the measurements, comma-separated")(
       "getup-tries", po::value<int>()->default_value(5), "pushes per side per robot")(
       "getup-sides", po::value<std::string>()->default_value("front,back"), "get-up: the sides pushed onto, comma-separated")(
-      "kick-tries", po::value<int>()->default_value(5), "kicks per robot")(
+      "kick-tries", po::value<int>()->default_value(5), "kicks per robot, of each kind and action")(
+      "kick-kinds", po::value<std::string>()->default_value("forward"), "kicks: forward, side, backward, comma-separated")(
+      "kick-actions", po::value<std::string>()->default_value("kick"),
+      "kicks asked for as KICK (kick) and/or as SLOW with power (slow, SlowWalk's kick), comma-separated")(
+      "kick-foot", po::value<std::string>()->default_value("right"), "the kicking foot, right or left")(
       "random-seconds", po::value<double>()->default_value(60), "s of random omni-directional walking per robot")(
       "seed", po::value<unsigned>()->default_value(1), "sensor-noise, push, ball-placement and command seed");
   walk::addWalkOptions(desc);
@@ -196,6 +195,27 @@ int main(int argc, char** argv) {
     for (const std::string& s : sides)
       if (s != "front" && s != "back") throw std::invalid_argument("--getup-sides: '" + s + "' is not front or back");
     auto wantsSide = [&](bool front) { return std::find(sides.begin(), sides.end(), front ? "front" : "back") != sides.end(); };
+    // The kicks: every kind asked for every way (the backward kick only as SLOW, once).
+    std::vector<KickSpec> kickSpecs;
+    const std::string foot = vm["kick-foot"].as<std::string>();
+    if (foot != "right" && foot != "left") throw std::invalid_argument("--kick-foot '" + foot + "': must be right or left");
+    const std::vector<std::string> actions = split(vm["kick-actions"].as<std::string>());
+    if (actions.empty()) throw std::invalid_argument("--kick-actions: give kick and/or slow");
+    for (const std::string& kind : split(vm["kick-kinds"].as<std::string>())) {
+      bool backDone = false;
+      for (const std::string& action : actions) {
+        KickSpec k;
+        k.kind = kickKind(kind, "--kick-kinds:");
+        k.asSlow = kickAsSlow(action, "--kick-actions:");
+        k.rightFoot = foot == "right";
+        if (k.kind == KickSpec::Kind::Backward) {
+          if (backDone) continue;
+          k.asSlow = backDone = true;
+        }
+        kickSpecs.push_back(k);
+      }
+    }
+    if (wants("kick") && kickSpecs.empty()) throw std::invalid_argument("--kick-kinds: give forward, side and/or backward");
     const double randomSeconds = vm["random-seconds"].as<double>();
     const unsigned seed = vm["seed"].as<unsigned>();
     const GetupScripts scripts = loadGetupScripts(defaultPosDir());
@@ -237,14 +257,21 @@ int main(int argc, char** argv) {
               (front ? f.frontUp : f.backUp) += runGetupTrial(scripts, c, t).stood;
           }
         }
-        if (wants("kick")) kicks(o, kickTries, f);
+        if (wants("kick"))
+          for (const KickSpec& spec : kickSpecs) f.kicks.push_back(kicks(o, spec, kickTries));
         std::printf("  robot %2u: mass %.3f kg, sole friction %.2f, strength %.2f-%.2f |", f.seed, f.mass, f.friction,
                     f.minStrength, f.maxStrength);
         if (wants("walk")) std::printf(" forward %s %.1f cm/s |", f.walkFell ? "FELL" : "", f.speed);
         if (wants("random")) std::printf(" random %.0f s: %d fall(s) |", randomSeconds, f.randomFalls);
         if (wants("getup") && wantsSide(true)) std::printf(" get-up front %d/%d |", f.frontUp, getupTries);
         if (wants("getup") && wantsSide(false)) std::printf(" get-up back %d/%d |", f.backUp, getupTries);
-        if (wants("kick")) std::printf(" kick %d/%d fell, median %.2f m", f.kickFalls, kickTries, f.kickMedian);
+        if (wants("kick"))
+          for (std::size_t i = 0; i < kickSpecs.size(); ++i) {
+            const std::vector<double> m = metres(f.kicks[i]);
+            std::printf(" kick %s %d/%d fell, median %.2f m (%.2f-%.2f) |", kickName(kickSpecs[i]).c_str(),
+                        falls(f.kicks[i]), kickTries, median(m), *std::min_element(m.begin(), m.end()),
+                        *std::max_element(m.begin(), m.end()));
+          }
         std::printf("\n");
         std::fflush(stdout);
         all.push_back(f);
@@ -281,14 +308,23 @@ int main(int argc, char** argv) {
           std::printf("  get-up back: median %.1f/%d, worst %.0f/%d\n", median(bk), getupTries,
                       *std::min_element(bk.begin(), bk.end()), getupTries);
       }
-      if (wants("kick")) {
-        const std::vector<double> kf = column([](const RobotFigures& f) { return f.kickFalls; });
-        const std::vector<double> kd = column([](const RobotFigures& f) { return f.kickMedian; });
-        std::printf("  forward kick: falls per robot median %.1f/%d, worst %.0f/%d; distance (per-robot medians) "
-                    "median %.2f m, worst %.2f m\n",
-                    median(kf), kickTries, *std::max_element(kf.begin(), kf.end()), kickTries, median(kd),
-                    *std::min_element(kd.begin(), kd.end()));
-      }
+      if (wants("kick"))
+        for (std::size_t i = 0; i < kickSpecs.size(); ++i) {
+          std::vector<double> kf, kd, pooled;
+          for (const RobotFigures& f : all) {
+            const std::vector<double> m = metres(f.kicks[i]);
+            kf.push_back(falls(f.kicks[i]));
+            kd.push_back(median(m));
+            pooled.insert(pooled.end(), m.begin(), m.end());
+          }
+          std::printf("  %s kick: falls per robot median %.1f/%d, worst %.0f/%d, robots with no fall %ld/%d; distance "
+                      "(per-robot medians) median %.2f m, worst %.2f m; all %zu kicks: min %.2f, p10 %.2f, median "
+                      "%.2f, p90 %.2f, max %.2f m\n",
+                      kickName(kickSpecs[i]).c_str(), median(kf), kickTries, *std::max_element(kf.begin(), kf.end()),
+                      kickTries, std::count(kf.begin(), kf.end(), 0.0), robots, median(kd),
+                      *std::min_element(kd.begin(), kd.end()), pooled.size(), quantile(pooled, 0),
+                      quantile(pooled, 0.1), quantile(pooled, 0.5), quantile(pooled, 0.9), quantile(pooled, 1));
+        }
       std::fflush(stdout);
     }
     return 0;
