@@ -32,3 +32,17 @@ set_tests_properties(motion_variation_bench_bad_kick_action PROPERTIES LABELS mo
 runswift_sanitizer_environment(motion_variation_bench_slow_kick motion_variation_bench_bad_kick_action)
 set_property(TEST motion_variation_bench_slow_kick motion_variation_bench_bad_kick_action APPEND PROPERTY
              ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}")
+# --walk-config: config/motion/realistic-odometry.cfg's turn slips reach the walk (variation_bench
+# prints the slips it ran with); a file with other keys is refused naming the file and line.
+add_test(NAME motion_variation_bench_walk_config
+         COMMAND variation_bench --robots 1 --first-seed 6 --profiles realistic --what odometry
+                 --walk-config ${PROJECT_SOURCE_DIR}/config/motion/realistic-odometry.cfg)
+set_tests_properties(motion_variation_bench_walk_config PROPERTIES LABELS motion TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "odometry \\(slips forward 0\\.940, backward 0\\.940, left 0\\.920, turn 0\\.877, on the spot 0\\.591\\)")
+add_test(NAME motion_scenarios_bad_walk_config
+         COMMAND motion_scenarios odometry --walk-config ${PROJECT_SOURCE_DIR}/config/runswift.cfg)
+set_tests_properties(motion_scenarios_bad_walk_config PROPERTIES LABELS motion TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "runswift\\.cfg:[0-9]+: '[a-z_.]+' is not a walk or kick option")
+runswift_sanitizer_environment(motion_variation_bench_walk_config motion_scenarios_bad_walk_config)
+set_property(TEST motion_variation_bench_walk_config motion_scenarios_bad_walk_config APPEND PROPERTY
+             ENVIRONMENT "RUNSWIFT_SHARED_DIR=${RUNSWIFT_SHARED_DIR}")

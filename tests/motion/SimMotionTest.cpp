@@ -86,6 +86,41 @@ TEST(SimMotion, OdometrySignsAgreeWithGroundTruth) {
   }
 }
 
+// Issue 16: walk.fast.slipturnspot is the turn slip on the spot and blends into slipturn once
+// the step is walkmm long; walk.fast.slipbackward is the forward slip walking backwards. Only
+// the odometry changes (the same lockstep walk), so the ratios are the factors'.
+TEST(SimMotion, OdometrySlipOnTheSpotAndBackwards) {
+  auto odometry = [](double f, double t, float spot, float back) {
+    RigOptions o;
+    o.walk.fast.slipTurnSpot = spot;
+    o.walk.fast.slipBackward = back;
+    o.x = f < 0 ? 1000 : -1000;
+    SimRig rig(o);
+    rig.run(request(Body::STAND), 1.0);
+    rig.resetOdometry();
+    rig.run(request(Body::FAST, f, 0, t), 3.0);
+    EXPECT_FALSE(rig.fallen());
+    return rig.odometry();
+  };
+  const float slipTurn = RigOptions{}.walk.fast.slipTurn, slipForward = RigOptions{}.walk.fast.slipForward;
+  // On the spot: the whole turn at the spot slip.
+  const Odometry spot0 = odometry(0, 0.3, 0, 0), spot = odometry(0, 0.3, 0.45f, 0);
+  ASSERT_GT(std::abs(spot0.turn), 0.5);
+  EXPECT_NEAR(spot.turn / spot0.turn, 0.45 / slipTurn, 0.01);
+  // An arc at 40 mm/step: slipturn once the step is 20 mm or more (at most its start from
+  // standing, if the step ramps up, is the blend; in the rig it does not lower it measurably).
+  const Odometry arc0 = odometry(40, 0.15, 0, 0), arc = odometry(40, 0.15, 0.45f, 0);
+  ASSERT_GT(std::abs(arc0.turn), 0.3);
+  EXPECT_GT(arc.turn / arc0.turn, 0.85);
+  EXPECT_LE(arc.turn / arc0.turn, 1.0 + 1e-6);
+  // Backwards at the backward slip, forwards untouched by it.
+  const Odometry back0 = odometry(-30, 0, 0, 0), back = odometry(-30, 0, 0, 1.2f);
+  ASSERT_LT(back0.forward, -100);
+  EXPECT_NEAR(back.forward / back0.forward, 1.2 / slipForward, 0.02);
+  const Odometry fwd0 = odometry(50, 0, 0, 0), fwd = odometry(50, 0, 0, 1.2f);
+  EXPECT_FLOAT_EQ(fwd.forward, fwd0.forward);
+}
+
 // A push that fells the robot: the fall guard goes limp, then starts the get-up for the side
 // it lies on (whether the script then succeeds is motion_scenarios getup's figure).
 TEST(SimMotion, AFallTriggersTheRightGetup) {

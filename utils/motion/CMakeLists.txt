@@ -1,6 +1,6 @@
 # Motion tools (issue 7): the in-process simulator rig, the scenario programs that print the
 # walk/kick/get-up figures, the walk plots (§6.8.5) and the motion tick benchmark.
-add_library(rs_motion_sim STATIC SimRig.cpp Recorder.cpp KickScenario.cpp KickTrial.cpp GetupScenario.cpp GetupTrial.cpp)
+add_library(rs_motion_sim STATIC SimRig.cpp Recorder.cpp KickScenario.cpp KickTrial.cpp OdometryTrial.cpp GetupScenario.cpp GetupTrial.cpp)
 target_include_directories(rs_motion_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rs_motion_sim PRIVATE RUNSWIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rs_motion_sim PUBLIC sim_world rs_walk rs_motion rs_motion_sensors

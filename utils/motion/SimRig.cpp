@@ -1,5 +1,7 @@
 #include "SimRig.hpp"
 
+#include <boost/program_options/parsers.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "motion/generator/Poses.hpp"
 #include "motion/generator/StandGenerator.hpp"
 #include "motion/walk/WalkGenerators.hpp"
+#include "utils/options.hpp"
 
 #ifndef RUNSWIFT_SOURCE_DIR
 #define RUNSWIFT_SOURCE_DIR "."
@@ -60,6 +63,27 @@ void addRigOptions(po::options_description& desc) {
       "robot-seed", po::value<unsigned>()->default_value(0),
       "the simulated robot's variation seed (issue 16: mass, motor strength, friction, sensor biases), 0 nominal");
   sim::addSimulatorOptions(desc);
+  desc.add_options()("walk-config", po::value<std::string>(),
+                     "an INI of walk and kick keys under the command line's ([walk] fast.slipturn=0.877; "
+                     "e.g. config/motion/realistic-odometry.cfg)");
+}
+
+void readWalkConfigFile(const po::options_description& desc, po::variables_map& vm) {
+  if (!vm.count("walk-config")) return;
+  const std::string path = vm["walk-config"].as<std::string>();
+  for (const options::FileEntry& e : options::parseIniFile(path)) {
+    const std::string where = path + ":" + std::to_string(e.line);
+    if ((e.key.rfind("walk.", 0) != 0 && e.key.rfind("kick.", 0) != 0) || !desc.find_nothrow(e.key, false))
+      throw std::invalid_argument(where + ": '" + e.key + "' is not a walk or kick option (see --help)");
+    try {
+      // A key given on the command line stays (po::store keeps a value already stored).
+      const std::vector<std::string> arg{"--" + e.key + "=" + e.value};
+      po::store(po::command_line_parser(arg).options(desc).run(), vm);
+    } catch (const po::error& err) {
+      throw std::invalid_argument(where + ": " + err.what());
+    }
+  }
+  po::notify(vm);
 }
 
 void readRigOptions(const po::variables_map& vm, RigOptions& o) {

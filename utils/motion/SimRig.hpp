@@ -38,6 +38,10 @@ struct RigOptions {
 // The simulator's options for the motion tools (issue 16): --sim-config FILE, --robot-seed N
 // and every SimConfig key (--sim.profile realistic, --latency.command_ms 40, ...).
 void addRigOptions(boost::program_options::options_description& desc);
+// --walk-config FILE: its walk.* and kick.* keys into vm where the command line did not set
+// them (std::invalid_argument naming the file and line of a bad key or value).
+void readWalkConfigFile(const boost::program_options::options_description& desc,
+                        boost::program_options::variables_map& vm);
 // o.config and o.robotSeed from those options (the file, then the keys given over it).
 void readRigOptions(const boost::program_options::variables_map& vm, RigOptions& o);
 // The config a rig with these options simulates (o.config, else the file), with o.seed and

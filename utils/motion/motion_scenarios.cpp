@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "OdometryTrial.hpp"
 #include "Recorder.hpp"
 #include "Scenarios.hpp"
 #include "SimRig.hpp"
@@ -278,78 +279,30 @@ int turnAtSpeed(Context& c) {
   return falls ? 1 : 0;
 }
 
-// Odometry against the ground truth (§6.8.1 step 12): several legs — forward, backward,
-// sideways both ways, turning on the spot, arcs and an omni-directional mix — each from
-// standing; per leg, the error of the odometry's end point relative to the true one, per metre
-// walked, and the heading error per radian turned. Also the slip each component really had
-// (true / commanded-by-the-walk travel), which is what walk.fast.slip* should be.
+// Odometry against the ground truth (§6.8.1 step 12; OdometryTrial): per leg, the error of the
+// odometry's end point relative to the true one, per metre walked, and the heading error per
+// radian turned; and the slip each component really had (true / walked), which is what
+// walk.fast.slip* should be.
 int odometryScenario(Context& c) {
-  struct Leg {
-    const char* name;
-    double f, l, t, seconds;
-  };
-  const Leg legs[] = {{"forward", 60, 0, 0, 8},      {"backward", -40, 0, 0, 6},
-                      {"left", 0, 30, 0, 6},         {"right", 0, -30, 0, 6},
-                      {"turn left", 0, 0, 0.35, 5},  {"turn right", 0, 0, -0.35, 5},
-                      {"arc", 40, 0, 0.15, 8},       {"omni", 30, 15, -0.1, 8}};
-  double sumErr = 0, sumDist = 0, sumHeadErr = 0, sumTurn = 0;
-  double rawF = 0, trueF = 0, rawL = 0, trueL = 0, rawT = 0, trueT = 0;
-  const walk::FastWalkConfig& w = c.rig.walk.fast;
-  c.rig.x = -1500;
-  for (const Leg& leg : legs) {
-    auto rig = c.makeRig();
-    settle(*rig);
-    rig->resetOdometry();
-    const sim::ObjectTruth a = rig->truth();
-    double trueTurn = 0, last = a.heading;
-    // The path the robot walked, sampled every 0.5 s so that the sway of the steps does not
-    // count: the error is per metre of it (a turning leg ends near where it began).
-    double path = 0;
-    sim::ObjectTruth prev = a;
-    int ticks = 0;
-    bool fell = false;
-    rig->run(walkRequest(leg.f, leg.l, leg.t), leg.seconds, [&] {
-      const sim::ObjectTruth n = rig->truth();
-      trueTurn += std::remainder(n.heading - last, 2 * M_PI);
-      last = n.heading;
-      if (++ticks % 50 == 0) path += std::hypot(n.x - prev.x, n.y - prev.y), prev = n;
-      return fell = rig->fallen();
-    });
-    rig->run(walkRequest(0, 0, 0), 1.5, [&] {  // let it stop and settle
-      const sim::ObjectTruth n = rig->truth();
-      trueTurn += std::remainder(n.heading - last, 2 * M_PI);
-      last = n.heading;
-      if (++ticks % 50 == 0) path += std::hypot(n.x - prev.x, n.y - prev.y), prev = n;
-      return fell = rig->fallen();
-    });
-    const sim::ObjectTruth b = rig->truth();
-    // The true displacement in the start's robot frame.
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    const double tx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
-    const double ty = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
-    const OdometryTrack& o = rig->track();
-    path += std::hypot(b.x - prev.x, b.y - prev.y);
-    const double dist = path, err = std::hypot(o.x - tx, o.y - ty);
+  Recorder* rec = c.recorder.get();
+  const OdometryResult r = runOdometryLegs(c.rig, [rec](SimRig& rig) {
+    if (rec) rig.onTick([rec, &rig] { rec->write(rig); });
+  });
+  for (const OdometryLeg& l : r.legs)
     std::printf("  %-10s true (%6.0f, %6.0f) mm %6.1f deg; odometry (%6.0f, %6.0f) mm %6.1f deg: %5.0f mm off "
                 "(%4.1f%% of a %4.0f mm path), heading %5.1f deg off%s\n",
-                leg.name, tx, ty, trueTurn * 180 / M_PI, o.x, o.y, o.theta * 180 / M_PI, err,
-                dist > 1 ? 100 * err / dist : 0.0, dist, (o.theta - trueTurn) * 180 / M_PI, fell ? " FELL" : "");
-    sumErr += err;
-    sumDist += dist;
-    sumHeadErr += std::abs(o.theta - trueTurn);
-    sumTurn += std::abs(trueTurn);
-    // Raw walk travel (before the slip factor) per component, for the calibration.
-    const Odometry& sum = rig->odometry();
-    if (leg.l == 0 && leg.t == 0) rawF += std::abs(sum.forward / w.slipForward), trueF += std::abs(tx);
-    if (leg.f == 0 && leg.t == 0) rawL += std::abs(sum.left / w.slipLeft), trueL += std::abs(ty);
-    if (leg.f == 0 && leg.l == 0) rawT += std::abs(sum.turn / w.slipTurn), trueT += std::abs(trueTurn);
-  }
+                l.name.c_str(), l.trueX, l.trueY, l.trueTurnRad * 180 / M_PI, l.odoX, l.odoY, l.odoTurnRad * 180 / M_PI,
+                l.errorMm, l.pathMm > 1 ? 100 * l.errorMm / l.pathMm : 0.0, l.pathMm,
+                (l.odoTurnRad - l.trueTurnRad) * 180 / M_PI, l.fell ? " FELL" : "");
   std::printf("odometry: %.1f mm of position error per metre walked (%.0f mm over %.1f m); %.1f deg of heading "
               "error per 100 deg turned\n",
-              1000 * sumErr / sumDist, sumErr, sumDist / 1000, 100 * sumHeadErr / sumTurn);
-  std::printf("  measured slip (true / walked): forward %.3f, left %.3f, turn %.3f (configured %.2f, %.2f, %.2f)\n",
-              trueF / rawF, trueL / rawL, trueT / rawT, w.slipForward, w.slipLeft, w.slipTurn);
-  return 0;
+              r.errorPerMetre(), r.errorMm, r.pathMm / 1000, r.headingPer100());
+  const walk::FastWalkConfig& w = c.rig.walk.fast;
+  std::printf("  measured slip (true / walked): forward %.3f, left %.3f, turn %.3f (configured %.2f, %.2f, %.2f); "
+              "backward %.3f, turn while walking (arc, omni) %.3f\n",
+              r.slipForward, r.slipLeft, r.slipTurnSpot, w.slipForward, w.slipLeft, w.slipTurn, r.slipBackward,
+              r.slipTurnWalking);
+  return r.fell ? 1 : 0;
 }
 
 // Joint temperatures after --seconds (5 minutes) of walking at full speed from the simulator's
@@ -427,6 +380,7 @@ int main(int argc, char** argv) {
       std::cout << desc << '\n';
       return c.vm.count("help") ? 0 : 2;
     }
+    readWalkConfigFile(desc, c.vm);
     c.rig.walk = walk::walkConfig(c.vm);
     c.rig.seed = c.vm["seed"].as<unsigned>();
     c.rig.sensorNoise = !c.vm["no-noise"].as<bool>();

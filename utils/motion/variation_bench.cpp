@@ -12,8 +12,12 @@
 //     of --kick-actions (kick: KICK, the kick generator; slow: SLOW with power, SlowWalk's kick,
 //     §6.10; backward is always SLOW), with --kick-foot: falls and the distances, per robot and
 //     pooled over the robots (issue 16: "distances reported as distributions").
+//   - odometry (OdometryTrial, as `motion_scenarios odometry`): the error per metre walked and
+//     per 100 deg turned, and the true / walked slips, whose median over the robots is a
+//     calibration of walk.fast.slip* (issue 16: calibrate on some robots, judge on others:
+//     `--first-seed 1 --robots 5`, then `--first-seed 6 --robots 5 --walk.fast.slip... `).
 //
-//   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick]
+//   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick,odometry]
 //                   [--getup-tries 5] [--getup-sides front,back] [--kick-tries 5] [--random-seconds 60]
 //                   [--kick-kinds forward,side,backward] [--kick-actions kick,slow] [--kick-foot right|left]
 // Every simulator key (--latency.command_ms 40, ...) and walk option is taken over each profile.
@@ -29,6 +33,7 @@
 
 #include "GetupTrial.hpp"
 #include "KickTrial.hpp"
+#include "OdometryTrial.hpp"
 #include "SimRig.hpp"
 #include "WorldSetup.hpp"
 #include "motion/generator/Poses.hpp"
@@ -58,6 +63,7 @@ struct RobotFigures {
   int randomFalls = -1;
   int frontUp = -1, backUp = -1;
   std::vector<std::vector<KickResult>> kicks;  // per kick spec
+  OdometryResult odometry;
 };
 
 double median(std::vector<double> v) {
@@ -182,13 +188,14 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   if (const auto exit = options::parseToolCommandLine("variation_bench", argc, argv, desc, vm)) return *exit;
   try {
+    readWalkConfigFile(desc, vm);
     const int robots = vm["robots"].as<int>();
     if (robots < 1) throw std::invalid_argument("--robots must be >= 1");
     const std::vector<std::string> profiles = split(vm["profiles"].as<std::string>());
     const std::vector<std::string> what = split(vm["what"].as<std::string>());
     for (const std::string& w : what)
-      if (w != "walk" && w != "random" && w != "getup" && w != "kick")
-        throw std::invalid_argument("--what: '" + w + "' is not one of walk, random, getup, kick");
+      if (w != "walk" && w != "random" && w != "getup" && w != "kick" && w != "odometry")
+        throw std::invalid_argument("--what: '" + w + "' is not one of walk, random, getup, kick, odometry");
     auto wants = [&](const char* w) { return std::find(what.begin(), what.end(), w) != what.end(); };
     const int getupTries = vm["getup-tries"].as<int>(), kickTries = vm["kick-tries"].as<int>();
     const std::vector<std::string> sides = split(vm["getup-sides"].as<std::string>());
@@ -259,6 +266,7 @@ int main(int argc, char** argv) {
         }
         if (wants("kick"))
           for (const KickSpec& spec : kickSpecs) f.kicks.push_back(kicks(o, spec, kickTries));
+        if (wants("odometry")) f.odometry = runOdometryLegs(o);
         std::printf("  robot %2u: mass %.3f kg, sole friction %.2f, strength %.2f-%.2f |", f.seed, f.mass, f.friction,
                     f.minStrength, f.maxStrength);
         if (wants("walk")) std::printf(" forward %s %.1f cm/s |", f.walkFell ? "FELL" : "", f.speed);
@@ -272,6 +280,12 @@ int main(int argc, char** argv) {
                         falls(f.kicks[i]), kickTries, median(m), *std::min_element(m.begin(), m.end()),
                         *std::max_element(m.begin(), m.end()));
           }
+        if (wants("odometry"))
+          std::printf(" odometry %.1f mm/m, %.1f deg/100 deg%s; slip true/walked forward %.3f, backward %.3f, left "
+                      "%.3f, turn on the spot %.3f, turn walking %.3f |",
+                      f.odometry.errorPerMetre(), f.odometry.headingPer100(), f.odometry.fell ? " FELL" : "",
+                      f.odometry.slipForward, f.odometry.slipBackward, f.odometry.slipLeft, f.odometry.slipTurnSpot,
+                      f.odometry.slipTurnWalking);
         std::printf("\n");
         std::fflush(stdout);
         all.push_back(f);
@@ -325,6 +339,27 @@ int main(int argc, char** argv) {
                       *std::min_element(kd.begin(), kd.end()), pooled.size(), quantile(pooled, 0),
                       quantile(pooled, 0.1), quantile(pooled, 0.5), quantile(pooled, 0.9), quantile(pooled, 1));
         }
+      if (wants("odometry")) {
+        const std::vector<double> pm = column([](const RobotFigures& f) { return f.odometry.errorPerMetre(); });
+        const std::vector<double> ph = column([](const RobotFigures& f) { return f.odometry.headingPer100(); });
+        const long fell = std::count_if(all.begin(), all.end(), [](const RobotFigures& f) { return f.odometry.fell; });
+        const walk::FastWalkConfig w = walk::walkConfig(vm).fast;
+        std::printf("  odometry (slips forward %.3f, backward %.3f, left %.3f, turn %.3f, on the spot %.3f): position "
+                    "error per metre median %.1f mm, worst %.1f mm; heading error per 100 deg median %.1f deg, worst "
+                    "%.1f deg; robots that fell %ld/%d\n",
+                    w.slipForward, w.slipBackward > 0 ? w.slipBackward : w.slipForward, w.slipLeft, w.slipTurn,
+                    w.slipTurnSpot > 0 ? w.slipTurnSpot : w.slipTurn, median(pm), *std::max_element(pm.begin(), pm.end()),
+                    median(ph), *std::max_element(ph.begin(), ph.end()), fell, robots);
+        auto med = [&](double OdometryResult::*m) {
+          return median(column([m](const RobotFigures& f) { return f.odometry.*m; }));
+        };
+        std::printf("  odometry calibration (median true/walked over these robots): --walk.fast.slipforward %.3f "
+                    "--walk.fast.slipbackward %.3f --walk.fast.slipleft %.3f --walk.fast.slipturn %.3f "
+                    "--walk.fast.slipturnspot %.3f\n",
+                    med(&OdometryResult::slipForward), med(&OdometryResult::slipBackward),
+                    med(&OdometryResult::slipLeft), med(&OdometryResult::slipTurnWalking),
+                    med(&OdometryResult::slipTurnSpot));
+      }
       std::fflush(stdout);
     }
     return 0;
