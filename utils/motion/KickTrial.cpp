@@ -66,8 +66,10 @@ KickResult runKickTrial(RigOptions o, const KickSpec& k, std::mt19937& rng) {
   kick.body.turn = static_cast<float>(want);
   kick.body.power = static_cast<float>(k.power);
   int ticks = 0;
-  // The backward kick steps first and takes about 8 s; the others end well within 6.
-  rig.run(kick, back ? 12.0 : 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
+  // The backward kick steps first and takes several seconds (kick.backlifttime 0.8 adds 5 x
+  // 0.3 s to its lift, over, down and replace); 15 s as SlowWalkTest gives it. The others end
+  // well within 6.
+  rig.run(kick, back ? 15.0 : 6.0, [&] { return ++ticks > 10 && !rig.tree().isActive(); });
   res.fell = rig.fallen();
   // Stand and let the ball roll out.
   rig.run(stand, 12.0, [&] {

@@ -66,7 +66,14 @@ struct KickConfig {
   // tries each): a 0.3 s sweep falls 5 in 10, 0.4 s 1 in 20, 0.45 s and longer none; 0.5 s rolls
   // the ball 1.6 m, 0.65 s 0.9 m, 0.8 s 0.6 m. Put down in 0.25 s the foot landed hard and the
   // robot rolled off the support foot's outer edge in the following Centre, every time.
-  float backLiftS = 0.5f;
+  // Issue 16, realistic profile (40 ms latency, torque-speed line), 10 randomised robots x 20:
+  // with 0.5 s two robots (variation seeds 6 and 8) fell 3 of 20 each, always after the sweep
+  // (kick.backlowertime 1.0 alone ended the falls and left every distance as it was), and the
+  // foot lagging its 0.5 s moves struck the ball off line (seed 6: 23.5 deg +- 18 off straight
+  // back, 0.14-0.98 m). At 0.8 s no robot fell (ideal and realistic), seed 6 kicks 10.5 +- 12
+  // deg off and 0.86-1.55 m, and the realistic per-robot medians' worst went 0.85 -> 1.19 m;
+  // the kick takes 1.5 s longer (utils/motion/README.md, *Kicks over 10 robots x 20*).
+  float backLiftS = 0.8f;
   float backPeriodBase = 0.8f;
   float backPeriodPerPower = 0.3f;
   float backPeriodMin = 0.45f;
