@@ -3,6 +3,7 @@
 // give the known camera pose: the standing robot as a rigid body tipped about its support sole.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "perception/PerceptionStages.hpp"
@@ -187,6 +188,66 @@ TEST(TorsoTilt, FusedStageForgetsAConstantImuOffset) {
   }
   EXPECT_NEAR(pitchOf(c.perception.geometry.cameraOf(Camera::Top).cameraToRobot),
               pitchOf(flat.cameraOf(Camera::Top).cameraToRobot), 1e-4);
+}
+
+
+// The stage in fused mode computes the leg chain once and the cameras once from the fused tilt
+// (issue 12's review): its output must be, to the bit, one Kinematics::update with that tilt
+// given as the IMU's. The reference re-derives the fused tilt on its own filter from a
+// legs-only update. Frames with a swaying IMU and moving joints, both support feet.
+TEST(TorsoTilt, FusedStageEqualsOneUpdateWithTheFusedTilt) {
+  kinematics::KinematicsConfig config;
+  config.jointDelayMs = 0;
+  config.torsoTilt = TorsoTilt::Fused;
+  stage::Kinematics st(config);
+  const kinematics::Kinematics reference(config);
+  kinematics::TorsoTiltFilter referenceFilter(config.imuBlendS);
+  PerceptionCycle c;
+  double largestTiltChange = 0;
+  for (int i = 0; i < 30; ++i) {
+    const std::int64_t t = 1'000'000 + 33'333 * i;
+    Angles j{};
+    j[body::Joints::HeadYaw] = 0.03f * static_cast<float>(i);
+    j[body::Joints::HeadPitch] = 0.1f;
+    j[body::Joints::LAnklePitch] = -0.05f + 0.004f * static_cast<float>(i);
+    j[body::Joints::RHipRoll] = 0.002f * static_cast<float>(i);
+    const std::array<float, 2> imu = {0.02f * std::sin(0.5f * static_cast<float>(i)), 0.03f + 0.001f * static_cast<float>(i)};
+    c.motion.jointHistory.push(t, j, imu[0], imu[1]);
+    const bool right = (i / 5) % 2 == 1;
+    c.motion.sensors.sensors[body::Sensors::LFootFsrFrontLeft] = right ? 0.0f : 1.0f;
+    c.motion.sensors.sensors[body::Sensors::RFootFsrFrontLeft] = right ? 1.0f : 0.0f;
+    c.frame.timestampUs = t;
+    st.run(c);
+
+    const SupportFoot support = right ? SupportFoot::Right : SupportFoot::Left;
+    RobotGeometry legs, want;
+    reference.update(j, support, legs, nullptr, TorsoTilt::Legs);
+    const std::array<float, 2> fused = referenceFilter.update(t, imu, kinematics::rollPitchOf(legs.torsoToRobot));
+    reference.update(j, support, want, &fused, TorsoTilt::Imu);
+    largestTiltChange = std::max(largestTiltChange, std::abs(static_cast<double>(want.torsoToRobot.R[2][0]) -
+                                                             legs.torsoToRobot.R[2][0]));
+    const RobotGeometry& got = c.perception.geometry;
+    ASSERT_EQ(got.support, support) << "frame " << i;
+    EXPECT_EQ(got.torsoToRobot.R, want.torsoToRobot.R) << "frame " << i;
+    EXPECT_EQ(got.centreOfMass.z, want.centreOfMass.z) << "frame " << i;
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(got.sole[s].R, want.sole[s].R) << "frame " << i;
+      EXPECT_EQ(got.sole[s].t.x, want.sole[s].t.x) << "frame " << i;
+      EXPECT_EQ(got.sole[s].t.z, want.sole[s].t.z) << "frame " << i;
+    }
+    for (Camera cam : {Camera::Top, Camera::Bottom}) {
+      const auto& g = got.cameraOf(cam);
+      const auto& w = want.cameraOf(cam);
+      EXPECT_EQ(g.cameraToRobot.R, w.cameraToRobot.R) << "frame " << i;
+      EXPECT_EQ(g.cameraToRobot.t.x, w.cameraToRobot.t.x) << "frame " << i;
+      EXPECT_EQ(g.cameraToRobot.t.y, w.cameraToRobot.t.y) << "frame " << i;
+      EXPECT_EQ(g.cameraToRobot.t.z, w.cameraToRobot.t.z) << "frame " << i;
+      EXPECT_EQ(g.horizon.leftRow, w.horizon.leftRow) << "frame " << i;
+      EXPECT_EQ(g.horizon.rightRow, w.horizon.rightRow) << "frame " << i;
+      EXPECT_EQ(g.bodyRow, w.bodyRow) << "frame " << i;
+    }
+  }
+  EXPECT_GT(largestTiltChange, 0.01);  // the fused tilt is not the legs' (the test would then say nothing)
 }
 
 }  // namespace

@@ -27,4 +27,4 @@ target_link_libraries(kinematics PRIVATE rs_kinematics Boost::program_options nl
 
 # Time per kinematics update and per IK call (prints figures; not a test).
 add_executable(kinematics_benchmark kinematics_benchmark.cpp)
-target_link_libraries(kinematics_benchmark PRIVATE rs_kinematics rs_utils runswift_warnings)
+target_link_libraries(kinematics_benchmark PRIVATE rs_kinematics rs_perception rs_utils runswift_warnings)

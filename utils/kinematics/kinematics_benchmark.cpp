@@ -1,6 +1,8 @@
 // kinematics_benchmark: time per full per-frame kinematics update (FK, robot-relative frame,
-// both cameras with horizon and body exclusion, CoM) and per leg IK call, on random standing
-// poses. Prints figures; asserts nothing (speed goals are read, not tested).
+// both cameras with horizon and body exclusion, CoM), per Perception kinematics stage cycle in
+// each kinematics.torso mode (joint history look-up, tilt filter, geometry), and per leg IK
+// call, on random standing poses. Prints figures; asserts nothing (speed goals are read, not
+// tested).
 //
 //   kinematics_benchmark [--iterations N]   (default 20000)
 #include <boost/program_options.hpp>
@@ -10,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "perception/PerceptionStages.hpp"
 #include "perception/kinematics/BodyExclusion.hpp"
 #include "utils/options.hpp"
 #include "perception/kinematics/ForwardKinematics.hpp"
@@ -79,6 +82,26 @@ int main(int argc, char** argv) {
     const BodyPose b = forwardKinematics(poses[i & 255]);
     sink = sink + static_cast<float>(b.sole[0].translation().z());
   });
+  // The Perception thread's stage as it runs each frame: the frame's joints and IMU angles from
+  // the joint history (one pose a 10 ms Motion tick), the support foot, the tilt, the geometry.
+  const auto stageCycle = [&](TorsoTilt mode) {
+    KinematicsConfig config;
+    config.torsoTilt = mode;
+    stage::Kinematics st(config);
+    PerceptionCycle c;
+    std::uniform_real_distribution<float> sway(-0.03f, 0.03f);
+    for (int i = 0; i < 64; ++i)
+      c.motion.jointHistory.push(1'000'000 + 10'000 * i, poses[i & 255], sway(rng), sway(rng));
+    return timePerCall(n, [&](int i) {
+      c.frame.timestampUs = 1'000'000 + 10'000 * (i & 63) - 1000 * config.jointDelayMs;
+      c.motion.sensors.sensors[body::Sensors::LFootFsrFrontLeft] = static_cast<float>(i & 1);
+      st.run(c);
+      sink = sink + c.perception.geometry.camera[0].horizon.leftRow;
+    });
+  };
+  const double stageLegs = stageCycle(TorsoTilt::Legs);
+  const double stageImu = stageCycle(TorsoTilt::Imu);
+  const double stageFused = stageCycle(TorsoTilt::Fused);
   const BodyPose body = forwardKinematics(poses[0]);
   CameraGeometry cam = g.camera[1];
   const double exclusion = timePerCall(n, [&](int i) {
@@ -144,6 +167,9 @@ int main(int argc, char** argv) {
   std::printf("  full kinematics update (FK, robot frame, 2 cameras, horizon, body exclusion, CoM): %8.2f us\n", update);
   std::printf("    of which forward kinematics of all links:                                     %8.2f us\n", fk);
   std::printf("    of which body exclusion, one camera:                                          %8.2f us\n", exclusion);
+  std::printf("  Perception kinematics stage cycle, kinematics.torso=legs:                          %8.2f us\n", stageLegs);
+  std::printf("  Perception kinematics stage cycle, kinematics.torso=imu:                           %8.2f us\n", stageImu);
+  std::printf("  Perception kinematics stage cycle, kinematics.torso=fused (the default):           %8.2f us\n", stageFused);
   std::printf("  pixel -> ground -> pixel, one point:                                              %8.3f us\n", projection);
   std::printf("  leg IK, one leg, 6-D target (closed form):                                        %8.2f us\n", ik);
   std::printf("  leg IK, one leg, HipYawPitch given (closed form):                                 %8.2f us\n", ikFixed);
