@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "blackboard/Blackboard.hpp"
+#include "perception/kinematics/ForwardKinematics.hpp"
+#include "perception/kinematics/LegChain.hpp"
 
 namespace {
 constexpr float kUnknownVarMm2 = 9000.0f * 9000.0f;  // anywhere on the field
@@ -49,28 +51,29 @@ void Kinematics::run(PerceptionCycle& c) {
   const kinematics::SupportFoot support = kinematics::supportFootFromFsrs(m.sensors);
   const TorsoTilt mode = kinematics_.config().torsoTilt;
   kinematics::RobotGeometry& out = c.perception.geometry;
-  kinematics_.update(joints, support, out, nullptr, TorsoTilt::Legs);
-  if (mode == TorsoTilt::Legs && !log_) return;
-  const std::array<float, 2> legsTilt = kinematics::rollPitchOf(out.torsoToRobot);
+  // The leg chain once; the cameras once, from the tilt the mode asks for (fused: the legs'
+  // tilt through the filter, so the chain comes first).
+  const kinematics::LegChain chain = kinematics_.legChain(joints, support);
+  if (mode == TorsoTilt::Legs && !log_) {
+    kinematics_.geometry(chain, nullptr, out);
+    return;
+  }
+  const std::array<float, 2> legsTilt = kinematics::rollPitchOf(kinematics::toPlain(chain.torsoToRobot));
   const std::int64_t t = c.frame.timestampUs > 0 ? c.frame.timestampUs : m.sensorTimestamp;
   const std::array<float, 2> fused = tiltFilter_.update(t, imu, legsTilt);
-  const kinematics::RobotGeometry legs = out;
-  if (mode == TorsoTilt::Imu) kinematics_.update(joints, support, out, &imu, TorsoTilt::Imu);
-  if (mode == TorsoTilt::Fused) kinematics_.update(joints, support, out, &fused, TorsoTilt::Imu);
-  if (log_ && c.frame.timestampUs > 0) log(c, joints, support, legs, imu, fused);
+  kinematics_.geometry(chain, mode == TorsoTilt::Imu ? &imu : mode == TorsoTilt::Fused ? &fused : nullptr, out);
+  if (log_ && c.frame.timestampUs > 0) log(c, chain, imu, fused);
 }
 
 // The frame's camera, three ways: pitch of the optical axis below the horizontal, roll about it
 // (+: the image's left side up), yaw; the simulator's --camera-truth uses the same angles.
-void Kinematics::log(const PerceptionCycle& c, const std::array<float, body::Joints::NUM>& joints,
-                     kinematics::SupportFoot support, const kinematics::RobotGeometry& legs,
-                     const std::array<float, 2>& imu, const std::array<float, 2>& fused) {
+void Kinematics::log(const PerceptionCycle& c, const kinematics::LegChain& chain, const std::array<float, 2>& imu,
+                     const std::array<float, 2>& fused) {
   std::fprintf(log_.get(), "%lld,%d,%c", static_cast<long long>(c.frame.timestampUs),
-               c.frame.which == kinematics::Camera::Top ? 0 : 1, support == kinematics::SupportFoot::Left ? 'L' : 'R');
+               c.frame.which == kinematics::Camera::Top ? 0 : 1,
+               chain.support == kinematics::SupportFoot::Left ? 'L' : 'R');
   for (const std::array<float, 2>* tilt : {static_cast<const std::array<float, 2>*>(nullptr), &imu, &fused}) {
-    kinematics::RobotGeometry g = legs;
-    if (tilt) kinematics_.update(joints, support, g, tilt, kinematics::TorsoTilt::Imu);
-    const kinematics::RigidTransform& p = g.cameraOf(c.frame.which).cameraToRobot;
+    const kinematics::RigidTransform p = kinematics_.cameraToRobot(chain, c.frame.which, tilt);
     const float pitch = -std::asin(std::clamp(p.R[2][0], -1.0f, 1.0f));
     std::fprintf(log_.get(), ",%.1f,%.1f,%.1f,%.6f,%.6f,%.6f", p.t.x, p.t.y, p.t.z, pitch,
                  std::atan2(p.R[2][1], p.R[2][2]), std::atan2(p.R[1][0], p.R[0][0]));

@@ -54,8 +54,7 @@ class Kinematics final : public PerceptionStage {
   const char* name() const override { return "kinematics"; }
 
  private:
-  void log(const PerceptionCycle& c, const std::array<float, body::Joints::NUM>& joints,
-           kinematics::SupportFoot support, const kinematics::RobotGeometry& legs, const std::array<float, 2>& imu,
+  void log(const PerceptionCycle& c, const kinematics::LegChain& chain, const std::array<float, 2>& imu,
            const std::array<float, 2>& fused);
 
   kinematics::Kinematics kinematics_;

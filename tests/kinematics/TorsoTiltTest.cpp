@@ -20,13 +20,7 @@ using kinematics::SupportFoot;
 using kinematics::TorsoTilt;
 using Angles = std::array<float, body::Joints::NUM>;
 
-Eigen::Isometry3d toEigen(const RigidTransform& r) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t.linear()(i, j) = r.R[i][j];
-  t.translation() = Eigen::Vector3d(r.t.x, r.t.y, r.t.z);
-  return t;
-}
+using kinematics::toEigen;
 
 double pitchOf(const RigidTransform& cam) { return -std::asin(cam.R[2][0]); }  // below horizontal
 

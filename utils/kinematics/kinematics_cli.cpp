@@ -43,14 +43,6 @@ const char* USAGE =
     "Joint names are Aldebaran's (HeadYaw, LHipPitch, ...); angles in radians; sole poses in\n"
     "the torso frame in mm and radians. See the source header for the JSON printed.\n";
 
-Eigen::Isometry3d fromPlain(const RigidTransform& r) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) t.linear()(i, j) = r.R[i][j];
-  t.translation() = Eigen::Vector3d(r.t.x, r.t.y, r.t.z);
-  return t;
-}
-
 double parseNumber(const std::string& s, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
@@ -158,7 +150,7 @@ int runFk(const std::vector<std::string>& args) {
     int bodyColumns = 0;
     for (int u = 0; u < g.intrinsics.width; ++u) bodyColumns += g.bodyRow[u] < g.intrinsics.height;
     rel[std::string(cameraName(c)) + "_camera"] = {
-        {"pose", pose(fromPlain(g.cameraToRobot))},
+        {"pose", pose(toEigen(g.cameraToRobot))},
         {"height_mm", fixed(g.heightMm(), 3)},
         {"pitch_rad", fixed(g.pitchRad())},
         {"horizon",

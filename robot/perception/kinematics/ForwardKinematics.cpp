@@ -28,6 +28,23 @@ Matrix3d rotZ(double a) {
   return m;
 }
 
+RigidTransform toPlain(const Isometry3d& t) {
+  RigidTransform r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.R[i][j] = static_cast<float>(t.linear()(i, j));
+  r.t = {static_cast<float>(t.translation().x()), static_cast<float>(t.translation().y()),
+         static_cast<float>(t.translation().z())};
+  return r;
+}
+
+Isometry3d toEigen(const RigidTransform& r) {
+  Isometry3d t = Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t.linear()(i, j) = r.R[i][j];
+  t.translation() = Vector3d(r.t.x, r.t.y, r.t.z);
+  return t;
+}
+
 namespace {
 
 constexpr double QUARTER_PI = 0.78539816339744830962;

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
+#include "perception/kinematics/CameraGeometry.hpp"
 #include "perception/kinematics/CameraIntrinsics.hpp"
 #include "perception/kinematics/KinematicsConfig.hpp"
 #include "perception/kinematics/NaoModel.hpp"
@@ -56,6 +57,10 @@ Eigen::Isometry3d cameraInTorso(Camera camera, double headYaw, double headPitch,
 
 // Whole-robot centre of mass in the torso frame (mm) from the URDF masses (NaoModel.hpp).
 Eigen::Vector3d centreOfMass(const BodyPose& pose);
+
+// The plain per-frame transform (CameraGeometry.hpp) and Eigen's, both ways.
+RigidTransform toPlain(const Eigen::Isometry3d& t);
+Eigen::Isometry3d toEigen(const RigidTransform& r);
 
 // Elementary rotations about the frame's own axes (rad), right-handed.
 Eigen::Matrix3d rotX(double a);

@@ -7,6 +7,7 @@
 
 #include "perception/kinematics/BodyExclusion.hpp"
 #include "perception/kinematics/ForwardKinematics.hpp"
+#include "perception/kinematics/LegChain.hpp"
 
 namespace kinematics {
 
@@ -14,15 +15,6 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
 namespace {
-
-RigidTransform toPlain(const Isometry3d& t) {
-  RigidTransform r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.R[i][j] = static_cast<float>(t.linear()(i, j));
-  r.t = {static_cast<float>(t.translation().x()), static_cast<float>(t.translation().y()),
-         static_cast<float>(t.translation().z())};
-  return r;
-}
 
 void checkIntrinsics(const CameraIntrinsics& in, const char* which) {
   const bool fovOk = std::isfinite(in.horizontalFovRad) && in.horizontalFovRad > 0 &&
@@ -93,6 +85,10 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
 
 void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, SupportFoot support,
                         RobotGeometry& out, const std::array<float, 2>* imuTilt, TorsoTilt tilt) const {
+  geometry(legChain(joints, support), tilt == TorsoTilt::Imu ? imuTilt : nullptr, out);
+}
+
+LegChain Kinematics::legChain(const std::array<float, body::Joints::NUM>& joints, SupportFoot support) const {
   using J = body::Joints::JointCode;
   // §4.7 bodyPitchOffset: the torso leans forward on its legs by that much more than the
   // joint sensors say. Forward lean is a smaller (more negative) HipPitch with the feet fixed.
@@ -100,17 +96,31 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
   const float lean = static_cast<float>(config_.bodyPitchOffsetRad());
   j[J::LHipPitch] -= lean;
   j[J::RHipPitch] -= lean;
-  const BodyPose body = forwardKinematics(j, config_.mountOffsets());
-
+  LegChain chain;
+  chain.body = forwardKinematics(j, config_.mountOffsets());
+  chain.support = support;
   const Side s = support == SupportFoot::Left ? Side::Left : Side::Right;
   const Side other = s == Side::Left ? Side::Right : Side::Left;
-  const Isometry3d torsoInSupport = body.soleOf(s).inverse();
-  const Isometry3d robotInSupport = robotInSupportSole(torsoInSupport * body.soleOf(other));
-  Isometry3d torsoToRobot = robotInSupport.inverse() * torsoInSupport;
-  if (tilt == TorsoTilt::Imu && imuTilt && std::isfinite((*imuTilt)[0]) && std::isfinite((*imuTilt)[1]))
-    torsoToRobot = tiltedByImu(torsoToRobot, body.soleOf(s), (*imuTilt)[0], (*imuTilt)[1]);
+  const Isometry3d torsoInSupport = chain.body.soleOf(s).inverse();
+  const Isometry3d robotInSupport = robotInSupportSole(torsoInSupport * chain.body.soleOf(other));
+  chain.torsoToRobot = robotInSupport.inverse() * torsoInSupport;
+  return chain;
+}
 
-  out.support = support;
+namespace {
+
+Isometry3d torsoWithTilt(const LegChain& chain, const std::array<float, 2>* tilt) {
+  if (!tilt || !std::isfinite((*tilt)[0]) || !std::isfinite((*tilt)[1])) return chain.torsoToRobot;
+  const Side s = chain.support == SupportFoot::Left ? Side::Left : Side::Right;
+  return tiltedByImu(chain.torsoToRobot, chain.body.soleOf(s), (*tilt)[0], (*tilt)[1]);
+}
+
+}  // namespace
+
+void Kinematics::geometry(const LegChain& chain, const std::array<float, 2>* tilt, RobotGeometry& out) const {
+  const BodyPose& body = chain.body;
+  const Isometry3d torsoToRobot = torsoWithTilt(chain, tilt);
+  out.support = chain.support;
   out.torsoToRobot = toPlain(torsoToRobot);
   for (Side side : BOTH_SIDES)
     out.sole[static_cast<int>(side)] = toPlain(torsoToRobot * body.soleOf(side));
@@ -122,6 +132,10 @@ void Kinematics::update(const std::array<float, body::Joints::NUM>& joints, Supp
     setCameraPose(g, c, intrinsics(c), toPlain(torsoToRobot * body.cameraOf(c)));
     projectBody(body, body.cameraOf(c), g);  // §4.6
   }
+}
+
+RigidTransform Kinematics::cameraToRobot(const LegChain& chain, Camera c, const std::array<float, 2>* tilt) const {
+  return toPlain(torsoWithTilt(chain, tilt) * chain.body.cameraOf(c));
 }
 
 RobotGeometry Kinematics::update(const SensorValues& sensors) const {
