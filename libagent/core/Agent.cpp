@@ -60,6 +60,19 @@ void Agent::say(std::string_view text) {
   if (speaker_) speaker_(text);
 }
 
+// The DCM's callbacks must never throw into NaoQi: an error is counted, the first one logged.
+void Agent::guarded(const char* what, void (Agent::*cycle)()) noexcept {
+  try {
+    (this->*cycle)();
+  } catch (const std::exception& e) {
+    ++status_.counters.internalErrors;
+    if (!reportedInternalError_) log(LogLevel::Error, std::string("libagent: ") + what + ": " + e.what());
+    reportedInternalError_ = true;
+  } catch (...) {
+    ++status_.counters.internalErrors;
+  }
+}
+
 void Agent::runCommand(SystemCommand c, pid_t pid) {
   ++status_.counters.systemCommands;
   log(LogLevel::Info, "libagent: button: " + std::string(name(c)) +
@@ -70,17 +83,7 @@ void Agent::runCommand(SystemCommand c, pid_t pid) {
 // ---------------------------------------------------------------------------------------------
 // Post-cycle (§3.1.1 atPostProcess): sensors in, buttons, warnings, publish, post.
 
-void Agent::postCycle() noexcept {
-  try {
-    post();
-  } catch (const std::exception& e) {
-    ++status_.counters.internalErrors;
-    if (!reportedInternalError_) log(LogLevel::Error, std::string("libagent: post-cycle: ") + e.what());
-    reportedInternalError_ = true;
-  } catch (...) {
-    ++status_.counters.internalErrors;
-  }
-}
+void Agent::postCycle() noexcept { guarded("post-cycle", &Agent::post); }
 
 void Agent::post() {
   dcm_.readSensors(sensors_);
@@ -259,17 +262,7 @@ void Agent::holdPose(JointArray& angles, JointArray& stiffnesses) const {
 // ---------------------------------------------------------------------------------------------
 // Pre-cycle (§3.1.1 atPreProcess): runswift's newest command, or libagent's own, to the DCM.
 
-void Agent::preCycle() noexcept {
-  try {
-    pre();
-  } catch (const std::exception& e) {
-    ++status_.counters.internalErrors;
-    if (!reportedInternalError_) log(LogLevel::Error, std::string("libagent: pre-cycle: ") + e.what());
-    reportedInternalError_ = true;
-  } catch (...) {
-    ++status_.counters.internalErrors;
-  }
-}
+void Agent::preCycle() noexcept { guarded("pre-cycle", &Agent::pre); }
 
 void Agent::pre() {
   if (!haveSensors_) return;  // nothing measured yet: nothing safe to command

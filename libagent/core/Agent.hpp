@@ -55,6 +55,7 @@ class Agent final : public AgentApi {
  private:
   void post();
   void pre();
+  void guarded(const char* what, void (Agent::*cycle)()) noexcept;
   void handleGesture(const Gesture& g);
   void toggleStiffness();
   void stopRunswift();

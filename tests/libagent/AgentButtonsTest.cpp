@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <optional>
+#include <string>
 
 #include "InProcessRunswift.hpp"
 #include "TestSupport.hpp"
@@ -30,6 +31,24 @@ void tap(DcmHost& h, int n, bool bumper = false) {
   }
   press(h, false, false);
   h.run(30);
+}
+
+// tap() with a runswift attached that keeps sending `pose`: whether libagent told it "standing"
+// (control given back) in the 30 released cycles.
+bool tapWithRunswift(DcmHost& h, testsupport::InProcessRunswift& rs, const JointValues& pose, int n,
+                     bool bumper = false) {
+  for (int i = 0; i < 9 * n; ++i) {
+    press(h, i % 9 < 3, bumper);
+    rs.step(pose);
+    h.cycle();
+  }
+  bool standing = false;
+  for (int i = 0; i < 30; ++i) {
+    press(h, false, false);
+    standing |= rs.step(pose).standing;
+    h.cycle();
+  }
+  return standing;
 }
 
 void hold(DcmHost& h, int cycles, bool bumper = false) {
@@ -86,35 +105,11 @@ TEST(Buttons, TwoClicksTakeStiffnessFromRunswiftAndGiveItBack) {
   const JointValues pose = testsupport::holdPose(h);
   rs.takeControl(h, pose);
   ASSERT_EQ(h.status().mode, AgentMode::Runswift);
-  auto stepTap = [&](bool pressed) {
-    press(h, pressed, false);
-    rs.step(pose);
-    h.cycle();
-  };
-  for (int t = 0; t < 2; ++t) {
-    for (int i = 0; i < 3; ++i) stepTap(true);
-    for (int i = 0; i < 6; ++i) stepTap(false);
-  }
-  bool sawStanding = false;
-  for (int i = 0; i < 30; ++i) {
-    press(h, false, false);
-    sawStanding |= rs.step(pose).standing;
-    h.cycle();
-  }
-  EXPECT_FALSE(sawStanding);
+  EXPECT_FALSE(tapWithRunswift(h, rs, pose, 2));
   EXPECT_EQ(h.status().mode, AgentMode::Limp);
   for (float s : h.dcm().last()->stiffnesses) EXPECT_EQ(s, 0.0f);
   // Stiffness back: runswift is asking, so it gets control with a new standing event.
-  for (int t = 0; t < 2; ++t) {
-    for (int i = 0; i < 3; ++i) stepTap(true);
-    for (int i = 0; i < 6; ++i) stepTap(false);
-  }
-  for (int i = 0; i < 30; ++i) {
-    press(h, false, false);
-    sawStanding |= rs.step(pose).standing;
-    h.cycle();
-  }
-  EXPECT_TRUE(sawStanding);
+  EXPECT_TRUE(tapWithRunswift(h, rs, pose, 2));
   EXPECT_EQ(h.status().mode, AgentMode::Runswift);
   EXPECT_GT(h.dcm().last()->stiffnesses[body::Joints::LKneePitch], 0.0f);
   EXPECT_TRUE(h.commands().empty());
@@ -126,18 +121,7 @@ TEST(Buttons, TwoClicksWithABumperToggleTheHeadOnly) {
   testsupport::InProcessRunswift rs(h.config().agent.names);
   const JointValues pose = testsupport::holdPose(h);
   rs.takeControl(h, pose);
-  for (int t = 0; t < 2; ++t) {
-    for (int i = 0; i < 9; ++i) {
-      press(h, i < 3, true);
-      rs.step(pose);
-      h.cycle();
-    }
-  }
-  for (int i = 0; i < 30; ++i) {
-    press(h, false, false);
-    rs.step(pose);
-    h.cycle();
-  }
+  tapWithRunswift(h, rs, pose, 2, true);
   check(h, {std::nullopt, AgentMode::Runswift, true}, "2 clicks + bumper");
   const auto* f = h.dcm().last();
   EXPECT_EQ(f->stiffnesses[body::Joints::HeadYaw], 0.0f);
@@ -147,11 +131,38 @@ TEST(Buttons, TwoClicksWithABumperToggleTheHeadOnly) {
   EXPECT_EQ(f->leds[body::LEDs::RightEyeRed0], 1.0f);
 }
 
-TEST(Buttons, ThreeClicksStartRunswiftWhenNoneIsAttached) {
-  DcmHost h(hostConfig("b3"));
-  tap(h, 3);
-  check(h, {SystemCommand::StartRunswift}, "3 clicks");
+// The gestures that ask for one system command and change nothing else (runswift not
+// attached): one row each, taps or a hold, with or without a foot bumper.
+struct CommandGesture {
+  const char* name;  // the test's name and the host's
+  int taps;          // 0: a hold of holdCycles
+  int holdCycles;
+  bool bumper;
+  SystemCommand command;
+};
+
+class CommandGestures : public ::testing::TestWithParam<CommandGesture> {};
+
+TEST_P(CommandGestures, GiveTheirCommandAndNothingElse) {
+  const CommandGesture& g = GetParam();
+  DcmHost h(hostConfig(g.name));
+  if (g.taps > 0)
+    tap(h, g.taps, g.bumper);
+  else
+    hold(h, g.holdCycles, g.bumper);
+  check(h, {g.command}, g.name);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Buttons, CommandGestures,
+    ::testing::Values(CommandGesture{"ThreeClicksStartRunswift", 3, 0, false, SystemCommand::StartRunswift},
+                      CommandGesture{"ThreeClicksWithABumperRestartNaoqi", 3, 0, true, SystemCommand::RestartNaoqi},
+                      CommandGesture{"FourClicksRestartNetworking", 4, 0, false, SystemCommand::RestartNetworking},
+                      CommandGesture{"FourClicksWithABumperFlashTheChestBoard", 4, 0, true,
+                                     SystemCommand::FlashChestBoard},
+                      CommandGesture{"HoldingThreeAndAHalfSecondsHalts", 0, 350, false, SystemCommand::Halt},
+                      CommandGesture{"HoldingWithABumperFlashesAll", 0, 350, true, SystemCommand::FlashAll}),
+    [](const ::testing::TestParamInfo<CommandGesture>& row) { return std::string(row.param.name); });
 
 // The runswift attached here is this process, which is libagent's host (NaoQi on a robot):
 // "kill {pid}" would kill libagent itself, so it is refused (runswift_process_test has the
@@ -163,36 +174,6 @@ TEST(Buttons, ThreeClicksNeverStopLibagentsOwnProcess) {
   check(h, {std::nullopt}, "3 clicks, runswift attached in libagent's process");
   EXPECT_EQ(h.status().counters.refusedSignals, 1u);
   EXPECT_EQ(h.status().counters.systemCommands, 0u);
-}
-
-TEST(Buttons, ThreeClicksWithABumperRestartNaoqi) {
-  DcmHost h(hostConfig("b3b"));
-  tap(h, 3, true);
-  check(h, {SystemCommand::RestartNaoqi}, "3 clicks + bumper");
-}
-
-TEST(Buttons, FourClicksRestartNetworking) {
-  DcmHost h(hostConfig("b4"));
-  tap(h, 4);
-  check(h, {SystemCommand::RestartNetworking}, "4 clicks");
-}
-
-TEST(Buttons, FourClicksWithABumperFlashTheChestBoard) {
-  DcmHost h(hostConfig("b4b"));
-  tap(h, 4, true);
-  check(h, {SystemCommand::FlashChestBoard}, "4 clicks + bumper");
-}
-
-TEST(Buttons, HoldingHalts) {
-  DcmHost h(hostConfig("hold"));
-  hold(h, 350);
-  check(h, {SystemCommand::Halt}, "hold 3.5 s");
-}
-
-TEST(Buttons, HoldingWithABumperFlashesAll) {
-  DcmHost h(hostConfig("holdb"));
-  hold(h, 350, true);
-  check(h, {SystemCommand::FlashAll}, "hold 3.5 s + bumper");
 }
 
 TEST(Buttons, OtherClicksGoToRunswiftExactlyOnce) {
