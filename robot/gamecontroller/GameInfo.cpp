@@ -18,11 +18,17 @@ constexpr std::array<std::string_view, 10> kColours = {
     "BLUE", "RED", "YELLOW", "BLACK", "WHITE", "GREEN", "ORANGE", "PURPLE", "BROWN", "GRAY"};
 constexpr std::array<std::string_view, 6> kSetPlays = {
     "NONE", "GOAL_KICK", "PUSHING_FREE_KICK", "CORNER_KICK", "KICK_IN", "PENALTY_KICK"};
+constexpr std::array<std::string_view, 3> kKickoffs = {"US", "THEM", "DROPBALL"};
+constexpr std::array<std::string_view, 3> kGoalColours = {"BLUE", "YELLOW", "NONE"};
+constexpr std::array<std::string_view, 3> kSources = {"FALLBACK", "GAMECONTROLLER", "GAMECONTROLLER_LOST"};
+// What the robot says (§3.1.1 speech) for each state.
+constexpr std::array<std::string_view, 6> kSpokenStates = {"initial",  "ready",    "set",
+                                                           "playing",  "finished", "standby"};
 
 template <typename E, std::size_t N>
-std::string_view lookup(const std::array<std::string_view, N>& names, E e) {
+std::string_view lookup(const std::array<std::string_view, N>& names, E e, std::string_view unknown = "UNKNOWN") {
   const auto i = static_cast<std::size_t>(e);
-  return i < N ? names[i] : std::string_view("UNKNOWN");
+  return i < N ? names[i] : unknown;
 }
 
 bool equalsNoCase(std::string_view a, std::string_view b) {
@@ -46,30 +52,9 @@ std::string_view name(GameState s) { return lookup(kStates, s); }
 std::string_view name(GamePhase p) { return lookup(kPhases, p); }
 std::string_view name(TeamColour c) { return lookup(kColours, c); }
 std::string_view name(SetPlay s) { return lookup(kSetPlays, s); }
-std::string_view name(Kickoff k) {
-  switch (k) {
-    case Kickoff::Us: return "US";
-    case Kickoff::Them: return "THEM";
-    case Kickoff::DropBall: return "DROPBALL";
-  }
-  return "UNKNOWN";
-}
-std::string_view name(GoalColour c) {
-  switch (c) {
-    case GoalColour::Blue: return "BLUE";
-    case GoalColour::Yellow: return "YELLOW";
-    case GoalColour::None: return "NONE";
-  }
-  return "UNKNOWN";
-}
-std::string_view name(Source s) {
-  switch (s) {
-    case Source::Fallback: return "FALLBACK";
-    case Source::GameController: return "GAMECONTROLLER";
-    case Source::GameControllerLost: return "GAMECONTROLLER_LOST";
-  }
-  return "UNKNOWN";
-}
+std::string_view name(Kickoff k) { return lookup(kKickoffs, k); }
+std::string_view name(GoalColour c) { return lookup(kGoalColours, c); }
+std::string_view name(Source s) { return lookup(kSources, s); }
 
 std::optional<GameState> gameStateFromName(std::string_view s) { return parse<GameState>(kStates, s); }
 std::optional<GamePhase> gamePhaseFromName(std::string_view s) { return parse<GamePhase>(kPhases, s); }
@@ -86,16 +71,6 @@ std::string_view penaltyName(int protocolVersion, std::uint16_t penalty) {
   return "UNKNOWN";
 }
 
-std::string_view spokenName(GameState s) {
-  switch (s) {
-    case GameState::Initial: return "initial";
-    case GameState::Ready: return "ready";
-    case GameState::Set: return "set";
-    case GameState::Playing: return "playing";
-    case GameState::Finished: return "finished";
-    case GameState::Standby: return "standby";
-  }
-  return "unknown state";
-}
+std::string_view spokenName(GameState s) { return lookup(kSpokenStates, s, "unknown state"); }
 
 }  // namespace gc

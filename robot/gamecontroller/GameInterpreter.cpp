@@ -4,88 +4,84 @@
 
 namespace gc {
 
-ParsedGame interpret(const v7::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
+namespace {
+
+// What both versions say alike: which of the two teams is ours, the state, the half, the team
+// numbers and scores, and our robot's penalty (penaltyNone: its "not penalised" code).
+// `specific(g, ours, theirs)` adds what only that version says (kick-off, colours, phase, ...).
+template <typename Data, typename Penalty, typename Specific>
+ParsedGame interpretWith(const Data& d, std::uint8_t ourTeam, std::uint8_t ourPlayer, Penalty penaltyNone,
+                         Specific specific) {
   int us = -1;
   for (int i = 0; i < 2; ++i)
     if (d.teams[static_cast<std::size_t>(i)].teamNumber == ourTeam) us = i;
   if (us < 0) return Rejection::NotOurTeam;
-  const v7::TeamInfo& ours = d.teams[static_cast<std::size_t>(us)];
-  const v7::TeamInfo& theirs = d.teams[static_cast<std::size_t>(1 - us)];
+  const auto& ours = d.teams[static_cast<std::size_t>(us)];
+  const auto& theirs = d.teams[static_cast<std::size_t>(1 - us)];
 
   GameInfo g;
   g.source = Source::GameController;
-  g.protocolVersion = static_cast<int>(v7::kVersion);
   g.state = static_cast<GameState>(d.state);
-  g.phase = static_cast<GamePhase>(d.secondaryState);
   g.firstHalf = d.firstHalf != 0;
-  // v7 names the kick-off team by colour.
-  g.kickoff = d.kickOffTeam == v7::kDropBall      ? Kickoff::DropBall
-              : d.kickOffTeam == ours.teamColour ? Kickoff::Us
-                                                 : Kickoff::Them;
-  g.secsRemaining = static_cast<std::int32_t>(std::min<std::uint32_t>(d.secsRemaining, 0x7FFFFFFF));
   g.playersPerTeam = d.playersPerTeam;
   g.ourTeam = ours.teamNumber;
   g.opponentTeam = theirs.teamNumber;
-  g.ourColour = static_cast<TeamColour>(ours.teamColour);
-  g.opponentColour = static_cast<TeamColour>(theirs.teamColour);
-  // Issue 21: the 2013 GameController (GC2 1.1) sends YELLOW for both teams unless the
-  // operator sets the goals; a packet whose two goal colours are equal says nothing about
-  // which goal is ours (None), and GameControllerCore decides it from gamecontroller.ourgoal.
-  if (ours.goalColour != theirs.goalColour)
-    g.ourGoalColour = ours.goalColour == v7::kGoalYellow ? GoalColour::Yellow : GoalColour::Blue;
-  else
-    g.ourGoalColour = GoalColour::None;
   g.ourScore = ours.score;
   g.opponentScore = theirs.score;
-  if (ourPlayer >= 1 && ourPlayer <= v7::kMaxPlayers) {
-    const v7::RobotInfo& me = ours.players[ourPlayer - 1u];
+  if (ourPlayer >= 1 && ourPlayer <= ours.players.size()) {
+    const auto& me = ours.players[ourPlayer - 1u];
     g.penalty = me.penalty;
     g.secsTillUnpenalised = me.secsTillUnpenalised;
-    g.penalised = me.penalty != v7::kPenaltyNone;
+    g.penalised = me.penalty != penaltyNone;  // v18: SUBSTITUTE too, it must not play
   }
+  specific(g, ours, theirs);
   return g;
 }
 
-ParsedGame interpret(const v18::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
-  int us = -1;
-  for (int i = 0; i < 2; ++i)
-    if (d.teams[static_cast<std::size_t>(i)].teamNumber == ourTeam) us = i;
-  if (us < 0) return Rejection::NotOurTeam;
-  const v18::TeamInfo& ours = d.teams[static_cast<std::size_t>(us)];
-  const v18::TeamInfo& theirs = d.teams[static_cast<std::size_t>(1 - us)];
+}  // namespace
 
-  GameInfo g;
-  g.source = Source::GameController;
-  g.protocolVersion = v18::kVersion;
-  g.packetNumber = d.packetNumber;
-  g.state = static_cast<GameState>(d.state);
-  g.phase = static_cast<GamePhase>(d.gamePhase);
-  g.setPlay = static_cast<SetPlay>(d.setPlay);
-  g.setPlayOurs = g.setPlay != SetPlay::None && d.kickingTeam == ourTeam;
-  g.firstHalf = d.firstHalf != 0;
-  // v18 names the kicking team by number; any other number is nobody's kick-off.
-  g.kickoff = d.kickingTeam == ours.teamNumber     ? Kickoff::Us
-              : d.kickingTeam == theirs.teamNumber ? Kickoff::Them
-                                                   : Kickoff::DropBall;
-  g.secsRemaining = d.secsRemaining;
-  g.secondaryTime = d.secondaryTime;
-  g.playersPerTeam = d.playersPerTeam;
-  g.ourTeam = ours.teamNumber;
-  g.opponentTeam = theirs.teamNumber;
-  g.ourColour = static_cast<TeamColour>(ours.fieldPlayerColour);
-  g.opponentColour = static_cast<TeamColour>(theirs.fieldPlayerColour);
-  g.ourGoalColour = GoalColour::None;
-  g.ourScore = ours.score;
-  g.opponentScore = theirs.score;
-  g.goalkeeper = ours.goalkeeper;
-  g.messageBudget = ours.messageBudget;
-  if (ourPlayer >= 1 && ourPlayer <= v18::kMaxPlayers) {
-    const v18::RobotInfo& me = ours.players[ourPlayer - 1u];
-    g.penalty = me.penalty;
-    g.secsTillUnpenalised = me.secsTillUnpenalised;
-    g.penalised = me.penalty != v18::kPenaltyNone;  // SUBSTITUTE too: it must not play
-  }
-  return g;
+ParsedGame interpret(const v7::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
+  return interpretWith(d, ourTeam, ourPlayer, v7::kPenaltyNone,
+                       [&](GameInfo& g, const v7::TeamInfo& ours, const v7::TeamInfo& theirs) {
+    g.protocolVersion = static_cast<int>(v7::kVersion);
+    g.phase = static_cast<GamePhase>(d.secondaryState);
+    // v7 names the kick-off team by colour.
+    g.kickoff = d.kickOffTeam == v7::kDropBall      ? Kickoff::DropBall
+                : d.kickOffTeam == ours.teamColour ? Kickoff::Us
+                                                   : Kickoff::Them;
+    g.secsRemaining = static_cast<std::int32_t>(std::min<std::uint32_t>(d.secsRemaining, 0x7FFFFFFF));
+    g.ourColour = static_cast<TeamColour>(ours.teamColour);
+    g.opponentColour = static_cast<TeamColour>(theirs.teamColour);
+    // Issue 21: the 2013 GameController (GC2 1.1) sends YELLOW for both teams unless the
+    // operator sets the goals; a packet whose two goal colours are equal says nothing about
+    // which goal is ours (None), and GameControllerCore decides it from gamecontroller.ourgoal.
+    if (ours.goalColour != theirs.goalColour)
+      g.ourGoalColour = ours.goalColour == v7::kGoalYellow ? GoalColour::Yellow : GoalColour::Blue;
+    else
+      g.ourGoalColour = GoalColour::None;
+  });
+}
+
+ParsedGame interpret(const v18::ControlData& d, std::uint8_t ourTeam, std::uint8_t ourPlayer) {
+  return interpretWith(d, ourTeam, ourPlayer, v18::kPenaltyNone,
+                       [&](GameInfo& g, const v18::TeamInfo& ours, const v18::TeamInfo& theirs) {
+    g.protocolVersion = v18::kVersion;
+    g.packetNumber = d.packetNumber;
+    g.phase = static_cast<GamePhase>(d.gamePhase);
+    g.setPlay = static_cast<SetPlay>(d.setPlay);
+    g.setPlayOurs = g.setPlay != SetPlay::None && d.kickingTeam == ourTeam;
+    // v18 names the kicking team by number; any other number is nobody's kick-off.
+    g.kickoff = d.kickingTeam == ours.teamNumber     ? Kickoff::Us
+                : d.kickingTeam == theirs.teamNumber ? Kickoff::Them
+                                                     : Kickoff::DropBall;
+    g.secsRemaining = d.secsRemaining;
+    g.secondaryTime = d.secondaryTime;
+    g.ourColour = static_cast<TeamColour>(ours.fieldPlayerColour);
+    g.opponentColour = static_cast<TeamColour>(theirs.fieldPlayerColour);
+    g.ourGoalColour = GoalColour::None;
+    g.goalkeeper = ours.goalkeeper;
+    g.messageBudget = ours.messageBudget;
+  });
 }
 
 ParsedGame parseGamePacket(int version, std::span<const std::uint8_t> bytes, std::uint8_t ourTeam,

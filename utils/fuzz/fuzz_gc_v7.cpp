@@ -1,7 +1,6 @@
 // libFuzzer target: the GameController v7 packet and "RGrt" v1 return packet parsers.
-// Properties: no crash or sanitizer report on any input; an accepted input re-encodes to the
-// same bytes (the layout has no slack, so anything else is a decode bug); interpretation for
-// either team never fails on an accepted packet.
+// Properties: no crash or sanitizer report on any input; the game packet's as FuzzGamePacket.hpp;
+// an accepted return packet re-encodes to the same bytes.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -9,20 +8,12 @@
 #include <vector>
 
 #include "FuzzCheck.hpp"
+#include "FuzzGamePacket.hpp"
 #include "gamecontroller/GameControlV7.hpp"
-#include "gamecontroller/GameInterpreter.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> in(data, size);
-  if (auto d = gc::v7::decode(in)) {
-    const std::vector<std::uint8_t> again = gc::v7::encode(*d);
-    FUZZ_CHECK(again.size() == size && std::equal(again.begin(), again.end(), data));
-    for (const auto& t : d->teams)
-      for (std::uint8_t player = 0; player <= 12; ++player)
-        FUZZ_CHECK(gc::interpret(*d, t.teamNumber, player).ok());
-    auto viaParse = gc::parseGamePacket(7, in, d->teams[0].teamNumber, 1);
-    FUZZ_CHECK(viaParse.ok());
-  }
+  checkGamePacket(in, gc::v7::decode, gc::v7::encode, gc::v7::kMaxPlayers, static_cast<int>(gc::v7::kVersion));
   if (auto r = gc::v7::decodeReturn(in)) {
     const std::vector<std::uint8_t> again = gc::v7::encodeReturn(*r);
     FUZZ_CHECK(again.size() == size && std::equal(again.begin(), again.end(), data));

@@ -116,6 +116,12 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
     auto playerArg = [&](std::string_view s) {
       return static_cast<int>(lp.integer(s, 1, static_cast<long>(kMaxPlayers), "player"));
     };
+    // A value by its name (gc::gameStateFromName and the like), or the error naming it.
+    auto namedArg = [&](auto fromName, std::string_view s, const char* what) {
+      const auto v = fromName(s);
+      if (!v) lp.fail("unknown " + std::string(what) + " '" + std::string(s) + "'");
+      return *v;
+    };
 
     if (equalsNoCase(cmd, "teams")) {
       args(2, 2, "teams <blue team> <red team>");
@@ -131,21 +137,15 @@ GameScript parseGameScript(std::string_view text, const std::string& source) {
     } else if (equalsNoCase(cmd, "state")) {
       args(1, 1, "state INITIAL|READY|SET|PLAYING|FINISHED|STANDBY");
       c.kind = ScriptCommand::State;
-      auto s = gc::gameStateFromName(w[1]);
-      if (!s) lp.fail("unknown state '" + std::string(w[1]) + "'");
-      c.state = *s;
+      c.state = namedArg(gc::gameStateFromName, w[1], "state");
     } else if (equalsNoCase(cmd, "secondary")) {
       args(1, 1, "secondary NORMAL|PENALTYSHOOT|OVERTIME|TIMEOUT");
       c.kind = ScriptCommand::Secondary;
-      auto p = gc::gamePhaseFromName(w[1]);
-      if (!p) lp.fail("unknown secondary state '" + std::string(w[1]) + "'");
-      c.phase = *p;
+      c.phase = namedArg(gc::gamePhaseFromName, w[1], "secondary state");
     } else if (equalsNoCase(cmd, "setplay")) {
       args(1, 2, "setplay <set play> [<team>]");
       c.kind = ScriptCommand::SetPlayCmd;
-      auto s = gc::setPlayFromName(w[1]);
-      if (!s) lp.fail("unknown set play '" + std::string(w[1]) + "'");
-      c.setPlay = *s;
+      c.setPlay = namedArg(gc::setPlayFromName, w[1], "set play");
       if (w.size() == 3) {
         c.team = teamArg(w[2]);
         c.flag = true;

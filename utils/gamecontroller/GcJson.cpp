@@ -29,19 +29,25 @@ std::string toJson(const gc::GameInfo& g) { return dump(value(g)); }
 
 namespace {
 
+// A team's robots as both versions send them: the penalty, its name, the seconds left.
+template <typename Team, typename PenaltyName>
+Json playersOf(const Team& t, PenaltyName penaltyName) {
+  Json players = Json::array();
+  for (const auto& p : t.players)
+    players.push_back({{"penalty", p.penalty},
+                       {"penaltyName", penaltyName(p.penalty)},
+                       {"secsTillUnpenalised", p.secsTillUnpenalised}});
+  return players;
+}
+
 Json value(const gc::v7::ControlData& d) {
   Json teams = Json::array();
   for (const auto& t : d.teams) {
-    Json players = Json::array();
-    for (const auto& p : t.players)
-      players.push_back({{"penalty", p.penalty},
-                         {"penaltyName", gc::v7::penaltyName(p.penalty)},
-                         {"secsTillUnpenalised", p.secsTillUnpenalised}});
     teams.push_back({{"teamNumber", t.teamNumber},
                      {"teamColour", t.teamColour},
                      {"goalColour", t.goalColour},
                      {"score", t.score},
-                     {"players", std::move(players)}});
+                     {"players", playersOf(t, gc::v7::penaltyName)}});
   }
   return {{"playersPerTeam", d.playersPerTeam},
           {"state", d.state},
@@ -58,11 +64,6 @@ Json value(const gc::v7::ControlData& d) {
 Json value(const gc::v18::ControlData& d) {
   Json teams = Json::array();
   for (const auto& t : d.teams) {
-    Json players = Json::array();
-    for (const auto& p : t.players)
-      players.push_back({{"penalty", p.penalty},
-                         {"penaltyName", gc::v18::penaltyName(p.penalty)},
-                         {"secsTillUnpenalised", p.secsTillUnpenalised}});
     teams.push_back({{"teamNumber", t.teamNumber},
                      {"fieldPlayerColour", t.fieldPlayerColour},
                      {"goalkeeperColour", t.goalkeeperColour},
@@ -71,7 +72,7 @@ Json value(const gc::v18::ControlData& d) {
                      {"penaltyShot", t.penaltyShot},
                      {"singleShots", t.singleShots},
                      {"messageBudget", t.messageBudget},
-                     {"players", std::move(players)}});
+                     {"players", playersOf(t, gc::v18::penaltyName)}});
   }
   return {{"packetNumber", d.packetNumber},
           {"playersPerTeam", d.playersPerTeam},
