@@ -157,14 +157,18 @@ bool ReplaySource::take(Kind k, const std::function<bool()>& stop, Record& out) 
   return true;
 }
 
-std::optional<TouchFrame> ReplaySource::nextSensors(const std::function<bool()>& stop) {
+// The next record of kind k that decodes (a damaged one is logged and skipped), counted in
+// stats_.*count.
+template <typename T, typename Decode>
+std::optional<T> ReplaySource::nextDecoded(Kind k, std::uint64_t Stats::*count, const std::function<bool()>& stop,
+                                           Decode decode) {
   Record r;
-  while (take(Kind::Sensors, stop, r)) {
+  while (take(k, stop, r)) {
     try {
-      TouchFrame f = decodeSensors(r.body);
+      T value = decode(std::move(r.body));
       std::lock_guard<std::mutex> lock(mutex_);
-      ++stats_.sensors;
-      return f;
+      ++(stats_.*count);
+      return value;
     } catch (const FieldError& e) {
       llog(WARNING) << "replay: recording " << settings_.path << ": at byte " << r.offset << ": " << e.what()
                     << ": record skipped";
@@ -173,20 +177,14 @@ std::optional<TouchFrame> ReplaySource::nextSensors(const std::function<bool()>&
   return std::nullopt;
 }
 
+std::optional<TouchFrame> ReplaySource::nextSensors(const std::function<bool()>& stop) {
+  return nextDecoded<TouchFrame>(Kind::Sensors, &Stats::sensors, stop,
+                                 [](json body) { return decodeSensors(body); });
+}
+
 std::optional<CameraRecord> ReplaySource::nextFrame(const std::function<bool()>& stop) {
-  Record r;
-  while (take(Kind::Frame, stop, r)) {
-    try {
-      CameraRecord c = decodeCamera(std::move(r.body));
-      std::lock_guard<std::mutex> lock(mutex_);
-      ++stats_.frames;
-      return c;
-    } catch (const FieldError& e) {
-      llog(WARNING) << "replay: recording " << settings_.path << ": at byte " << r.offset << ": " << e.what()
-                    << ": record skipped";
-    }
-  }
-  return std::nullopt;
+  return nextDecoded<CameraRecord>(Kind::Frame, &Stats::frames, stop,
+                                   [](json body) { return decodeCamera(std::move(body)); });
 }
 
 ReplaySource::Stats ReplaySource::stats() const {

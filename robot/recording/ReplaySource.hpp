@@ -72,6 +72,9 @@ class ReplaySource final : public RecordedInputs {
  private:
   enum class Kind { None, Sensors, Frame };
   bool take(Kind k, const std::function<bool()>& stop, Record& out);
+  template <typename T, typename Decode>
+  std::optional<T> nextDecoded(Kind k, std::uint64_t Stats::*count, const std::function<bool()>& stop,
+                               Decode decode);
   void readAhead();  // under mutex_: the next record a participant wants, into pending_
   std::optional<Record> nextRecord();  // ahead_ first, then the file; rethrows a read-ahead's error
   void findInputs(std::int64_t frameUs);  // under mutex_: the frame's perception record, into pendingInputs_

@@ -98,6 +98,28 @@ void report(const char* what, const Stats& s, double farMm) {
 
 double angleDiff(double a, double b) { return std::remainder(a - b, 2 * M_PI); }
 
+// Each of the first numWant true objects against the reported one nearest to it in heading,
+// within maxHeading (rad), among those `accept(seen, true)` allows; tally(true distance,
+// matched, distance error, heading error) once per true object, in order.
+template <typename Objects, typename Accept, typename Tally>
+void matchByHeading(const Objects& want, int numWant, const Objects& seen, int numSeen, double maxHeading,
+                    Accept accept, Tally tally) {
+  for (int i = 0; i < numWant; ++i) {
+    const auto& w = want[static_cast<std::size_t>(i)];
+    int best = -1;
+    double bestH = maxHeading;
+    for (int j = 0; j < numSeen; ++j) {
+      const auto& s = seen[static_cast<std::size_t>(j)];
+      if (!accept(s, w)) continue;
+      const double h = std::abs(angleDiff(s.rr.heading, w.rr.heading));
+      if (h < bestH) best = j, bestH = h;
+    }
+    const double ed = best >= 0 ? seen[static_cast<std::size_t>(best)].rr.distance - w.rr.distance : 0;
+    const double eh = best >= 0 ? angleDiff(seen[static_cast<std::size_t>(best)].rr.heading, w.rr.heading) : 0;
+    tally(w.rr.distance, best >= 0, ed, eh);
+  }
+}
+
 // Distance (mm) from a field point to the nearest painted line's centre (lines, goal boxes,
 // centre circle; the penalty crosses are left out).
 double toNearestLine(const sim::FieldGeometry& f, double x, double y) {
@@ -193,37 +215,22 @@ int main(int argc, char** argv) {
           ++ball.falsePositives;
         }
         // Posts: each true one against the reported post of its colour nearest in heading.
-        for (int i = 0; i < want.numPosts; ++i) {
-          const vision::PostDetection& w = want.posts[static_cast<std::size_t>(i)];
-          int best = -1;
-          double bestH = 0.25;
-          for (int j = 0; j < seen.numPosts; ++j) {
-            const vision::PostDetection& s = seen.posts[static_cast<std::size_t>(j)];
-            const double h = std::abs(angleDiff(s.rr.heading, w.rr.heading));
-            if (s.colour == w.colour && h < bestH) best = j, bestH = h;
-          }
-          const double ed = best >= 0 ? seen.posts[static_cast<std::size_t>(best)].rr.distance - w.rr.distance : 0;
-          const double eh = best >= 0 ? angleDiff(seen.posts[static_cast<std::size_t>(best)].rr.heading, w.rr.heading) : 0;
-          post.add(w.rr.distance, best >= 0, ed, eh);
-          row("post", w.rr.distance, best >= 0, ed, eh);
-        }
+        matchByHeading(
+            want.posts, want.numPosts, seen.posts, seen.numPosts, 0.25,
+            [](const vision::PostDetection& sp, const vision::PostDetection& wp) { return sp.colour == wp.colour; },
+            [&](double d, bool det, double ed, double eh) {
+              post.add(d, det, ed, eh);
+              row("post", d, det, ed, eh);
+            });
         if (seen.numPosts > want.numPosts) post.falsePositives += seen.numPosts - want.numPosts;
         // Field edges: matched by the direction of the perpendicular.
-        for (int i = 0; i < want.numEdges; ++i) {
-          const vision::FieldEdgeLine& w = want.edges[static_cast<std::size_t>(i)];
-          int best = -1;
-          double bestH = 0.3;
-          for (int j = 0; j < seen.numEdges; ++j) {
-            const vision::FieldEdgeLine& s = seen.edges[static_cast<std::size_t>(j)];
-            if (!s.groundValid) continue;
-            const double h = std::abs(angleDiff(s.rr.heading, w.rr.heading));
-            if (h < bestH) best = j, bestH = h;
-          }
-          const double ed = best >= 0 ? seen.edges[static_cast<std::size_t>(best)].rr.distance - w.rr.distance : 0;
-          const double eh = best >= 0 ? angleDiff(seen.edges[static_cast<std::size_t>(best)].rr.heading, w.rr.heading) : 0;
-          edge.add(w.rr.distance, best >= 0, ed, eh);
-          row("edge", w.rr.distance, best >= 0, ed, eh);
-        }
+        matchByHeading(
+            want.edges, want.numEdges, seen.edges, seen.numEdges, 0.3,
+            [](const vision::FieldEdgeLine& se, const vision::FieldEdgeLine&) { return se.groundValid; },
+            [&](double d, bool det, double ed, double eh) {
+              edge.add(d, det, ed, eh);
+              row("edge", d, det, ed, eh);
+            });
         // Line points: each reported one, put on the field with the true pose, against the
         // nearest painted line (what localisation's point fit feels). "in view" counts the
         // reported points; "detected" the ones within 300 mm of a line.

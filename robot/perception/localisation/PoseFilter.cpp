@@ -74,7 +74,21 @@ void PoseFilter::noteError(float e) {
   kidnap_ = 0.9f * kidnap_ + 0.1f * std::min(e, cfg_.kidnapClip);
 }
 
-void PoseFilter::guard(const Eigen::Vector3f& x0, const Eigen::Matrix3f& P0) {
+// §5.4: a tested observation's error feeds the kidnap factor; beyond the gate it is an outlier
+// and changes nothing.
+bool PoseFilter::rejectedAsOutlier(UpdateResult& r) {
+  noteError(r.error);
+  r.outlier = r.error > cfg_.outlierGate;
+  return r.outlier;
+}
+
+// Runs an update of the mean and covariance; one that leaves them non-finite or not positive
+// is undone. The heading stays normalised and the covariance symmetric.
+template <typename Update>
+void PoseFilter::guarded(Update update) {
+  const Eigen::Vector3f x0 = x_;
+  const Eigen::Matrix3f P0 = P_;
+  update();
   if (!x_.allFinite() || !P_.allFinite() || P_(0, 0) <= 0 || P_(1, 1) <= 0 || P_(2, 2) <= 0) {
     x_ = x0;
     P_ = P0;
@@ -93,24 +107,17 @@ UpdateResult PoseFilter::updatePose(const Eigen::Vector3f& obs, const Eigen::Vec
     // §5.4 distance-to-mean test, per axis: sqrt((state - obs)^2 / obs_var) > 2 is an outlier.
     for (int i = 0; i < 3; ++i)
       if (axes & (1u << i)) r.error = std::max(r.error, std::abs(innov[i]) / std::sqrt(obsVar[i]));
-    if (outlierTest) {
-      noteError(r.error);
-      if (r.error > cfg_.outlierGate) {
-        r.outlier = true;
-        return r;
-      }
-    }
-    const Eigen::Vector3f x0 = x_;
-    const Eigen::Matrix3f P0 = P_;
+    if (outlierTest && rejectedAsOutlier(r)) return r;
     const float prior[3] = {sq(cfg_.localPriorSdMm), sq(cfg_.localPriorSdMm), sq(units::deg2rad(cfg_.localPriorSdDeg))};
-    for (int i = 0; i < 3; ++i) {
-      if (!(axes & (1u << i))) continue;
-      // Eq 5.1 (global) or the fixed local gain; Eq 5.2 the state; Eq 5.3 (1 - k) var_{t-1}.
-      const float k = global ? P_(i, i) / (P_(i, i) + obsVar[i]) : prior[i] / (prior[i] + obsVar[i]);
-      x_[i] += k * innov[i];
-      if (global) P_(i, i) *= 1 - k;
-    }
-    guard(x0, P0);
+    guarded([&] {
+      for (int i = 0; i < 3; ++i) {
+        if (!(axes & (1u << i))) continue;
+        // Eq 5.1 (global) or the fixed local gain; Eq 5.2 the state; Eq 5.3 (1 - k) var_{t-1}.
+        const float k = global ? P_(i, i) / (P_(i, i) + obsVar[i]) : prior[i] / (prior[i] + obsVar[i]);
+        x_[i] += k * innov[i];
+        if (global) P_(i, i) *= 1 - k;
+      }
+    });
     r.applied = true;
     return r;
   }
@@ -145,29 +152,30 @@ UpdateResult PoseFilter::kalman(const Eigen::Matrix<float, M, 1>& v, const Eigen
   if (!std::isfinite(d2)) return r;
   // §5.4 in the EKF's terms: the innovation's Mahalanobis distance per measured dimension.
   r.error = std::sqrt(std::max(0.0f, d2) / static_cast<float>(M));
-  noteError(r.error);
-  if (r.error > cfg_.outlierGate) {
-    r.outlier = true;
-    return r;
-  }
-  const Eigen::Vector3f x0 = x_;
-  const Eigen::Matrix3f P0 = P_;
-  const Eigen::Matrix<float, 3, M> K = P_ * H.transpose() * Si;
-  x_ += K * v;
-  // Joseph form: stays symmetric positive definite in float.
-  const Eigen::Matrix3f IKH = Eigen::Matrix3f::Identity() - K * H;
-  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
-  guard(x0, P0);
+  if (rejectedAsOutlier(r)) return r;
+  guarded([&] {
+    const Eigen::Matrix<float, 3, M> K = P_ * H.transpose() * Si;
+    x_ += K * v;
+    // Joseph form: stays symmetric positive definite in float.
+    const Eigen::Matrix3f IKH = Eigen::Matrix3f::Identity() - K * H;
+    P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  });
   r.applied = true;
   return r;
 }
 
-float PoseFilter::postError(const field::Point& post, float d, float h, float varD, float varH) const {
+void PoseFilter::postModel(const field::Point& post, float d, float h, Eigen::Vector2f& v,
+                           Eigen::Matrix<float, 2, 3>& H) const {
   const float dx = post.x - x_[0], dy = post.y - x_[1];
   const float r2 = std::max(dx * dx + dy * dy, 1.0f), r = std::sqrt(r2);
-  Eigen::Vector2f v(d - r, units::normaliseAngle(h - (std::atan2(dy, dx) - x_[2])));
-  Eigen::Matrix<float, 2, 3> H;
+  v = Eigen::Vector2f(d - r, units::normaliseAngle(h - (std::atan2(dy, dx) - x_[2])));
   H << -dx / r, -dy / r, 0, dy / r2, -dx / r2, -1;
+}
+
+float PoseFilter::postError(const field::Point& post, float d, float h, float varD, float varH) const {
+  Eigen::Vector2f v;
+  Eigen::Matrix<float, 2, 3> H;
+  postModel(post, d, h, v, H);
   Eigen::Matrix2f S = H * P_ * H.transpose();
   S(0, 0) += varD;
   S(1, 1) += varH;
@@ -176,11 +184,9 @@ float PoseFilter::postError(const field::Point& post, float d, float h, float va
 
 UpdateResult PoseFilter::updatePost(const field::Point& post, float d, float h, float varD, float varH) {
   if (!std::isfinite(d) || !std::isfinite(h) || !(varD > 0) || !(varH > 0)) return {};
-  const float dx = post.x - x_[0], dy = post.y - x_[1];
-  const float r2 = std::max(dx * dx + dy * dy, 1.0f), r = std::sqrt(r2);
-  Eigen::Vector2f v(d - r, units::normaliseAngle(h - (std::atan2(dy, dx) - x_[2])));
+  Eigen::Vector2f v;
   Eigen::Matrix<float, 2, 3> H;
-  H << -dx / r, -dy / r, 0, dy / r2, -dx / r2, -1;
+  postModel(post, d, h, v, H);
   return kalman<2>(v, H, Eigen::Vector2f(varD, varH).asDiagonal());
 }
 

@@ -67,7 +67,11 @@ class PoseFilter {
   UpdateResult kalman(const Eigen::Matrix<float, M, 1>& innovation, const Eigen::Matrix<float, M, 3>& H,
                       const Eigen::Matrix<float, M, M>& R);
   void noteError(float e);
-  void guard(const Eigen::Vector3f& x0, const Eigen::Matrix3f& P0);
+  bool rejectedAsOutlier(UpdateResult& r);
+  template <typename Update>
+  void guarded(Update update);
+  // A post's innovation (seen minus expected distance and heading) and its Jacobian.
+  void postModel(const field::Point& post, float d, float h, Eigen::Vector2f& v, Eigen::Matrix<float, 2, 3>& H) const;
 
   const LocalisationConfig& cfg_;
   bool full_;
