@@ -4,27 +4,21 @@
 // camera, no network threads) on a copy of behaviours/ with a probe skill added to its registry.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-#include <fcntl.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <memory>
 #include <thread>
+#include "../support/ChildProcess.hpp"
+#include "../support/TextFile.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testsupport::readText;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -55,10 +49,7 @@ class Reload : public ::testing::Test {
     write(probe("WALK"));
   }
   void TearDown() override {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
+    rs_.reset();  // killed if still running
     fs::remove_all(dir_);
   }
   void write(const std::string& text) {
@@ -75,21 +66,11 @@ class Reload : public ::testing::Test {
         "--debug.naotransmitter", "false", "--debug.naoreceiver", "false",
         "--gamecontroller.connect", "false",
         "--behaviour.path", (dir_ / "behaviours").string(), "--behaviour.skill", "Probe"};
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int o = open((dir_ / "out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(o, 1);
-      dup2(o, 2);
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
+    rs_ = std::make_unique<testsupport::ChildProcess>(args, dir_ / "out");
   }
-  bool alive() { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
-  std::string log() { return slurp(dir_ / "log" / "behaviour.log"); }
-  std::string speech() { return slurp(dir_ / "log" / "utils.log"); }
+  bool alive() { return rs_ && rs_->running(); }
+  std::string log() { return readText(dir_ / "log" / "behaviour.log"); }
+  std::string speech() { return readText(dir_ / "log" / "utils.log"); }
   // Waits (up to 20 s) until the behaviour log holds `what` `n` times.
   bool waitFor(const std::string& what, std::size_t n = 1) {
     for (int i = 0; i < 400; ++i) {
@@ -101,7 +82,7 @@ class Reload : public ::testing::Test {
   }
 
   fs::path dir_;
-  pid_t pid_ = -1;
+  std::unique_ptr<testsupport::ChildProcess> rs_;
 };
 
 }  // namespace
@@ -111,10 +92,10 @@ TEST_F(Reload, EditedBrokenAndFixedFilesWhileRunswiftRuns) {
   // options: nothing to test yet (said, not passed).
   const std::string help = dir_.string() + "/help";
   if (std::system((std::string(RUNSWIFT_BIN) + " --help > " + help + " 2>&1").c_str()) != 0 ||
-      slurp(help).find("--behaviour.path") == std::string::npos)
+      readText(help).find("--behaviour.path") == std::string::npos)
     GTEST_SKIP() << RUNSWIFT_BIN << " has no behaviour.path option (the behaviour stage is not wired in)";
   start();
-  ASSERT_TRUE(waitFor("body WALK")) << log() << slurp(dir_ / "out");
+  ASSERT_TRUE(waitFor("body WALK")) << log() << readText(dir_ / "out");
   EXPECT_TRUE(waitFor("loaded Probe"));
 
   // Edited: the new action is picked up without a restart.
@@ -140,10 +121,7 @@ TEST_F(Reload, EditedBrokenAndFixedFilesWhileRunswiftRuns) {
   EXPECT_TRUE(alive());
   EXPECT_EQ(count(speech(), "SAY: behaviour restored"), 1u) << speech();
 
-  kill(pid_, SIGINT);
-  int status = 0;
-  waitpid(pid_, &status, 0);
-  pid_ = -1;
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir_ / "out");
-  EXPECT_NE(slurp(dir_ / "out").find("perception"), std::string::npos);
+  rs_->signal(SIGINT);
+  EXPECT_EQ(rs_->wait(), 0) << rs_->output();
+  EXPECT_NE(readText(dir_ / "out").find("perception"), std::string::npos);
 }

@@ -22,6 +22,7 @@
 #include "../support/RunswiftSummary.hpp"
 #include "../network/NetTestUtil.hpp"
 #include "UnderEmulator.hpp"
+#include "../support/TestDir.hpp"
 
 extern char** environ;
 namespace fs = std::filesystem;
@@ -35,10 +36,7 @@ using testsupport::threadRows;
 class CrashRecovery : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rs-crash-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "config");
+    dir_ = testsupport::freshTestDir("rs-crash", "config");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

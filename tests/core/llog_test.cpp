@@ -16,16 +16,12 @@
 
 #include "UnderEmulator.hpp"
 #include "utils/llog.hpp"
+#include "../support/TextFile.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testsupport::readText;
 
 int g_evaluations = 0;
 int sideEffect() { return ++g_evaluations; }
@@ -102,7 +98,7 @@ TEST_F(LlogTest, LinesGoToTheFileOfTheirModuleDirectory) {
   llog(DEBUG1) << "too detailed";
   rslog::flush();
   // This file is tests/core/llog_test.cpp: its module is "core".
-  const std::string text = readFile(dir_ / "core.log");
+  const std::string text = readText(dir_ / "core.log");
   EXPECT_NE(text.find("INFO hello 42"), std::string::npos) << text;
   EXPECT_EQ(text.find("too detailed"), std::string::npos) << text;
   EXPECT_EQ(rslog::moduleOf("/src/robot/perception/vision/Ball.cpp"), "vision");
@@ -194,12 +190,12 @@ TEST_F(LlogTest, EachModuleFileIsCappedAndRotatedOnce) {
   EXPECT_GT(size("core.log.1"), 0u) << "the full file was kept once";
   EXPECT_LE(size("core.log.1"), 2000u);
   EXPECT_FALSE(fs::exists(dir_ / "core.log.2"));
-  EXPECT_NE(readFile(dir_ / "core.log").find("line 399 "), std::string::npos) << "the newest lines are kept";
+  EXPECT_NE(readText(dir_ / "core.log").find("line 399 "), std::string::npos) << "the newest lines are kept";
 
   // A new run (configure again) appending to a full file starts it anew first.
   rslog::configure({rslog::Level::INFO, dir_.string(), false, 100});
   llog(INFO) << "after the restart";
   rslog::flush();
   EXPECT_LE(size("core.log"), 100u);
-  EXPECT_NE(readFile(dir_ / "core.log").find("after the restart"), std::string::npos);
+  EXPECT_NE(readText(dir_ / "core.log").find("after the restart"), std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "utils/options.hpp"
+#include "../support/TestDir.hpp"
 
 namespace fs = std::filesystem;
 namespace po = options::po;
@@ -14,10 +15,7 @@ namespace po = options::po;
 class OptionsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rs-options-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testsupport::freshTestDir("rs-options");
     options::addGeneralOptions(desc_);
     desc_.add_options()
         ("player.number", po::value<int>()->default_value(2), "")

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "utils/time.hpp"
+#include "../support/TextFile.hpp"
+#include "../support/TestDir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,21 +25,13 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testsupport::readText;
 
 class RunswiftProcess : public ::testing::Test {
  protected:
   void SetUp() override {
     bin_ = RUNSWIFT_BIN;  // the path of the runswift target, from CMake
-    dir_ = fs::temp_directory_path() / ("rs-proc-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "config");
+    dir_ = testsupport::freshTestDir("rs-proc", "config");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -80,8 +74,8 @@ class RunswiftProcess : public ::testing::Test {
     }
     Result res;
     res.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    res.out = slurp(dir_ / "out");
-    res.err = slurp(dir_ / "err");
+    res.out = readText(dir_ / "out");
+    res.err = readText(dir_ / "err");
     return res;
   }
 

@@ -26,6 +26,13 @@ JointAngles stand() {
   return q;
 }
 
+// One camera's geometry with the robot standing on its left foot.
+CameraGeometry cameraAt(const JointAngles& q, Camera c) {
+  RobotGeometry g;
+  Kinematics().update(q, SupportFoot::Left, g);
+  return g.cameraOf(c);
+}
+
 int excludedColumns(const CameraGeometry& c) {
   int n = 0;
   for (int u = 0; u < c.intrinsics.width; ++u) n += c.bodyRow[u] < c.intrinsics.height;
@@ -37,9 +44,7 @@ int excludedColumns(const CameraGeometry& c) {
 TEST(BodyExclusion, LookingDownTheBottomCameraSeesTheFeet) {
   JointAngles q = stand();
   q[J::HeadPitch] = 0.5f;  // fully down
-  RobotGeometry g;
-  Kinematics().update(q, SupportFoot::Left, g);
-  const CameraGeometry& bottom = g.cameraOf(Camera::Bottom);
+  const CameraGeometry bottom = cameraAt(q, Camera::Bottom);
   EXPECT_GT(excludedColumns(bottom), 400);
   // The middle columns are body from somewhere in the lower half down.
   EXPECT_LT(bottom.bodyRow[320], 480);
@@ -50,12 +55,9 @@ TEST(BodyExclusion, LookingDownTheBottomCameraSeesTheFeet) {
 
 TEST(BodyExclusion, LookingAheadTheTopCameraSeesNothingOfItself) {
   JointAngles q = stand();
-  RobotGeometry g;
-  Kinematics().update(q, SupportFoot::Left, g);
-  EXPECT_EQ(excludedColumns(g.cameraOf(Camera::Top)), 0);
+  EXPECT_EQ(excludedColumns(cameraAt(q, Camera::Top)), 0);
   q[J::HeadPitch] = -0.6f;  // looking up
-  Kinematics().update(q, SupportFoot::Left, g);
-  EXPECT_EQ(excludedColumns(g.cameraOf(Camera::Bottom)), 0);
+  EXPECT_EQ(excludedColumns(cameraAt(q, Camera::Bottom)), 0);
 }
 
 // Turning the head to the side, the shoulder comes into the bottom camera's view on that side
@@ -64,9 +66,7 @@ TEST(BodyExclusion, LookingOverTheShoulderSeesTheShoulder) {
   JointAngles q = stand();
   q[J::HeadYaw] = 1.2f;  // to the left
   q[J::HeadPitch] = 0.3f;
-  RobotGeometry g;
-  Kinematics().update(q, SupportFoot::Left, g);
-  const CameraGeometry& bottom = g.cameraOf(Camera::Bottom);
+  const CameraGeometry bottom = cameraAt(q, Camera::Bottom);
   EXPECT_GT(excludedColumns(bottom), 50);
   // Seen from the camera, which sits 54 mm forward of the neck axis, the left shoulder is
   // further left than the 69 degrees the head turned: the left side of the image.
@@ -75,9 +75,9 @@ TEST(BodyExclusion, LookingOverTheShoulderSeesTheShoulder) {
   EXPECT_GT(bottom.bodyRow[600], 100);
   // The same pose mirrored (head right) sees the right arm on the right.
   q[J::HeadYaw] = -1.2f;
-  Kinematics().update(q, SupportFoot::Left, g);
-  EXPECT_EQ(g.cameraOf(Camera::Bottom).bodyRow[619], 0);
-  EXPECT_GT(g.cameraOf(Camera::Bottom).bodyRow[39], 100);
+  const CameraGeometry mirrored = cameraAt(q, Camera::Bottom);
+  EXPECT_EQ(mirrored.bodyRow[619], 0);
+  EXPECT_GT(mirrored.bodyRow[39], 100);
 }
 
 // Every point of every box that projects into the image lies in the excluded part.

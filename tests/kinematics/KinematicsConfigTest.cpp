@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "perception/kinematics/KinematicsConfig.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace po = boost::program_options;
 using namespace kinematics;
@@ -19,6 +20,11 @@ po::variables_map parse(const std::string& ini) {
   po::store(po::parse_config_file(in, desc), vm);
   po::notify(vm);
   return vm;
+}
+
+// What kinematicsConfig says about an INI it must refuse; "(accepted)" if it takes it.
+std::string refusal(const std::string& ini) {
+  return testsupport::errorText<std::invalid_argument>([&] { kinematicsConfig(parse(ini)); }, "(accepted)");
 }
 }  // namespace
 
@@ -49,24 +55,16 @@ TEST(KinematicsConfig, ReadsTheReportsExample) {
 
 TEST(KinematicsConfig, BadValuesNameTheKey) {
   EXPECT_THROW(parse("[kinematics]\ncameraoffsetXtop=abc\n"), po::error);
-  try {
-    kinematicsConfig(parse("[kinematics]\nbodyPitchOffset=90\n"));
-    FAIL() << "90 degrees accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematics.bodyPitchOffset"), std::string::npos);
-  }
+  const std::string pitch = refusal("[kinematics]\nbodyPitchOffset=90\n");
+  EXPECT_NE(pitch.find("kinematics.bodyPitchOffset"), std::string::npos) << "90 degrees: " << pitch;
   EXPECT_THROW(kinematicsConfig(parse("[kinematics]\ncameraoffsetYbottom=nan\n")), std::invalid_argument);
 }
 
 TEST(KinematicsConfig, JointDelayDefaultsToTheDcmsAndIsBounded) {
   EXPECT_EQ(kinematicsConfig(parse("")).jointDelayMs, 10);
   EXPECT_EQ(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=0\n")).jointDelayMs, 0);
-  try {
-    kinematicsConfig(parse("[kinematics]\njoint_delay_ms=500\n"));
-    FAIL() << "500 ms accepted (the history holds 160)";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematics.joint_delay_ms"), std::string::npos);
-  }
+  const std::string delay = refusal("[kinematics]\njoint_delay_ms=500\n");  // the history holds 160
+  EXPECT_NE(delay.find("kinematics.joint_delay_ms"), std::string::npos) << "500 ms: " << delay;
   EXPECT_THROW(kinematicsConfig(parse("[kinematics]\njoint_delay_ms=-10\n")), std::invalid_argument);
 }
 
@@ -74,13 +72,9 @@ TEST(KinematicsConfig, TorsoTiltIsLegsImuOrFused) {
   EXPECT_EQ(kinematicsConfig(parse("")).torsoTilt, TorsoTilt::Fused);
   EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=imu\n")).torsoTilt, TorsoTilt::Imu);
   EXPECT_EQ(kinematicsConfig(parse("[kinematics]\ntorso=legs\n")).torsoTilt, TorsoTilt::Legs);
-  try {
-    kinematicsConfig(parse("[kinematics]\ntorso=gyro\n"));
-    FAIL() << "torso=gyro accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematics.torso"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("gyro"), std::string::npos);
-  }
+  const std::string gyro = refusal("[kinematics]\ntorso=gyro\n");
+  EXPECT_NE(gyro.find("kinematics.torso"), std::string::npos) << gyro;
+  EXPECT_NE(gyro.find("gyro"), std::string::npos) << gyro;
 }
 
 TEST(KinematicsConfig, FusedAndItsTimeConstant) {
@@ -88,10 +82,6 @@ TEST(KinematicsConfig, FusedAndItsTimeConstant) {
   EXPECT_EQ(c.torsoTilt, TorsoTilt::Fused);
   EXPECT_DOUBLE_EQ(c.imuBlendS, 0.25);
   EXPECT_DOUBLE_EQ(kinematicsConfig(parse("")).imuBlendS, 0.1);
-  try {
-    kinematicsConfig(parse("[kinematics]\nimu_blend_s=-1\n"));
-    FAIL() << "a negative time constant accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematics.imu_blend_s"), std::string::npos);
-  }
+  const std::string blend = refusal("[kinematics]\nimu_blend_s=-1\n");
+  EXPECT_NE(blend.find("kinematics.imu_blend_s"), std::string::npos) << "a negative time constant: " << blend;
 }

@@ -114,11 +114,26 @@ TEST(TorsoTilt, NonFiniteImuFallsBackToTheLegs) {
              1e-3, 1e-6);
 }
 
-// The stage takes the IMU's angles from the joint history at the frame's time, like the joints.
-TEST(TorsoTilt, StageUsesTheImuAnglesOfTheFramesTime) {
+// The stage's settings in `mode`, with the joints and the IMU taken at the frame's own time (no
+// joint delay), so a test's history entry at the frame's stamp is what the stage uses.
+kinematics::KinematicsConfig stageConfig(TorsoTilt mode) {
   kinematics::KinematicsConfig config;
   config.jointDelayMs = 0;
-  config.torsoTilt = TorsoTilt::Imu;
+  config.torsoTilt = mode;
+  return config;
+}
+
+// A frame at t: Motion's history gets the joints and IMU angles of t, the stage runs on it.
+void runFrame(stage::Kinematics& st, PerceptionCycle& c, std::int64_t t, const Angles& joints,
+              const std::array<float, 2>& imu) {
+  c.motion.jointHistory.push(t, joints, imu[0], imu[1]);
+  c.frame.timestampUs = t;
+  st.run(c);
+}
+
+// The stage takes the IMU's angles from the joint history at the frame's time, like the joints.
+TEST(TorsoTilt, StageUsesTheImuAnglesOfTheFramesTime) {
+  const kinematics::KinematicsConfig config = stageConfig(TorsoTilt::Imu);
   stage::Kinematics st(config);
   PerceptionCycle c;
   for (int i = 0; i <= 10; ++i)
@@ -168,17 +183,12 @@ TEST(TorsoTiltFilter, StartsOnTheLegsAndFallsBackToThemOnBadInput) {
 
 // The stage in fused mode: a constant IMU offset goes, and the camera ends up on the legs'.
 TEST(TorsoTilt, FusedStageForgetsAConstantImuOffset) {
-  kinematics::KinematicsConfig config;
-  config.jointDelayMs = 0;
-  config.torsoTilt = TorsoTilt::Fused;
+  const kinematics::KinematicsConfig config = stageConfig(TorsoTilt::Fused);
   stage::Kinematics st(config);
   PerceptionCycle c;
   const RobotGeometry flat = geometry(Angles{}, TorsoTilt::Legs, {0, 0});
   for (int i = 0; i < 40; ++i) {
-    const std::int64_t t = 1'000'000 + 33'333 * i;
-    c.motion.jointHistory.push(t, Angles{}, 0.04f, 0.04f);
-    c.frame.timestampUs = t;
-    st.run(c);
+    runFrame(st, c, 1'000'000 + 33'333 * i, Angles{}, {0.04f, 0.04f});
   }
   EXPECT_NEAR(pitchOf(c.perception.geometry.cameraOf(Camera::Top).cameraToRobot),
               pitchOf(flat.cameraOf(Camera::Top).cameraToRobot), 1e-4);
@@ -190,9 +200,7 @@ TEST(TorsoTilt, FusedStageForgetsAConstantImuOffset) {
 // given as the IMU's. The reference re-derives the fused tilt on its own filter from a
 // legs-only update. Frames with a swaying IMU and moving joints, both support feet.
 TEST(TorsoTilt, FusedStageEqualsOneUpdateWithTheFusedTilt) {
-  kinematics::KinematicsConfig config;
-  config.jointDelayMs = 0;
-  config.torsoTilt = TorsoTilt::Fused;
+  const kinematics::KinematicsConfig config = stageConfig(TorsoTilt::Fused);
   stage::Kinematics st(config);
   const kinematics::Kinematics reference(config);
   kinematics::TorsoTiltFilter referenceFilter(config.imuBlendS);
@@ -206,12 +214,10 @@ TEST(TorsoTilt, FusedStageEqualsOneUpdateWithTheFusedTilt) {
     j[body::Joints::LAnklePitch] = -0.05f + 0.004f * static_cast<float>(i);
     j[body::Joints::RHipRoll] = 0.002f * static_cast<float>(i);
     const std::array<float, 2> imu = {0.02f * std::sin(0.5f * static_cast<float>(i)), 0.03f + 0.001f * static_cast<float>(i)};
-    c.motion.jointHistory.push(t, j, imu[0], imu[1]);
     const bool right = (i / 5) % 2 == 1;
     c.motion.sensors.sensors[body::Sensors::LFootFsrFrontLeft] = right ? 0.0f : 1.0f;
     c.motion.sensors.sensors[body::Sensors::RFootFsrFrontLeft] = right ? 1.0f : 0.0f;
-    c.frame.timestampUs = t;
-    st.run(c);
+    runFrame(st, c, t, j, imu);
 
     const SupportFoot support = right ? SupportFoot::Right : SupportFoot::Left;
     RobotGeometry legs, want;

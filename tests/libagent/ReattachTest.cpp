@@ -20,6 +20,8 @@
 
 #include "../support/ChildProcess.hpp"
 #include "TestSupport.hpp"
+#include "../support/TextFile.hpp"
+#include "../support/TestDir.hpp"
 
 namespace fs = std::filesystem;
 using dcmhost::DcmHost;
@@ -33,10 +35,7 @@ using Proc = testsupport::ChildProcess;
 class Reattach : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rs-reattach-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "config");
+    dir_ = testsupport::freshTestDir("rs-reattach", "config");
     names_ = testsupport::uniqueNames("reattach");
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -61,10 +60,7 @@ class Reattach : public ::testing::Test {
   }
 
   std::string log(const std::string& tag = "rs") const {
-    std::ifstream in(dir_ / ("log-" + tag) / "robot.log");  // llog: one file per source folder
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return testsupport::readText(dir_ / ("log-" + tag) / "robot.log");  // llog: one file per source folder
   }
 
   fs::path dir_;

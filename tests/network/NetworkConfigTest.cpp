@@ -4,6 +4,7 @@
 
 #include "gamecontroller/GameControllerConfig.hpp"
 #include "transmitter/TeamCommConfig.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace po = boost::program_options;
 
@@ -23,21 +24,11 @@ po::variables_map parse(const std::vector<std::string>& args) {
 }
 
 std::string gcError(const std::vector<std::string>& args) {
-  try {
-    gc::gameControllerConfig(parse(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return testsupport::errorText<std::invalid_argument>([&] { gc::gameControllerConfig(parse(args)); }, "no error");
 }
 
 std::string teamError(const std::vector<std::string>& args) {
-  try {
-    teamcomm::teamCommConfig(parse(args));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return testsupport::errorText<std::invalid_argument>([&] { teamcomm::teamCommConfig(parse(args)); }, "no error");
 }
 
 TEST(NetworkConfig, Defaults2010) {

@@ -9,6 +9,7 @@
 #include "perception/kinematics/CameraCalibration.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
 #include "utils/options.hpp"
+#include "../support/TextFile.hpp"
 
 namespace {
 
@@ -52,11 +53,6 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(CalibrationCommand, SetSavesThroughARenameAndPerceptionTakesItOnce) {
   TempDir d;
   const fs::path file = d.path / "nao1-camera-offsets.cfg";
@@ -66,7 +62,7 @@ TEST(CalibrationCommand, SetSavesThroughARenameAndPerceptionTakesItOnce) {
   EXPECT_FALSE(c.take(k));
   EXPECT_EQ(c.set({0.5f, -2.25f, 1, 0}, true), "");
   EXPECT_TRUE(c.pending());
-  const std::string text = slurp(file);
+  const std::string text = testsupport::readText(file);
   EXPECT_NE(text.find("[kinematics]\ncameraoffsetXtop=0.5000\ncameraoffsetYtop=-2.2500\ncameraoffsetXbottom=1.0000\n"
                       "cameraoffsetYbottom=0.0000\n"),
             std::string::npos)

@@ -26,6 +26,7 @@
 #include "../support/OffNaoClient.hpp"
 #include "recording/RecordingFile.hpp"
 #include "transmitter/OffNaoProtocol.hpp"
+#include "../support/TextFile.hpp"
 
 namespace {
 
@@ -199,37 +200,25 @@ TEST(OffNaoRunswift, CameraOffsetsSentFromOffNaoApplyAtOnceAndSurviveARestart) {
     ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
   }
   ASSERT_TRUE(fs::exists(saved));
-  const std::string text = [&] {
-    std::ifstream in(saved);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }();
+  const std::string text = testsupport::readText(saved);
   EXPECT_NE(text.find("cameraoffsetYtop=5.0000"), std::string::npos) << text;
   for (const auto& e : fs::directory_iterator(dir / "config"))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
-  {  // The next runswift starts with the saved offsets.
+  // A runswift started with `extra` streams the top camera at `want`.
+  const auto expectTopCameraOnStart = [&](std::vector<std::string> extra, const std::array<float, 9>& want) {
     const std::uint16_t port = freeTcpPort();
-    auto rs = start(port, {});
+    auto rs = start(port, std::move(extra));
     ASSERT_TRUE(rs->started());
     Client c(port);
     ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port << ":\n" << rs->output();
     ASSERT_EQ(c.receive().value("type", ""), "hello") << rs->output();
     ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
-    EXPECT_NEAR(degreesBetween(after, topCameraRotation(c)), 0.0, 0.05);
+    EXPECT_NEAR(degreesBetween(want, topCameraRotation(c)), 0.0, 0.05);
     rs->signal(SIGTERM);
     ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
-  }
-  {  // The command line over the saved file.
-    const std::uint16_t port = freeTcpPort();
-    auto rs = start(port, {"--kinematics.cameraoffsetYtop", "0"});
-    ASSERT_TRUE(rs->started());
-    Client c(port);
-    ASSERT_TRUE(c.connected()) << "no Off-Nao transmitter on port " << port << ":\n" << rs->output();
-    ASSERT_EQ(c.receive().value("type", ""), "hello") << rs->output();
-    ASSERT_TRUE(c.send(json{{"type", "subscribe"}, {"parts", {"perception"}}, {"rateHz", 10}}));
-    EXPECT_NEAR(degreesBetween(before, topCameraRotation(c)), 0.0, 0.05);
-    rs->signal(SIGTERM);
-    ASSERT_EQ(rs->wait(30'000), 0) << rs->output();
-  }
+  };
+  expectTopCameraOnStart({}, after);                                        // the saved offsets
+  expectTopCameraOnStart({"--kinematics.cameraoffsetYtop", "0"}, before);  // the command line over them
   // A damaged saved file: runswift refuses to start, naming the file and the line.
   std::ofstream(saved) << "[kinematics]\ncameraoffsetYtop=far\n";
   auto bad = start(freeTcpPort(), {});

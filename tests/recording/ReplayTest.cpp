@@ -16,6 +16,7 @@
 #include "SimLoopSupport.hpp"
 #include "recording/RecordCodec.hpp"
 #include "recording/RecordingFile.hpp"
+#include "../support/TextFile.hpp"
 
 namespace {
 
@@ -28,12 +29,6 @@ struct Replayed {
   std::vector<json> perception;  // the replay's perception records
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 Replayed replay(const std::string& recording, const std::string& out, const std::string& dir,
                 const std::string& extra = "") {
@@ -44,7 +39,7 @@ Replayed replay(const std::string& recording, const std::string& out, const std:
   const int status = std::system(cmd.c_str());
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.output = slurp(log);
+  r.output = testsupport::readText(log);
   if (std::filesystem::exists(out)) {
     RecordingReader reader(out);
     while (auto rec = reader.next())
@@ -73,7 +68,7 @@ TEST(Replay, ASimulatorRecordingReplaysTwiceToTheSameDetectionsAndEstimates) {
     sim::Simulation s(simloop::config(), sc, o);
     s.run();
   }
-  ASSERT_TRUE(std::filesystem::exists(rec)) << slurp(dir + "/robot0/runswift.out");
+  ASSERT_TRUE(std::filesystem::exists(rec)) << testsupport::readText(dir + "/robot0/runswift.out");
   std::int64_t firstUs = INT64_MAX, lastUs = 0;
   int frames = 0, sensors = 0;
   std::vector<json> recorded;  // the run's own perception records

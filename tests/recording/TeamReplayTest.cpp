@@ -23,17 +23,12 @@
 #include "SimLoopSupport.hpp"
 #include "recording/RecordCodec.hpp"
 #include "recording/RecordingFile.hpp"
+#include "../support/TextFile.hpp"
 
 namespace {
 
 using namespace recording;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<PerceptionRecord> perceptionRecords(const std::string& path) {
   std::vector<PerceptionRecord> out;
@@ -55,7 +50,7 @@ Replayed replay(const std::string& recording, const std::string& out, const std:
   Replayed r;
   const int status = std::system(cmd.c_str());
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.output = slurp(log);
+  r.output = testsupport::readText(log);
   if (std::filesystem::exists(out)) r.perception = perceptionRecords(out);
   return r;
 }
@@ -103,8 +98,8 @@ TEST(TeamReplay, TeamMatesAndTheGameAreRecordedAndReplayed) {
     sim::Simulation s(simloop::config(), sc, o);
     s.run();
   }
-  ASSERT_TRUE(std::filesystem::exists(rec0)) << slurp(dir + "/robot0/runswift.out");
-  ASSERT_TRUE(std::filesystem::exists(rec1)) << slurp(dir + "/robot1/runswift.out");
+  ASSERT_TRUE(std::filesystem::exists(rec0)) << testsupport::readText(dir + "/robot0/runswift.out");
+  ASSERT_TRUE(std::filesystem::exists(rec1)) << testsupport::readText(dir + "/robot1/runswift.out");
   const std::vector<PerceptionRecord> p0 = perceptionRecords(rec0), p1 = perceptionRecords(rec1);
   ASSERT_GT(p0.size(), 60u);
 

@@ -14,8 +14,15 @@
 #include "PerfectVision.hpp"
 #include "SimLoopSupport.hpp"
 #include "perception/vision/camera/SimCamera.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace {
+
+// The CameraError `f` throws; "(no error)" when it returns (a frame from a block it must refuse).
+template <typename F>
+std::string cameraError(F&& f) {
+  return testsupport::errorText<vision::CameraError>(std::forward<F>(f));
+}
 
 std::string uniqueName(const std::string& tag) {
   static int n = 0;
@@ -76,12 +83,8 @@ TEST(SimCamera, ACorruptNewestSlotEndsAtTheDeadlineAndGivesWayToShutdown) {
   block->streams[0].latest.store(7);  // slot 7 % 3 never reads sequence 14
   {
     vision::SimCamera cam(name, 300);
-    try {
-      cam.read();
-      ADD_FAILURE() << "read() returned a frame from a corrupt block";
-    } catch (const vision::CameraError& e) {
-      EXPECT_NE(std::string(e.what()).find("never became complete"), std::string::npos) << e.what();
-    }
+    const std::string e = cameraError([&] { cam.read(); });
+    EXPECT_NE(e.find("never became complete"), std::string::npos) << e;
   }
   {
     std::atomic<bool> stop{false};
@@ -90,12 +93,8 @@ TEST(SimCamera, ACorruptNewestSlotEndsAtTheDeadlineAndGivesWayToShutdown) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       stop = true;
     });
-    try {
-      cam.read();
-      ADD_FAILURE() << "read() returned a frame from a corrupt block";
-    } catch (const vision::CameraError& e) {
-      EXPECT_NE(std::string(e.what()).find("shutting down"), std::string::npos) << e.what();
-    }
+    const std::string e = cameraError([&] { cam.read(); });
+    EXPECT_NE(e.find("shutting down"), std::string::npos) << e;
     stopper.join();
   }
   {
@@ -133,20 +132,12 @@ TEST(SimCamera, ABlockingReadWakesForTheNextFrame) {
 
 TEST(SimCamera, ErrorsNameTheBlock) {
   const std::string name = uniqueName("missing");
-  try {
-    vision::SimCamera cam(name, 50);
-    FAIL() << "opened a block nobody created";
-  } catch (const vision::CameraError& e) {
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
+  const std::string missing = cameraError([&] { vision::SimCamera cam(name, 50); });
+  EXPECT_NE(missing.find(name), std::string::npos) << "opened a block nobody created: " << missing;
   sim::CameraFeed feed(name, 64, 48);
   vision::SimCamera cam(name, 50);
-  try {
-    cam.read();
-    FAIL() << "a frame from nowhere";
-  } catch (const vision::CameraError& e) {
-    EXPECT_NE(std::string(e.what()).find("no new top frame"), std::string::npos) << e.what();
-  }
+  const std::string none = cameraError([&] { cam.read(); });
+  EXPECT_NE(none.find("no new top frame"), std::string::npos) << "a frame from nowhere: " << none;
   EXPECT_THROW(feed.publish(0, frame(32, 48, 0, 0)), std::invalid_argument);
 }
 
@@ -184,12 +175,9 @@ TEST(SimCamera, SelectedModeTellsTheSimulatorAndLosesNoFrameOnASwitch) {
 TEST(SimCamera, DetectionsModeDeliversVisionFramesAndRefusesAPixelReader) {
   const std::string name = uniqueName("detections");
   sim::CameraFeed feed(name, 640, 480, sim::CameraFeed::Mode::Detections);
-  try {
-    vision::SimCamera wrong(name, 500);
-    ADD_FAILURE() << "a pixel reader opened a detections block";
-  } catch (const vision::CameraError& e) {
-    EXPECT_NE(std::string(e.what()).find("vision.camera=perfect"), std::string::npos) << e.what();
-  }
+  const std::string wrong = cameraError([&] { vision::SimCamera pixels(name, 500); });
+  EXPECT_NE(wrong.find("vision.camera=perfect"), std::string::npos) << "a pixel reader opened a detections block: "
+                                                                      << wrong;
   vision::SimCamera cam(name, 2000, {}, true);
   cam.select(kinematics::Camera::Bottom);
   EXPECT_EQ(feed.selected(), 1);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "SimLoopSupport.hpp"
+#include "../support/TextFile.hpp"
 
 namespace {
 
@@ -30,10 +31,7 @@ ClockFigures runStand(sim::ClockMode clock, double seconds, const std::string& t
   ClockFigures f;
   f.wallSeconds = r.wallSeconds;
   f.simulatedSeconds = r.simulatedSeconds;
-  std::ifstream in(o.runDir + "/robot0/runswift.out");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string out = text.str();
+  const std::string out = testsupport::readText(o.runDir + "/robot0/runswift.out");
   // sscanf, not std::regex: GCC 12's <regex> trips -Werror=maybe-uninitialized in the ASan build.
   const std::size_t at = out.find("clock: dcm, ");
   if (at == std::string::npos ||

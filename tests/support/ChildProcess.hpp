@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "TextFile.hpp"
+
 extern char** environ;
 
 namespace testsupport {
@@ -63,12 +65,7 @@ class ChildProcess {
     }
     return status_;
   }
-  std::string output() const {
-    std::ifstream in(out_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
+  std::string output() const { return readText(out_); }
 
  private:
   bool reap(int flags) {
