@@ -1,22 +1,43 @@
 // What the simulator's benchmarks (simworld_bench, simulator_loop_bench, match_bench) share:
-// CPU time, the load average every figure is printed with, and the options of a quiet lockstep
-// run with this build's libagent.so and runswift (SIM_DEFAULT_AGENT / SIM_DEFAULT_RUNSWIFT /
+// their main (runBench), CPU time, the load average every figure is printed with, and the
+// options of a quiet lockstep run with this build's libagent.so and runswift (SIM_DEFAULT_AGENT / SIM_DEFAULT_RUNSWIFT /
 // SIM_SOURCE_DIR, which sim_binaries() in this folder's CMakeLists.txt defines).
 #pragma once
 
 #include <sys/resource.h>
 
 #include <boost/program_options.hpp>
+#include <exception>
 #include <fstream>
+#include <iostream>
 #include <string>
 
+#include "SimConfig.hpp"
 #include "WorldSetup.hpp"
+#include "utils/options.hpp"
 
 #ifdef SIM_DEFAULT_RUNSWIFT
 #include "Simulation.hpp"
 #endif
 
 namespace sim::bench {
+
+// A bench's main once its options are described: the command line (options::
+// parseToolCommandLine: --help, bad options), the --config file, then body(vm, config), whose
+// value is the exit code; an exception ends it with "<program>: <what>" and exit code 1.
+template <typename Body>
+int runBench(const char* program, int argc, char** argv, const boost::program_options::options_description& desc,
+             Body body) {
+  boost::program_options::variables_map vm;
+  if (const auto exit = options::parseToolCommandLine(program, argc, argv, desc, vm)) return *exit;
+  try {
+    const SimConfig config = loadSimulatorConfig(vm["config"].as<std::string>());
+    return body(vm, config);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 1;
+  }
+}
 
 // CPU seconds used by this process (all its threads: llvmpipe renders on several) or, with
 // RUSAGE_CHILDREN, by its waited-for children (the runswifts): on a shared machine the wall figure

@@ -31,10 +31,7 @@ int main(int argc, char** argv) {
       "players", po::value<int>()->default_value(3), "players a team")(
       "modes", po::value<std::string>()->default_value("on,perfect"),
       "comma-separated camera modes to run: on (the selected camera rendered), both, perfect, off");
-  po::variables_map vm;
-  if (const auto exit = options::parseToolCommandLine("match_bench", argc, argv, desc, vm)) return *exit;
-  try {
-    const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
+  return sim::bench::runBench("match_bench", argc, argv, desc, [&](const po::variables_map& vm, const sim::SimConfig& config) {
     const double half = vm["half"].as<double>();
     const int players = vm["players"].as<int>();
     if (!(half > 0 && half <= 600)) throw std::invalid_argument("--half must be in (0, 600] s");
@@ -69,9 +66,6 @@ int main(int argc, char** argv) {
       std::printf("\n");
       std::fflush(stdout);
     }
-  } catch (const std::exception& e) {
-    std::cerr << "match_bench: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

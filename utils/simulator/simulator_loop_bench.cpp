@@ -45,10 +45,7 @@ sim::Scenario scenario(int robots, bool cameras, double seconds) {
 int main(int argc, char** argv) {
   po::options_description desc("simulator_loop_bench options");
   sim::bench::loopOptions(desc)("six", po::bool_switch(), "also 6 robots (6 runswift processes), without and with cameras");
-  po::variables_map vm;
-  if (const auto exit = options::parseToolCommandLine("simulator_loop_bench", argc, argv, desc, vm)) return *exit;
-  try {
-    const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
+  return sim::bench::runBench("simulator_loop_bench", argc, argv, desc, [&](const po::variables_map& vm, const sim::SimConfig& config) {
     const double k = vm["seconds-scale"].as<double>();
     using Case = sim::bench::LoopCase;  // cameras: 0 or 2 a robot
     std::vector<Case> cases = {{"1 robot, no cameras", 1, 0, 20 * k, 5.0},
@@ -83,9 +80,6 @@ int main(int argc, char** argv) {
       std::printf("\n");
       std::fflush(stdout);
     }
-  } catch (const std::exception& e) {
-    std::cerr << "simulator_loop_bench: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -101,10 +101,7 @@ int main(int argc, char** argv) {
   po::options_description desc("simworld_bench options");
   sim::bench::loopOptions(desc)("physics-profile", boost::program_options::bool_switch(),
                                 "only print where a 6-robot cycle's physics time goes (MuJoCo's stage timers)");
-  po::variables_map vm;
-  if (const auto exit = options::parseToolCommandLine("simworld_bench", argc, argv, desc, vm)) return *exit;
-  try {
-    const sim::SimConfig config = sim::loadSimulatorConfig(vm["config"].as<std::string>());
+  return sim::bench::runBench("simworld_bench", argc, argv, desc, [&](const po::variables_map& vm, const sim::SimConfig& config) {
     const double k = vm["seconds-scale"].as<double>();
     if (vm["physics-profile"].as<bool>()) {
       std::printf("simworld_bench: load average %s\n", sim::bench::loadAverage().c_str());
@@ -128,9 +125,6 @@ int main(int argc, char** argv) {
       if (c.target > 0) std::printf("  (target >= %.1fx)", c.target);
       std::printf("\n");
     }
-  } catch (const std::exception& e) {
-    std::cerr << "simworld_bench: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
