@@ -8,6 +8,7 @@
 
 #include "utils/options.hpp"
 #include "../support/TestDir.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace fs = std::filesystem;
 namespace po = options::po;
@@ -107,57 +108,41 @@ TEST_F(OptionsTest, AliasOnTheCommandLine) {
 
 TEST_F(OptionsTest, UnknownKeyInFileNamesFileLineAndKey) {
   write("runswift.cfg", "# comment\n[player]\nnumber=3\nnumbr=4\n");
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find((dir_ / "runswift.cfg").string() + ":4"), std::string::npos) << e;
-  EXPECT_NE(e.find("player.numbr"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {(dir_ / "runswift.cfg").string() + ":4", "player.numbr"});
 }
 
 TEST_F(OptionsTest, MalformedValueInFileNamesFileLineAndKey) {
   write("testbot.cfg", "[player]\n\nnumber=two\n");
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find((dir_ / "testbot.cfg").string() + ":3"), std::string::npos) << e;
-  EXPECT_NE(e.find("player.number"), std::string::npos) << e;
-  EXPECT_NE(e.find("two"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {(dir_ / "testbot.cfg").string() + ":3", "player.number", "two"});
 }
 
 TEST_F(OptionsTest, MalformedBoolInFile) {
   write("runswift.cfg", "[debug]\nlog.motion=perhaps\n");
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find("runswift.cfg:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("debug.log.motion"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {"runswift.cfg:2", "debug.log.motion"});
 }
 
 TEST_F(OptionsTest, LineWithoutEquals) {
   write("runswift.cfg", "[player]\nnumber 3\n");
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find("runswift.cfg:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("key=value"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {"runswift.cfg:2", "key=value"});
 }
 
 TEST_F(OptionsTest, MalformedSectionHeader) {
   write("runswift.cfg", "[player\nnumber=3\n");
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find("runswift.cfg:1"), std::string::npos) << e;
-  EXPECT_NE(e.find("section"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {"runswift.cfg:1", "section"});
 }
 
 TEST_F(OptionsTest, UnreadableFile) {
   fs::create_directories(dir_ / "runswift.cfg");  // exists but cannot be read as a file
-  const std::string e = errorOf({});
-  EXPECT_NE(e.find((dir_ / "runswift.cfg").string()), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({}), {(dir_ / "runswift.cfg").string()});
   EXPECT_THROW(options::parseIniFile((dir_ / "missing.cfg").string()), options::Error);
 }
 
 TEST_F(OptionsTest, UnknownCommandLineOption) {
-  const std::string e = errorOf({"--player.nmber", "3"});
-  EXPECT_NE(e.find("command line"), std::string::npos) << e;
-  EXPECT_NE(e.find("player.nmber"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({"--player.nmber", "3"}), {"command line", "player.nmber"});
 }
 
 TEST_F(OptionsTest, MalformedCommandLineValue) {
-  const std::string e = errorOf({"--player.number", "x"});
-  EXPECT_NE(e.find("command line"), std::string::npos) << e;
-  EXPECT_NE(e.find("player.number"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({"--player.number", "x"}), {"command line", "player.number"});
 }
 
 TEST_F(OptionsTest, FileErrorsAreCheckedEvenWhenCommandLineSetsTheKey) {
@@ -195,8 +180,7 @@ TEST(OptionValues, AbsentKeyGivesTheFallbackAndAWrongTypeNamesTheKey) {
 // Issue 20: Boost guesses "--player.num" means player.number (allow_guessing); a typo must be
 // refused, never silently set another key. The same for the tools' command lines.
 TEST_F(OptionsTest, AbbreviationsAreRefusedNotGuessed) {
-  const std::string e = errorOf({"--player.num", "3"});
-  EXPECT_NE(e.find("player.num"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({"--player.num", "3"}), {"player.num"});
   EXPECT_FALSE(errorOf({"--motion.tou", "Null"}).empty());
   EXPECT_EQ(load({"--player.number", "3"}).get<int>("player.number"), 3);
 
@@ -217,10 +201,8 @@ TEST_F(OptionsTest, AnExplicitConfigDirMustExistAndAMissingDefaultOneIsSaid) {
   std::string e = errorOf({"--config-dir", missing});
   EXPECT_NE(e.find("--config-dir " + missing + ": no such directory"), std::string::npos) << e;
   write("afile", "x");
-  e = errorOf({"--config-dir", (dir_ / "afile").string()});
-  EXPECT_NE(e.find("not a directory"), std::string::npos) << e;
-  e = errorOf({"--config-dir", ""});
-  EXPECT_NE(e.find("--config-dir is empty"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf({"--config-dir", (dir_ / "afile").string()}), {"not a directory"});
+  testsupport::expectMentions(errorOf({"--config-dir", ""}), {"--config-dir is empty"});
 
   EXPECT_TRUE(load({}).notes.empty()) << "the test's own directory exists";
   std::vector<const char*> argv = {"runswift"};

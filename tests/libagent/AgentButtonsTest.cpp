@@ -58,6 +58,17 @@ void hold(DcmHost& h, int cycles, bool bumper = false) {
   h.run(30);
 }
 
+// A host with a runswift attached that has read its first touch frame: the clicks that follow
+// are the test's.
+struct AttachedRunswift {
+  explicit AttachedRunswift(const std::string& tag) : host(hostConfig(tag)), runswift(host.config().agent.names) {
+    host.cycle();
+    runswift.touch.read();
+  }
+  DcmHost host;
+  testsupport::InProcessRunswift runswift;
+};
+
 struct Expect {
   std::optional<SystemCommand> command;
   AgentMode mode = AgentMode::NoContact;
@@ -199,10 +210,9 @@ TEST(Buttons, OtherClicksGoToRunswiftExactlyOnce) {
 }
 
 TEST(Buttons, AClickRunswiftWasTooSlowToSeeIsStillDeliveredOnce) {
-  DcmHost h(hostConfig("passlate"));
-  testsupport::InProcessRunswift rs(h.config().agent.names);
-  h.cycle();
-  rs.touch.read();
+  AttachedRunswift attached("passlate");
+  DcmHost& h = attached.host;
+  testsupport::InProcessRunswift& rs = attached.runswift;
   tap(h, 1);  // runswift reads nothing meanwhile
   const TouchFrame late = rs.touch.read();
   EXPECT_EQ(late.buttons.chestClicks, 1);
@@ -212,10 +222,9 @@ TEST(Buttons, AClickRunswiftWasTooSlowToSeeIsStillDeliveredOnce) {
 }
 
 TEST(Buttons, TwoGesturesInOneGapAreBothCounted) {
-  DcmHost h(hostConfig("passtwo"));
-  testsupport::InProcessRunswift rs(h.config().agent.names);
-  h.cycle();
-  rs.touch.read();
+  AttachedRunswift attached("passtwo");
+  DcmHost& h = attached.host;
+  testsupport::InProcessRunswift& rs = attached.runswift;
   tap(h, 1);
   tap(h, 5);  // runswift reads nothing meanwhile: both gestures land in one gap
   const TouchFrame f = rs.touch.read();
@@ -224,10 +233,9 @@ TEST(Buttons, TwoGesturesInOneGapAreBothCounted) {
 }
 
 TEST(Buttons, LibagentsClicksNeverReachRunswift) {
-  DcmHost h(hostConfig("nopass"));
-  testsupport::InProcessRunswift rs(h.config().agent.names);
-  h.cycle();
-  rs.touch.read();
+  AttachedRunswift attached("nopass");
+  DcmHost& h = attached.host;
+  testsupport::InProcessRunswift& rs = attached.runswift;
   tap(h, 3);
   tap(h, 4);
   h.cycle();

@@ -11,6 +11,7 @@
 #include "FootSensors.hpp"
 #include "MotorModel.hpp"
 #include "SimConfig.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace po = boost::program_options;
 
@@ -102,27 +103,16 @@ TEST(Realism, BadSettingsAreNamed) {
   EXPECT_NE(e.find(path), std::string::npos) << e;
   EXPECT_NE(e.find("latency.command_ms"), std::string::npos) << e;
   EXPECT_NE(e.find("multiple of 10"), std::string::npos) << e;
-  e = loadError("[latency]\nsensor_ms = -10\n");
-  EXPECT_NE(e.find("latency.sensor_ms"), std::string::npos) << e;
-  e = loadError("# a comment\n[sim]\nprofile = lifelike\n", &path);
-  EXPECT_NE(e.find(path + ":3"), std::string::npos) << e;
-  EXPECT_NE(e.find("sim.profile"), std::string::npos) << e;
-  EXPECT_NE(e.find("lifelike"), std::string::npos) << e;
-  e = loadError("[variation]\nseeds = 3,x,5\n");
-  EXPECT_NE(e.find("variation.seeds"), std::string::npos) << e;
-  EXPECT_NE(e.find("'x'"), std::string::npos) << e;
-  e = loadError("[sensors]\njoint_encoder_bits = 2\n");
-  EXPECT_NE(e.find("sensors.joint_encoder_bits"), std::string::npos) << e;
-  e = loadError("[motor]\ngear_friction = 1.5\n");
-  EXPECT_NE(e.find("motor.gear_friction"), std::string::npos) << e;
-  e = loadError("[contact]\ntime_constant = 0.001\n");
-  EXPECT_NE(e.find("contact.time_constant"), std::string::npos) << e;
-  e = loadError("[variation]\nfriction_min = 0.9\nfriction_max = 0.6\n");
-  EXPECT_NE(e.find("variation.friction_min"), std::string::npos) << e;
-  e = loadError("[motor]\nstall_torque_factor = 0.5\n");
-  EXPECT_NE(e.find("motor.stall_torque_factor"), std::string::npos) << e;
-  e = loadError("[contact]\ncarpet_friction = 0\n");
-  EXPECT_NE(e.find("contact.carpet_friction"), std::string::npos) << e;
+  testsupport::expectMentions(loadError("[latency]\nsensor_ms = -10\n"), {"latency.sensor_ms"});
+  e = loadError("# a comment\n[sim]\nprofile = lifelike\n", &path);  // sets path before it is looked for
+  testsupport::expectMentions(e, {path + ":3", "sim.profile", "lifelike"});
+  testsupport::expectMentions(loadError("[variation]\nseeds = 3,x,5\n"), {"variation.seeds", "'x'"});
+  testsupport::expectMentions(loadError("[sensors]\njoint_encoder_bits = 2\n"), {"sensors.joint_encoder_bits"});
+  testsupport::expectMentions(loadError("[motor]\ngear_friction = 1.5\n"), {"motor.gear_friction"});
+  testsupport::expectMentions(loadError("[contact]\ntime_constant = 0.001\n"), {"contact.time_constant"});
+  testsupport::expectMentions(loadError("[variation]\nfriction_min = 0.9\nfriction_max = 0.6\n"), {"variation.friction_min"});
+  testsupport::expectMentions(loadError("[motor]\nstall_torque_factor = 0.5\n"), {"motor.stall_torque_factor"});
+  testsupport::expectMentions(loadError("[contact]\ncarpet_friction = 0\n"), {"contact.carpet_friction"});
   try {
     fromCommandLine({"--sim.profile", "real"});
     ADD_FAILURE() << "--sim.profile real was accepted";

@@ -9,6 +9,7 @@
 #include "SimConfig.hpp"
 #include "types/FieldGeometry.hpp"
 #include "WorldSetup.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace {
 
@@ -82,21 +83,15 @@ TEST(SimConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(e.find(":3:"), std::string::npos) << e;
   EXPECT_NE(e.find("field.lenght"), std::string::npos) << e;
 
-  e = errorOf("[ball]\nradius = big\n");
-  EXPECT_NE(e.find(":2:"), std::string::npos) << e;
-  EXPECT_NE(e.find("ball.radius"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf("[ball]\nradius = big\n"), {":2:", "ball.radius"});
 
-  e = errorOf("[colours]\nball = 1 0.5\n");
-  EXPECT_NE(e.find("colours.ball"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf("[colours]\nball = 1 0.5\n"), {"colours.ball"});
 
-  e = errorOf("[field]\ngoal_box_width = 5000\n");
-  EXPECT_NE(e.find("field.goal_box_width"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf("[field]\ngoal_box_width = 5000\n"), {"field.goal_box_width"});
 
-  e = errorOf("[camera]\nwidth = 641\n");
-  EXPECT_NE(e.find("camera.width"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf("[camera]\nwidth = 641\n"), {"camera.width"});
 
-  e = errorOf("no equals sign here\n");
-  EXPECT_NE(e.find(":1:"), std::string::npos) << e;
+  testsupport::expectMentions(errorOf("no equals sign here\n"), {":1:"});
 
   EXPECT_THROW(sim::loadSimulatorConfig("/nonexistent/sim.cfg"), sim::ConfigError);
 }
