@@ -6,20 +6,6 @@ namespace motiontools {
 
 using Body = ActionCommand::Body;
 
-namespace {
-
-ActionCommand::All request(Body::ActionType a, double f = 0, double l = 0, double t = 0) {
-  ActionCommand::All r;
-  r.body.actionType = a;
-  r.body.forward = static_cast<std::int32_t>(std::lround(f));
-  r.body.left = static_cast<std::int32_t>(std::lround(l));
-  r.body.turn = static_cast<float>(t);
-  r.body.power = 1.0f;
-  return r;
-}
-
-}  // namespace
-
 OdometryResult runOdometryLegs(RigOptions o, const std::function<void(SimRig&)>& prepare) {
   struct Plan {
     const char* name;
@@ -36,7 +22,7 @@ OdometryResult runOdometryLegs(RigOptions o, const std::function<void(SimRig&)>&
   for (const Plan& p : plans) {
     SimRig rig(o);
     if (prepare) prepare(rig);
-    rig.run(request(Body::STAND), 1.0);  // settle
+    rig.run(bodyRequest(Body::STAND), 1.0);  // settle
     rig.resetOdometry();
     OdometryLeg leg;
     leg.name = p.name;
@@ -52,8 +38,8 @@ OdometryResult runOdometryLegs(RigOptions o, const std::function<void(SimRig&)>&
       if (++ticks % 50 == 0) leg.pathMm += std::hypot(n.x - prev.x, n.y - prev.y), prev = n;
       return leg.fell = leg.fell || rig.fallen();
     };
-    rig.run(request(Body::FAST, p.f, p.l, p.t), p.seconds, step);
-    if (!leg.fell) rig.run(request(Body::FAST), 1.5, step);  // let it stop and settle
+    rig.run(bodyRequest(Body::FAST, p.f, p.l, p.t), p.seconds, step);
+    if (!leg.fell) rig.run(bodyRequest(Body::FAST), 1.5, step);  // let it stop and settle
     const sim::ObjectTruth b = rig.truth();
     // The true displacement in the start's robot frame.
     const double dx = b.x - a.x, dy = b.y - a.y;

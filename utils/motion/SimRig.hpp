@@ -62,6 +62,18 @@ struct OdometryTrack {
   }
 };
 
+// A body request as behaviour would send it: forward and left in mm per step (rounded), turn in
+// rad per step, the kick's power. One for the scenarios, the benches and the trials.
+inline ActionCommand::All bodyRequest(ActionCommand::Body::ActionType a, double forward = 0, double left = 0,
+                                      double turn = 0, double power = 1) {
+  ActionCommand::All r;
+  r.body.actionType = a;
+  r.body.forward = static_cast<std::int32_t>(std::lround(forward));
+  r.body.left = static_cast<std::int32_t>(std::lround(left));
+  r.body.turn = static_cast<float>(turn);
+  r.body.power = static_cast<float>(power);
+  return r;
+}
 
 class SimRig {
  public:

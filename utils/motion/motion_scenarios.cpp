@@ -30,13 +30,7 @@ using Body = ActionCommand::Body;
 namespace {
 
 ActionCommand::All walkRequest(double forward, double left, double turn, Body::ActionType a = Body::FAST) {
-  ActionCommand::All r;
-  r.body.actionType = a;
-  r.body.forward = static_cast<std::int32_t>(std::lround(forward));
-  r.body.left = static_cast<std::int32_t>(std::lround(left));
-  r.body.turn = static_cast<float>(turn);
-  r.body.power = 1.0f;
-  return r;
+  return bodyRequest(a, forward, left, turn);
 }
 
 ActionCommand::All standRequest() {

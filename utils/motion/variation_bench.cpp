@@ -45,16 +45,6 @@ using Body = ActionCommand::Body;
 
 namespace {
 
-ActionCommand::All request(Body::ActionType a, double f = 0, double l = 0, double t = 0, double power = 1) {
-  ActionCommand::All r;
-  r.body.actionType = a;
-  r.body.forward = static_cast<std::int32_t>(std::lround(f));
-  r.body.left = static_cast<std::int32_t>(std::lround(l));
-  r.body.turn = static_cast<float>(t);
-  r.body.power = static_cast<float>(power);
-  return r;
-}
-
 struct RobotFigures {
   unsigned seed = 0;
   double mass = 0, friction = 0, minStrength = 0, maxStrength = 0;
@@ -86,11 +76,11 @@ double quantile(std::vector<double> v, double q) {
 void forwardWalk(RigOptions o, RobotFigures& out) {
   o.x = -2600;
   SimRig rig(o);
-  rig.run(request(Body::STAND), 1.0);
+  rig.run(bodyRequest(Body::STAND), 1.0);
   const sim::ObjectTruth start = rig.truth();
   double tMeasure = -1, xMeasure = 0;
   bool fell = false;
-  rig.run(request(Body::FAST, o.walk.fast.maxForwardMm), 60, [&] {
+  rig.run(bodyRequest(Body::FAST, o.walk.fast.maxForwardMm), 60, [&] {
     const sim::ObjectTruth t = rig.truth();
     if (tMeasure < 0 && t.x - start.x > 1000) tMeasure = rig.seconds(), xMeasure = t.x;
     fell = t.fallen;
@@ -105,7 +95,7 @@ void forwardWalk(RigOptions o, RobotFigures& out) {
 int randomWalk(RigOptions o, double seconds) {
   o.x = 0;
   SimRig rig(o);
-  rig.run(request(Body::STAND), 1.0);
+  rig.run(bodyRequest(Body::STAND), 1.0);
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(-1, 1), hold(1, 3), p(0, 1);
   const walk::FastWalkConfig& w = o.walk.fast;
@@ -125,7 +115,7 @@ int randomWalk(RigOptions o, double seconds) {
       t = u(rng) * w.maxTurnRad;
     }
     bool fell = false;
-    rig.run(request(Body::FAST, f, l, t), r > 1800 ? 1.0 : hold(rng), [&] { return fell = rig.fallen(); });
+    rig.run(bodyRequest(Body::FAST, f, l, t), r > 1800 ? 1.0 : hold(rng), [&] { return fell = rig.fallen(); });
     if (fell) {
       ++falls;
       const sim::ObjectTruth n = rig.truth();
@@ -134,7 +124,7 @@ int randomWalk(RigOptions o, double seconds) {
       stand.stiffnesses.fill(1);
       rig.world().placeRobot(0, n.x, n.y, n.heading, stand);
       rig.tree().reset();
-      rig.run(request(Body::STAND), 1.0);
+      rig.run(bodyRequest(Body::STAND), 1.0);
     }
   }
   return falls;
