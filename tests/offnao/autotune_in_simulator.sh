@@ -43,7 +43,7 @@ unshare -rn sh -c '
   LSAN_OPTIONS="suppressions=$src/tests/offnao/qt-lsan.supp:print_suppressions=0" \
   TSAN_OPTIONS="suppressions=$src/tests/offnao/qt-tsan.supp:print_suppressions=0" \
   "$src/tests/offnao/with_xvfb.sh" "$offnao" --connect 127.0.0.1:10125 --secret s3cret --rate 30 \
-      --autotune exposure=60 --seconds 20 --screenshot-dir "$dir" --tab camera > "$dir/offnao.out" 2>&1
+      --autotune exposure=60 --seconds 20 --screenshot-dir "$dir" --tab camera >> "$dir/offnao.out" 2>&1
   echo "offnao exit $?" >> "$dir/offnao.out"
   kill $simpid 2>/dev/null
   wait $simpid

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "CameraRenderer.hpp"
@@ -58,7 +61,7 @@ TEST(Venue, TheHallIsSeenBeyondTheFieldAndTouchesNothing) {
   sim::SimWorld w(c, {simtest::standingAt(0, 0, 0)});
   bool visualOnly = false;
   const int n = venueGeoms(w.model(), visualOnly);
-  // 4 walls, 5 per person (legs, body, head), 3 per table, and boards.
+  // 4 walls, 4 per person (two legs, body, head), 3 per table, and boards.
   EXPECT_GT(n, 4 + 4 * c.venue.people + 3 * c.venue.tables) << n;
   EXPECT_TRUE(visualOnly);
   int lamps = 0;
@@ -88,7 +91,7 @@ TEST(Venue, OneSeedOneHall) {
 TEST(Venue, BadSettingsAreRefusedByName) {
   for (const auto& [key, value] : {std::pair{"venue.lamps", "7"}, {"venue.wall_distance", "0.1"},
                                    {"venue.lamp_spread", "1.5"}, {"camera.rolling_shutter", "-0.01"}}) {
-    const std::string path = ::testing::TempDir() + "/venue-bad.cfg";
+    const std::string path = ::testing::TempDir() + "/venue-bad-" + std::to_string(::getpid()) + ".cfg";
     {
       FILE* f = std::fopen(path.c_str(), "w");
       ASSERT_NE(f, nullptr);
@@ -101,6 +104,7 @@ TEST(Venue, BadSettingsAreRefusedByName) {
     } catch (const sim::ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
+    std::remove(path.c_str());
   }
 }
 
@@ -124,6 +128,18 @@ TEST(RollingShutter, AVerticalEdgeLeansByTheTurnDuringTheReadout) {
   EXPECT_EQ(column(h / 2), 80) << "the middle row is the rendered instant";
   EXPECT_EQ(column(h - 1) - column(0), 12) << "f * rate * readout = 200 * 2 * 0.03";
   EXPECT_GT(column(h - 1), 80);
+
+  // Looking up at 2 rad/s: a horizontal line's rows move down the later they are read, so the
+  // line, at the middle row, is seen where rows above the middle take their pixels from below.
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(w) * h * 3, 0);
+  for (int x = 0; x < w; ++x) rows[(static_cast<std::size_t>(h / 2 - 30) * w + x) * 3] = 255;
+  sim::rollingShutter(rows, tmp, w, h, f, 2.0, 0, 0.03);
+  int lineRow = -1;
+  for (int y = 0; y < h; ++y)
+    if (rows[(static_cast<std::size_t>(y) * w + 5) * 3] == 255) lineRow = y;
+  // Row y shows source row y - k (y - mid), k = f * rate * readout / (h - 1) = 0.1: the line at
+  // source row mid - 30 is seen at y with y - 0.1 (y - mid) = mid - 30, y = mid - 33.
+  EXPECT_EQ(lineRow, h / 2 - 33);
 }
 
 TEST(RollingShutter, OnlyWhileTheHeadTurns) {

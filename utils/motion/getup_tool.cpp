@@ -377,6 +377,7 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    readWalkConfigFile(opts, vm);  // --walk-config, as motion_scenarios and variation_bench read it
     po::notify(vm);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "getup_tool: %s\n", e.what());

@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--what: '" + w + "' is not one of walk, random, getup, kick, odometry");
     auto wants = [&](const char* w) { return std::find(what.begin(), what.end(), w) != what.end(); };
     const int getupTries = vm["getup-tries"].as<int>(), kickTries = vm["kick-tries"].as<int>();
+    if (getupTries < 1 || kickTries < 1) throw std::invalid_argument("--getup-tries and --kick-tries must be at least 1");
     const std::vector<std::string> sides = split(vm["getup-sides"].as<std::string>());
     for (const std::string& s : sides)
       if (s != "front" && s != "back") throw std::invalid_argument("--getup-sides: '" + s + "' is not front or back");

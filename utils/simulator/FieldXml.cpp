@@ -96,8 +96,8 @@ std::string fieldXml(const SimConfig& config) {
   std::ostringstream o;
   o << "    <light name=\"sun\" directional=\"true\" castshadow=\"false\" pos=\"0 0 6\" dir=\"0 0 -1\""
        " diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\"/>\n";
-  // In a hall (venue.enabled) its lamps light the field instead of this even side light.
-  if (!config.venue.enabled)
+  // In a hall with lamps (venue.enabled) they light the field instead of this even side light.
+  if (!config.venue.enabled || config.venue.lamps == 0)
     o << "    <light name=\"side\" directional=\"true\" castshadow=\"false\" pos=\"0 0 6\" dir=\"0.3 0.2 -1\""
          " diffuse=\"0.25 0.25 0.25\" specular=\"0 0 0\"/>\n";
   // The carpet: the one collision plane (infinite for contacts; drawn at its real size).

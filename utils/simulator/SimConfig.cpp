@@ -403,7 +403,8 @@ void validate(const SimConfig& c, const std::string& where) {
       c.camera.whiteBalanceDrift < 0)
     fail("camera noise, blur and drift settings must be >= 0");
   if (c.camera.rollingShutter < 0 || c.camera.rollingShutter > 0.1f) fail("camera.rolling_shutter must be 0..0.1 s");
-  if (c.venue.wallDistance < 0.5f || c.venue.wallDistance > 20) fail("venue.wall_distance must be 0.5..20 m");
+  if (c.venue.wallDistance < 1.5f || c.venue.wallDistance > 20)
+    fail("venue.wall_distance must be 1.5..20 m (the boards, tables and people stand between the carpet and the walls)");
   if (c.venue.wallHeight < 1 || c.venue.wallHeight > 20) fail("venue.wall_height must be 1..20 m");
   if (c.venue.people < 0 || c.venue.people > 200) fail("venue.people must be 0..200");
   if (c.venue.tables < 0 || c.venue.tables > 50) fail("venue.tables must be 0..50");

@@ -142,19 +142,27 @@ class Hall {
 
   void table(int i) {
     double x, y, yaw;
-    ringPoint(0.9, std::max(1.0, v_.wallDistance - 0.6), x, y, yaw);
+    ringPoint(0.9, v_.wallDistance - 0.6, x, y, yaw);  // wall_distance >= 1.5 (SimConfig)
     const std::string name = "table" + std::to_string(i);
     const Rgba top = uniform(0, 1) < 0.5 ? Rgba{0.85f, 0.85f, 0.85f, 1} : Rgba{0.45f, 0.32f, 0.22f, 1};
     box(name, "venue_matte", top, {x, y, 0.73}, {0.4, 0.8, 0.02}, yaw);
     box(name + "_skirt", "venue_matte", {0.20f, 0.20f, 0.22f, 1}, {x, y, 0.36}, {0.36, 0.76, 0.35}, yaw);
-    // Something on it: a laptop, a box, a bag.
-    box(name + "_thing", "venue_matte", pick(kColoured), {x + uniform(-0.2, 0.2), y + uniform(-0.5, 0.5), 0.8},
-        {uniform(0.1, 0.2), uniform(0.12, 0.25), uniform(0.03, 0.1)}, uniform(-M_PI, M_PI));
+    // Something on it (a laptop, a box, a bag), on the top in the table's own frame. One draw a
+    // statement: the order of a call's arguments is the compiler's, and one seed must be one hall.
+    // (This order is the one GCC gave the first version's single call, so the halls measured in
+    // utils/simulator/README.md stay the same.)
+    const double turn = uniform(-M_PI, M_PI);
+    const double hx = uniform(0.1, 0.2), hy = uniform(0.12, 0.25), hz = uniform(0.03, 0.1);
+    const double along = uniform(-0.2, 0.2), across = uniform(-0.5, 0.5);
+    const Rgba& colour = pick(kColoured);
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    box(name + "_thing", "venue_matte", colour, {x + c * along - s * across, y + s * along + c * across, 0.75 + hz},
+        {hx, hy, hz}, turn);
   }
 
   void person(int i) {
     double x, y, yaw;
-    ringPoint(0.7, std::max(0.8, v_.wallDistance - 0.3), x, y, yaw);
+    ringPoint(0.7, v_.wallDistance - 0.3, x, y, yaw);
     const double s = uniform(0.88, 1.08);  // height: about 1.55-1.90 m
     const std::string name = "person" + std::to_string(i);
     const Rgba& legs = pick(kTrousers);
@@ -178,7 +186,7 @@ class Hall {
       // Together about as bright on the field as the even side light they replace (the colour
       // tables were calibrated under that light, as a team calibrates at each venue, §4.8);
       // where they overlap, and with their own strengths, the field is lit unevenly.
-      const double b = 0.07 * (1 + v_.lampSpread * uniform(-1, 1));
+      const double b = 0.35 / v_.lamps * (1 + v_.lampSpread * uniform(-1, 1));  // 0.07 each for 5
       o_ << "    <light name=\"venue_lamp" << i << "\" directional=\"false\" castshadow=\""
          << (i < v_.shadows ? "true" : "false") << "\" pos=\"" << nums({x, y, z}) << "\" dir=\""
          << nums({uniform(-0.2, 0.2), uniform(-0.2, 0.2), -1}) << "\" cutoff=\"60\" exponent=\"2\" diffuse=\""

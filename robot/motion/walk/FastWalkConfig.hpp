@@ -71,14 +71,14 @@ struct FastWalkConfig {
   float slipLeft = 0.92f;
   float slipTurn = 0.9f;
   // Issue 16: under the realistic simulator profile turning on the spot slips far more than
-  // turning while walking (true / walked 0.55 against 0.88 over 10 randomised robots,
-  // utils/motion/README.md, *Odometry calibration*). slipTurnSpot, when > 0, is the turn slip of
+  // turning while walking (true / walked: medians 0.591 against 0.877 over randomised robots
+  // 1-5, utils/motion/README.md, *Odometry calibration*). slipTurnSpot, when > 0, is the turn slip of
   // a step with no translation, blending linearly into slipTurn as the step grows to
   // slipTurnWalkMm (forward and left, mm/step). 0 (the default): slipTurn for every step.
   float slipTurnSpot = 0.0f;
   float slipTurnWalkMm = 20.0f;
   // Issue 16: walking backwards the realistic robots' steps carry them further than walked
-  // (true / walked 1.2-1.3 against 0.94 forwards). slipBackward, when > 0, is the forward
+  // (true / walked: median 1.095 over robots 1-5, spread 0.86-1.24, against 0.94 forwards). slipBackward, when > 0, is the forward
   // slip while the walk's forward is negative; 0 (the default): slipForward both ways.
   float slipBackward = 0.0f;
   // Arms and stiffness.
