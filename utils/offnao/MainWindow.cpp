@@ -392,6 +392,7 @@ void MainWindow::sendCommand(const std::string& command, const recording::json& 
     return;
   }
   send(commandMessage(options_.secret, command, args));
+  ++commandsSent_;
 }
 
 // --- Refresh ---
@@ -591,7 +592,10 @@ void MainWindow::autoTuneStep() {
   // The frames that arrive right after a send were mostly taken before the robot applied it
   // (the command's trip, the camera's and the stream's queues: measured against the simulator,
   // every trial then measured the old settings and the climb never moved), so the next
-  // kSettleFrames new frames are skipped first.
+  // kSettleFrames new frames are skipped first, counted from when the robot has answered every
+  // command sent (it applies a camera control before it answers): counted from the send, a slow
+  // robot's answer could come after them, and the start was once measured on the frames from
+  // before its settings (entropy 14.74 bits where the dark start gives 13.2; no trial beat it).
   constexpr int kSettleFrames = 3;
   // The frames of the camera being tuned (the other camera's, when the robot streams both or
   // switches, say nothing about these settings).
@@ -604,6 +608,10 @@ void MainWindow::autoTuneStep() {
     return;
   }
   if (f->timestampUs == climbFrameUs_) return;
+  if (climbFrameUs_ >= 0 && counts_.commandReplies < commandsSent_) {  // the robot has not answered yet
+    climbFrameUs_ = f->timestampUs;
+    return;
+  }
   if (climbFrameUs_ >= 0 && climbSettle_ > 0) {
     climbFrameUs_ = f->timestampUs;
     --climbSettle_;

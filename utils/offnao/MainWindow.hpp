@@ -121,6 +121,7 @@ class MainWindow : public QMainWindow {
   AutoTuneSummary tune_;
   std::int64_t climbFrameUs_ = 0;
   int climbSettle_ = 0;  // new frames still to skip before measuring the settings sent last
+  std::uint64_t commandsSent_ = 0;  // commands sent on this connection: counts_.commandReplies catches up
   std::string lastError_;
 
   QTabWidget* tabs_ = nullptr;

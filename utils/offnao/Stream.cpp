@@ -39,6 +39,7 @@ bool apply(RobotState& state, StreamCounts& counts, json&& message) {
       state.robot = message.value("robot", std::string());
     } else if (t == "reply") {
       ++counts.replies;
+      if (message.value("to", std::string()) == "command") ++counts.commandReplies;
       const bool ok = message.value("ok", false);
       const std::string reason = message.value("reason", std::string());
       state.lastReply = message.value("to", std::string()) + ": " + (ok ? "ok" : "refused") +

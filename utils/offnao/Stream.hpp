@@ -39,6 +39,7 @@ struct RobotState {
 // Counts of what came in, for the status line and the throughput figures (README).
 struct StreamCounts {
   std::uint64_t messages = 0, bytes = 0, frames = 0, perception = 0, sensors = 0, replies = 0;
+  std::uint64_t commandReplies = 0;  // of the replies, those to commands (not to subscribe)
   std::uint64_t unknown = 0;   // types this tool does not show (skipped, as the format promises)
   std::uint64_t damaged = 0;   // payloads that were not CBOR or had a field of the wrong kind
   std::string lastError;
