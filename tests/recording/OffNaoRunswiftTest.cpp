@@ -42,7 +42,9 @@ class Client : public testsupport::OffNaoClient {
   explicit Client(std::uint16_t port) : OffNaoClient(port, 200, 5) {}
   json command(const std::string& command, const json& args) {
     if (!send(json{{"type", "command"}, {"secret", "e2e"}, {"command", command}, {"args", args}})) return nullptr;
-    return receive();
+    // The reply, past the stream's records: a client subscribed to perception gets them between
+    // (the camera-offsets test once read a perception record as the calibration command's answer).
+    return receiveType("reply");
   }
 };
 
