@@ -33,8 +33,12 @@ struct OffNaoTransmitter::Client {
   std::string peer;
   MessageSplitter splitter;
   std::array<std::uint8_t, 4096> readBuffer{};
-  std::deque<Message_> queue;
-  std::size_t queuedBytes = 0;
+  struct Queued {
+    Message_ message;
+    bool answer;
+  };
+  std::deque<Queued> queue;
+  std::size_t queuedBytes = 0, answerBytes = 0;  // all of the queue; its answers
   bool writing = false, closed = false;
   Subscribe subscription;
   rstime::Microseconds nextUs = 0;
@@ -130,7 +134,8 @@ void OffNaoTransmitter::accept() {
         json parts = json::array();
         for (Part p : {kFrames, kSensors, kPerception}) parts.push_back(partName(p));
         send(c, message({{"type", "hello"}, {"major", recording::kMajorVersion}, {"minor", recording::kMinorVersion},
-                         {"robot", robot_}, {"parts", parts}}));
+                         {"robot", robot_}, {"parts", parts}}),
+             Delivery::Answer);
         read(c);
       }
     }
@@ -160,7 +165,7 @@ void OffNaoTransmitter::read(const std::shared_ptr<Client>& c) {
 }
 
 void OffNaoTransmitter::reply(const std::shared_ptr<Client>& c, const std::string& to, bool ok, const std::string& reason) {
-  send(c, message({{"type", "reply"}, {"to", to}, {"ok", ok}, {"reason", reason}}));
+  send(c, message({{"type", "reply"}, {"to", to}, {"ok", ok}, {"reason", reason}}), Delivery::Answer);
 }
 
 void OffNaoTransmitter::handle(const std::shared_ptr<Client>& c, const std::vector<std::uint8_t>& payload) {
@@ -278,15 +283,30 @@ void OffNaoTransmitter::handle(const std::shared_ptr<Client>& c, const std::vect
   }
 }
 
-void OffNaoTransmitter::send(const std::shared_ptr<Client>& c, Message_ m) {
+void OffNaoTransmitter::send(const std::shared_ptr<Client>& c, Message_ m, Delivery delivery) {
   if (c->closed) return;
-  // One message always fits (a frame is larger than a small queue); behind it, the cap holds.
-  if (!c->queue.empty() && c->queuedBytes + m->size() > static_cast<std::size_t>(config_.queueKb) * 1024) {
-    stats_->dropped.fetch_add(1);  // a slow client loses messages; nobody waits for it
-    return;
+  // One message always fits (a frame is larger than a small queue); behind it, the cap holds for
+  // the stream. An answer is a few hundred bytes and is waited for: it goes past the cap, up to
+  // kAnswerSlackBytes of answers waiting, which no client that reads at all reaches (hundreds of
+  // unanswered commands).
+  constexpr std::size_t kAnswerSlackBytes = 64 * 1024;
+  const std::size_t cap = static_cast<std::size_t>(config_.queueKb) * 1024;
+  if (!c->queue.empty() && c->queuedBytes + m->size() > cap) {
+    if (delivery == Delivery::Stream) {
+      stats_->dropped.fetch_add(1);  // a slow client loses stream messages; nobody waits for it
+      return;
+    }
+    if (c->answerBytes + m->size() > kAnswerSlackBytes) {
+      llog(WARNING) << "Off-Nao: client " << c->peer << " reads not even its answers ("
+                    << c->answerBytes / 1024 << " KiB of them waiting): closed";
+      close(c);
+      return;
+    }
   }
+  const bool answer = delivery == Delivery::Answer;
   c->queuedBytes += m->size();
-  c->queue.push_back(std::move(m));
+  if (answer) c->answerBytes += m->size();
+  c->queue.push_back({std::move(m), answer});
   if (!c->writing) write(c);
 }
 
@@ -296,13 +316,14 @@ void OffNaoTransmitter::write(const std::shared_ptr<Client>& c) {
     return;
   }
   c->writing = true;
-  const Message_ m = c->queue.front();
+  const Message_ m = c->queue.front().message;
   asio::async_write(c->socket, asio::buffer(*m), [this, c, m](const boost::system::error_code& ec, std::size_t n) {
     if (c->closed) return;
     if (ec) {
       close(c);
       return;
     }
+    if (c->queue.front().answer) c->answerBytes -= m->size();
     c->queue.pop_front();
     c->queuedBytes -= m->size();
     stats_->messagesOut.fetch_add(1);

@@ -3,7 +3,10 @@
 // at the rate it asks for, and takes remote commands.
 //  - Never blocks Perception or Motion: it reads blackboard snapshots, takes camera frames from
 //    the frame slot (which Perception fills only when it can without waiting), and a client that
-//    reads too slowly gets messages dropped (offnao.queuekb) and counted, not a stalled thread.
+//    reads too slowly gets stream messages dropped (offnao.queuekb) and counted, not a stalled
+//    thread. Its answers (hello, replies) are never dropped: a client waits for the answer to a
+//    command, and Off-Nao's Auto Tune stalled for good on a camera command's lost reply (a TSan
+//    run's slow client, its queue full of frames); one that leaves even those unread is closed.
 //  - Not open to anyone: connections from outside offnao.allow and beyond offnao.maxclients are
 //    closed at once; commands need offnao.secret (no secret configured: no commands) and are
 //    refused while the GameController says the game is on (READY, SET or PLAYING from a live
@@ -75,7 +78,11 @@ class OffNaoTransmitter : public Module {
   void read(const std::shared_ptr<Client>& c);
   void handle(const std::shared_ptr<Client>& c, const std::vector<std::uint8_t>& payload);
   void reply(const std::shared_ptr<Client>& c, const std::string& to, bool ok, const std::string& reason);
-  void send(const std::shared_ptr<Client>& c, std::shared_ptr<const std::vector<std::uint8_t>> message);
+  // Stream: dropped when the client's queue is full. Answer: queued past the cap (a client that
+  // lets 64 KiB of answers pile up behind a full queue is closed).
+  enum class Delivery { Stream, Answer };
+  void send(const std::shared_ptr<Client>& c, std::shared_ptr<const std::vector<std::uint8_t>> message,
+            Delivery delivery = Delivery::Stream);
   void write(const std::shared_ptr<Client>& c);
   void close(const std::shared_ptr<Client>& c);
   void refuse(Rejection r) { stats_->refused[static_cast<std::size_t>(r)].fetch_add(1); }

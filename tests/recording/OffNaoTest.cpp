@@ -483,6 +483,66 @@ TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
   EXPECT_GT(robot.stats->dropped.load(), 0u);
 }
 
+// A client behind on the stream still gets every answer: the commands it sends are answered past
+// the full queue (Off-Nao's Auto Tune waits for each camera command's reply; one dropped reply
+// stalled it for good in a TSan run, the queue full of frames). Without that rule this fails: a
+// frame (600 KiB) in a 64 KiB queue drops everything behind it.
+TEST(OffNao, ASlowClientLosesStreamMessagesButNotItsAnswers) {
+  OffNaoConfig cfg = withSecret();
+  cfg.queueKb = 64;
+  Robot robot(cfg);
+  FramePump perception(robot, 640, 480, 0x10, 5);
+  Client c(robot.port());
+  c.receive();
+  c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 30}});
+  const auto waitForDrops = [&](std::uint64_t more) {
+    const std::uint64_t from = robot.stats->dropped.load();
+    for (int i = 0; i < 100 && robot.stats->dropped.load() < from + more; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return robot.stats->dropped.load() >= from + more;
+  };
+  ASSERT_TRUE(waitForDrops(1));  // not reading: the queue is full
+  c.send({{"type", "command"}, {"secret", "wrong"}, {"command", "record"}, {"args", {{"action", "start"}}}});
+  for (int i = 0; i < 100 && robot.stats->refusedCount(Rejection::BadSecret) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(robot.stats->refusedCount(Rejection::BadSecret), 1u);
+  ASSERT_TRUE(waitForDrops(2));  // the queue was still full when the refusal was answered
+  json answer;
+  for (int i = 0; i < 200 && answer.is_null(); ++i) {
+    const json j = c.receive();
+    ASSERT_FALSE(j.is_null()) << "the robot stopped sending after " << i << " messages";
+    if (j.value("type", "") == "reply" && j.value("to", "") == "command") answer = j;
+  }
+  ASSERT_FALSE(answer.is_null()) << "no answer to the command in 200 messages";
+  EXPECT_FALSE(answer.value("ok", true));
+  EXPECT_NE(answer.value("reason", "").find("wrong secret"), std::string::npos) << answer.dump();
+}
+
+// ...but a client that reads not even its answers is not given memory without end: past 64 KiB
+// of them behind the full queue it is closed.
+TEST(OffNao, AClientThatLeavesItsAnswersUnreadIsClosed) {
+  OffNaoConfig cfg = withSecret();
+  cfg.queueKb = 64;
+  Robot robot(cfg);
+  FramePump perception(robot, 640, 480, 0x10, 5);
+  Client c(robot.port());
+  c.receive();
+  c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 30}});
+  for (int i = 0; i < 100 && robot.stats->dropped.load() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GT(robot.stats->dropped.load(), 0u);
+  // A ping's answer is about 40 bytes: 4000 of them are well past the slack.
+  std::vector<std::uint8_t> pings;
+  for (int i = 0; i < 4000; ++i) {
+    const std::vector<std::uint8_t> one = frame(json{{"type", "ping"}});
+    pings.insert(pings.end(), one.begin(), one.end());
+  }
+  c.sendRaw(pings);
+  for (int i = 0; i < 150 && robot.stats->clients.load() > 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(robot.stats->clients.load(), 0u);  // (closed with unread input: a reset, not an end of stream)
+}
+
 }  // namespace
 
 namespace {
