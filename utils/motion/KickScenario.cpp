@@ -8,12 +8,8 @@
 
 #include "KickTrial.hpp"
 #include "Scenarios.hpp"
-#include "motion/walk/KickGenerator.hpp"
-#include "motion/walk/SlowWalkGenerator.hpp"
 
 namespace motiontools {
-
-using Body = ActionCommand::Body;
 
 namespace {
 
@@ -53,16 +49,7 @@ int kickScenario(const boost::program_options::variables_map& vm, RigOptions o) 
   k.ballErrorMm = vm["ball-error"].as<double>();
   k.rightFoot = vm["foot"].as<std::string>() != "left";
   const std::string kind = vm["kick"].as<std::string>();
-  std::array<double, 2> spot{};
-  if (k.kind == KickSpec::Kind::Backward) {
-    const Eigen::Vector2d b = walk::SlowWalkGenerator::backwardBallSpot(k.rightFoot);
-    spot = {b.x(), b.y()};
-  } else {
-    using Kind = walk::KickGenerator::Kind;
-    spot = walk::KickGenerator::ballSpot(k.kind == KickSpec::Kind::Forward
-                                             ? (k.rightFoot ? Kind::ForwardRight : Kind::ForwardLeft)
-                                             : (k.rightFoot ? Kind::SideRight : Kind::SideLeft));
-  }
+  const std::array<double, 2> spot = kickBallSpot(k);
   std::mt19937 rng(o.seed);
   Stats dist, dir, lateral;
   int falls = 0, missed = 0;

@@ -28,17 +28,20 @@ std::string kickName(const KickSpec& k) {
   return s;
 }
 
-KickResult runKickTrial(RigOptions o, const KickSpec& k, std::mt19937& rng) {
+std::array<double, 2> kickBallSpot(const KickSpec& k) {
   using Gen = walk::KickGenerator::Kind;
-  const bool back = k.kind == KickSpec::Kind::Backward, forward = k.kind == KickSpec::Kind::Forward;
-  std::array<double, 2> spot{};
-  if (back) {
+  if (k.kind == KickSpec::Kind::Backward) {
     const Eigen::Vector2d b = walk::SlowWalkGenerator::backwardBallSpot(k.rightFoot);
-    spot = {b.x(), b.y()};
-  } else {
-    spot = walk::KickGenerator::ballSpot(forward ? (k.rightFoot ? Gen::ForwardRight : Gen::ForwardLeft)
-                                                 : (k.rightFoot ? Gen::SideRight : Gen::SideLeft));
+    return {b.x(), b.y()};
   }
+  return walk::KickGenerator::ballSpot(k.kind == KickSpec::Kind::Forward
+                                           ? (k.rightFoot ? Gen::ForwardRight : Gen::ForwardLeft)
+                                           : (k.rightFoot ? Gen::SideRight : Gen::SideLeft));
+}
+
+KickResult runKickTrial(RigOptions o, const KickSpec& k, std::mt19937& rng) {
+  const bool back = k.kind == KickSpec::Kind::Backward, forward = k.kind == KickSpec::Kind::Forward;
+  const std::array<double, 2> spot = kickBallSpot(k);
   std::uniform_real_distribution<double> u(-k.ballErrorMm, k.ballErrorMm);
   // Room to roll: forward kicks from the own half towards +x, backward ones from the other
   // half towards -x, side kicks from the side line.

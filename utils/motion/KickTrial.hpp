@@ -5,6 +5,7 @@
 // the ball rolls out.
 #pragma once
 
+#include <array>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,10 @@ KickSpec::Kind kickKind(const std::string& name, const std::string& what);
 // "kick" | "slow": SLOW with power?; throws naming `what` otherwise.
 bool kickAsSlow(const std::string& name, const std::string& what);
 std::string kickName(const KickSpec& k);  // "forward", "side/slow", "backward/left", ...
+
+// Where the kick expects the ball, mm in the robot frame: the kick generator's spot (§6.10.1)
+// or, for the backward kick, SlowWalk's (§6.10.2). Also what `motion_scenarios kick` reports.
+std::array<double, 2> kickBallSpot(const KickSpec& k);
 
 struct KickResult {
   double bx = 0, by = 0;    // mm, robot frame: where the ball was put
