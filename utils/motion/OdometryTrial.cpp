@@ -50,7 +50,7 @@ OdometryResult runOdometryLegs(RigOptions o, const std::function<void(SimRig&)>&
     leg.pathMm += std::hypot(b.x - prev.x, b.y - prev.y);
     leg.errorMm = std::hypot(t.x - leg.trueX, t.y - leg.trueY);
     const Odometry& sum = rig.odometry();
-    leg.rawForward = sum.forward / (p.f < 0 && w.slipBackward > 0 ? w.slipBackward : w.slipForward);
+    leg.rawForward = sum.forward / w.forwardSlip(p.f);
     leg.rawLeft = sum.left / w.slipLeft;
     // The turn the feet's yaw made (before the slip), without the sideways step's own turn
     // compensation (turnPerLeft: moves the feet, not the robot, so it is in the odometry
@@ -58,8 +58,7 @@ OdometryResult runOdometryLegs(RigOptions o, const std::function<void(SimRig&)>&
     // from standing, under slipturnwalkmm, is the approximation).
     leg.compensationRad = w.turnPerLeft * (-leg.rawLeft);
     const bool onSpot = p.f == 0 && p.l == 0;
-    const double slip = onSpot && w.slipTurnSpot > 0 ? w.slipTurnSpot : w.slipTurn;
-    leg.rawTurn = (sum.turn - leg.compensationRad) / slip;
+    leg.rawTurn = (sum.turn - leg.compensationRad) / (onSpot ? w.turnSlip(0) : w.slipTurn);
     res.errorMm += leg.errorMm;
     res.pathMm += leg.pathMm;
     res.headingErrorRad += std::abs(leg.odoTurnRad - leg.trueTurnRad);

@@ -338,8 +338,7 @@ int main(int argc, char** argv) {
         std::printf("  odometry (slips forward %.3f, backward %.3f, left %.3f, turn %.3f, on the spot %.3f): position "
                     "error per metre median %.1f mm, worst %.1f mm; heading error per 100 deg median %.1f deg, worst "
                     "%.1f deg; robots that fell %ld/%d\n",
-                    w.slipForward, w.slipBackward > 0 ? w.slipBackward : w.slipForward, w.slipLeft, w.slipTurn,
-                    w.slipTurnSpot > 0 ? w.slipTurnSpot : w.slipTurn, median(pm), *std::max_element(pm.begin(), pm.end()),
+                    w.slipForward, w.forwardSlip(-1), w.slipLeft, w.slipTurn, w.turnSlip(0), median(pm), *std::max_element(pm.begin(), pm.end()),
                     median(ph), *std::max_element(ph.begin(), ph.end()), fell, robots);
         auto med = [&](double OdometryResult::*m) {
           return median(column([m](const RobotFigures& f) { return f.odometry.*m; }));

@@ -5,6 +5,8 @@
 // step and not at all relative to the stance foot on the closing one.
 #pragma once
 
+#include <algorithm>
+
 namespace walk {
 
 struct FastWalkConfig {
@@ -81,6 +83,17 @@ struct FastWalkConfig {
   // (true / walked: median 1.095 over robots 1-5, spread 0.86-1.24, against 0.94 forwards). slipBackward, when > 0, is the forward
   // slip while the walk's forward is negative; 0 (the default): slipForward both ways.
   float slipBackward = 0.0f;
+  // The rules of the two "0: fall back" slips above, for the walk's odometry and for the tools
+  // that undo it (OdometryTrial, variation_bench). The forward slip of a step of forwardMm:
+  double forwardSlip(double forwardMm) const {
+    return forwardMm < 0 && slipBackward > 0 ? slipBackward : slipForward;
+  }
+  // The turn slip of a step of stepMm (the length of its forward and left, mm/step):
+  double turnSlip(double stepMm) const {
+    if (slipTurnSpot <= 0) return slipTurn;
+    const double walking = std::min(1.0, stepMm / slipTurnWalkMm);
+    return slipTurnSpot + (slipTurn - slipTurnSpot) * walking;
+  }
   // Arms and stiffness.
   float armSwing = 0.004f;       // rad of shoulder pitch per mm of the opposite foot's x
   float legStiffness = 1.0f;

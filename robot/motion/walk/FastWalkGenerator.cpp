@@ -167,19 +167,12 @@ void FastWalkGenerator::feedback(const SensorValues& sensors,
 void FastWalkGenerator::odometry(Odometry& odo, const FootPose& before,
                                  const FootPose& after) const {
   // Step 12: the body moves as the stance foot moves back under it, less the slip.
-  const double slipForward = s_.forward < 0 && c_.slipBackward > 0 ? c_.slipBackward : c_.slipForward;
-  odo.forward += static_cast<float>(-(after.x - before.x) * slipForward);
+  odo.forward += static_cast<float>(-(after.x - before.x) * c_.forwardSlip(s_.forward));
   odo.left += static_cast<float>(-(after.y - before.y) * c_.slipLeft);
   // The turn that cancels a sideways step's own turn (turnPerLeft) moves the feet but not the
   // robot: it is not odometry.
-  odo.turn += static_cast<float>(-(after.yaw - before.yaw) * turnSlip() +
+  odo.turn += static_cast<float>(-(after.yaw - before.yaw) * c_.turnSlip(std::hypot(s_.forward, s_.left)) +
                                  c_.turnPerLeft * (after.y - before.y));
-}
-
-double FastWalkGenerator::turnSlip() const {
-  if (c_.slipTurnSpot <= 0) return c_.slipTurn;
-  const double walking = std::min(1.0, std::hypot(s_.forward, s_.left) / c_.slipTurnWalkMm);
-  return c_.slipTurnSpot + (c_.slipTurn - c_.slipTurnSpot) * walking;
 }
 
 JointValues FastWalkGenerator::makeJoints(const ActionCommand::All& request,

@@ -74,8 +74,6 @@ class FastWalkGenerator : public Generator {
   void stance(double tau);
   void feedback(const SensorValues& sensors, const motion_sensors::CentreOfPressure& cop);
   void odometry(Odometry& odo, const FootPose& stanceBefore, const FootPose& stanceAfter) const;
-  // The turn slip of the current step (slipTurn, or slipTurnSpot blending into it, issue 16).
-  double turnSlip() const;
   JointValues output(const SensorValues& sensors);
 
   FastWalkConfig c_;
