@@ -14,12 +14,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../support/ChildProcess.hpp"
 #include "../support/RunswiftSummary.hpp"
+#include "../support/TextFile.hpp"
 #include "../network/NetTestUtil.hpp"
 #include "UnderEmulator.hpp"
 #include "../support/TestDir.hpp"
@@ -148,10 +148,8 @@ TEST_F(CrashRecovery, TheNetworkThreadsRecoverFromASignalInsideAsio) {
       ASSERT_TRUE(rows.count(thread)) << thread << "\n" << out;
       EXPECT_EQ(rows.at(thread).restarts, 1u) << thread << ": rebuilt once, then stays up\n" << out;
     }
-    std::ifstream log(dir_ / ("log-net" + std::to_string(&r - &robots[0] + 2)) / "thread.log");
-    std::stringstream logText;
-    logText << log.rdbuf();
-    EXPECT_NE(logText.str().find("gamecontroller: continuing on a fresh thread"), std::string::npos) << logText.str();
+    const std::string log = testsupport::readText(dir_ / ("log-net" + std::to_string(&r - &robots[0] + 2)) / "thread.log");
+    EXPECT_NE(log.find("gamecontroller: continuing on a fresh thread"), std::string::npos) << log;
     const auto game = testsupport::gameLine(out);
     ASSERT_TRUE(game) << out;
     EXPECT_EQ(game->state, "PLAYING") << "the state changed after the crash\n" << out;

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
+#include "../support/TextFile.hpp"
 #include "utils/speech.hpp"
 
 namespace fs = std::filesystem;
@@ -48,8 +48,7 @@ static std::string spokenWav(const std::string& text, const std::string& tag) {
   std::string bytes;
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
+    bytes = testsupport::readText(e.path());
     ++files;
   }
   fs::remove_all(dir);

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/TextFile.hpp"
+
 namespace fs = std::filesystem;
 
 TEST(SimulatorStart, RemovesTheBlocksOfSimulatorsThatAreGone) {
@@ -35,8 +37,7 @@ TEST(SimulatorStart, RemovesTheBlocksOfSimulatorsThatAreGone) {
   const std::string cmd = std::string(SIMULATOR_BIN) + " --scenario " + (dir / "none.scn").string() +
                           " --run-dir " + (dir / "run").string() + " > " + (dir / "out").string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
-  std::ifstream out(dir / "out");
-  const std::string text((std::istreambuf_iterator<char>(out)), {});
+  const std::string text = testsupport::readText(dir / "out");
   EXPECT_EQ(rc, 0) << text;
   for (const auto& p : stale) EXPECT_FALSE(fs::exists(p)) << p << " was left behind";
   for (const auto& p : kept) {

@@ -8,14 +8,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <memory>
 #include <optional>
 #include <atomic>
 #include <thread>
 
 #include "../support/RunswiftSummary.hpp"
+#include "../support/TextFile.hpp"
 #include "GroundTruth.hpp"
 #include "SimLoopSupport.hpp"
 
@@ -26,10 +25,7 @@ std::string runLog(const sim::SimulationOptions& o) { return "runswift's output:
 // The perception thread's row of runswift's exit summary (printed when it ends): its ticks and
 // restarts; none if it printed no such row.
 std::optional<testsupport::ThreadRow> perceptionRow(const sim::SimulationOptions& o) {
-  std::ifstream out(o.runDir + "/robot0/runswift.out");
-  std::stringstream text;
-  text << out.rdbuf();
-  const auto rows = testsupport::threadRows(text.str());
+  const auto rows = testsupport::threadRows(testsupport::readText(o.runDir + "/robot0/runswift.out"));
   const auto it = rows.find("perception");
   if (it == rows.end()) return std::nullopt;
   return it->second;

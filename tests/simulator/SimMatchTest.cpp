@@ -8,10 +8,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <iterator>
+#include <sstream>
 
 #include "../support/FreePort.hpp"
+#include "../support/TextFile.hpp"
 #include "gamecontroller/GameControlV7.hpp"
 #include "Match.hpp"
 #include "SimLoopSupport.hpp"
@@ -142,8 +142,7 @@ TEST(SimMatch, ABallOverTheGoalLineIsAGoalThenReadyWithTheOtherTeamsKickOff) {
   // runswift heard it: its GameController thread logged READY a second time.
   for (int c = 0; c < 100; ++c) s.cycle();
   s.stop();
-  std::ifstream log(o.runDir + "/robot0/log/gamecontroller.log");
-  std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string text = testsupport::readText(o.runDir + "/robot0/log/gamecontroller.log");
   const std::size_t playing = text.find("game state: playing");
   ASSERT_NE(playing, std::string::npos) << text;
   EXPECT_NE(text.find("game state: ready", playing), std::string::npos) << text;
