@@ -7,11 +7,7 @@
 #include <string>
 
 #include "block/BlockNames.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "core/ProgramOptionsFwd.hpp"
 
 namespace libagent {
 

@@ -11,11 +11,7 @@
 #include <vector>
 
 #include "core/CommandRunner.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "core/ProgramOptionsFwd.hpp"
 
 namespace libagent {
 

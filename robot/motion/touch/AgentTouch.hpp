@@ -18,11 +18,7 @@
 
 #include "block/AgentClient.hpp"
 #include "motion/touch/Touch.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 class AgentTouch final : public Touch {
  public:

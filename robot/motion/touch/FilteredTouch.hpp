@@ -17,11 +17,7 @@
 #include <vector>
 
 #include "motion/touch/Touch.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 struct SonarFilterConfig {
   int window = 10;               // readings kept per side (§6.16)

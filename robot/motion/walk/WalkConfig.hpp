@@ -10,11 +10,7 @@
 #include "motion/walk/KickConfig.hpp"
 #include "motion/walk/SlowWalkConfig.hpp"
 #include "motion/walk/StandConfig.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 namespace walk {
 

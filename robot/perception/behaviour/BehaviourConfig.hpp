@@ -5,10 +5,7 @@
 
 #include <string>
 
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 namespace behaviour {
 

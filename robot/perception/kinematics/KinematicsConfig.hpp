@@ -14,10 +14,7 @@
 
 #include <string>
 
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 namespace kinematics {
 

@@ -7,11 +7,7 @@
 
 #include "perception/vision/Colour.hpp"
 #include "types/FieldGeometry.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 namespace loc {
 

@@ -17,11 +17,7 @@
 
 #include "perception/vision/VisionParams.hpp"
 #include "perception/vision/camera/CameraSettings.hpp"
-
-namespace boost::program_options {
-class options_description;
-class variables_map;
-}  // namespace boost::program_options
+#include "utils/ProgramOptionsFwd.hpp"
 
 namespace vision {
 
