@@ -2,14 +2,13 @@
 // setting, the DC motor's torque-speed line, the gears' dead band, the encoder's steps and
 // the FSR calibration.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <cmath>
-#include <fstream>
 
 #include "FootSensors.hpp"
 #include "MotorModel.hpp"
+#include "ConfigFile.hpp"
 #include "SimConfig.hpp"
 #include "../support/ErrorText.hpp"
 
@@ -17,26 +16,8 @@ namespace po = boost::program_options;
 
 namespace {
 
-std::string writeTemp(const std::string& text) {
-  static int counter = 0;
-  const std::string path =
-      "/tmp/sim_realism_test_" + std::to_string(getpid()) + "_" + std::to_string(++counter) + ".cfg";
-  std::ofstream(path) << text;
-  return path;
-}
-
-std::string loadError(const std::string& text, std::string* pathOut = nullptr) {
-  const std::string path = writeTemp(text);
-  if (pathOut) *pathOut = path;
-  std::string what;
-  try {
-    sim::loadSimulatorConfig(path);
-  } catch (const sim::ConfigError& e) {
-    what = e.what();
-  }
-  std::remove(path.c_str());
-  return what;
-}
+using simtest::configError;
+using simtest::writeConfigFile;
 
 sim::SimConfig fromCommandLine(std::vector<std::string> args) {
   po::options_description desc;
@@ -82,7 +63,7 @@ TEST(Realism, TheIdealProfileIsTheDefault) {
 
 TEST(Realism, SettingsAfterTheProfileOverrideIt) {
   // In a file the profile applies first wherever it stands.
-  const std::string path = writeTemp("[latency]\ncommand_ms = 40\n[sim]\nprofile = realistic\n");
+  const std::string path = writeConfigFile("[latency]\ncommand_ms = 40\n[sim]\nprofile = realistic\n");
   const sim::SimConfig f = sim::loadSimulatorConfig(path);
   std::remove(path.c_str());
   EXPECT_EQ(f.profile, "realistic");
@@ -99,20 +80,20 @@ TEST(Realism, SettingsAfterTheProfileOverrideIt) {
 
 TEST(Realism, BadSettingsAreNamed) {
   std::string path;
-  std::string e = loadError("[latency]\ncommand_ms = 15\n", &path);
+  std::string e = configError("[latency]\ncommand_ms = 15\n", &path);
   EXPECT_NE(e.find(path), std::string::npos) << e;
   EXPECT_NE(e.find("latency.command_ms"), std::string::npos) << e;
   EXPECT_NE(e.find("multiple of 10"), std::string::npos) << e;
-  testsupport::expectMentions(loadError("[latency]\nsensor_ms = -10\n"), {"latency.sensor_ms"});
-  e = loadError("# a comment\n[sim]\nprofile = lifelike\n", &path);  // sets path before it is looked for
+  testsupport::expectMentions(configError("[latency]\nsensor_ms = -10\n"), {"latency.sensor_ms"});
+  e = configError("# a comment\n[sim]\nprofile = lifelike\n", &path);  // sets path before it is looked for
   testsupport::expectMentions(e, {path + ":3", "sim.profile", "lifelike"});
-  testsupport::expectMentions(loadError("[variation]\nseeds = 3,x,5\n"), {"variation.seeds", "'x'"});
-  testsupport::expectMentions(loadError("[sensors]\njoint_encoder_bits = 2\n"), {"sensors.joint_encoder_bits"});
-  testsupport::expectMentions(loadError("[motor]\ngear_friction = 1.5\n"), {"motor.gear_friction"});
-  testsupport::expectMentions(loadError("[contact]\ntime_constant = 0.001\n"), {"contact.time_constant"});
-  testsupport::expectMentions(loadError("[variation]\nfriction_min = 0.9\nfriction_max = 0.6\n"), {"variation.friction_min"});
-  testsupport::expectMentions(loadError("[motor]\nstall_torque_factor = 0.5\n"), {"motor.stall_torque_factor"});
-  testsupport::expectMentions(loadError("[contact]\ncarpet_friction = 0\n"), {"contact.carpet_friction"});
+  testsupport::expectMentions(configError("[variation]\nseeds = 3,x,5\n"), {"variation.seeds", "'x'"});
+  testsupport::expectMentions(configError("[sensors]\njoint_encoder_bits = 2\n"), {"sensors.joint_encoder_bits"});
+  testsupport::expectMentions(configError("[motor]\ngear_friction = 1.5\n"), {"motor.gear_friction"});
+  testsupport::expectMentions(configError("[contact]\ntime_constant = 0.001\n"), {"contact.time_constant"});
+  testsupport::expectMentions(configError("[variation]\nfriction_min = 0.9\nfriction_max = 0.6\n"), {"variation.friction_min"});
+  testsupport::expectMentions(configError("[motor]\nstall_torque_factor = 0.5\n"), {"motor.stall_torque_factor"});
+  testsupport::expectMentions(configError("[contact]\ncarpet_friction = 0\n"), {"contact.carpet_friction"});
   try {
     fromCommandLine({"--sim.profile", "real"});
     ADD_FAILURE() << "--sim.profile real was accepted";

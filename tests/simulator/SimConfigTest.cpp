@@ -1,39 +1,17 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <cmath>
-#include <fstream>
 
+#include "ConfigFile.hpp"
 #include "FieldXml.hpp"
 #include "SimConfig.hpp"
 #include "types/FieldGeometry.hpp"
 #include "WorldSetup.hpp"
 #include "../support/ErrorText.hpp"
 
-namespace {
-
-std::string writeTemp(const std::string& text) {
-  static int counter = 0;
-  const std::string path =
-      "/tmp/sim_config_test_" + std::to_string(getpid()) + "_" + std::to_string(++counter) + ".cfg";
-  std::ofstream(path) << text;
-  return path;
-}
-
-std::string errorOf(const std::string& text) {
-  const std::string path = writeTemp(text);
-  try {
-    sim::loadSimulatorConfig(path);
-  } catch (const sim::ConfigError& e) {
-    std::remove(path.c_str());
-    return e.what();
-  }
-  std::remove(path.c_str());
-  return "";
-}
-
-}  // namespace
+using simtest::configError;
+using simtest::writeConfigFile;
 
 TEST(SimConfig, DefaultsAreThe2010Field) {
   const sim::FieldGeometry f;
@@ -69,7 +47,7 @@ TEST(SimConfig, TheShippedFileDescribesThe2010Field) {
 }
 
 TEST(SimConfig, FileValuesOverrideDefaultsAndKeepTheRest) {
-  const std::string path = writeTemp("[field]\nlength = 9050\n[ball]\nradius=32.5\n[colours]\nball = 1 0 0 1\n");
+  const std::string path = writeConfigFile("[field]\nlength = 9050\n[ball]\nradius=32.5\n[colours]\nball = 1 0 0 1\n");
   const sim::SimConfig c = sim::loadSimulatorConfig(path);
   std::remove(path.c_str());
   EXPECT_EQ(c.field.length, 9050);
@@ -79,19 +57,19 @@ TEST(SimConfig, FileValuesOverrideDefaultsAndKeepTheRest) {
 }
 
 TEST(SimConfig, ErrorsNameFileLineAndKey) {
-  std::string e = errorOf("[field]\nlength = 6050\nlenght = 6000\n");
+  std::string e = configError("[field]\nlength = 6050\nlenght = 6000\n");
   EXPECT_NE(e.find(":3:"), std::string::npos) << e;
   EXPECT_NE(e.find("field.lenght"), std::string::npos) << e;
 
-  testsupport::expectMentions(errorOf("[ball]\nradius = big\n"), {":2:", "ball.radius"});
+  testsupport::expectMentions(configError("[ball]\nradius = big\n"), {":2:", "ball.radius"});
 
-  testsupport::expectMentions(errorOf("[colours]\nball = 1 0.5\n"), {"colours.ball"});
+  testsupport::expectMentions(configError("[colours]\nball = 1 0.5\n"), {"colours.ball"});
 
-  testsupport::expectMentions(errorOf("[field]\ngoal_box_width = 5000\n"), {"field.goal_box_width"});
+  testsupport::expectMentions(configError("[field]\ngoal_box_width = 5000\n"), {"field.goal_box_width"});
 
-  testsupport::expectMentions(errorOf("[camera]\nwidth = 641\n"), {"camera.width"});
+  testsupport::expectMentions(configError("[camera]\nwidth = 641\n"), {"camera.width"});
 
-  testsupport::expectMentions(errorOf("no equals sign here\n"), {":1:"});
+  testsupport::expectMentions(configError("no equals sign here\n"), {":1:"});
 
   EXPECT_THROW(sim::loadSimulatorConfig("/nonexistent/sim.cfg"), sim::ConfigError);
 }
