@@ -1,6 +1,7 @@
 #include "Overlay.hpp"
 
 #include <algorithm>
+#include <opencv2/imgcodecs.hpp>
 
 namespace vision::tools {
 
@@ -33,6 +34,19 @@ cv::Scalar displayColour(Colour c) {
     case Black: return {40, 40, 40};
     case Background: return {128, 0, 128};
     default: return {255, 230, 170};
+  }
+}
+
+void writeContactSheets(const std::vector<cv::Mat>& tiles, int columns, int rows, const std::string& prefix) {
+  if (tiles.empty()) return;
+  const int w = tiles[0].cols, h = tiles[0].rows;
+  const std::size_t perSheet = static_cast<std::size_t>(columns * rows), across = static_cast<std::size_t>(columns);
+  for (std::size_t s = 0; s * perSheet < tiles.size(); ++s) {
+    cv::Mat sheet(rows * h, columns * w, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (std::size_t k = 0; k < perSheet && s * perSheet + k < tiles.size(); ++k)
+      tiles[s * perSheet + k].copyTo(
+          sheet(cv::Rect(static_cast<int>(k % across) * w, static_cast<int>(k / across) * h, w, h)));
+    cv::imwrite(prefix + std::to_string(s) + ".png", sheet);
   }
 }
 

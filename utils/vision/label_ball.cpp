@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -135,12 +134,7 @@ int main(int argc, char** argv) {
       cv::putText(crop, f.name, {3, 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1);
       crops.push_back(crop);
     }
-    for (std::size_t s = 0; s * 40 < crops.size(); ++s) {
-      cv::Mat sheet(5 * 200, 8 * 200, CV_8UC3, cv::Scalar(0, 0, 0));
-      for (std::size_t k = 0; k < 40 && s * 40 + k < crops.size(); ++k)
-        crops[s * 40 + k].copyTo(sheet(cv::Rect(static_cast<int>(k % 8) * 200, static_cast<int>(k / 8) * 200, 200, 200)));
-      cv::imwrite(vm["sheets"].as<std::string>() + std::to_string(s) + ".png", sheet);
-    }
+    vision::tools::writeContactSheets(crops, 8, 5, vm["sheets"].as<std::string>());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_label_ball: %s\n", e.what());
     return 1;

@@ -47,12 +47,7 @@ int main(int argc, char** argv) {
       thumbs.push_back(t);
     }
     // Contact sheets of 8x4 thumbnails, for a first look at a whole recording.
-    for (std::size_t s = 0; s * 32 < thumbs.size(); ++s) {
-      cv::Mat sheet(4 * 192, 8 * 256, CV_8UC3, cv::Scalar(0, 0, 0));
-      for (std::size_t k = 0; k < 32 && s * 32 + k < thumbs.size(); ++k)
-        thumbs[s * 32 + k].copyTo(sheet(cv::Rect(static_cast<int>(k % 8) * 256, static_cast<int>(k / 8) * 192, 256, 192)));
-      cv::imwrite(outDir + "/sheet" + std::to_string(s) + ".png", sheet);
-    }
+    vision::tools::writeContactSheets(thumbs, 8, 4, outDir + "/sheet");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vision_yuv2png: %s\n", e.what());
     return 1;
