@@ -3,6 +3,8 @@
 // walks ask for power 0) and the robot's true displacement in its own starting frame.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 
@@ -27,6 +29,19 @@ inline void displacement(const sim::ObjectTruth& a, const sim::ObjectTruth& b, d
   const double dx = b.x - a.x, dy = b.y - a.y;
   fx = dx * std::cos(a.heading) + dy * std::sin(a.heading);
   fy = -dx * std::sin(a.heading) + dy * std::cos(a.heading);
+}
+
+// After a walk forward from `a`: the robot stands at `b` (not fallen, torso above 250 mm) and
+// moved forward at least minForwardMm, more than twice as far as sideways. `what` names the walk
+// in a failure.
+inline void expectUprightAndMovedForward(bool fallen, const sim::ObjectTruth& a, const sim::ObjectTruth& b,
+                                         double minForwardMm, const char* what) {
+  EXPECT_FALSE(fallen) << what;
+  EXPECT_GT(b.z, 250) << what;
+  double fx, fy;
+  displacement(a, b, fx, fy);
+  EXPECT_GT(fx, minForwardMm) << what << " moves the robot forward";
+  EXPECT_LT(std::abs(fy), 0.5 * fx) << what;
 }
 
 }  // namespace motiontest

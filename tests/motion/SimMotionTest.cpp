@@ -33,13 +33,7 @@ TEST(SimMotion, UprightAfterAShortFastWalkAndStop) {
   const sim::ObjectTruth a = rig.truth();
   rig.run(request(Body::FAST, 60, 0, 0), 6.0);
   rig.run(request(Body::STAND), 3.0);
-  const sim::ObjectTruth b = rig.truth();
-  EXPECT_FALSE(rig.fallen());
-  EXPECT_GT(b.z, 250);
-  double fx, fy;
-  displacement(a, b, fx, fy);
-  EXPECT_GT(fx, 500) << "6 s of walking forward moves the robot forward";
-  EXPECT_LT(std::abs(fy), 0.5 * fx);
+  motiontest::expectUprightAndMovedForward(rig.fallen(), a, rig.truth(), 500, "6 s of walking forward");
   EXPECT_FALSE(rig.fastWalk().isActive()) << "the walk stopped when asked to stand";
 }
 

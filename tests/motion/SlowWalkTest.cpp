@@ -108,13 +108,7 @@ TEST(SlowWalkSim, UprightAfterAShortWalkForwardAndStops) {
   EXPECT_FALSE(rig.fallen());
   rig.run(request(Body::STAND), 5.0, [&] { return !rig.tree().isActive(); });
   rig.run(request(Body::STAND), 1.0);
-  const sim::ObjectTruth b = rig.truth();
-  EXPECT_FALSE(rig.fallen());
-  EXPECT_GT(b.z, 250);
-  double fx, fy;
-  displacement(a, b, fx, fy);
-  EXPECT_GT(fx, 100) << "12 s of SlowWalk forward moves the robot forward";
-  EXPECT_LT(std::abs(fy), 0.5 * fx);
+  motiontest::expectUprightAndMovedForward(rig.fallen(), a, rig.truth(), 100, "12 s of SlowWalk forward");
 }
 
 // WALK with motion.walk = Slow and power 1 walks (slowly: far less than FastWalk's 2 m in
