@@ -14,6 +14,7 @@
 #include "perception/behaviour/BehaviourStage.hpp"
 #include "perception/behaviour/FolderWatcher.hpp"
 #include "perception/behaviour/PythonBehaviour.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -46,12 +47,7 @@ po::variables_map parse(std::vector<std::string> args) {
 }
 
 std::string errorOf(std::vector<std::string> args) {
-  try {
-    behaviour::behaviourConfig(parse(std::move(args)));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testsupport::errorText<std::invalid_argument>([&] { behaviour::behaviourConfig(parse(std::move(args))); }, "");
 }
 
 // A bridge.py of its own: the skill returns the body action named in probe.py.

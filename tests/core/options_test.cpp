@@ -40,12 +40,7 @@ class OptionsTest : public ::testing::Test {
   }
 
   std::string errorOf(std::vector<std::string> args) {
-    try {
-      load(std::move(args));
-    } catch (const options::Error& e) {
-      return e.what();
-    }
-    return "";
+    return testsupport::errorText<options::Error>([&] { load(std::move(args)); }, "");
   }
 
   fs::path dir_;

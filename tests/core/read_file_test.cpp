@@ -14,6 +14,7 @@
 #include "perception/vision/ColourTable.hpp"
 #include "utils/ReadFile.hpp"
 #include "utils/options.hpp"
+#include "../support/ErrorText.hpp"
 
 namespace fs = std::filesystem;
 
@@ -42,12 +43,7 @@ class Dir {
 };
 
 std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
+  return testsupport::errorText<std::exception>(f, "(no exception)");
 }
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }

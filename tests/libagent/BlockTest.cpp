@@ -15,6 +15,7 @@
 #include "block/BlockClock.hpp"
 #include "block/LayoutCheck.hpp"
 #include "utils/time.hpp"
+#include "../support/ErrorText.hpp"
 
 using namespace agentblock;
 using testsupport::uniqueNames;
@@ -28,12 +29,7 @@ AgentClientConfig clientFor(const BlockNames& n, std::int64_t timeoutMs = 1000) 
 }
 
 std::string refusal(const AgentClientConfig& c) {
-  try {
-    AgentClient client(c);
-  } catch (const AgentRefused& e) {
-    return e.what();
-  }
-  return "";
+  return testsupport::errorText<AgentRefused>([&] { AgentClient client(c); }, "");
 }
 
 // Runs `f` in a forked child that then dies by SIGKILL; returns once it is dead.

@@ -6,6 +6,7 @@
 
 #include "perception/vision/VisionConfig.hpp"
 #include "perception/vision/camera/NaoCamera.hpp"
+#include "../support/ErrorText.hpp"
 
 using namespace vision;
 namespace po = boost::program_options;
@@ -13,12 +14,7 @@ namespace po = boost::program_options;
 namespace {
 
 std::string openError(const std::string& path) {
-  try {
-    NaoCamera cam(path, path, CameraSettings{});
-  } catch (const CameraError& e) {
-    return e.what();
-  }
-  return "";
+  return testsupport::errorText<CameraError>([&] { NaoCamera cam(path, path, CameraSettings{}); }, "");
 }
 
 po::variables_map parse(std::vector<std::string> args) {

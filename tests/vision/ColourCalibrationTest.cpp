@@ -7,27 +7,18 @@
 
 #include "perception/vision/ColourKernel.hpp"
 #include "perception/vision/ColourTable.hpp"
+#include "../support/ErrorText.hpp"
 
 using namespace vision;
 
 namespace {
 
 std::string errorOf(const std::string& bytes) {
-  try {
-    ColourTable::parse(bytes, "t.ctable");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
+  return testsupport::errorText<std::runtime_error>([&] { ColourTable::parse(bytes, "t.ctable"); }, "");
 }
 
 std::string kernelErrorOf(const std::string& text) {
-  try {
-    ColourKernel::parse(text, "k.kernel");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
+  return testsupport::errorText<std::runtime_error>([&] { ColourKernel::parse(text, "k.kernel"); }, "");
 }
 
 }  // namespace
