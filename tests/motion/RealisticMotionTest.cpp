@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "GetupTrial.hpp"
 #include "MotionRequests.hpp"
@@ -21,6 +22,20 @@ sim::SimConfig realistic() {
   sim::SimConfig c = sim::loadSimulatorConfig(sim::defaultConfigPath());
   sim::applyProfile(c, "realistic");
   return c;
+}
+
+// The get-up trials of both tests below: the nominal robot pushed onto its front or back in
+// scenarioConditions' first 2 conditions, under the realistic profile, 20 s each to stand.
+std::vector<TrialResult> realisticGetups(bool front) {
+  const GetupScripts scripts = loadGetupScripts(defaultPosDir());
+  std::vector<TrialResult> out;
+  for (const TrialCondition& c : scenarioConditions(1, 2, front)) {
+    TrialOptions t;
+    t.config = realistic();
+    t.timeout = 20;
+    out.push_back(runGetupTrial(scripts, c, t));
+  }
+  return out;
 }
 
 }  // namespace
@@ -43,14 +58,8 @@ TEST(RealisticMotion, FastWalkAtFullStepStaysUp) {
 
 // getupFront.pos, re-tuned for the realistic profile (holds until the joints arrive).
 TEST(RealisticMotion, FrontGetupStandsTheNominalRobotUp) {
-  const GetupScripts scripts = loadGetupScripts(defaultPosDir());
   int stood = 0;
-  for (const TrialCondition& c : scenarioConditions(1, 2, true)) {
-    TrialOptions t;
-    t.config = realistic();
-    t.timeout = 20;
-    stood += runGetupTrial(scripts, c, t).stood;
-  }
+  for (const TrialResult& r : realisticGetups(true)) stood += r.stood;
   EXPECT_GE(stood, 1);
 }
 
@@ -60,13 +69,8 @@ TEST(RealisticMotion, FrontGetupStandsTheNominalRobotUp) {
 // roll*). The script ends face down, so standing means the roll worked and the guard's front
 // get-up followed.
 TEST(RealisticMotion, BackGetupRollsOverAndStandsTheNominalRobotUp) {
-  const GetupScripts scripts = loadGetupScripts(defaultPosDir());
   int stood = 0;
-  for (const TrialCondition& c : scenarioConditions(1, 2, false)) {
-    TrialOptions t;
-    t.config = realistic();
-    t.timeout = 20;
-    const TrialResult r = runGetupTrial(scripts, c, t);
+  for (const TrialResult& r : realisticGetups(false)) {
     EXPECT_EQ(r.landed, -1);  // the push laid it on its back
     stood += r.stood;
   }
