@@ -39,6 +39,9 @@ ActionCommand::All standRequest() {
   return r;
 }
 
+// Stands for a second so the robot settles, then walks.
+void settle(SimRig& rig) { rig.run(standRequest(), 1.0); }
+
 struct Context {
   po::variables_map vm;
   RigOptions rig;
@@ -65,16 +68,18 @@ struct Context {
     }
     return r;
   }
+  // A new rig that has stood for a second (settle): where the walking scenarios start.
+  std::unique_ptr<SimRig> settledRig() {
+    auto r = makeRig();
+    settle(*r);
+    return r;
+  }
 };
-
-// Stands for a second so the robot settles, then walks.
-void settle(SimRig& rig) { rig.run(standRequest(), 1.0); }
 
 int forward(Context& c) {
   const double f = c.vm.count("forward") ? c.vm["forward"].as<double>() : c.maxForward();
   const double distance = c.vm.count("distance") ? c.vm["distance"].as<double>() : c.slow ? 2000 : 5000;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   const sim::ObjectTruth start = rig->truth();
   double maxTime = c.vm.count("timeout") ? c.vm["timeout"].as<double>() : c.slow ? 150 : 60;
   // SlowWalk reaches its step at once; FastWalk ramps up over the first metre.
@@ -116,8 +121,7 @@ int constantWalk(Context& c, double f, double l, double t, const char* what) {
   const double seconds = c.vm["seconds"].as<double>();
   // Room ahead for a forward walk, behind for a backward one (the goals are at +-3025 mm).
   c.rig.x = f > 0 ? -2600 : f < 0 ? 2600 : 0;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   bool fell = false;
   sim::ObjectTruth mid{};
   double tMid = -1;
@@ -150,8 +154,7 @@ int constantWalk(Context& c, double f, double l, double t, const char* what) {
 int randomWalk(Context& c) {
   const double seconds = c.vm["seconds"].as<double>();
   c.rig.x = 0;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   std::mt19937 rng(c.rig.seed);
   std::uniform_real_distribution<double> u(-1, 1), hold(1, 3), p(0, 1);
   struct {
@@ -212,8 +215,7 @@ int randomWalk(Context& c) {
 int stopStart(Context& c) {
   const int tries = c.vm["tries"].as<int>();
   const walk::FastWalkConfig& w = c.rig.walk.fast;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   int falls = 0;
   double sumStop = 0, maxStop = 0, sumDist = 0;
   for (int i = 0; i < tries && !rig->fallen(); ++i) {
@@ -254,8 +256,7 @@ int turnAtSpeed(Context& c) {
   const int tries = c.vm["tries"].as<int>();
   const walk::FastWalkConfig& w = c.rig.walk.fast;
   c.rig.x = -1500;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   int falls = 0;
   double minForward = 1e9;
   for (int i = 0; i < 2 * tries && !rig->fallen(); ++i) {
@@ -307,8 +308,7 @@ int temperatures(Context& c) {
   const double seconds = c.vm["seconds"].as<double>();
   const walk::FastWalkConfig& w = c.rig.walk.fast;
   c.rig.x = -2000;
-  auto rig = c.makeRig();
-  settle(*rig);
+  auto rig = c.settledRig();
   const double end = rig->seconds() + seconds;
   double goalX = 2000, walked = 0;
   sim::ObjectTruth last = rig->truth();
