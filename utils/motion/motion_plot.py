@@ -27,6 +27,15 @@ def fail(message):
     sys.exit(2)
 
 
+def legend(ax, twin=None):
+    """The panel's legend in its upper right, holding the lines of its twin axis (twinx) too."""
+    if twin is None:
+        ax.legend(loc="upper right", fontsize=8)
+        return
+    lines = ax.get_lines() + twin.get_lines()
+    ax.legend(lines, [l.get_label() for l in lines], loc="upper right", fontsize=8)
+
+
 def read(path, t_from, t_to):
     try:
         f = open(path, newline="")
@@ -98,7 +107,7 @@ def main():
     ax.plot(t, c["fil_cop_y_mm"], lw=1.2, color="C0", label="filtered (gait sync, §6.8.4)")
     ax.axhline(0, color="k", lw=0.5)
     ax.set_ylabel("CoP y, mm\n(+ left foot)")
-    ax.legend(loc="upper right", fontsize=8)
+    legend(ax)
 
     ax = axes[1]
     ax.plot(t, c["cop_x_mm"], lw=0.8, color="C1", label="sagittal CoP, mm")
@@ -107,14 +116,13 @@ def main():
     ax2.plot(t, c["acc_x_ms2"], lw=0.8, color="C2", label="x-accelerometer, m/s²")
     ax2.plot(t, [v * 100 for v in c["feedback_rad"]], lw=0.8, color="C3", label="hip feedback, rad × 100")
     ax2.set_ylabel("m/s², rad × 100")
-    lines = ax.get_lines() + ax2.get_lines()
-    ax.legend(lines, [l.get_label() for l in lines], loc="upper right", fontsize=8)
+    legend(ax, ax2)
 
     ax = axes[2]
     ax.plot(t, c["lift_l_mm"], lw=1, color="C0", label="left foot")
     ax.plot(t, c["lift_r_mm"], lw=1, color="C3", label="right foot")
     ax.set_ylabel("lift, mm")
-    ax.legend(loc="upper right", fontsize=8)
+    legend(ax)
 
     ax = axes[3]
     ax.plot(t, c["last_step_s"], lw=1, color="k", label="last step, s")
@@ -124,8 +132,7 @@ def main():
     ax2.plot(t, c["left"], lw=1, color="C1", label="left, mm/step")
     ax2.plot(t, [v * 100 for v in c["turn"]], lw=1, color="C2", label="turn, rad/step × 100")
     ax2.set_ylabel("walk, per step")
-    lines = ax.get_lines() + ax2.get_lines()
-    ax.legend(lines, [l.get_label() for l in lines], loc="upper right", fontsize=8)
+    legend(ax, ax2)
 
     ax = axes[4]
     ax.plot(t, c["torso_z_mm"], lw=1, color="k", label="torso height, mm")
@@ -135,10 +142,9 @@ def main():
         ax2.plot(t, [v * 57.2958 for v in c["tilt_pitch_rad"]], lw=0.8, color="C1", label="tilt pitch, deg")
         ax2.plot(t, [v * 57.2958 for v in c.get("tilt_roll_rad", [])], lw=0.8, color="C2", label="tilt roll, deg")
         ax2.set_ylabel("deg")
-        lines = ax.get_lines() + ax2.get_lines()
+        legend(ax, ax2)
     else:
-        lines = ax.get_lines()
-    ax.legend(lines, [l.get_label() for l in lines], loc="upper right", fontsize=8)
+        legend(ax)
     ax.set_xlabel("simulated time, s (shaded: left foot swinging)")
 
     fig.tight_layout()
