@@ -46,6 +46,13 @@ class Slowstop : public Generator {
   bool stopping_ = false;
 };
 
+// One cycle of `g` asked for `request`, every sensor at 0 (the odometry it writes is not looked at).
+JointValues tick(Generator& g, const ActionCommand::All& request = {}) {
+  SensorValues s;
+  Odometry o;
+  return g.makeJoints(request, s, o);
+}
+
 std::string posLine(float kneeDeg, float ms) {
   std::string s;
   for (std::size_t j = 0; j < NUM; ++j) {
@@ -96,18 +103,16 @@ TEST(PosFile, ShippedScriptsParse) {
 
 TEST(ActionGenerator, ReachesEachKeyframeOnTime) {
   ActionGenerator g("t", parsePos(posLine(60, 500) + posLine(20, 250), "t"));
-  SensorValues s;
-  Odometry o;
   JointValues j;
-  for (int i = 0; i < 50; ++i) j = g.makeJoints({}, s, o);
+  for (int i = 0; i < 50; ++i) j = tick(g);
   EXPECT_NEAR(j.angles[LKneePitch], units::deg2rad(60), 1e-4);
   EXPECT_TRUE(g.isActive());
-  for (int i = 0; i < 25; ++i) j = g.makeJoints({}, s, o);
+  for (int i = 0; i < 25; ++i) j = tick(g);
   EXPECT_NEAR(j.angles[LKneePitch], units::deg2rad(20), 1e-4);
   EXPECT_FALSE(g.isActive());
   g.stop();  // ignored: scripts play to the end
   g.reset();
-  j = g.makeJoints({}, s, o);
+  j = tick(g);
   EXPECT_TRUE(g.isActive());
   EXPECT_LT(j.angles[LKneePitch], units::deg2rad(1));  // starts again from the measured pose
 }
@@ -206,15 +211,13 @@ TEST(ClippedGenerator, ClipsRangeVelocityAndNaN) {
     void reset() override {}
   };
   ClippedGenerator g(std::make_unique<Wild>());
-  SensorValues s;
-  Odometry o;
-  JointValues j = g.makeJoints({}, s, o);
+  JointValues j = tick(g);
   EXPECT_FLOAT_EQ(j.angles[HeadYaw], 0.0f);  // NaN holds the previous (measured) angle
   for (std::size_t k = 1; k < NUM; ++k) {
     const float expected = std::clamp(0.0f, limits[k].min, limits[k].max) + limits[k].maxVelocity * 0.01f;
     EXPECT_NEAR(j.angles[k], std::min(expected, limits[k].max), 1e-5) << names[k];
   }
-  for (int i = 0; i < 200; ++i) j = g.makeJoints({}, s, o);
+  for (int i = 0; i < 200; ++i) j = tick(g);
   for (std::size_t k = 1; k < NUM; ++k) EXPECT_FLOAT_EQ(j.angles[k], limits[k].max) << names[k];
   EXPECT_GT(g.clippedRange(), 0u);
   EXPECT_GT(g.clippedVelocity(), 0u);
@@ -226,13 +229,11 @@ TEST(DistributedGenerator, EqualPriorityWaitsForTheRunningActionToStop) {
   auto walk = std::make_shared<Slowstop>(5);
   d.set(Body::WALK, walk);
   d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
-  SensorValues s;
-  Odometry o;
-  d.makeJoints(ask(Body::WALK), s, o);
+  tick(d, ask(Body::WALK));
   EXPECT_EQ(d.current(), Body::WALK);
   int ticks = 0;
   while (d.current() == Body::WALK && ticks < 100) {
-    d.makeJoints(ask(Body::STAND), s, o);
+    tick(d, ask(Body::STAND));
     ++ticks;
   }
   EXPECT_EQ(d.current(), Body::STAND);
@@ -243,45 +244,37 @@ TEST(DistributedGenerator, HigherPriorityInterruptsAtOnce) {
   DistributedGenerator d;
   d.set(Body::WALK, std::make_shared<Slowstop>(1000));
   d.set(Body::GETUP_FRONT, std::make_shared<ActionGenerator>("g", parsePos(posLine(60, 500), "g")), true);
-  SensorValues s;
-  Odometry o;
-  d.makeJoints(ask(Body::WALK), s, o);
-  d.makeJoints(ask(Body::GETUP_FRONT), s, o);
+  tick(d, ask(Body::WALK));
+  tick(d, ask(Body::GETUP_FRONT));
   EXPECT_EQ(d.current(), Body::GETUP_FRONT);
   // ... and DEAD interrupts even a get-up.
-  d.makeJoints(ask(Body::DEAD), s, o);
+  tick(d, ask(Body::DEAD));
   EXPECT_EQ(d.current(), Body::DEAD);
 }
 
 TEST(DistributedGenerator, NoneKeepsTheRunningActionAndMissingOnesStand) {
   DistributedGenerator d;
   d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
-  SensorValues s;
-  Odometry o;
-  d.makeJoints(ask(Body::STAND), s, o);
-  d.makeJoints(ask(Body::NONE), s, o);
+  tick(d, ask(Body::STAND));
+  tick(d, ask(Body::NONE));
   EXPECT_EQ(d.current(), Body::STAND);
-  d.makeJoints(ask(Body::KICK), s, o);  // no kick in this tree
+  tick(d, ask(Body::KICK));  // no kick in this tree
   EXPECT_EQ(d.current(), Body::STAND);
 }
 
 TEST(DistributedGenerator, HeadFollowsRequestUnlessTheBodyUsesIt) {
   DistributedGenerator d;
   d.set(Body::STAND, std::make_shared<StandGenerator>(100, 0.5f, 1));
-  SensorValues s;
-  Odometry o;
   ActionCommand::All a = ask(Body::STAND);
   a.head.yaw = 0.5f;
   JointValues j;
-  for (int i = 0; i < 100; ++i) j = d.makeJoints(a, s, o);
+  for (int i = 0; i < 100; ++i) j = tick(d, a);
   EXPECT_NEAR(j.angles[HeadYaw], 0.5f, 1e-5);
 }
 
 TEST(StandardGenerators, BuildFromTheShippedScripts) {
   auto g = makeStandardGenerators(RUNSWIFT_POS_DIR);
-  SensorValues s;
-  Odometry o;
   JointValues j;
-  for (int i = 0; i < 300; ++i) j = g->makeJoints(ask(Body::INITIAL), s, o);
+  for (int i = 0; i < 300; ++i) j = tick(*g, ask(Body::INITIAL));
   EXPECT_GT(j.angles[LKneePitch], 0.5f);  // on its way to the 60 degree stand
 }
