@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "utils/OptionTable.hpp"
+
 namespace walk {
 
 namespace po = boost::program_options;
@@ -13,12 +15,7 @@ namespace {
 
 // One float parameter of a config struct C: its option name, field, allowed range and help.
 template <typename C>
-struct FloatKey {
-  const char* name;
-  float C::*field;
-  float min, max;
-  const char* help;
-};
+using FloatKey = options::RangeKey<C, float>;
 using FastKey = FloatKey<FastWalkConfig>;
 using SlowKey = FloatKey<SlowWalkConfig>;
 using KickKey = FloatKey<KickConfig>;
@@ -155,25 +152,6 @@ constexpr StandKey STAND_KEYS[] = {
     {"motion.pickup.stiffness", &StandConfig::pickupStiffness, 0, 1, "REF_PICKUP: stiffness (low, §6.8.1 step 17)"},
 };
 
-template <typename C, std::size_t N>
-void addKeys(po::options_description_easy_init& add, const FloatKey<C> (&keys)[N], const C& defaults) {
-  for (const FloatKey<C>& k : keys) add(k.name, po::value<float>()->default_value(defaults.*(k.field)), k.help);
-}
-
-// Each key given is range-checked (invalid_argument naming the key) and stored into `out`.
-template <typename C, std::size_t N>
-void readKeys(const po::variables_map& vm, const FloatKey<C> (&keys)[N], C& out) {
-  for (const FloatKey<C>& k : keys) {
-    if (!vm.count(k.name)) continue;
-    const po::variable_value& value = vm[k.name];
-    const float v = value.as<float>();
-    if (!std::isfinite(v) || v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    out.*(k.field) = v;
-  }
-}
-
 }  // namespace
 
 void addWalkOptions(po::options_description& desc) {
@@ -181,10 +159,10 @@ void addWalkOptions(po::options_description& desc) {
   auto add = desc.add_options();
   add("motion.walk", po::value<std::string>()->default_value(d.walk),
       "the walk WALK runs: Fast or Slow ([C] default Fast)");
-  addKeys(add, FAST_KEYS, d.fast);
-  addKeys(add, SLOW_KEYS, d.slow);
-  addKeys(add, KICK_KEYS, d.kick);
-  addKeys(add, STAND_KEYS, d.stand);
+  options::addRangeKeys(add, FAST_KEYS, d.fast);
+  options::addRangeKeys(add, SLOW_KEYS, d.slow);
+  options::addRangeKeys(add, KICK_KEYS, d.kick);
+  options::addRangeKeys(add, STAND_KEYS, d.stand);
 }
 
 WalkConfig walkConfig(const po::variables_map& vm) {
@@ -194,10 +172,10 @@ WalkConfig walkConfig(const po::variables_map& vm) {
     if (c.walk != "Fast" && c.walk != "Slow")
       throw std::invalid_argument("motion.walk = '" + c.walk + "': must be Fast or Slow");
   }
-  readKeys(vm, FAST_KEYS, c.fast);
-  readKeys(vm, SLOW_KEYS, c.slow);
-  readKeys(vm, KICK_KEYS, c.kick);
-  readKeys(vm, STAND_KEYS, c.stand);
+  options::readRangeKeys(vm, FAST_KEYS, c.fast);
+  options::readRangeKeys(vm, SLOW_KEYS, c.slow);
+  options::readRangeKeys(vm, KICK_KEYS, c.kick);
+  options::readRangeKeys(vm, STAND_KEYS, c.stand);
   c.kick.legBendDeg = c.fast.legBendDeg;  // walk.b is every walk's and kick's leg bend (§6.6.1)
   if (c.kick.periodBase - c.kick.periodPerPower < 0.05f)
     throw std::invalid_argument("kick.periodbase - kick.periodperpower = " +

@@ -5,24 +5,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "utils/OptionTable.hpp"
+
 namespace loc {
 
 namespace po = boost::program_options;
 
 namespace {
 
-struct FloatKey {
-  const char* name;
-  float LocalisationConfig::*field;
-  float min, max;
-  const char* help;
-};
-struct IntKey {
-  const char* name;
-  int LocalisationConfig::*field;
-  int min, max;
-  const char* help;
-};
+using FloatKey = options::RangeKey<LocalisationConfig, float>;
+using IntKey = options::RangeKey<LocalisationConfig, int>;
 
 using C = LocalisationConfig;
 constexpr FloatKey FLOAT_KEYS[] = {
@@ -92,8 +84,8 @@ void addLocalisationOptions(po::options_description& desc) {
   add("localisation.logfile", po::value<std::string>()->default_value(""),
       "write the estimates each perception cycle to this CSV file (for loc_eval); empty: none");
   add("localisation.obstacle.sonar", po::value<bool>()->default_value(d.useSonar), "§5.7 sonar echoes become obstacles");
-  for (const FloatKey& k : FLOAT_KEYS) add(k.name, po::value<float>()->default_value(d.*(k.field)), k.help);
-  for (const IntKey& k : INT_KEYS) add(k.name, po::value<int>()->default_value(d.*(k.field)), k.help);
+  options::addRangeKeys(add, FLOAT_KEYS, d);
+  options::addRangeKeys(add, INT_KEYS, d);
 }
 
 LocalisationConfig localisationConfig(const po::variables_map& vm) {
@@ -112,22 +104,8 @@ LocalisationConfig localisationConfig(const po::variables_map& vm) {
   }
   if (vm.count("localisation.logfile")) c.logFile = vm["localisation.logfile"].as<std::string>();
   if (vm.count("localisation.obstacle.sonar")) c.useSonar = vm["localisation.obstacle.sonar"].as<bool>();
-  for (const FloatKey& k : FLOAT_KEYS) {
-    if (!vm.count(k.name)) continue;
-    const float v = vm[k.name].as<float>();
-    if (!std::isfinite(v) || v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    c.*(k.field) = v;
-  }
-  for (const IntKey& k : INT_KEYS) {
-    if (!vm.count(k.name)) continue;
-    const int v = vm[k.name].as<int>();
-    if (v < k.min || v > k.max)
-      throw std::invalid_argument(std::string(k.name) + " = " + std::to_string(v) + ": must be within " +
-                                  std::to_string(k.min) + " .. " + std::to_string(k.max));
-    c.*(k.field) = v;
-  }
+  options::readRangeKeys(vm, FLOAT_KEYS, c);
+  options::readRangeKeys(vm, INT_KEYS, c);
   if (c.farRangeMm < c.closeRangeMm)
     throw std::invalid_argument("localisation.twopost.far = " + std::to_string(c.farRangeMm) +
                                 ": must not be below localisation.twopost.close = " + std::to_string(c.closeRangeMm));
