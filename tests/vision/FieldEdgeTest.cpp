@@ -30,6 +30,16 @@ struct Scene {
     for (int y = 0; y < s->rows; ++y)
       s->px[static_cast<std::size_t>(x * MAX_SAL_ROWS + y)] = y < top ? White : Green;
   }
+  // Every column white above the row top(x) gives and green below, then the field edge found.
+  template <typename Top>
+  void detectWithTops(Top top) {
+    for (int x = 0; x < s->cols; ++x) column(x, top(x));
+    detect();
+  }
+  void detectWithTop(int top) {
+    detectWithTops([top](int) { return top; });
+  }
+  void detect(const VisionParams& p = VisionParams{}) { detectFieldEdge(*s, geo, p, edge); }
   float rowAt(int k, float x) const { return edge.lines[static_cast<std::size_t>(k)].rowAt(x); }
 };
 
@@ -43,8 +53,7 @@ struct Scene {
 
 TEST(FIELD_EDGE_SUITE, StraightEdge) {
   Scene sc;
-  for (int x = 0; x < 160; ++x) sc.column(x, 40);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTop(40);
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 80), 40, 0.5);
   for (int x = 0; x < 160; x += 20) EXPECT_EQ(sc.edge.edgeRow[static_cast<std::size_t>(x)], 40) << x;
@@ -56,8 +65,7 @@ TEST(FIELD_EDGE_SUITE, StraightEdge) {
 // lose a ball lying between rows 40 and 48 (the real frames 125-135).
 TEST(FIELD_EDGE_SUITE, ParallelLowerLineIsNotASecondEdge) {
   Scene sc;
-  for (int x = 0; x < 160; ++x) sc.column(x, x >= 60 && x < 110 ? 48 : 40);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTops([](int x) { return x >= 60 && x < 110 ? 48 : 40; });
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 80), 40, 0.5);
   EXPECT_EQ(sc.edge.edgeRow[20], 40);
@@ -69,9 +77,7 @@ TEST(FIELD_EDGE_SUITE, ParallelLowerLineIsNotASecondEdge) {
 // 0.4 x - 4); both are kept and the field is below both.
 TEST(FIELD_EDGE_SUITE, CornerKeepsBothLines) {
   Scene sc;
-  for (int x = 0; x < 160; ++x)
-    sc.column(x, static_cast<int>(std::lround(std::max(60 - 0.4 * x, 0.4 * x - 4))));
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTops([](int x) { return static_cast<int>(std::lround(std::max(60 - 0.4 * x, 0.4 * x - 4))); });
   ASSERT_EQ(sc.edge.numLines, 2);
   const int left = sc.rowAt(0, 10) > sc.rowAt(1, 10) ? 0 : 1;
   EXPECT_NEAR(sc.rowAt(left, 10), 56, 1.0);
@@ -91,7 +97,7 @@ TEST(FIELD_EDGE_SUITE, GreenAboveTheEdgeIsNotASecondEdge) {
     if (x < 40)
       for (int y = 10; y < 20; ++y) sc.s->px[static_cast<std::size_t>(x * MAX_SAL_ROWS + y)] = Green;
   }
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detect();
   EXPECT_EQ(sc.edge.candidate[5], 10);
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 80), 40, 0.5);
@@ -103,8 +109,7 @@ TEST(FIELD_EDGE_SUITE, GreenAboveTheEdgeIsNotASecondEdge) {
 // simulator). A corner's far columns may start green at the top too: they make no points.
 TEST(FIELD_EDGE_SUITE, GreenFromTheTopRowIsNoEdge) {
   Scene sc;
-  for (int x = 0; x < 160; ++x) sc.column(x, 0);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTop(0);
   EXPECT_EQ(sc.edge.numLines, 0);
   EXPECT_TRUE(sc.edge.wholeImageIsField);
   EXPECT_EQ(sc.edge.edgeRow[80], 0);
@@ -114,8 +119,7 @@ TEST(FIELD_EDGE_SUITE, GreenFromTheTopRowIsNoEdge) {
 // in the top 6 rows, carpet below; the horizon is above the image. A line, not the edge.
 TEST(FIELD_EDGE_SUITE, ALineAcrossTheTopOfADownwardViewIsNoEdge) {
   Scene sc;
-  for (int x = 0; x < 160; ++x) sc.column(x, 6);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTop(6);
   EXPECT_EQ(sc.edge.numLines, 0);
   EXPECT_TRUE(sc.edge.wholeImageIsField);
 }
@@ -124,16 +128,14 @@ TEST(FIELD_EDGE_SUITE, ALineAcrossTheTopOfADownwardViewIsNoEdge) {
 TEST(FIELD_EDGE_SUITE, WhiteOverGreenJustBelowAHorizonInViewIsAnEdge) {
   Scene sc;
   sc.geo.horizon.fill(2);
-  for (int x = 0; x < 160; ++x) sc.column(x, 8);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTop(8);
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 80), 8, 0.5);
 }
 
 TEST(FIELD_EDGE_SUITE, AnEdgeInHalfTheColumnsIgnoresTheGreenTopOfTheOthers) {
   Scene sc;
-  for (int x = 0; x < 160; ++x) sc.column(x, x < 80 ? 0 : 30);
-  detectFieldEdge(*sc.s, sc.geo, VisionParams{}, sc.edge);
+  sc.detectWithTops([](int x) { return x < 80 ? 0 : 30; });
   ASSERT_EQ(sc.edge.numLines, 1);
   EXPECT_NEAR(sc.rowAt(0, 120), 30, 0.5);
 }
@@ -195,7 +197,7 @@ TEST(FIELD_EDGE_SUITE, CandidatesEqualThePixelByPixelRule) {
           }
           sc.geo.horizon[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(next() % (rows + 1));
         }
-        detectFieldEdge(*sc.s, sc.geo, p, sc.edge);
+        sc.detect(p);
         for (int x = 0; x < 160; ++x) {
           const int want = referenceCandidate(sc.s->column(x), sc.geo.horizon[static_cast<std::size_t>(x)], rows, p);
           ASSERT_EQ(sc.edge.candidate[static_cast<std::size_t>(x)], want)
