@@ -4,11 +4,28 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 #include "utils/ReadFile.hpp"
 
 namespace vision::tools {
+
+namespace {
+
+// The value a label word stands for among `names` (a post's side, a robot's band); none if it
+// is not one of them.
+template <typename E>
+std::optional<E> named(const std::string& word, std::initializer_list<std::pair<std::string_view, E>> names) {
+  for (const auto& [name, value] : names)
+    if (word == name) return value;
+  return std::nullopt;
+}
+
+}  // namespace
 
 std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
   std::istringstream in = rsfile::openFile(path, rsfile::kTextDataMaxBytes, "labels");
@@ -53,15 +70,11 @@ std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
       const auto c = colourFromName(colour);
       if (!c || (*c != Blue && *c != Yellow)) fail("post colour must be blue or yellow");
       p.colour = *c;
-      if (side == "left") p.side = PostSide::Left;
-      else if (side == "right") p.side = PostSide::Right;
-      else if (side == "either") p.side = PostSide::Either;
-      else fail("post side must be left, right or either");
+      const auto s = named<PostSide>(side, {{"left", PostSide::Left}, {"right", PostSide::Right},
+                                            {"either", PostSide::Either}});
+      if (!s) fail("post side must be left, right or either");
+      p.side = *s;
       f.posts.push_back(p);
-      f.postsJudged = true;
-    } else if (kind == "posts") {
-      std::string a;
-      if (!(ss >> a) || a != "none") fail("expected \"posts none\"");
       f.postsJudged = true;
     } else if (kind == "edge") {
       std::array<float, 4> e{};
@@ -73,17 +86,16 @@ std::map<std::string, FrameLabels> loadLabels(const std::string& path) {
       if (!(ss >> r.u0 >> r.v0 >> r.u1 >> r.v1 >> band)) fail("robot needs u0 v0 u1 v1 band");
       if (r.u1 < r.u0 || r.v1 < r.v0) fail("robot box needs u0 <= u1 and v0 <= v1");
       using Band = FrameLabels::Robot::Band;
-      if (band == "red") r.band = Band::Red;
-      else if (band == "blue") r.band = Band::Blue;
-      else if (band == "none") r.band = Band::None;
-      else if (band == "ignore") r.band = Band::Ignore;
-      else fail("robot band must be red, blue, none or ignore");
+      const auto b = named<Band>(band, {{"red", Band::Red}, {"blue", Band::Blue}, {"none", Band::None},
+                                        {"ignore", Band::Ignore}});
+      if (!b) fail("robot band must be red, blue, none or ignore");
+      r.band = *b;
       f.robots.push_back(r);
       f.robotsJudged = true;
-    } else if (kind == "robots") {
+    } else if (kind == "posts" || kind == "robots") {  // judged, and there are none
       std::string a;
-      if (!(ss >> a) || a != "none") fail("expected \"robots none\"");
-      f.robotsJudged = true;
+      if (!(ss >> a) || a != "none") fail("expected \"" + kind + " none\"");
+      (kind == "posts" ? f.postsJudged : f.robotsJudged) = true;
     } else {
       fail("unknown label kind \"" + kind + "\"");
     }
