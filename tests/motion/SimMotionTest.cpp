@@ -157,8 +157,7 @@ TEST(SimMotion, ForwardKickMovesTheBallForward) {
   rig.run(request(Body::STAND), 1.0);
   const sim::ObjectTruth r = rig.truth();
   const auto spot = walk::KickGenerator::ballSpot(walk::KickGenerator::Kind::ForwardRight);
-  rig.world().placeBall(r.x + spot[0] * std::cos(r.heading) - spot[1] * std::sin(r.heading),
-                        r.y + spot[0] * std::sin(r.heading) + spot[1] * std::cos(r.heading));
+  rig.placeBallInRobotFrame(spot[0], spot[1]);
   rig.run(request(Body::STAND), 0.2);
   const sim::ObjectTruth b0 = rig.world().groundTruth().at("ball");
   int ticks = 0;

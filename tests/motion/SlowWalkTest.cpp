@@ -159,7 +159,7 @@ TEST(SlowWalkSim, SlowWithPowerBehindKicksTheBallBackwardAndStaysUp) {
     const sim::ObjectTruth r = rig.truth();
     const Eigen::Vector2d spot = SlowWalkGenerator::backwardBallSpot(true);
     const double c = std::cos(r.heading), s = std::sin(r.heading);
-    rig.world().placeBall(r.x + spot.x() * c - spot.y() * s, r.y + spot.x() * s + spot.y() * c);
+    rig.placeBallInRobotFrame(spot.x(), spot.y());
     rig.run(request(Body::STAND), 0.2);
     const sim::ObjectTruth b0 = rig.world().groundTruth().at("ball");
     int ticks = 0;

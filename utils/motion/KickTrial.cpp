@@ -57,7 +57,7 @@ KickResult runKickTrial(RigOptions o, const KickSpec& k, std::mt19937& rng) {
   res.bx = spot[0] + u(rng);
   res.by = spot[1] + u(rng);
   const double c = std::cos(r.heading), s = std::sin(r.heading);
-  rig.world().placeBall(r.x + res.bx * c - res.by * s, r.y + res.bx * s + res.by * c);
+  rig.placeBallInRobotFrame(res.bx, res.by);
   rig.run(stand, 0.2);
   const sim::ObjectTruth b0 = rig.world().ballTruth();
   ActionCommand::All kick;

@@ -151,4 +151,10 @@ sim::ObjectTruth SimRig::truth() const {
   return f.objects.at(0);
 }
 
+void SimRig::placeBallInRobotFrame(double forwardMm, double leftMm) {
+  const sim::ObjectTruth r = truth();
+  const double c = std::cos(r.heading), s = std::sin(r.heading);
+  world_->placeBall(r.x + forwardMm * c - leftMm * s, r.y + forwardMm * s + leftMm * c);
+}
+
 }  // namespace motiontools

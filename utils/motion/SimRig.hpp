@@ -89,6 +89,9 @@ class SimRig {
   sim::SimWorld& world() { return *world_; }
   const SensorValues& sensors() const { return world_->sensors(0); }
   sim::ObjectTruth truth() const;  // robot 0
+  // Puts the ball `forwardMm` ahead of and `leftMm` left of robot 0 as it stands now (its
+  // frame, Appendix A), where a kick expects it.
+  void placeBallInRobotFrame(double forwardMm, double leftMm);
   bool fallen() const { return world_->fallen(0); }
   double seconds() const { return world_->timeUs() / 1e6; }
 
