@@ -49,8 +49,7 @@ KickResult runKickTrial(RigOptions o, const KickSpec& k, std::mt19937& rng) {
   o.y = forward || back ? 0 : (k.rightFoot ? 1500 : -1500);
   o.seed = static_cast<unsigned>(rng());
   SimRig rig(o);
-  ActionCommand::All stand;
-  stand.body.actionType = Body::STAND;
+  const ActionCommand::All stand = bodyRequest(Body::STAND);
   rig.run(stand, 1.0);
   KickResult res;
   const sim::ObjectTruth r = rig.truth();

@@ -58,8 +58,7 @@ int main(int argc, char** argv) {
   std::vector<ActionCommand::All> requests;
   std::vector<long> inLoop;
   rig.onTick([&] { inLoop.push_back(rig.lastTickNs()); });
-  ActionCommand::All stand;
-  stand.body.actionType = Body::STAND;
+  const ActionCommand::All stand = bodyRequest(Body::STAND);
   rig.run(stand, 1.0);
   inLoop.clear();
   // A third straight ahead at full speed, the rest omni-directional commands held for 1-3 s.

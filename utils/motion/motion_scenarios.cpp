@@ -33,14 +33,8 @@ ActionCommand::All walkRequest(double forward, double left, double turn, Body::A
   return bodyRequest(a, forward, left, turn);
 }
 
-ActionCommand::All standRequest() {
-  ActionCommand::All r;
-  r.body.actionType = Body::STAND;
-  return r;
-}
-
 // Stands for a second so the robot settles, then walks.
-void settle(SimRig& rig) { rig.run(standRequest(), 1.0); }
+void settle(SimRig& rig) { rig.run(bodyRequest(Body::STAND), 1.0); }
 
 struct Context {
   po::variables_map vm;
@@ -223,7 +217,7 @@ int stopStart(Context& c) {
     const sim::ObjectTruth a = rig->truth();
     const double t0 = rig->seconds();
     double stopped = -1;
-    rig->run(standRequest(), 4.0, [&] {
+    rig->run(bodyRequest(Body::STAND), 4.0, [&] {
       if (stopped < 0 && !rig->fastWalk().isActive()) stopped = rig->seconds() - t0;
       return rig->fallen() || (stopped >= 0 && rig->seconds() - t0 > stopped + 1.0);
     });
