@@ -90,10 +90,10 @@ TEST(RealFrames, BallPostsAndEdgesAgainstLabels) {
 }
 
 // Issue 17's goals: recall >= 80% and precision >= 90% on both blocks, band right where
-// visible. Recall meets it on both blocks, precision on the held-out block (since the second
-// pass's colour samples, tests/vision/README), so those are asserted as the goal; the tuned
-// block's precision does not yet, so it is a floor at today's value, to fail on a
-// regression; raise it to the goal once it is met.
+// visible. Recall meets it on both blocks, precision on the held-out block, so those are
+// asserted as the goal; the tuned block's precision does not yet (third pass: 86.3%,
+// tests/vision/README), so it is a floor at today's value, to fail on a regression; raise
+// it to the goal once it is met. Since the third pass every matched band is right.
 TEST(RealFrames, RobotsAgainstLabels) {
   const auto& labels = run().labels;
   const auto& dets = run().dets;
@@ -104,9 +104,10 @@ TEST(RealFrames, RobotsAgainstLabels) {
   ASSERT_EQ(held.labelledRobots, 22);
   EXPECT_GE(tuned.robotRecall(), 0.80);
   EXPECT_GE(held.robotRecall(), 0.80);
-  EXPECT_GE(tuned.robotPrecision(), 0.58);  // floor (58.8%); goal 0.90
+  EXPECT_GE(tuned.robotPrecision(), 0.86);  // floor (third pass: 44/51 = 86.3%); goal 0.90
   EXPECT_GE(held.robotPrecision(), 0.90);
-  EXPECT_GE(tuned.bandRight + held.bandRight, 62);  // 63 of the 67 matched with a visible band
+  EXPECT_GE(tuned.bandRight + held.bandRight, 63);  // third pass: all 63 matched with a visible band
+  EXPECT_EQ(tuned.bandRight + held.bandRight, tuned.bandLabelled + held.bandLabelled);
 }
 
 // Issue 17: the radius distance was 0 for the near balls (frames 046-111): the report's

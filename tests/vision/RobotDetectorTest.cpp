@@ -6,6 +6,7 @@
 // same colours lying on the field, a goal post, colours far too high for the distance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "SyntheticFrame.hpp"
@@ -79,12 +80,12 @@ TEST(RobotDetector, RobotStandingOnTheFieldIsReportedWithItsFeet) {
   Scene sc;
   float d = 1500;  // mm ahead: the nearest where the whole robot is in view
   while (sc.row(d, 560) < 2) d += 250;
-  const int feet = sc.row(d), head = sc.row(d, 560), band = sc.row(d, 280);
+  const int feet = sc.row(d), head = sc.row(d, 560), band = sc.row(d, 300), bandEnd = sc.row(d, 265);
   ASSERT_LT(head, sc.edgeRow) << "the head reaches above the field edge";
   ASSERT_LT(feet, 118);
   ASSERT_GT(band - head, 10) << head << " " << band << " " << feet;
   sc.paint(70, head, 85, feet - 1, White);
-  sc.paint(72, band - 1, 83, band, Blue);  // the waistband
+  sc.paint(72, band, 83, bandEnd, Blue);   // the waistband, 265-300 mm up
   sc.paint(75, head, 80, head + 1, Blue);  // trim on the head
   const VisionFrame out = sc.run();
   ASSERT_EQ(out.numRobots, 1);
@@ -119,4 +120,72 @@ TEST(RobotDetector, GoalPostAndColoursTooHighAreNoRobot) {
   sc.paint(100, 3, 110, feet - 1, White);
   sc.paint(104, 3, 106, 4, Blue);
   EXPECT_EQ(sc.run().numRobots, 0);
+}
+
+// Issue 17, third pass: what a Nao must look like besides its colours.
+namespace {
+
+// A robot standing `d` mm ahead: white from its head to its feet, `x0..x0+15` wide.
+struct Nao {
+  int feet, head, band, bandEnd;
+  Nao(Scene& sc, float d, int x0) {
+    feet = sc.row(d), head = sc.row(d, 560), band = sc.row(d, 300), bandEnd = sc.row(d, 265);
+    sc.paint(std::max(0, x0), head, x0 + 15, feet - 1, White);
+  }
+};
+
+float nearestWholeRobot(Scene& sc) {
+  float d = 1500;
+  while (sc.row(d, 560) < 2) d += 250;
+  return d;
+}
+
+}  // namespace
+
+TEST(RobotDetector, ScatteredRedIsShadeNotARedBand) {
+  // A blue-banded robot whose shaded parts the table calls red: more red pixels than blue,
+  // but single ones spread over the body. The team is blue (the code before: red).
+  Scene sc;
+  const Nao n(sc, nearestWholeRobot(sc), 70);
+  sc.paint(72, n.band, 83, n.bandEnd, Blue);
+  int red = 0;
+  for (int y = n.head; y < n.feet - 1; y += 3)
+    for (int x = 70 + (y % 2); x <= 85; x += 3) sc.paint(x, y, x, y, Red), ++red;
+  ASSERT_GT(red, 12 * (n.bandEnd - n.band + 1)) << "more red than blue";
+  const VisionFrame out = sc.run();
+  ASSERT_EQ(out.numRobots, 1);
+  EXPECT_EQ(out.robots[0].team, Blue);
+}
+
+TEST(RobotDetector, ScatteredRedAloneIsNoRobot) {
+  Scene sc;
+  const Nao n(sc, nearestWholeRobot(sc), 70);
+  for (int y = n.head; y < n.feet - 1; y += 3)
+    for (int x = 70 + (y % 2); x <= 85; x += 3) sc.paint(x, y, x, y, Red);
+  EXPECT_EQ(sc.run().numRobots, 0);
+}
+
+TEST(RobotDetector, ColoursOverGreenWithoutAWhiteBodyAreNoRobot) {
+  // A 2009 Nao's trim (head, band, feet) over a dark (green-classed) object instead of a
+  // white shell: a case at the field's edge, not a robot.
+  Scene sc;
+  Nao n(sc, nearestWholeRobot(sc), 70);
+  sc.paint(70, n.head, 85, n.feet - 1, Green);
+  sc.paint(72, n.band, 83, n.bandEnd, Blue);
+  sc.paint(75, n.head, 80, n.head + 1, Blue);
+  sc.paint(71, n.feet - 2, 84, n.feet - 1, Blue);  // and trim at its foot
+  EXPECT_EQ(sc.run().numRobots, 0);
+}
+
+TEST(RobotDetector, ASliverAtTheSideBorderIsNoRobot) {
+  // A robot's band and body cut by the left border: 14 columns (under a quarter of its
+  // height) are too little to be told from a curtain's or a wall's edge (the code before
+  // reported it); 24 columns of it are reported.
+  for (const int cols : {14, 24}) {
+    Scene sc;
+    const Nao n(sc, nearestWholeRobot(sc), cols - 16);
+    sc.paint(0, n.head, cols - 1, n.feet - 1, White);
+    sc.paint(0, n.band, cols - 1, n.bandEnd, Blue);
+    EXPECT_EQ(sc.run().numRobots, cols == 14 ? 0 : 1) << cols << " columns";
+  }
 }

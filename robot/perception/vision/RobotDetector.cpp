@@ -239,13 +239,24 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
   }
   // Groups: the parts of one robot (head, chest, shoulders, feet trim; or a band) lie close.
   // Both robot colours join one group: the 2009 Naos' dark blue trim is partly classed red
-  // where it is shaded (joints, hips), and the team is the colour most of the group has.
+  // where it is shaded (joints, hips), and the team is the colour most of the group has once
+  // red that is not a band is set aside (below).
   std::array<Blob, kMaxBlobs> groups;
+  constexpr Blob kNoBox = {MAX_SAL_COLS, MAX_SAL_ROWS, -1, -1, 0, Unclassified, -1, 0, 0};
+  const auto addTo = [](Blob& box, const Blob& o) {
+    box.minX = std::min(box.minX, o.minX), box.maxX = std::max(box.maxX, o.maxX);
+    box.minY = std::min(box.minY, o.minY), box.maxY = std::max(box.maxY, o.maxY);
+    box.count += o.count, box.red += o.red, box.blue += o.blue;
+  };
   for (int i = 0; i < numBlobs; ++i) {
     Blob& b = blobs[static_cast<std::size_t>(i)];
     if (b.group != -1) continue;
     b.group = numGroups;
     Blob gr = b;
+    // Each colour's own box: the red one to tell a band from scattered red, the blue one to
+    // stand for the group when its red is not a band (below).
+    Blob redBox = kNoBox, blueBox = kNoBox;
+    addTo(b.c == Red ? redBox : blueBox, b);
     for (bool grown = true; grown;) {
       grown = false;
       for (int j = 0; j < numBlobs; ++j) {
@@ -259,7 +270,22 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
         gr.minY = std::min(gr.minY, o.minY), gr.maxY = std::max(gr.maxY, o.maxY);
         gr.count += o.count;
         gr.red += o.red, gr.blue += o.blue;
+        addTo(o.c == Red ? redBox : blueBox, o);
         grown = true;
+      }
+    }
+    // §4.8: robot red is the red team's pink band, a solid patch (on the simulated robots at
+    // least 47% of its box at saliency resolution). Red pixels scattered over the group
+    // (under 35% of the box of its red: on the real frames almost every red group of frames
+    // 000-119 is such, none a robot's band) are shade on the dark blue trim, or dark
+    // background things beyond the field that the table calls red (the cases, cables and
+    // shelves of 027-039, the blinds of 005-015): they say nothing about a robot, and the
+    // group stands or falls by its blue.
+    if (redBox.count > 0) {
+      const int redArea = (redBox.maxX - redBox.minX + 1) * (redBox.maxY - redBox.minY + 1);
+      if (redBox.count * 100 < redArea * p.robotBandMinFillPercent) {
+        gr = blueBox;
+        if (gr.count == 0) continue;
       }
     }
     gr.c = gr.red > gr.blue ? Red : Blue;
@@ -315,17 +341,47 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     // Cut by the top border, the robot must reach beyond it: its head would be in view if
     // its feet are less than its height down, and colours at the top row above its head.
     if ((!cutAtTop && span < p.robotMinSpan * expH) || span > p.robotMaxSpan * expH || (cutAtTop && vFeet > expH)) continue;
+    // Enough colour for a robot this near: a band (a third of the height wide, a fourteenth
+    // tall) covers 2.4% of the height squared; at least a fifth of that (sensed at
+    // saliency resolution). Less is a speck of the colour on something else (the red speck
+    // above 018's robot, a few shaded pixels on the cases of 021, 027, 034).
+    const float expHSal = expH / static_cast<float>(D);
+    if (static_cast<float>(gr.count) < p.robotMinColourOfHeightSq * expHSal * expHSal) continue;
+    // Not a sliver at the border: cut by the top border, at least a tenth of the robot's
+    // height in view (less is its feet alone, indistinguishable from the chroma fringe of
+    // a line there: 044, 047, 051); cut by a side border, at least a quarter of its height
+    // wide (a narrow strip of colour along the side border is a curtain's or a wall's edge:
+    // 031, 059). Simulated robots at the borders keep more than that in view.
+    if (cutAtTop && vFeet < p.robotMinInViewAtTop * expH) continue;
     const float widthPx = static_cast<float>((gr.maxX - gr.minX + 1) * D);
-    if (widthPx > p.robotMaxWidth * expH || widthPx < p.robotMinWidth * expH) continue;
+    const bool cutAtSide = gr.minX <= 0 || gr.maxX >= cols - 1;
+    if (widthPx > p.robotMaxWidth * expH || widthPx < p.robotMinWidth * expH ||
+        (cutAtSide && widthPx < p.robotMinWidthAtSide * expH)) continue;
+    // Colours spread wider than most of a robot's height yet covering almost none of their
+    // box are specks across the background joined into one group, not one robot's trim or
+    // band (the blinds and bags left of the goal in 009-015, the shelves of 033-038: where
+    // such a group's box centre fell on a robot by the wall it did so by chance).
+    if (widthPx > p.robotSparseMaxWidth * expH &&
+        gr.count * 100 < (gr.maxX - gr.minX + 1) * (gr.maxY - gr.minY + 1) * p.robotSparseFillPercent)
+      continue;
     // What lies between the colours and the feet: a robot's shell is white (grey where
     // shaded, which the table calls green); much black is a case or cables beyond the field
     // whose dark parts the table calls red, much orange is the ball (its reddish rim).
-    int black = 0, orange = 0, area = 0;
+    int black = 0, orange = 0, white = 0, area = 0;
     for (int x = gr.minX; x <= gr.maxX; ++x) {
       const std::uint8_t* col = s.column(x);
-      for (int y = gr.minY; y < std::min(feet, rows); ++y) black += col[y] == Black, orange += col[y] == Orange;
+      for (int y = gr.minY; y < std::min(feet, rows); ++y)
+        black += col[y] == Black, orange += col[y] == Orange, white += col[y] == White;
       area += std::max(0, std::min(feet, rows) - gr.minY);
     }
+    // The white body: a Nao's shell is white, so a robot whose colours are in view shows
+    // white between them and its feet (on frames 000-119 every robot at least 43%, the
+    // simulated ones 35%); colours over green are a dark object at the field edge (the
+    // cases and bags of 000, 005, 021, 031). Legs cut by the top border are often shaded,
+    // which the table calls green: for them only some white (5%: not a blue patch alone,
+    // 115's goal part).
+    const int minWhitePercent = gr.minY > 1 ? p.robotMinWhitePercent : p.robotMinWhitePercentCut;
+    if (white * 100 < area * minWhitePercent) continue;
     if (black * 100 > area * p.robotMaxBlackPercent || orange * 100 > area * p.robotMaxOrangePercent) continue;
     const ImageBox colours = {gr.minX * D, gr.minY * D, gr.maxX * D + D - 1, gr.maxY * D + D - 1};
     bool drop = false;
@@ -348,6 +404,12 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     const int mid = (colours.left + colours.right) / 2;
     ImageBox box = {std::max(0, mid - halfW), std::max(0, std::min(colours.top, static_cast<int>(vFeet - expH))),
                     std::min(cols * D - 1, mid + halfW), std::min(rows * D - 1, static_cast<int>(vFeet) + D - 1)};
+    // Cut by a side border (colours within 2 columns of it), the robot's middle is at or
+    // beyond its colours' middle: what is in view reaches from its colours to the border
+    // (widened about the colours' middle, the box would stretch away from the border by half
+    // a robot: 035's robot by the wall).
+    if (gr.maxX >= cols - 3) box.left = colours.left;
+    if (gr.minX <= 2) box.right = colours.right;
     // Two groups of one robot (a band split by an arm): one detection.
     bool merged = false;
     for (int i = 0; i < out.numRobots && !merged; ++i) {

@@ -48,11 +48,20 @@ struct VisionParams {
   int robotMaxBlackPercent = 25;       // [T] of the pixels from the colours down to the feet (a dark
                                        // wall shows between the legs)
   int robotMaxOrangePercent = 20;      // [T]
+  int robotBandMinFillPercent = 35;    // [T] red (the pink band) fills at least this much of its
+                                       // box; less is shade or background (simulated bands >= 47)
   float robotHeightMm = 580;           // digest §3.1: a standing Nao V3 (573 mm) and its hair
   float robotMinSpan = 0.3f;           // [T] colours reach this part of the height above the feet
   float robotMaxSpan = 1.1f;           // [T] colours higher than this: not the robot (crossbar)
   float robotMaxWidth = 1.3f;          // [T] colours wider than this times the height
   float robotMinWidth = 0.12f;         // [T] narrower: a curtain's or a post's edge
+  float robotMinWidthAtSide = 0.25f;   // [T] colours touching a side border: at least this wide
+  float robotMinColourOfHeightSq = 0.005f;  // [T] colour pixels per (height in saliency px)^2
+  float robotSparseMaxWidth = 0.8f;    // [T] colours wider than this times the height ...
+  int robotSparseFillPercent = 5;      // [T] ... must fill this much of their box
+  float robotMinInViewAtTop = 0.1f;    // [T] colours cut by the top border: this much in view
+  int robotMinWhitePercent = 30;       // [T] white from the colours to the feet (colours in view)
+  int robotMinWhitePercentCut = 5;     // [T] the same, colours cut by the top border
 
   // §4.14 ball.
   int fineScanThreshold = 15;      // [C] FINE_SCAN_THRESHOLD (region pixels)
