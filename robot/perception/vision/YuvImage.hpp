@@ -31,11 +31,14 @@ struct YuvImage {
   std::uint8_t u(int u, int v) const { return row(v)[((u & ~1) << 1) + 1]; }
   std::uint8_t v(int u, int v) const { return row(v)[((u & ~1) << 1) + 3]; }
   // The four bytes Y U Y V of the pair holding pixel u, with u's own Y in the low byte.
-  std::uint32_t yuyvWord(int u, int v) const {
-    const std::uint8_t* p = row(v) + ((u & ~1) << 1);
+  std::uint32_t yuyvWord(int u, int v) const { return yuyvWordOf(row(v), u); }
+  // The same from a row already found (a scan along one row finds it once).
+  static std::uint32_t yuyvWordOf(const std::uint8_t* row, int u) {
+    const std::uint8_t* p = row + ((u & ~1) << 1);
     const std::uint32_t y0 = p[u & 1 ? 2 : 0];
     return y0 | static_cast<std::uint32_t>(p[1]) << 8 | static_cast<std::uint32_t>(p[3]) << 24;
   }
+  static std::uint8_t vOf(const std::uint8_t* row, int u) { return row[((u & ~1) << 1) + 3]; }
   bool valid() const {
     return data && width > 0 && width % 2 == 0 && (rowStep == 1 || rowStep == 2) &&
            height > 0 && height % rowStep == 0 && strideBytes >= 2 * width;
