@@ -114,6 +114,41 @@ TEST(Pipeline, BodyRowsBecomeBackground) {
   EXPECT_TRUE(out.ballSeen);
 }
 
+// §4.6: the robot's own shoulder in front of a post's lower part (the head turned far to one
+// side) ends the scan down at the shoulder's edge; that row is not the post's base, whose
+// kinematics would put the post too far.
+TEST(Pipeline, APostBaseHiddenByTheRobotsOwnBodyIsNotTakenForItsBase) {
+  // The post's base is at row 199; the shoulder covers it from `shoulderRow` down.
+  for (const int shoulderRow : {180, 150}) {  // below the field edge (row 160), and over it
+    SCOPED_TRACE(shoulderRow);
+    Frame f = scene(false);
+    f.rect(60, shoulderRow, 170, 479, vtest::WHITE);
+    auto g = vtest::geometry(20);
+    for (int u = 60; u <= 170; ++u) g.bodyRow[static_cast<std::size_t>(u)] = static_cast<std::uint16_t>(shoulderRow);
+    Vision vis(vtest::table());
+    VisionFrame out;
+    vis.process(f.image(), g, out);
+    ASSERT_EQ(out.numPosts, 1);
+    const PostDetection& p = out.posts[0];
+    EXPECT_NEAR(p.box.bottom, shoulderRow - 1, 4);  // where the scan stopped: the shoulder's edge
+    EXPECT_FALSE(p.bottomSeen);
+    EXPECT_TRUE(p.distanceFromWidth);  // 22 px of a 100 mm post, not the ground under that row
+    const auto atShoulder = g.pixelToRR(110.5f, static_cast<float>(shoulderRow - 1));
+    ASSERT_TRUE(atShoulder);
+    EXPECT_NE(p.rr.distance, atShoulder->distance);
+  }
+  // The fault without the body rows: the shoulder's edge below the field edge is taken for the
+  // base, 20 rows above the true one, and kinematics puts the post that much further.
+  Frame f = scene(false);
+  f.rect(60, 180, 170, 479, vtest::WHITE);
+  Vision vis(vtest::table());
+  VisionFrame plain;
+  vis.process(f.image(), vtest::geometry(20), plain);
+  ASSERT_EQ(plain.numPosts, 1);
+  EXPECT_TRUE(plain.posts[0].bottomSeen);
+  EXPECT_NEAR(plain.posts[0].box.bottom, 179, 4);
+}
+
 TEST(Pipeline, RejectsMalformedFramesAndMismatchedGeometry) {
   const Frame f = scene(true);
   Vision vis(vtest::table());

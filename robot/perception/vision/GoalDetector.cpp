@@ -109,6 +109,17 @@ bool measurePost(const FullRes& img, Colour goal, const Candidate& c, const Visi
   return true;
 }
 
+// §4.6: the robot's own shoulder, arm or leg in front of a post's lower part ends the scan down
+// at its edge, and kinematics on that row would put the post too far (20 rows too high at 2 m is
+// about a metre). A bottom within marginPx of the body rows of the post's columns is not taken
+// for the base, as one at the image's edge is not.
+bool baseMeetsOwnBody(const kinematics::CameraGeometry& g, const ImageBox& b, int marginPx) {
+  const int last = std::min(b.right, kinematics::CameraIntrinsics::MAX_WIDTH - 1);
+  for (int u = std::max(0, b.left); u <= last; ++u)
+    if (b.bottom + marginPx >= static_cast<int>(g.bodyRow[static_cast<std::size_t>(u)])) return true;
+  return false;
+}
+
 }  // namespace
 
 void detectGoals(const FullRes& img, const Saliency& s, const FieldEdgeResult& edge,
@@ -147,6 +158,7 @@ void detectGoals(const FullRes& img, const Saliency& s, const FieldEdgeResult& e
       PostDetection post;
       if (!measurePost(img, goal, cands[static_cast<std::size_t>(i)], p, post)) continue;
       const ImageBox& b = post.box;
+      if (post.bottomSeen && baseMeetsOwnBody(g, b, p.bodyMarginPx)) post.bottomSeen = false;
       const int w = b.right - b.left + 1, h = b.bottom - b.top + 1;
       // §4.15.3 sanity checks.
       const bool whole = post.topSeen && post.bottomSeen;

@@ -100,6 +100,7 @@ const ParamKey PARAM_KEYS[] = {
     ParamKey{"vision.goals.post_diameter_mm", nullptr, &VisionParams::goalPostDiameterMm, 1, 1000, "digest §3.1: GOAL_POST_DIAMETER (mm)"},
     ParamKey{"vision.goals.max_width_distance_mm", nullptr, &VisionParams::maxWidthDistanceMm, 0, 20000, "§4.15: MAX_DIST_FOR_GOAL_POST_WIDTH (mm)"},
     ParamKey{"vision.goals.horizon_margin", nullptr, &VisionParams::horizonMarginPx, 0, 480, "§4.15.4: near to the horizon (camera px)"},
+    ParamKey{"vision.goals.body_margin", &VisionParams::bodyMarginPx, nullptr, 0, 480, "§4.6: a post's bottom this near the robot's own body is not its base (camera px)"},
 };
 
 }  // namespace

@@ -99,6 +99,9 @@ struct VisionParams {
   float goalPostDiameterMm = 100;  // digest §3.1 GOAL_POST_DIAMETER
   float maxWidthDistanceMm = 4500;  // [C] MAX_DIST_FOR_GOAL_POST_WIDTH
   float horizonMarginPx = 20;      // §4.15.4: "near to the horizon"
+  // §4.6: a post's bottom this close to the robot's own body rows is the body's edge, not the
+  // base (the box model's few mm of spare and the camera pose's error, in camera px).
+  int bodyMarginPx = 6;
 };
 
 }  // namespace vision
