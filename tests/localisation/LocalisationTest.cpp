@@ -529,6 +529,47 @@ TEST(ParticleFilter, GenerationFollowsTheReportsPriorities) {
   EXPECT_FALSE(pf.active());
 }
 
+// A particle filter started on a suspicion (the kidnap factor, no pick-up) keeps the pose
+// believed so far among its particles: where the generation's particles only come near the
+// truth (one post: a circle 10 degrees a particle, 220 mm apart at 2.5 m), the collapse lands on
+// the believed pose when it is right, not on the nearest circle particle; the odometry moves it
+// until a frame generates. Without it the same frames collapse 200 mm off.
+TEST(ParticleFilter, TheBelievedPoseIsOneMoreHypothesis) {
+  const LocalisationConfig cfg;
+  const FieldModel field(cfg);
+  const field::Point L = field.post(vision::Yellow, vision::PostSide::Left);
+  // Half-way between two of the circle's particles (every 10 degrees round the left post).
+  const float a = 185 * DEG, d = 2500;
+  const float x = L.x + d * std::cos(a), y = L.y + d * std::sin(a);
+  const Pose truth{x, y, std::atan2(L.y - y, L.x - x) - 0.2f};
+  FrameObs one, two;
+  one.numPosts = 1;
+  one.posts[0] = post(truth, L, vision::Yellow, vision::PostSide::Left);
+  two.numPosts = 2;
+  two.posts[0] = one.posts[0];
+  two.posts[1] = post(truth, field.post(vision::Yellow, vision::PostSide::Right), vision::Yellow, vision::PostSide::Right);
+  const auto collapse = [&](ParticleFilter& pf, std::size_t* made) {
+    Eigen::Vector3f out;
+    if (pf.update(one, out)) return out;
+    if (made) *made = pf.particles().size();
+    for (int i = 0; i < 60; ++i)
+      if (pf.update(two, out)) return out;
+    ADD_FAILURE() << "no collapse in 60 frames";
+    return out;
+  };
+  ParticleFilter with(cfg, field), without(cfg, field);
+  // Believed 300 mm behind, and walked 300 mm forward before the first frame.
+  with.start(Eigen::Vector3f(truth.x - 300 * std::cos(truth.theta), truth.y - 300 * std::sin(truth.theta), truth.theta));
+  with.predict({300, 0, 0});
+  without.start();
+  std::size_t madeWith = 0, madeWithout = 0;
+  const Eigen::Vector3f w = collapse(with, &madeWith), wo = collapse(without, &madeWithout);
+  EXPECT_EQ(madeWith, madeWithout + 1);
+  EXPECT_LT(std::hypot(w[0] - truth.x, w[1] - truth.y), 20);
+  EXPECT_LT(headingError(w[2], truth.theta), 1 * DEG);
+  EXPECT_GT(std::hypot(wo[0] - truth.x, wo[1] - truth.y), 150) << "the circle was expected to miss the truth";
+}
+
 // Two posts without a width-wise fix: particles along the circle of the subtended angle, each
 // seeing the posts at their observed bearings, the truth among them; no collapse on one frame.
 TEST(ParticleFilter, TwoPostsWithoutAWidthwiseFixMakeTheCircle) {

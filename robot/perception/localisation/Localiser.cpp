@@ -29,9 +29,12 @@ void Localiser::setPose(float x, float y, float theta, float sdXY, float sdTheta
   converged_ = true;
 }
 
-void Localiser::kidnapped(float factor) {
+void Localiser::kidnapped(float factor, bool keepIncumbent) {
   kf_.setKidnapFactor(factor);
-  if (!pf_.active()) pf_.start();
+  if (!pf_.active()) {
+    if (keepIncumbent) pf_.start(kf_.mean());
+    else pf_.start();
+  }
   converged_ = false;
   pfFromFactor_ = false;
 }
@@ -156,7 +159,8 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
       updatePose(obs_);
       poseUs_ = std::max(poseUs_, in.frame->timestampUs);
       if (!pf_.active() && kf_.kidnapFactor() > cfg_.kidnapThreshold) {
-        kidnapped(kf_.kidnapFactor());
+        // Suspected, not known (no pick-up): the pose so far stays a hypothesis.
+        kidnapped(kf_.kidnapFactor(), true);
         pfFromFactor_ = true;
       } else if (!pf_.active() && globalRejected_ > cfg_.globalRejectLost) {
         // Locked out: the estimate is wrong and the outlier test now refuses the observations

@@ -51,7 +51,7 @@ class Localiser {
 
  private:
   void updatePose(const FrameObs& obs);
-  void kidnapped(float factor);
+  void kidnapped(float factor, bool keepIncumbent = false);
   void changeEnds(vision::Colour opponent);
 
   LocalisationConfig cfg_;

@@ -29,16 +29,25 @@ ParticleFilter::ParticleFilter(const LocalisationConfig& cfg, const FieldModel& 
 void ParticleFilter::start() {
   active_ = true;
   particles_.clear();
+  haveIncumbent_ = false;
+}
+
+void ParticleFilter::start(const Eigen::Vector3f& incumbent) {
+  start();
+  haveIncumbent_ = incumbent.allFinite();
+  incumbent_ = incumbent;
 }
 
 void ParticleFilter::predict(const Odometry& d) {
   if (!std::isfinite(d.forward) || !std::isfinite(d.left) || !std::isfinite(d.turn)) return;
-  for (Particle& p : particles_) {
-    const float c = std::cos(p.theta), s = std::sin(p.theta);
-    p.x += d.forward * c - d.left * s;
-    p.y += d.forward * s + d.left * c;
-    p.theta = units::normaliseAngle(p.theta + d.turn);
-  }
+  const auto move = [&](float& x, float& y, float& theta) {
+    const float c = std::cos(theta), s = std::sin(theta);
+    x += d.forward * c - d.left * s;
+    y += d.forward * s + d.left * c;
+    theta = units::normaliseAngle(theta + d.turn);
+  };
+  for (Particle& p : particles_) move(p.x, p.y, p.theta);
+  if (haveIncumbent_) move(incumbent_[0], incumbent_[1], incumbent_[2]);  // until a frame generates
 }
 
 void ParticleFilter::add(float x, float y, float theta) {
@@ -47,6 +56,14 @@ void ParticleFilter::add(float x, float y, float theta) {
 }
 
 bool ParticleFilter::generate(const FrameObs& obs) {
+  // Only with the generation's own particles: alone it would collapse at once, on nothing seen.
+  if (!generateFromObservations(obs)) return false;
+  if (haveIncumbent_) add(incumbent_[0], incumbent_[1], incumbent_[2]);
+  haveIncumbent_ = false;  // once: weighed out, it is not made again
+  return true;
+}
+
+bool ParticleFilter::generateFromObservations(const FrameObs& obs) {
   particles_.clear();
   // §5.5.4 priority 1: two posts give the one pose the Kalman filter would compute.
   if (obs.numPosts == 2) {

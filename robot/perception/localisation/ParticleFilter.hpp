@@ -24,6 +24,14 @@ class ParticleFilter {
   ParticleFilter(const LocalisationConfig& cfg, const FieldModel& field);
 
   void start();  // drop every particle; the next frame generates new ones
+  // The same, and the pose believed so far joins the next frame's particles as one more
+  // hypothesis: when a run of bad observations, not a kidnap, raised the kidnap factor, the
+  // believed pose explains the frames that follow and survives beside whatever the generation
+  // made, so no wrong particle set collapses on its own (the realistic tour: edge misreads in the
+  // centre circle started the filter, and a post 4.3 m away collapsed 8 particles onto a pose
+  // 1.4 m off in 0.2 s while the Kalman filter's pose was 30 mm from the truth). A wrong one is
+  // weighed out like any other particle.
+  void start(const Eigen::Vector3f& incumbent);
   void stop() { active_ = false; particles_.clear(); }
   bool active() const { return active_; }
 
@@ -38,6 +46,7 @@ class ParticleFilter {
 
  private:
   bool generate(const FrameObs& obs);
+  bool generateFromObservations(const FrameObs& obs);
   void weighPost(Particle& p, const PostObs& o) const;
   void weighEdge(Particle& p, const EdgeObs& o) const;
   void add(float x, float y, float theta);
@@ -46,6 +55,8 @@ class ParticleFilter {
   const FieldModel& field_;
   bool active_ = false;
   std::vector<Particle> particles_;
+  bool haveIncumbent_ = false;
+  Eigen::Vector3f incumbent_ = Eigen::Vector3f::Zero();
 };
 
 }  // namespace loc
