@@ -34,6 +34,11 @@ SensorValues posture(float accX, float accZ, float kg) {
 const SensorValues standing = posture(0, -9.81f, 5);
 const SensorValues onFront = posture(9.81f, 0, 0);  // the Nao's accelerometer rises leaning forward
 const SensorValues onBack = posture(-9.81f, 0, 0);
+SensorValues onSide(float accY) {
+  SensorValues s = posture(0, 0, 0);
+  s.sensors[S::InertialAccY] = accY;
+  return s;
+}
 
 std::vector<Keyframe> script(float ms) {
   Keyframe k;
@@ -84,6 +89,22 @@ TEST(FallGuard, LyingGoesLimpThenGetsUpTheRightWay) {
     t.run(standing, 100, Body::STAND);
     EXPECT_EQ(t.guard->overriding(), Body::NONE);
     EXPECT_EQ(t.d->current(), Body::STAND) << "behaviour has the robot back";
+  }
+}
+
+// On a side (the realistic tours: 2 of 10 ended with the robot lying on its side for good, the
+// report's "in practice never happened" being 2010's robots): GETUP_BACK, whose roll over the
+// right side ends face down, where the front get-up stands it up (getup_tool play --sideways:
+// from either side).
+TEST(FallGuard, LyingOnASideRollsOverWithTheBackGetup) {
+  for (const float accY : {9.81f, -9.81f}) {
+    Tree t;
+    t.run(standing, 20);
+    t.run(onSide(accY), 10);
+    EXPECT_EQ(t.d->current(), Body::DEAD) << "limp while it comes to rest";
+    t.run(onSide(accY), 40);
+    EXPECT_EQ(t.d->current(), Body::GETUP_BACK);
+    EXPECT_EQ(t.guard->getups(), 1u);
   }
 }
 

@@ -198,7 +198,9 @@ int play(const po::variables_map& vm) {
   GetupScripts scripts;
   scripts.front = loadPosFile(vm.count("pos") && front ? vm["pos"].as<std::string>() : posDir + "/getupFront.pos");
   scripts.back = loadPosFile(vm.count("pos") && !front ? vm["pos"].as<std::string>() : posDir + "/getupBack.pos");
-  const std::vector<TrialCondition> conditions = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
+  std::vector<TrialCondition> conditions = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
+  if (vm.count("sideways"))  // the same pushes turned 90 degrees: onto a side (left for front, right for back)
+    for (TrialCondition& c : conditions) c = {c.sensorSeed, -c.pushY, c.pushX};
   int ok = 0;
   for (std::size_t i = 0; i < conditions.size(); ++i) {
     std::printf("try %zu: push (%.2f, %.2f) N s\n", i + 1, conditions[i].pushX, conditions[i].pushY);
@@ -366,6 +368,7 @@ int main(int argc, char** argv) {
       "sigma", po::value<double>()->default_value(8), "search: deg, size of a change")(
       "search-seed", po::value<unsigned>()->default_value(7), "search: its random seed")(
       "asym", "search: vary the right side on its own (no mirroring)")(
+      "sideways", "play: push the robot over sideways (front: to its left, back: to its right)")(
       "robots", po::value<std::string>(), "search: score on these variation seeds, e.g. 2,3,5 (issue 16)")(
       "holds", "search: vary the keyframes' holds too (wait until the joints arrive, issue 16)")(
       "hand-z", po::value<double>()->default_value(0), "squat: mm, the hands at most this high")(

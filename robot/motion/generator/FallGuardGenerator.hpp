@@ -4,8 +4,9 @@
 //    arms are not driven into the ground;
 //  - lying on the front or back for 300 ms: GETUP_FRONT or GETUP_BACK (§6.11), which plays to
 //    its end whatever the sensors say half-way; lying still after it, the get-up is tried again;
-//  - lying on a side (no get-up, §7.4 "in practice never happened"): limp, until the robot
-//    rolls onto its front or back;
+//  - lying on a side (§7.4: "in practice never happened" with the 2010 robots; in the realistic
+//    simulator 2 of 10 tours ended with the robot lying on its side for good): GETUP_BACK, whose
+//    roll over the right side leaves it face down from either side, then GETUP_FRONT;
 // and passes the request through otherwise. The tree switches by priority (§6.3.3), so the
 // get-up interrupts a walk at once and the next behaviour request waits until it is done.
 #pragma once

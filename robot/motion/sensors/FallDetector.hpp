@@ -4,7 +4,7 @@
 //  - lying: the x magnitude passes 52 raw units (52/48 of 0.75 g = 0.81 g): the robot lies face
 //    down (accX > 0: the Nao's accelerometer rises when it leans forward) or face up (accX < 0),
 //    which selects the get-up; lying on a side (|accY| large, accX small) has no get-up in
-//    the report ("in practice never happened") and is reported as such;
+//    the report ("in practice never happened"): the fall guard rolls it over (GETUP_BACK);
 //  - picked up: less than 350 g on the 8 FSRs while not fallen: in a referee's hands.
 // The raw thresholds are applied to the low-passed accelerometer (ImuFilter) and must hold for
 // a few cycles, because a footfall or a push reads well over 1 g for one sample. The pick-up
@@ -39,7 +39,7 @@ enum class Posture : std::uint8_t {
   Falling,     // tilting past the falling threshold
   LyingFront,  // face down: GETUP_FRONT
   LyingBack,   // face up: GETUP_BACK
-  LyingSide,   // on a side: no get-up applies
+  LyingSide,   // on a side: the back get-up's roll (FallGuardGenerator)
 };
 const char* postureName(Posture p);
 
@@ -51,9 +51,9 @@ class FallDetector {
 
   Posture posture() const { return posture_; }
   bool fallen() const { return posture_ != Posture::Upright; }
-  // Lying for lyingCycles: time for the get-up (front or back).
+  // Lying for lyingCycles: time for the get-up (front, back, or the roll off a side).
   bool readyForGetup() const {
-    return (posture_ == Posture::LyingFront || posture_ == Posture::LyingBack) &&
+    return (posture_ == Posture::LyingFront || posture_ == Posture::LyingBack || posture_ == Posture::LyingSide) &&
            lyingFor_ >= config_.lyingCycles;
   }
   bool pickedUp() const { return pickedUp_; }  // light feet while not fallen

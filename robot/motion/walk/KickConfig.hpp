@@ -73,11 +73,13 @@ struct KickConfig {
   // back, 0.14-0.98 m). At 0.8 s no robot fell (ideal and realistic), seed 6 kicks 10.5 +- 12
   // deg off and 0.86-1.55 m, and the realistic per-robot medians' worst went 0.85 -> 1.19 m;
   // the kick takes 1.5 s longer (utils/motion/README.md, *Kicks over 10 robots x 20*).
+  // Kicked with the left foot (the same 10 x 20), robot 4 still fell once after the sweep with
+  // the foot put down in 0.6 s; in 1.0 s none fell with either foot, every distance unchanged.
   float backLiftS = 0.8f;
   float backPeriodBase = 0.8f;
   float backPeriodPerPower = 0.3f;
   float backPeriodMin = 0.45f;
-  float backLowerS = 0.6f;
+  float backLowerS = 1.0f;
 };
 
 }  // namespace walk
