@@ -483,33 +483,45 @@ TEST(OffNao, ASlowClientLosesMessagesNotTheRobot) {
   EXPECT_GT(robot.stats->dropped.load(), 0u);
 }
 
-// A client behind on the stream still gets every answer: the commands it sends are answered past
-// the full queue (Off-Nao's Auto Tune waits for each camera command's reply; one dropped reply
-// stalled it for good in a TSan run, the queue full of frames). Without that rule this fails: a
-// frame (600 KiB) in a 64 KiB queue drops everything behind it.
-TEST(OffNao, ASlowClientLosesStreamMessagesButNotItsAnswers) {
-  OffNaoConfig cfg = withSecret();
-  cfg.queueKb = 64;
-  Robot robot(cfg);
-  FramePump perception(robot, 640, 480, 0x10, 5);
-  Client c(robot.port());
-  c.receive();
-  c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 30}});
-  const auto waitForDrops = [&](std::uint64_t more) {
+// A robot with a 64 KiB queue per client, Perception handing it 640x480 frames every 5 ms, and
+// a client subscribed to 30 frames a second that reads nothing after its hello: its queue is
+// full (a frame, 600 KiB, goes in whole; what comes behind it is dropped).
+struct BehindClient {
+  static OffNaoConfig smallQueue() {
+    OffNaoConfig c = withSecret();
+    c.queueKb = 64;
+    return c;
+  }
+  Robot robot{smallQueue()};
+  FramePump perception{robot, 640, 480, 0x10, 5};
+  Client c{robot.port()};
+  BehindClient() {
+    c.receive();
+    c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 30}});
+  }
+  // True once `more` further stream messages were dropped (within 2 s).
+  bool dropped(std::uint64_t more) {
     const std::uint64_t from = robot.stats->dropped.load();
     for (int i = 0; i < 100 && robot.stats->dropped.load() < from + more; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     return robot.stats->dropped.load() >= from + more;
-  };
-  ASSERT_TRUE(waitForDrops(1));  // not reading: the queue is full
-  c.send({{"type", "command"}, {"secret", "wrong"}, {"command", "record"}, {"args", {{"action", "start"}}}});
-  for (int i = 0; i < 100 && robot.stats->refusedCount(Rejection::BadSecret) == 0; ++i)
+  }
+};
+
+// A client behind on the stream still gets every answer: the commands it sends are answered past
+// the full queue (Off-Nao's Auto Tune waits for each camera command's reply; one dropped reply
+// stalled it for good in a TSan run, the queue full of frames). Without that rule this fails.
+TEST(OffNao, ASlowClientLosesStreamMessagesButNotItsAnswers) {
+  BehindClient b;
+  ASSERT_TRUE(b.dropped(1));  // not reading: the queue is full
+  b.c.send({{"type", "command"}, {"secret", "wrong"}, {"command", "record"}, {"args", {{"action", "start"}}}});
+  for (int i = 0; i < 100 && b.robot.stats->refusedCount(Rejection::BadSecret) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_EQ(robot.stats->refusedCount(Rejection::BadSecret), 1u);
-  ASSERT_TRUE(waitForDrops(2));  // the queue was still full when the refusal was answered
+  ASSERT_EQ(b.robot.stats->refusedCount(Rejection::BadSecret), 1u);
+  ASSERT_TRUE(b.dropped(2));  // the queue was still full when the refusal was answered
   json answer;
   for (int i = 0; i < 200 && answer.is_null(); ++i) {
-    const json j = c.receive();
+    const json j = b.c.receive();
     ASSERT_FALSE(j.is_null()) << "the robot stopped sending after " << i << " messages";
     if (j.value("type", "") == "reply" && j.value("to", "") == "command") answer = j;
   }
@@ -521,26 +533,18 @@ TEST(OffNao, ASlowClientLosesStreamMessagesButNotItsAnswers) {
 // ...but a client that reads not even its answers is not given memory without end: past 64 KiB
 // of them behind the full queue it is closed.
 TEST(OffNao, AClientThatLeavesItsAnswersUnreadIsClosed) {
-  OffNaoConfig cfg = withSecret();
-  cfg.queueKb = 64;
-  Robot robot(cfg);
-  FramePump perception(robot, 640, 480, 0x10, 5);
-  Client c(robot.port());
-  c.receive();
-  c.send({{"type", "subscribe"}, {"parts", {"frames"}}, {"rateHz", 30}});
-  for (int i = 0; i < 100 && robot.stats->dropped.load() == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_GT(robot.stats->dropped.load(), 0u);
+  BehindClient b;
+  ASSERT_TRUE(b.dropped(1));
   // A ping's answer is about 40 bytes: 4000 of them are well past the slack.
   std::vector<std::uint8_t> pings;
   for (int i = 0; i < 4000; ++i) {
     const std::vector<std::uint8_t> one = frame(json{{"type", "ping"}});
     pings.insert(pings.end(), one.begin(), one.end());
   }
-  c.sendRaw(pings);
-  for (int i = 0; i < 150 && robot.stats->clients.load() > 0; ++i)
+  b.c.sendRaw(pings);
+  for (int i = 0; i < 150 && b.robot.stats->clients.load() > 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(robot.stats->clients.load(), 0u);  // (closed with unread input: a reset, not an end of stream)
+  EXPECT_EQ(b.robot.stats->clients.load(), 0u);  // (closed with unread input: a reset, not an end of stream)
 }
 
 }  // namespace
