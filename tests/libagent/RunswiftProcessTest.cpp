@@ -130,6 +130,11 @@ TEST(RunswiftProcess, ASecondRunswiftIsRefusedAndSaysWhy) {
   Child first(fakeRunswiftArgs(cfg.agent.names), false);
   ASSERT_TRUE(runUntil(host, 500, [&] { return host.status().runswiftPid == first.pid(); }));
   Child second(fakeRunswiftArgs(cfg.agent.names), true);
+  // The DCM keeps cycling while the second one starts and is refused: blocked in wait(), the
+  // first one got no frame, and on a loaded machine (a slow start of the second, or a sanitizer
+  // build) its 3 s timeout could end it before the checks below (the test's flake under load).
+  // Up to 60 s of the first one's cycles.
+  ASSERT_TRUE(runUntil(host, 6000, [&] { return !second.running(); })) << "the second runswift did not end";
   EXPECT_EQ(second.wait(), 3);
   const std::string err = second.stderrText();
   EXPECT_NE(err.find("another runswift (pid " + std::to_string(first.pid()) + ")"), std::string::npos) << err;
