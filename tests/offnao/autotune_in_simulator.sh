@@ -4,7 +4,7 @@
 # runswift, whose simulated camera takes the camera controls as a render scaling
 # (robot/perception/vision/camera/SimCameraControls.hpp); `offnao --autotune exposure=60` sets a
 # dark exposure through runswift's camera command and hill-climbs the image entropy from there for
-# 14 s. Passes if every command but hue's (not modelled) was taken, the best entropy is above the
+# 20 s. Passes if every command but hue's (not modelled) was taken, the best entropy is above the
 # start's, and the best settings let in more light than the dark start.
 #
 # The simulated robot's Off-Nao stream is on the fixed port 10125 (Simulation.cpp), so all of it
@@ -42,7 +42,12 @@ unshare -rn sh -c '
   # allocations (tests/offnao/OffNaoRun.hpp); findings in the app itself still count.
   LSAN_OPTIONS="suppressions=$src/tests/offnao/qt-lsan.supp:print_suppressions=0" \
   TSAN_OPTIONS="suppressions=$src/tests/offnao/qt-tsan.supp:print_suppressions=0" \
-  "$src/tests/offnao/with_xvfb.sh" "$offnao" --connect 127.0.0.1:10125 --secret s3cret --rate 30 \
+  # --rate 4: a stream the tool keeps up with. The answers of the robot to the camera commands go
+  # out behind the frames already queued (its queue and the socket buffers, megabytes): a client
+  # that asks for more than it reads gets each answer seconds late. Under TSan the tool reads
+  # about 2.6 MB/s against 30 frames/s of 18 MB/s, and CI saw 1 trial in 20 s; at 4 a second
+  # (2.4 MB/s) the TSan build made 17-18 trials, the plain one 19. (This block is inside sh -c single quotes: no apostrophes.)
+  "$src/tests/offnao/with_xvfb.sh" "$offnao" --connect 127.0.0.1:10125 --secret s3cret --rate 4 \
       --autotune exposure=60 --seconds 20 --screenshot-dir "$dir" --tab camera >> "$dir/offnao.out" 2>&1
   echo "offnao exit $?" >> "$dir/offnao.out"
   kill $simpid 2>/dev/null
