@@ -1,5 +1,5 @@
-// §4.9 the saliency scan's histograms: counted in packed registers (Saliency.cpp), they must
-// equal a plain count of the classified image, at every frame size up to the largest (where
+// §4.9 the saliency scan's histograms: counted 16 rows at a time after the scan (Saliency.cpp),
+// those of HIST_COLOURS and Background must equal a plain count of the classified image, at every frame size up to the largest (where
 // a row has 320 samples and a column 240), with odd column counts, and with the body painted.
 // Built twice: with the scan's SSE2 path and (test_vision_saliency_portable) without it.
 #include <gtest/gtest.h>
@@ -61,7 +61,9 @@ void check(const Case& k) {
       ++xh[c][static_cast<std::size_t>(x)];
       ++yh[c][static_cast<std::size_t>(y)];
     }
-  for (int c = 0; c < NUM_COLOURS; ++c) {
+  std::vector<Colour> counted(HIST_COLOURS.begin(), HIST_COLOURS.end());
+  counted.push_back(Background);
+  for (Colour c : counted) {
     for (int x = 0; x < s->cols; ++x)
       ASSERT_EQ(s->xHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(x)], xh[static_cast<std::size_t>(c)][static_cast<std::size_t>(x)])
           << colourNames[static_cast<std::size_t>(c)] << " column " << x;

@@ -1,6 +1,7 @@
 #include "perception/vision/Saliency.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -84,6 +85,70 @@ void prefetchSaliencyStart(const YuvImage& im) {
     for (int k = 0; k < rowBytes; k += 64) __builtin_prefetch(im.row(y * SALIENCY_DENSITY) + k);
 }
 
+namespace {
+
+// §4.9 the histograms, counted from the classified columns after the scan, for HIST_COLOURS
+// only. Counted in the scan (a 64-bit word of byte counters a column, one for the row, every
+// class) they cost three instructions a pixel and their unpacking 25k a frame (callgrind).
+void countHistograms(Saliency& s) {
+  const int cols = s.cols, rows = s.rows;
+  constexpr int NH = static_cast<int>(HIST_COLOURS.size());
+  for (Colour c : HIST_COLOURS) {
+    std::fill_n(s.xHist[c].begin(), cols, std::uint16_t{0});
+    std::fill_n(s.yHist[c].begin(), rows, std::uint16_t{0});
+  }
+#if RS_SALIENCY_SSE2
+  // The counted classes are three consecutive values: one range test finds the 16-row
+  // stretches holding any of them, and most hold none (a column is mostly green and white).
+  // Only those are counted, pixel by pixel from the comparison masks' bits.
+  static_assert(Yellow + 1 == Blue && Blue + 1 == Red && HIST_COLOURS[0] == Yellow &&
+                HIST_COLOURS[2] == Red, "HIST_COLOURS are Yellow, Blue, Red");
+  static_assert(MAX_SAL_ROWS % 16 == 0, "a column is whole 16-byte vectors");
+  const int nv = (rows + 15) / 16;
+  // The last vector's bytes past `rows` are another frame's or zero: masked off.
+  const int tailBits = rows - (nv - 1) * 16;
+  const unsigned tailMask = tailBits >= 16 ? 0xFFFFu : (1u << tailBits) - 1;
+  const __m128i lo = _mm_set1_epi8(static_cast<char>(Yellow)), span = _mm_set1_epi8(2);
+  const __m128i keys[2] = {_mm_set1_epi8(static_cast<char>(Yellow)), _mm_set1_epi8(static_cast<char>(Blue))};
+  for (int x = 0; x < cols; ++x) {
+    const std::uint8_t* col = s.column(x);
+    for (int v = 0; v < nv; ++v) {
+      const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + 16 * v));  // px is not 16-aligned
+      const __m128i d = _mm_sub_epi8(px, lo);  // 0..2 for the counted classes
+      unsigned any = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(d, span), d)));
+      if (v == nv - 1) any &= tailMask;
+      if (!any) continue;
+      const unsigned yel = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[0]))) & any;
+      const unsigned blu = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[1]))) & any;
+      const unsigned masks[3] = {yel, blu, any & ~(yel | blu)};
+      for (int h = 0; h < NH; ++h) {
+        unsigned m = masks[h];
+        if (!m) continue;
+        const Colour c = HIST_COLOURS[static_cast<std::size_t>(h)];
+        s.xHist[c][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(s.xHist[c][static_cast<std::size_t>(x)] + std::popcount(m));
+        for (; m; m &= m - 1) ++s.yHist[c][static_cast<std::size_t>(16 * v + std::countr_zero(m))];
+      }
+    }
+  }
+#else
+  std::array<std::int8_t, NUM_COLOURS> slot;
+  slot.fill(-1);
+  for (int h = 0; h < NH; ++h) slot[HIST_COLOURS[static_cast<std::size_t>(h)]] = static_cast<std::int8_t>(h);
+  for (int x = 0; x < cols; ++x) {
+    const std::uint8_t* col = s.column(x);
+    for (int y = 0; y < rows; ++y) {
+      const int h = slot[col[y]];
+      if (h < 0) continue;
+      const Colour c = HIST_COLOURS[static_cast<std::size_t>(h)];
+      ++s.xHist[c][static_cast<std::size_t>(x)];
+      ++s.yHist[c][static_cast<std::size_t>(y)];
+    }
+  }
+#endif
+}
+
+}  // namespace
+
 void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyGeometry& geo,
                    Saliency& s) {
   const int cols = im.width / SALIENCY_DENSITY, rows = im.height / SALIENCY_DENSITY;
@@ -91,19 +156,6 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
   s.rows = rows;
   const std::uint8_t* lut = table.cells();
   std::uint8_t* px = s.px.data();
-  // §4.9 optimisations. The histograms are counted in registers, not memory: a pixel of
-  // class c adds 1 << 8c to a 64-bit word, one byte a class. The table holds only the eight
-  // classes Unclassified..Black (Background is the body, painted below, never a table cell:
-  // ColourTable::parse checks it), so eight bytes hold them all. A row's word counts at most
-  // 160 pixels (every second one: two words alternate) and a column's at most 240 rows, so
-  // no byte overflows; they are unpacked once per row and once per frame. Incrementing
-  // counters in memory instead costs two instructions more a pixel, and consecutive pixels of
-  // one colour would wait on each other's store.
-  static constexpr std::array<std::uint64_t, NUM_COLOURS> INC = {
-      1ull << 0, 1ull << 8, 1ull << 16, 1ull << 24, 1ull << 32, 1ull << 40, 1ull << 48, 1ull << 56, 0};
-  static_assert(Background == 8 && NUM_COLOURS == 9, "one byte a class in a 64-bit word");
-  static_assert(MAX_SAL_ROWS <= 255 && MAX_SAL_COLS <= 2 * 255, "histogram bytes must not overflow");
-  std::array<std::uint64_t, MAX_SAL_COLS> colCount{};
   // The frame is fresh from the camera's DMA, never in the cache: row y + PREFETCH_ROWS is
   // fetched while row y is classified (a sampled row is 20 cache lines). One prefetch per
   // cache line consumed, interleaved with the classification, not the row's 20 prefetches in
@@ -118,23 +170,6 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
     // Past the last row the prefetches go to the row being read (already cached): no branch.
     const std::uint8_t* ahead = y + PREFETCH_ROWS < rows ? im.row((y + PREFETCH_ROWS) * SALIENCY_DENSITY) : p;
     std::uint8_t* out = px + y;
-    std::uint64_t even = 0, odd = 0;
-    auto classify = [&](int x) {
-      std::uint32_t w;
-      std::memcpy(&w, p + 2 * SALIENCY_DENSITY * x, 4);  // Y0 U Y1 V of pixel 4x
-      const std::uint8_t c = lut[ColourTable::indexOfWord(w)];
-      out[x * MAX_SAL_ROWS] = c;
-      return INC[c];
-    };
-    auto four = [&](int x) {  // four at a time: the loop's own counting a quarter as often
-      const std::uint64_t a = classify(x), b = classify(x + 1), c = classify(x + 2), d = classify(x + 3);
-      colCount[static_cast<std::size_t>(x)] += a;
-      colCount[static_cast<std::size_t>(x + 1)] += b;
-      colCount[static_cast<std::size_t>(x + 2)] += c;
-      colCount[static_cast<std::size_t>(x + 3)] += d;
-      even += a + c;
-      odd += b + d;
-    };
     int x = 0;
     // Eight sampled pixels are one 64-byte cache line of the row: one prefetch each.
     static_assert(2 * SALIENCY_DENSITY * 8 == 64, "eight sampled pixels a cache line");
@@ -142,47 +177,32 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
       __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
       alignas(16) std::uint32_t idx[8];
       cellIndices8(p + 2 * SALIENCY_DENSITY * x, idx);
-      std::uint64_t w[8];
-#pragma GCC unroll 8  // GCC -O2 otherwise keeps it a loop with w[] on the stack
-      for (int k = 0; k < 8; ++k) {
-        const std::uint8_t c = lut[idx[k]];
-        out[(x + k) * MAX_SAL_ROWS] = c;
-        w[k] = INC[c];
-        colCount[static_cast<std::size_t>(x + k)] += w[k];
-      }
-      even += (w[0] + w[2]) + (w[4] + w[6]);
-      odd += (w[1] + w[3]) + (w[5] + w[7]);
+#pragma GCC unroll 8
+      for (int k = 0; k < 8; ++k) out[(x + k) * MAX_SAL_ROWS] = lut[idx[k]];
     }
     if (x < cols) __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
-    for (; x + 4 <= cols; x += 4) four(x);
     for (; x < cols; ++x) {
-      const std::uint64_t a = classify(x);
-      colCount[static_cast<std::size_t>(x)] += a;
-      (x & 1 ? odd : even) += a;
+      std::uint32_t w;
+      std::memcpy(&w, p + 2 * SALIENCY_DENSITY * x, 4);  // Y0 U Y1 V of pixel 4x
+      out[x * MAX_SAL_ROWS] = lut[ColourTable::indexOfWord(w)];
     }
-    for (int c = 0; c < Background; ++c)
-      s.yHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(y)] =
-          static_cast<std::uint16_t>((even >> (8 * c) & 0xFF) + (odd >> (8 * c) & 0xFF));
-    s.yHist[Background][static_cast<std::size_t>(y)] = 0;
-  }
-  for (int x = 0; x < cols; ++x) {
-    const std::uint64_t w = colCount[static_cast<std::size_t>(x)];
-    for (int c = 0; c < Background; ++c)
-      s.xHist[static_cast<std::size_t>(c)][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(w >> (8 * c) & 0xFF);
-    s.xHist[Background][static_cast<std::size_t>(x)] = 0;
   }
   // §4.9: below each column's body row the saliency image is Background, and the later
-  // scans stop there. The histograms count it as Background too.
+  // scans stop there. Its histograms come from the body rows.
+  static_assert(Background == 8 && NUM_COLOURS == 9, "Background is the last class");
+  std::array<std::uint16_t, MAX_SAL_ROWS + 1> bodyStarts{};
   for (int x = 0; x < cols; ++x) {
-    for (int y = geo.body[static_cast<std::size_t>(x)]; y < rows; ++y) {
-      std::uint8_t& c = px[x * MAX_SAL_ROWS + y];
-      --s.xHist[c][static_cast<std::size_t>(x)];
-      --s.yHist[c][static_cast<std::size_t>(y)];
-      c = Background;
-      ++s.xHist[Background][static_cast<std::size_t>(x)];
-      ++s.yHist[Background][static_cast<std::size_t>(y)];
-    }
+    const int b = std::clamp<int>(geo.body[static_cast<std::size_t>(x)], 0, rows);
+    std::memset(px + x * MAX_SAL_ROWS + b, Background, static_cast<std::size_t>(rows - b));
+    s.xHist[Background][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(rows - b);
+    ++bodyStarts[static_cast<std::size_t>(b)];
   }
+  int inBody = 0;  // the columns whose body starts on or above row y
+  for (int y = 0; y < rows; ++y) {
+    inBody += bodyStarts[static_cast<std::size_t>(y)];
+    s.yHist[Background][static_cast<std::size_t>(y)] = static_cast<std::uint16_t>(inBody);
+  }
+  countHistograms(s);
 }
 
 }  // namespace vision

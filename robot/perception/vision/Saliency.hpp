@@ -28,10 +28,18 @@ struct SaliencyGeometry {
 void computeSaliencyGeometry(const kinematics::CameraGeometry& g, int cols, int rows,
                              SaliencyGeometry& out);
 
+// The classes whose histograms the later stages read: the goal colours (§4.15.1, both
+// histograms) and the robot colours (the robot detector's columns, xHist). Background's are
+// counted too (from the body rows, not the pixels).
+inline constexpr std::array<Colour, 3> HIST_COLOURS = {Yellow, Blue, Red};
+
 struct Saliency {
   int cols = 0, rows = 0;
   // px[x * MAX_SAL_ROWS + y]: the colour of camera pixel (4x, 4y).
   std::array<std::uint8_t, MAX_SAL_COLS * MAX_SAL_ROWS> px{};
+  // Per column and per row, of the classes in HIST_COLOURS and of Background; the other
+  // classes' rows stay 0 (no stage reads them, and counting every class was a third of the
+  // scan's instructions).
   std::array<std::array<std::uint16_t, MAX_SAL_COLS>, NUM_COLOURS> xHist{};  // per column
   std::array<std::array<std::uint16_t, MAX_SAL_ROWS>, NUM_COLOURS> yHist{};  // per row
 
