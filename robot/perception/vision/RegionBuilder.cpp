@@ -277,6 +277,19 @@ int RegionBuilder::scanColumn(const Saliency& s, int x, int start, const VisionP
         // Any other run ends on orange or on more than one green in a row.
         if (c == Orange) {
           endAt(y - 1 - greens, Green, greens);  // the orange starts a ball run
+        } else if (c != Green && y + 8 <= rows) {
+          // A stretch of one colour (a line's or a robot's white, a band) at once: each of its
+          // pixels would add itself and clear `greens`, nothing else. Pixel by pixel the runs
+          // cost ~20 instructions a pixel (callgrind).
+          std::uint64_t w;
+          std::memcpy(&w, col + y, 8);
+          const std::uint64_t d = w ^ (0x0101010101010101ull * c);
+          const int n = !d ? 8 : std::endian::native == std::endian::little ? std::countr_zero(d) / 8 : 1;
+          packed += INC[c] * static_cast<std::uint64_t>(n);
+          if (c == Red || c == Blue) robotLo = std::min(robotLo, y), robotHi = std::max(robotHi, y + n - 1);
+          greens = 0;
+          y += n - 1;
+          continue;
         } else {
           add(c);
           greens = (greens + 1) & -static_cast<int>(c == Green);
