@@ -177,6 +177,11 @@ void buildSaliency(const YuvImage& im, const ColourTable& table, const SaliencyG
       __builtin_prefetch(ahead + 2 * SALIENCY_DENSITY * x);
       alignas(16) std::uint32_t idx[8];
       cellIndices8(p + 2 * SALIENCY_DENSITY * x, idx);
+#if RS_SALIENCY_SSE2
+      // The indices are read back from memory, one load each: GCC otherwise extracts them
+      // from the registers (pshufd, punpckhdq, movd: two instructions a pixel, not one).
+      asm volatile("" : : "m"(idx) : "memory");
+#endif
 #pragma GCC unroll 8
       for (int k = 0; k < 8; ++k) out[(x + k) * MAX_SAL_ROWS] = lut[idx[k]];
     }
