@@ -52,20 +52,23 @@ namespace {
 inline void cellIndices8(const std::uint8_t* p, std::uint32_t* idx) {
 #if RS_SALIENCY_SSE2
   // Four at a time in SSE2: the same bits as indexOfWord, Y>>2 to 12-17, V>>2 to 6-11 and
-  // U>>2 to 0-5, by shifts and masks (SSE2 has no 32-bit multiply). Six instructions for
+  // U>>2 to 0-5 (SSE2 has no 32-bit multiply; its 16-bit multiply-add does). Six instructions for
   // four pixels where the scalar way takes six a pixel; with the gather of the sampled words
   // (every second 32-bit word) the stage went from 326k to 259k instructions a frame
   // (callgrind, buildSaliency inclusive) and 1-2 us faster: what remains is mostly waiting
   // for the frame.
-  const __m128i mY = _mm_set1_epi32(0x3F000), mV = _mm_set1_epi32(0xFC0), mU = _mm_set1_epi32(0x3F);
+  // U and V as 16-bit lanes: (Y0 + 256 U) >> 10 is U >> 2 and (Y1 + 256 V) >> 10 is V >> 2;
+  // one multiply-add of the lane pair by (1, 64) puts them at bits 0-5 and 6-11. Y0 >> 2 to
+  // 12-17 by a shift and a mask. Five operations for four pixels where the three masked
+  // shifts took eight (callgrind: ~1 instruction a pixel less).
+  const __m128i mY = _mm_set1_epi32(0x3F000), uv = _mm_set1_epi32(0x00400001);
   for (int h = 0; h < 2; ++h) {
     const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 32 * h));
     const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 32 * h + 16));
     // Words 0 and 2 of each: the sampled pixels' Y0 U Y1 V (words 1 and 3 are the pixels between).
     const __m128i w = _mm_castps_si128(_mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(2, 0, 2, 0)));
     const __m128i i = _mm_or_si128(_mm_and_si128(_mm_slli_epi32(w, 10), mY),
-                                   _mm_or_si128(_mm_and_si128(_mm_srli_epi32(w, 20), mV),
-                                                _mm_and_si128(_mm_srli_epi32(w, 10), mU)));
+                                   _mm_madd_epi16(_mm_srli_epi16(w, 10), uv));
     _mm_store_si128(reinterpret_cast<__m128i*>(idx + 4 * h), i);
   }
 #else
