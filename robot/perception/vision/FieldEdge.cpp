@@ -201,6 +201,9 @@ void detectFieldEdge(const Saliency& s, const SaliencyGeometry& geo, const Visio
           block += (d <= thr) & (d >= -thr);
         }
         count += block;
+        // The rest cannot lift it above the best (a tie does not replace it): stop counting.
+        // The same lines, a fraction of the count (callgrind).
+        if (count + (na - i - 8) <= best) break;
       }
       if (count <= best) continue;
       if (line == 1 && cutsOff(t1, t2, t3)) continue;
