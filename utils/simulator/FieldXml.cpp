@@ -106,6 +106,23 @@ std::string fieldXml(const SimConfig& config) {
   o << "    <geom name=\"carpet\" type=\"plane\" material=\"carpet\" size=\"" << nums({carpetX, carpetY, 0.1})
     << "\" contype=\"" << WORLD_BIT << "\" conaffinity=\"" << (WORLD_BIT | allRobotBits()) << "\" group=\""
     << GROUP_FLOOR << "\" friction=\"0.5 0.005 0.0001\" condim=\"3\"/>\n";
+  goal(o, f, true);
+  goal(o, f, false);
+  return o.str();
+}
+
+std::string fieldMarkingsXml(const SimConfig& config) {
+  const FieldGeometry& f = config.field;
+  const double carpetX = (f.length / 2 + f.borderLength) * MM;
+  const double carpetY = (f.width / 2 + f.borderWidth) * MM;
+  std::ostringstream o;
+  // Issue 15's match speed: everything here is visual only (contype 0), and in a body of its own
+  // (no joint: welded to the world, static for the renderer and the rays as before). MuJoCo 2.2's
+  // broadphase pairs the world body with every body and tries each of its geoms against each geom
+  // of that body, whatever their contype, five times a DCM cycle: the 87 painted line segments in
+  // the world body were 87 of its 105 geoms, and a 6-robot cycle's collision detection spent most
+  // of its time rejecting them. A body whose geoms cannot collide is left out of the broadphase.
+  o << "    <body name=\"" << MARKINGS_BODY << "\">\n";
   o << "    <geom name=\"floor\" type=\"plane\" material=\"floor\" size=\"" << nums({carpetX + 8, carpetY + 8, 0.1})
     << "\" pos=\"0 0 -0.005\" contype=\"0\" conaffinity=\"0\" group=\"" << GROUP_FLOOR << "\"/>\n";
 
@@ -139,8 +156,7 @@ std::string fieldXml(const SimConfig& config) {
     const double a = 2 * M_PI * i / segments;
     line(o, "circle_" + std::to_string(i), r * std::cos(a), r * std::sin(a), halfChord, h, a + M_PI / 2);
   }
-  goal(o, f, true);
-  goal(o, f, false);
+  o << "    </body>\n";
   return o.str();
 }
 

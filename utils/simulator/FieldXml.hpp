@@ -11,8 +11,13 @@ namespace sim {
 // <asset> entries: one specular-free material per colour of the world and the robots.
 std::string materialsXml(const Colours& colours);
 
-// <worldbody> content: lights, floor, carpet, field lines, goals (not the ball).
+// <worldbody> content: lights, the carpet and both goals: what collides (not the ball).
 std::string fieldXml(const SimConfig& config);
+
+// <worldbody> content: the floor and the painted lines, visual only, in a static body named
+// MARKINGS_BODY (FieldXml.cpp says why they are not in the world body).
+inline constexpr const char* MARKINGS_BODY = "markings";
+std::string fieldMarkingsXml(const SimConfig& config);
 
 // The ball's <body> with its free joint, named "ball".
 std::string ballXml(const SimConfig& config);

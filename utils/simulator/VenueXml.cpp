@@ -211,7 +211,9 @@ std::string venueMaterialsXml(const SimConfig& config) {
 
 std::string venueXml(const SimConfig& config) {
   if (!config.venue.enabled) return "";
-  return Hall(config).xml();
+  // In a static body of its own, not the world body: MuJoCo 2.2 tries every world-body geom
+  // against every body's geoms each collision pass, contype or not (fieldMarkingsXml, FieldXml.cpp).
+  return "    <body name=\"venue\">\n" + Hall(config).xml() + "    </body>\n";
 }
 
 }  // namespace sim

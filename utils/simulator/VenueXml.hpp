@@ -17,8 +17,8 @@ namespace sim {
 // <asset> entries the hall's geoms use (empty when the venue is off).
 std::string venueMaterialsXml(const SimConfig& config);
 
-// <worldbody> content: the walls with their windows, the boards round the carpet, tables,
-// people and the ceiling lamps (empty when the venue is off).
+// <worldbody> content: a static body named "venue" holding the walls with their windows, the
+// boards round the carpet, tables, people and the ceiling lamps (empty when the venue is off).
 std::string venueXml(const SimConfig& config);
 
 }  // namespace sim

@@ -47,8 +47,10 @@ std::string worldXml(const SimConfig& config, const UrdfRobot& nao, const std::v
     << "    <headlight ambient=\"0.45 0.45 0.45\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "  </visual>\n";
   o << "  <asset>\n" << materialsXml(config.colours) << venueMaterialsXml(config) << "  </asset>\n";
-  o << "  <worldbody>\n" << fieldXml(config) << venueXml(config) << ballXml(config);
+  o << "  <worldbody>\n" << fieldXml(config) << ballXml(config);
   for (const RobotXml& r : parts) o << r.body;
+  // Last, so the bodies, geoms and lights that collide or move keep their ids and their order.
+  o << fieldMarkingsXml(config) << venueXml(config);
   o << "  </worldbody>\n";
   o << "  <actuator>\n";
   for (const RobotXml& r : parts) o << r.actuators;
