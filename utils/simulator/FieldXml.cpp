@@ -106,8 +106,17 @@ std::string fieldXml(const SimConfig& config) {
   o << "    <geom name=\"carpet\" type=\"plane\" material=\"carpet\" size=\"" << nums({carpetX, carpetY, 0.1})
     << "\" contype=\"" << WORLD_BIT << "\" conaffinity=\"" << (WORLD_BIT | allRobotBits()) << "\" group=\""
     << GROUP_FLOOR << "\" friction=\"0.5 0.005 0.0001\" condim=\"3\"/>\n";
-  goal(o, f, true);
-  goal(o, f, false);
+  // Each goal in a static body of its own (no joint: welded to the world) rather than in the world
+  // body, for the match speed (issue 15): MuJoCo 2.2 tries every geom of the world body against
+  // every geom of every body in each of a cycle's five collision passes, while a body's geoms go
+  // through its sort-and-sweep broadphase and meet only what is near them. The contacts are the
+  // same; only their order in the solver differs when a goal is touched (the contacts of a goal now
+  // follow those of the world body), so such a run rounds differently from before.
+  for (const bool positiveX : {true, false}) {
+    o << "    <body name=\"" << (positiveX == f.yellowGoalAtPositiveX ? "yellow" : "blue") << "_goal\">\n";
+    goal(o, f, positiveX);
+    o << "    </body>\n";
+  }
   return o.str();
 }
 

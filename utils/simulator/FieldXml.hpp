@@ -11,7 +11,8 @@ namespace sim {
 // <asset> entries: one specular-free material per colour of the world and the robots.
 std::string materialsXml(const Colours& colours);
 
-// <worldbody> content: lights, the carpet and both goals: what collides (not the ball).
+// <worldbody> content: lights, the carpet and both goals (each a static body, "yellow_goal" and
+// "blue_goal"): what collides (not the ball).
 std::string fieldXml(const SimConfig& config);
 
 // <worldbody> content: the floor and the painted lines, visual only, in a static body named
