@@ -37,9 +37,13 @@ class Slowstop : public Generator {
   void stop() override {
     if (!stopping_) left_ = stopTicks_;
     stopping_ = true;
+    ++stops;
   }
-  void reset() override { stopping_ = false; }
-  int ticks = 0;
+  void reset() override {
+    stopping_ = false;
+    ++resets;
+  }
+  int ticks = 0, stops = 0, resets = 0;
 
  private:
   int stopTicks_, left_ = 0;
@@ -238,6 +242,30 @@ TEST(DistributedGenerator, EqualPriorityWaitsForTheRunningActionToStop) {
   }
   EXPECT_EQ(d.current(), Body::STAND);
   EXPECT_GE(ticks, 5);  // it waited for the walk to finish stopping
+}
+
+TEST(DistributedGenerator, ActionsOfOneGeneratorChangeWithoutStoppingIt) {
+  // FAST and WALK share the FastWalk (walk/WalkGenerators.cpp): going from one to the other
+  // must neither stop the walk nor reset it, or the robot stands still and starts again.
+  DistributedGenerator d;
+  auto walk = std::make_shared<Slowstop>(50);
+  d.set(Body::FAST, walk);
+  d.set(Body::WALK, walk);
+  tick(d, ask(Body::FAST));
+  tick(d, ask(Body::WALK));
+  EXPECT_EQ(d.current(), Body::WALK);
+  EXPECT_TRUE(walk->isActive());
+  EXPECT_EQ(walk->stops, 0);
+  EXPECT_EQ(walk->resets, 1);  // only the first switch, from DEAD
+  tick(d, ask(Body::FAST));
+  EXPECT_EQ(d.current(), Body::FAST);
+  EXPECT_EQ(walk->stops, 0);
+  EXPECT_EQ(walk->resets, 1);
+  // A different generator of the same priority still waits for the walk to stop.
+  d.set(Body::KICK, std::make_shared<Slowstop>(1));
+  tick(d, ask(Body::KICK));
+  EXPECT_EQ(d.current(), Body::FAST);
+  EXPECT_EQ(walk->stops, 1);
 }
 
 TEST(DistributedGenerator, HigherPriorityInterruptsAtOnce) {

@@ -41,7 +41,14 @@ JointValues DistributedGenerator::makeJoints(const ActionCommand::All& request,
   const ActionType wanted = resolve(request.body.actionType);
   if (wanted != current_) {
     Generator& running = *slots_[current_].generator;
-    if (ActionCommand::priority(wanted) > ActionCommand::priority(current_)) {
+    if (slots_[wanted].generator == slots_[current_].generator) {
+      // Two actions served by one generator (FAST and WALK are both FastWalk unless motion.walk
+      // is Slow): it goes on with the new request. Stopping it first brought the robot to a
+      // standstill and reset it into a fresh start each time GotoPoint changed between its
+      // states A and B (§7.5.1), ~2.5 s lost at every tour waypoint, and the walk-off after
+      // it fell in most realistic-profile tours (issue 16).
+      current_ = wanted;
+    } else if (ActionCommand::priority(wanted) > ActionCommand::priority(current_)) {
       switchTo(wanted);  // §6.3.3: a higher priority interrupts at once
     } else {
       running.stop();

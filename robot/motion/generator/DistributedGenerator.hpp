@@ -1,7 +1,8 @@
 // DistributedGenerator (§6.3.3): one generator per body action. When behaviour asks for a
 // different action, the running generator is asked to stop and the switch happens once it
 // reports inactive (a walk finishes its step); an action of higher priority switches at once
-// (a get-up kills a walk). NONE keeps whatever is running. An action with no generator in
+// (a get-up kills a walk); two actions one generator serves (FAST and WALK) change without
+// a stop. NONE keeps whatever is running. An action with no generator in
 // this build falls back to STAND, and says so once in the log.
 // The HeadGenerator overrides the head unless the body generator uses the head.
 #pragma once
