@@ -29,7 +29,7 @@ GetupScripts loadGetupScripts(const std::string& posDir) {
   return {loadPosFile((d / "getupFront.pos").string()), loadPosFile((d / "getupBack.pos").string())};
 }
 
-std::vector<TrialCondition> scenarioConditions(unsigned seed, int tries, bool front) {
+std::vector<TrialCondition> scenarioConditions(unsigned seed, int tries, bool front, bool sideways) {
   // The draws of GetupScenario.cpp, in its order: the sensor seed, then the push's x and y.
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -39,6 +39,7 @@ std::vector<TrialCondition> scenarioConditions(unsigned seed, int tries, bool fr
     c.sensorSeed = static_cast<unsigned>(rng());
     c.pushX = (front ? 1 : -1) * (4 + u(rng));
     c.pushY = u(rng);
+    if (sideways) c = {c.sensorSeed, -c.pushY, c.pushX};
     out.push_back(c);
   }
   return out;

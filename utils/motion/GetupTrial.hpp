@@ -29,8 +29,10 @@ struct TrialCondition {
   double pushX = 4, pushY = 0;
 };
 // The conditions of `motion_scenarios getup --seed seed --tries tries`: forwards 3-5 N s for
-// the front, backwards for the back, up to 1 N s sideways.
-std::vector<TrialCondition> scenarioConditions(unsigned seed, int tries, bool front);
+// the front, backwards for the back, up to 1 N s sideways. `sideways`: the same pushes turned
+// 90 degrees, onto the robot's left side (front) or its right (back), where the fall guard
+// rolls it over with the back get-up (§7.4 has no get-up from a side).
+std::vector<TrialCondition> scenarioConditions(unsigned seed, int tries, bool front, bool sideways = false);
 
 struct TrialOptions {
   double timeout = 20;       // s after the push

@@ -198,9 +198,8 @@ int play(const po::variables_map& vm) {
   GetupScripts scripts;
   scripts.front = loadPosFile(vm.count("pos") && front ? vm["pos"].as<std::string>() : posDir + "/getupFront.pos");
   scripts.back = loadPosFile(vm.count("pos") && !front ? vm["pos"].as<std::string>() : posDir + "/getupBack.pos");
-  std::vector<TrialCondition> conditions = scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front);
-  if (vm.count("sideways"))  // the same pushes turned 90 degrees: onto a side (left for front, right for back)
-    for (TrialCondition& c : conditions) c = {c.sensorSeed, -c.pushY, c.pushX};
+  const std::vector<TrialCondition> conditions =
+      scenarioConditions(vm["seed"].as<unsigned>(), vm["tries"].as<int>(), front, vm.count("sideways") > 0);
   int ok = 0;
   for (std::size_t i = 0; i < conditions.size(); ++i) {
     std::printf("try %zu: push (%.2f, %.2f) N s\n", i + 1, conditions[i].pushX, conditions[i].pushY);

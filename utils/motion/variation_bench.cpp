@@ -18,7 +18,7 @@
 //     `--first-seed 1 --robots 5`, then `--first-seed 6 --robots 5 --walk.fast.slip... `).
 //
 //   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick,odometry]
-//                   [--getup-tries 5] [--getup-sides front,back] [--kick-tries 5] [--random-seconds 60]
+//                   [--getup-tries 5] [--getup-sides front,back] [--getup-sideways] [--kick-tries 5] [--random-seconds 60]
 //                   [--kick-kinds forward,side,backward] [--kick-actions kick,slow] [--kick-foot right|left]
 // Every simulator key (--latency.command_ms 40, ...) and walk option is taken over each profile.
 #include <boost/program_options.hpp>
@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
       "what", po::value<std::string>()->default_value("walk,random,getup,kick"), "the measurements, comma-separated")(
       "getup-tries", po::value<int>()->default_value(5), "pushes per side per robot")(
       "getup-sides", po::value<std::string>()->default_value("front,back"), "get-up: the sides pushed onto, comma-separated")(
+      "getup-sideways", "get-up: the pushes turned 90 degrees, onto a side (front: left, back: right; the fall guard rolls it over)")(
       "kick-tries", po::value<int>()->default_value(5), "kicks per robot, of each kind and action")(
       "kick-kinds", po::value<std::string>()->default_value("forward"), "kicks: forward, side, backward, comma-separated")(
       "kick-actions", po::value<std::string>()->default_value("kick"),
@@ -251,7 +252,7 @@ int main(int argc, char** argv) {
           f.frontUp = f.backUp = 0;
           for (const bool front : {true, false}) {
             if (!wantsSide(front)) continue;  // its count stays 0 and is not printed
-            for (const TrialCondition& c : scenarioConditions(seed, getupTries, front))
+            for (const TrialCondition& c : scenarioConditions(seed, getupTries, front, vm.count("getup-sideways") > 0))
               (front ? f.frontUp : f.backUp) += runGetupTrial(scripts, c, t).stood;
           }
         }
