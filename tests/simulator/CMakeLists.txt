@@ -5,7 +5,7 @@ runswift_add_test(NAME test_sim_units LABEL simulator
           GroundTruthTest.cpp
   LIBS sim_world)
 runswift_add_test(NAME test_sim_physics LABEL simulator TIMEOUT 300
-  SOURCES StandTest.cpp SensorsTest.cpp BallTest.cpp DeterminismTest.cpp PhysicsStepTest.cpp
+  SOURCES StandTest.cpp SensorsTest.cpp BallTest.cpp DeterminismTest.cpp PhysicsStepTest.cpp SonarRaysTest.cpp
   LIBS sim_world)
 runswift_add_test(NAME test_sim_referee LABEL simulator
   SOURCES RefereeTest.cpp

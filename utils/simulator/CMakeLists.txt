@@ -13,7 +13,7 @@ target_link_libraries(sim_urdf PUBLIC rs_types PRIVATE Boost::boost runswift_war
 
 add_library(sim_world STATIC
   SimConfig.cpp FieldXml.cpp VenueXml.cpp RobotXml.cpp WorldXml.cpp MotorModel.cpp FootSensors.cpp
-  GroundTruth.cpp YuvFrame.cpp CameraRenderer.cpp SimWorld.cpp WorldSetup.cpp Png.cpp)
+  GroundTruth.cpp YuvFrame.cpp CameraRenderer.cpp SonarRays.cpp SimWorld.cpp WorldSetup.cpp Png.cpp)
 target_include_directories(sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(sim_world SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 target_compile_definitions(sim_world PRIVATE

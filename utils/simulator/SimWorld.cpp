@@ -12,6 +12,7 @@
 #include "CameraRenderer.hpp"
 #include "FootSensors.hpp"
 #include "MotorModel.hpp"
+#include "SonarRays.hpp"
 #include "Urdf.hpp"
 #include "WorldXml.hpp"
 #include "types/Coords.hpp"
@@ -28,6 +29,8 @@ constexpr S::SensorCode BUTTON_SENSOR[BUTTONS] = {S::ChestBoardButton, S::LFootB
                                                   S::RFootBumperLeft, S::RFootBumperRight};
 constexpr double FALLEN_TILT = 50 * M_PI / 180;  // rad from vertical
 constexpr double FALLEN_HEIGHT = 0.15;           // m of torso height
+// Sonar hears goals, robots and the ball, not the carpet or its paint (geom groups, MjcfText.hpp).
+constexpr std::array<mjtByte, mjNGROUP> SONAR_GROUPS = {1, 0, 1, 1, 0, 0};
 
 }  // namespace
 
@@ -218,6 +221,7 @@ SimWorld::SimWorld(const SimConfig& config, const std::vector<RobotSetup>& setup
   bool varied = false;
   for (const auto& r : robots_) varied |= r->variation.massScale != 1;
   if (varied) mj_setConst(m_, d_);  // the derived masses and inertias after the scaling
+  sonarRays_ = std::make_unique<SonarRays>(m_, SONAR_GROUPS);
   geomRobot_.assign(m_->ngeom, -1);
   for (int g = 0; g < m_->ngeom; ++g) {
     const int root = m_->body_rootid[m_->geom_bodyid[g]];
@@ -583,12 +587,14 @@ void SimWorld::sampleSonar(int robot) {
     r.sonar.fill(Sn::ERROR_VALUE);
     return;
   }
-  // Sonar hears goals, robots and the ball, not the carpet or its paint.
-  const mjtByte groups[mjNGROUP] = {1, 0, 1, 1, 0, 0};
+  const auto& groups = SONAR_GROUPS;
   const double half = config_.sensors.sonarHalfAngle * M_PI / 180;
   for (int side = 0; side < 2; ++side) {
     const mjtNum* p = d_->site_xpos + 3 * r.sonarSite[side];
     const mjtNum* R = d_->site_xmat + 9 * r.sonarSite[side];
+    // Only what a ray can meet within the sonar's range matters (SonarRays.hpp); the margin
+    // covers the 1e-4 m steps below.
+    sonarRays_->near(d_, p, body::Sonar::MAX_RANGE + 0.05, sonarGeoms_);
     std::vector<double> hits;
     for (int ia = -2; ia <= 2; ++ia)
       for (int ib = -1; ib <= 1; ++ib) {
@@ -601,9 +607,9 @@ void SimWorld::sampleSonar(int robot) {
         double travelled = 0;
         for (int tries = 0; tries < 8; ++tries) {  // step through the robot's own shell and the carpet
           int geom = -1;
-          const mjtNum dist = mj_ray(m_, d_, start, dir, groups, 1, -1, &geom);
+          const mjtNum dist = sonarRays_->cast(d_, sonarGeoms_, start, dir, &geom);
           if (dist < 0) break;
-          // mj_ray does not filter planes by group in MuJoCo 2.2, so check the group here too.
+          // Planes come whatever their group (as from mj_ray in MuJoCo 2.2), so check the group here too.
           const int group = m_->geom_group[geom];
           if (geomRobot_[geom] != robot && group >= 0 && group < mjNGROUP && groups[group]) {
             hits.push_back(travelled + dist);

@@ -35,6 +35,7 @@ struct mjData_;
 namespace sim {
 
 class CameraRenderer;
+class SonarRays;
 
 enum class Camera { Top, Bottom };
 enum class Button { Chest, LeftFootLeft, LeftFootRight, RightFootLeft, RightFootRight };
@@ -178,6 +179,8 @@ class SimWorld {
   int ballBody_ = -1;
   int ballQpos_ = -1, ballDof_ = -1;
   std::vector<int> geomRobot_;  // robot index owning each geom, -1 for the world
+  std::unique_ptr<SonarRays> sonarRays_;
+  std::vector<int> sonarGeoms_;  // sampleSonar's geoms near the sensor, kept between calls
   std::uint64_t cycle_ = 0;
   std::unique_ptr<CameraRenderer> renderer_;
   std::unique_ptr<GroundTruthWriter> truthWriter_;
