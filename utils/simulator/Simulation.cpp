@@ -450,6 +450,11 @@ void Simulation::dcmCycle(bool stepWorld) {
     for (int i = 0; i < robotCount(); ++i) {
       Robot& r = *robots_[static_cast<std::size_t>(i)];
       if (r.setup.runswift == RunswiftMode::None || r.parked) continue;
+      // Its commands are there already (most robots most cycles: they came while the simulator
+      // waited for an earlier one): the wait below would return at once whatever its timeout,
+      // so the checks that choose the timeout (a waitpid, libagent's lock test: system calls,
+      // 1.4 % of a perfect-perception match's simulator thread) are not made.
+      if (r.agent->waitForCommands(0)) continue;
       if (r.process && !r.process->running()) continue;  // nobody to wait for
       // A button robot is waited for from the moment its start script has run (the clicks).
       if (r.setup.runswift == RunswiftMode::Button && !alive(r.agent->status().runswiftPid) &&
