@@ -24,6 +24,14 @@ int skipGreen(const std::uint8_t* col, int y, int rows) {
       std::memcpy(&w, col + y, 8);
       if (const std::uint64_t d = w ^ GREENS) return y + std::countr_zero(d) / 8;
     }
+    // The last rows as one more word, the bytes past `rows` masked off (the column array
+    // is MAX_SAL_ROWS long).
+    if (y < rows && y + 8 <= MAX_SAL_ROWS) {
+      std::uint64_t w;
+      std::memcpy(&w, col + y, 8);
+      const std::uint64_t d = (w ^ GREENS) & (~0ull >> (8 * (8 - (rows - y))));
+      return d ? y + std::countr_zero(d) / 8 : rows;
+    }
   }
   while (y < rows && col[y] == Green) ++y;
   return y;

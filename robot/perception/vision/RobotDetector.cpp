@@ -133,6 +133,14 @@ int nextRobotColour(const std::uint8_t* col, int y, int rows) {
     const int m = _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, blue), _mm_cmpeq_epi8(v, red)));
     if (m) return y + __builtin_ctz(static_cast<unsigned>(m));
   }
+  // The last rows as one more block, the bytes past `rows` masked off (the column array is
+  // MAX_SAL_ROWS long): row by row they were a third of this search (callgrind).
+  if (y < rows && y + 16 <= MAX_SAL_ROWS) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + y));
+    const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, blue), _mm_cmpeq_epi8(v, red)))) &
+                       ((1u << (rows - y)) - 1);
+    return m ? y + __builtin_ctz(m) : rows;
+  }
 #endif
   while (y < rows && col[y] != Blue && col[y] != Red) ++y;
   return y;
