@@ -104,7 +104,7 @@ TEST(RealFrames, RobotsAgainstLabels) {
   ASSERT_EQ(held.labelledRobots, 22);
   EXPECT_GE(tuned.robotRecall(), 0.80);
   EXPECT_GE(held.robotRecall(), 0.80);
-  EXPECT_GE(tuned.robotPrecision(), 0.86);  // floor (third pass: 44/51 = 86.3%); goal 0.90
+  EXPECT_GE(tuned.robotPrecision(), 0.90);  // the goal (fourth pass: 44/47 = 93.6%)
   EXPECT_GE(held.robotPrecision(), 0.90);
   EXPECT_GE(tuned.bandRight + held.bandRight, 63);  // third pass: all 63 matched with a visible band
   EXPECT_EQ(tuned.bandRight + held.bandRight, tuned.bandLabelled + held.bandLabelled);

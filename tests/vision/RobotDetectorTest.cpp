@@ -189,3 +189,28 @@ TEST(RobotDetector, ASliverAtTheSideBorderIsNoRobot) {
     EXPECT_EQ(sc.run().numRobots, cols == 14 ? 0 : 1) << cols << " columns";
   }
 }
+
+TEST(RobotDetector, AFewScatteredSpecksAreNoRobotAFewSolidOnesAreABand) {
+  // Issue 17, second pass: five blue pixels over a robot-sized white patch, a robot 28
+  // saliency rows tall there (under 0.8% of its height squared): scattered over 16-50 times
+  // their area they are the background's specks (real frames 014, 042, 043, 116; the code
+  // before reported them); as one solid patch they are a far or half-hidden band, reported.
+  for (const bool solid : {false, true}) {
+    Scene sc;
+    const VisionParams p;
+    float d = 1500;
+    while (sc.row(d) - sc.row(d, p.robotHeightMm) > 28) d += 100;
+    const int expH = sc.row(d) - sc.row(d, p.robotHeightMm);
+    const Nao n(sc, d, 70);
+    ASSERT_GE(n.head, 2);
+    ASSERT_LT(5.0f, p.robotFewColourOfHeightSq * static_cast<float>(expH * expH)) << expH;
+    ASSERT_GE(5.0f, p.robotMinColourOfHeightSq * static_cast<float>(expH * expH)) << expH;
+    if (solid) {
+      sc.paint(76, n.head + 2, 80, n.head + 2, Blue);
+    } else {
+      const int specks[5][2] = {{72, 1}, {76, 4}, {80, 7}, {84, 2}, {74, 10}};
+      for (const auto& k : specks) sc.paint(k[0], n.head + k[1], k[0], n.head + k[1], Blue);
+    }
+    EXPECT_EQ(sc.run().numRobots, solid ? 1 : 0) << (solid ? "solid" : "scattered") << ", d " << d;
+  }
+}

@@ -355,6 +355,15 @@ void detectRobotsStage2(const Saliency& s, const FieldEdgeResult& edge, const Vi
     // above 018's robot, a few shaded pixels on the cases of 021, 027, 034).
     const float expHSal = expH / static_cast<float>(D);
     if (static_cast<float>(gr.count) < p.robotMinColourOfHeightSq * expHSal * expHSal) continue;
+    // A few colour pixels scattered over their box, little for the distance: specks on the
+    // background beyond the field, not a robot (the wall's fittings at the left border of
+    // 014, the clutter along the top border of 042, 043, 116: 5-6 pixels over 16-50 times
+    // their number). A far or half-hidden band is as few but solid (a simulated robot's:
+    // 4 pixels filling a third of their box).
+    const int colourArea = (gr.maxX - gr.minX + 1) * (gr.maxY - gr.minY + 1);
+    if (gr.count < p.robotFewColourPixels && static_cast<float>(gr.count) < p.robotFewColourOfHeightSq * expHSal * expHSal &&
+        gr.count * 100 < colourArea * p.robotFewFillPercent)
+      continue;
     // Not a sliver at the border: cut by the top border, at least a tenth of the robot's
     // height in view (less is its feet alone, indistinguishable from the chroma fringe of
     // a line there: 044, 047, 051); cut by a side border, at least a quarter of its height

@@ -57,6 +57,9 @@ struct VisionParams {
   float robotMinWidth = 0.12f;         // [T] narrower: a curtain's or a post's edge
   float robotMinWidthAtSide = 0.25f;   // [T] colours touching a side border: at least this wide
   float robotMinColourOfHeightSq = 0.005f;  // [T] colour pixels per (height in saliency px)^2
+  int robotFewColourPixels = 7;        // [T] fewer colour pixels than this ...
+  float robotFewColourOfHeightSq = 0.008f;  // [T] ... must cover this part of the height^2
+  int robotFewFillPercent = 20;        // [T] ... or fill this much of their box (a band)
   float robotSparseMaxWidth = 0.8f;    // [T] colours wider than this times the height ...
   int robotSparseFillPercent = 5;      // [T] ... must fill this much of their box
   float robotMinInViewAtTop = 0.1f;    // [T] colours cut by the top border: this much in view
