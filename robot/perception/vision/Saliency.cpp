@@ -113,24 +113,39 @@ void countHistograms(Saliency& s) {
   const unsigned tailMask = tailBits >= 16 ? 0xFFFFu : (1u << tailBits) - 1;
   const __m128i lo = _mm_set1_epi8(static_cast<char>(Yellow)), span = _mm_set1_epi8(2);
   const __m128i keys[2] = {_mm_set1_epi8(static_cast<char>(Yellow)), _mm_set1_epi8(static_cast<char>(Blue))};
+  // The counted classes' rows of a vector (a bit a row), and their counting.
+  auto inRange = [&](__m128i px) {
+    const __m128i d = _mm_sub_epi8(px, lo);  // 0..2 for the counted classes
+    return _mm_cmpeq_epi8(_mm_min_epu8(d, span), d);
+  };
+  auto count = [&](int x, int v, __m128i px, unsigned any) {
+    const unsigned yel = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[0]))) & any;
+    const unsigned blu = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[1]))) & any;
+    const unsigned masks[3] = {yel, blu, any & ~(yel | blu)};
+    for (int h = 0; h < NH; ++h) {
+      unsigned m = masks[h];
+      if (!m) continue;
+      const Colour c = HIST_COLOURS[static_cast<std::size_t>(h)];
+      s.xHist[c][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(s.xHist[c][static_cast<std::size_t>(x)] + std::popcount(m));
+      for (; m; m &= m - 1) ++s.yHist[c][static_cast<std::size_t>(16 * v + std::countr_zero(m))];
+    }
+  };
   for (int x = 0; x < cols; ++x) {
     const std::uint8_t* col = s.column(x);
-    for (int v = 0; v < nv; ++v) {
-      const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + 16 * v));  // px is not 16-aligned
-      const __m128i d = _mm_sub_epi8(px, lo);  // 0..2 for the counted classes
-      unsigned any = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(d, span), d)));
-      if (v == nv - 1) any &= tailMask;
-      if (!any) continue;
-      const unsigned yel = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[0]))) & any;
-      const unsigned blu = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(px, keys[1]))) & any;
-      const unsigned masks[3] = {yel, blu, any & ~(yel | blu)};
-      for (int h = 0; h < NH; ++h) {
-        unsigned m = masks[h];
-        if (!m) continue;
-        const Colour c = HIST_COLOURS[static_cast<std::size_t>(h)];
-        s.xHist[c][static_cast<std::size_t>(x)] = static_cast<std::uint16_t>(s.xHist[c][static_cast<std::size_t>(x)] + std::popcount(m));
-        for (; m; m &= m - 1) ++s.yHist[c][static_cast<std::size_t>(16 * v + std::countr_zero(m))];
-      }
+    auto load = [&](int v) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(col + 16 * v)); };  // px is not 16-aligned
+    int v = 0;
+    // Two vectors a test (most pairs hold none), the last one alone with its mask.
+    for (; v + 2 < nv; v += 2) {
+      const __m128i a = load(v), b = load(v + 1);
+      const __m128i ra = inRange(a), rb = inRange(b);
+      if (!_mm_movemask_epi8(_mm_or_si128(ra, rb))) continue;
+      if (const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(ra))) count(x, v, a, m);
+      if (const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(rb))) count(x, v + 1, b, m);
+    }
+    for (; v < nv; ++v) {
+      const __m128i a = load(v);
+      const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(inRange(a))) & (v == nv - 1 ? tailMask : 0xFFFFu);
+      if (m) count(x, v, a, m);
     }
   }
 #else
