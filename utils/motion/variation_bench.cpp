@@ -18,7 +18,7 @@
 //     `--first-seed 1 --robots 5`, then `--first-seed 6 --robots 5 --walk.fast.slip... `).
 //
 //   variation_bench [--robots 10] [--profiles ideal,realistic] [--what walk,random,getup,kick,odometry]
-//                   [--getup-tries 5] [--getup-sides front,back] [--getup-sideways] [--kick-tries 5] [--random-seconds 60]
+//                   [--getup-tries 5] [--getup-sides front,back] [--getup-sideways] [--kick-tries 5] [--random-seconds 60] [--random-head-sweep 0]
 //                   [--kick-kinds forward,side,backward] [--kick-actions kick,slow] [--kick-foot right|left]
 // Every simulator key (--latency.command_ms 40, ...) and walk option is taken over each profile.
 #include <boost/program_options.hpp>
@@ -92,7 +92,10 @@ void forwardWalk(RigOptions o, RobotFigures& out) {
 }
 
 // Random omni-directional FastWalk commands (as `motion_scenarios random`): falls.
-int randomWalk(RigOptions o, double seconds) {
+// headSweep > 0: the head sweeps +-headSweep rad of yaw every 6 s at 0.4 of its speed, 0.15 rad
+// down, as behaviours/roles/tour.py's scan does while it walks (the head is 476 g of the robot's
+// 5 kg; the localisation tours fell where the random walk with a still head did not).
+int randomWalk(RigOptions o, double seconds, double headSweep) {
   o.x = 0;
   SimRig rig(o);
   rig.run(bodyRequest(Body::STAND), 1.0);
@@ -115,7 +118,19 @@ int randomWalk(RigOptions o, double seconds) {
       t = u(rng) * w.maxTurnRad;
     }
     bool fell = false;
-    rig.run(bodyRequest(Body::FAST, f, l, t), r > 1800 ? 1.0 : hold(rng), [&] { return fell = rig.fallen(); });
+    ActionCommand::All request = bodyRequest(Body::FAST, f, l, t);
+    // In 10 ms cycles; with the sweep, a new head target every 3 (Perception's 30 Hz).
+    long cycles = std::lround((r > 1800 ? 1.0 : hold(rng)) * 100);
+    while (!fell && cycles > 0) {
+      const long n = headSweep > 0 ? std::min(cycles, 3L) : cycles;
+      if (headSweep > 0) {
+        request.head.yaw = static_cast<float>(headSweep * std::sin(2 * M_PI * rig.seconds() / 6.0));
+        request.head.pitch = 0.15f;
+        request.head.yawSpeed = 0.4f;
+      }
+      rig.run(request, static_cast<double>(n) / 100, [&] { return fell = rig.fallen(); });
+      cycles -= n;
+    }
     if (fell) {
       ++falls;
       const sim::ObjectTruth n = rig.truth();
@@ -173,6 +188,7 @@ int main(int argc, char** argv) {
       "kicks asked for as KICK (kick) and/or as SLOW with power (slow, SlowWalk's kick), comma-separated")(
       "kick-foot", po::value<std::string>()->default_value("right"), "the kicking foot, right or left")(
       "random-seconds", po::value<double>()->default_value(60), "s of random omni-directional walking per robot")(
+      "random-head-sweep", po::value<double>()->default_value(0), "rad: the head sweeps +-this yaw every 6 s while walking at random (tour.py's scan: 1.6)")(
       "seed", po::value<unsigned>()->default_value(1), "sensor-noise, push, ball-placement and command seed");
   walk::addWalkOptions(desc);
   addRigOptions(desc);
@@ -244,7 +260,7 @@ int main(int argc, char** argv) {
           f.maxStrength = *std::max_element(v.strength.begin(), v.strength.end());
         }
         if (wants("walk")) forwardWalk(o, f);
-        if (wants("random")) f.randomFalls = randomWalk(o, randomSeconds);
+        if (wants("random")) f.randomFalls = randomWalk(o, randomSeconds, vm["random-head-sweep"].as<double>());
         if (wants("getup")) {
           TrialOptions t;
           t.config = rigConfig(o);
