@@ -30,7 +30,10 @@ void MotionAdapter::tick() {
                            frame.sensors.sensors[body::Sensors::InertialAngleY]);
   state_.missedFrames += frame.missedFrames;
   ++state_.ticks;
-  state_.activeAction = request.body.actionType;
+  // What runs: the fall guard's DEAD or get-up while it has the body, else the request. The
+  // request alone hid the falls from Perception (localisation's "no updates while down").
+  const ActionCommand::Body::ActionType guard = generator_->overriding();
+  state_.activeAction = guard != ActionCommand::Body::NONE ? guard : request.body.actionType;
   state_.odometry += delta;
   motionOut_.write(state_);
   if (frame.buttons.chestClicks) {  // a gesture libagent passed on (§6.13), e.g. penalise

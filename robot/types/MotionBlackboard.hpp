@@ -15,6 +15,8 @@ struct MotionBlackboard {
   std::int64_t sensorTimestamp = 0;  // us, rstime::Microseconds (types/ includes only types/)
   std::uint64_t ticks = 0;
   std::uint64_t missedFrames = 0;  // DCM cycles Motion did not see, in total
+  // The action Motion ran this tick: behaviour's request, or the fall guard's DEAD, GETUP_FRONT
+  // or GETUP_BACK while it has the body (§7.4).
   ActionCommand::Body::ActionType activeAction = ActionCommand::Body::NONE;
   Odometry odometry{};  // accumulated since start
   JointHistory jointHistory{};  // the last kSize cycles' joint angles, for a frame's kinematics

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "motion/generator/ActionGenerator.hpp"
+#include "motion/generator/ClippedGenerator.hpp"
 #include "motion/generator/DistributedGenerator.hpp"
 #include "motion/generator/FallGuardGenerator.hpp"
 #include "motion/generator/Poses.hpp"
@@ -90,6 +91,23 @@ TEST(FallGuard, LyingGoesLimpThenGetsUpTheRightWay) {
     EXPECT_EQ(t.guard->overriding(), Body::NONE);
     EXPECT_EQ(t.d->current(), Body::STAND) << "behaviour has the robot back";
   }
+}
+
+// The Motion thread sees the tree as one Generator (ClippedGenerator outside the guard): what
+// the guard runs must come through it, or Perception takes a fall for the walk it asked for
+// (MotionBlackboard::activeAction).
+TEST(FallGuard, TheWholeTreeReportsWhatTheGuardRuns) {
+  Tree t;
+  FallGuardGenerator* guard = t.guard.get();
+  std::unique_ptr<Generator> tree = std::make_unique<ClippedGenerator>(std::move(t.guard));
+  Odometry o;
+  for (int i = 0; i < 20; ++i) tree->makeJoints(ask(Body::STAND), standing, o);
+  EXPECT_EQ(tree->overriding(), Body::NONE);
+  for (int i = 0; i < 10; ++i) tree->makeJoints(ask(Body::STAND), onFront, o);
+  EXPECT_EQ(tree->overriding(), Body::DEAD);
+  for (int i = 0; i < 40; ++i) tree->makeJoints(ask(Body::STAND), onFront, o);
+  EXPECT_EQ(tree->overriding(), Body::GETUP_FRONT);
+  EXPECT_EQ(tree->overriding(), guard->overriding());
 }
 
 // On a side (the realistic tours: 2 of 10 ended with the robot lying on its side for good, the

@@ -16,6 +16,7 @@ class ClippedGenerator : public Generator {
                          Odometry& odometry) override;
   bool isActive() const override { return inner_->isActive(); }
   void stop() override { inner_->stop(); }
+  ActionCommand::Body::ActionType overriding() const override { return inner_->overriding(); }
   void reset() override;
 
   std::uint64_t clippedRange() const { return clippedRange_; }

@@ -28,7 +28,7 @@ class FallGuardGenerator : public Generator {
   void reset() override;
 
   // What the guard made of the request on the last tick (NONE: passed through).
-  ActionCommand::Body::ActionType overriding() const { return overriding_; }
+  ActionCommand::Body::ActionType overriding() const override { return overriding_; }
   const motion_sensors::FallDetector& detector() const { return detector_; }
   std::uint64_t falls() const { return falls_; }
   std::uint64_t getups() const { return getups_; }  // get-ups started

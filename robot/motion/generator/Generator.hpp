@@ -16,4 +16,7 @@ class Generator {
   // Ask the generator to finish what it is doing (e.g. complete the step) and become inactive.
   virtual void stop() = 0;
   virtual void reset() = 0;
+  // The action run in place of the request's, if this generator overrides it (the fall
+  // guard's DEAD and get-ups, §7.4); NONE: the request's.
+  virtual ActionCommand::Body::ActionType overriding() const { return ActionCommand::Body::NONE; }
 };
