@@ -433,6 +433,49 @@ TEST_P(BothFilters, FeetOffTheGroundArePickedUp) {
   EXPECT_EQ(out.mode, Mode::Particle);
 }
 
+// Lying after a fall and getting up the feet carry nothing either: that is not a pick-up (which
+// throws the pose away), and when the get-up ends the pose is kept but less certain, since the
+// fall turned the robot by what no odometry reported.
+TEST_P(BothFilters, AFallIsNotAPickUpButLeavesThePoseLessCertain) {
+  using Body = ActionCommand::Body;
+  const LocalisationConfig cfg = config(GetParam());
+  Localiser l(cfg);
+  l.setPose(500, 300, 0.4f, 100, 0.05f);
+  LocalisationState out;
+  LocalisationInput in;
+  in.footPressureKg = 4;
+  in.nowUs = 100'000;
+  l.tick(in, out);
+  const float varBefore = out.pose.var[8];
+  in.footPressureKg = 0.05f;
+  for (const Body::ActionType a : {Body::DEAD, Body::GETUP_FRONT}) {
+    in.action = a;
+    for (int i = 0; i < 20; ++i) {
+      in.nowUs += 100'000;
+      l.tick(in, out);
+      EXPECT_FALSE(l.pickedUp());
+    }
+  }
+  EXPECT_EQ(out.mode, Mode::Kalman);
+  in.action = Body::WALK;
+  in.footPressureKg = 4;
+  in.nowUs += 100'000;
+  l.tick(in, out);
+  EXPECT_NEAR(out.pose.x, 500, 1);
+  EXPECT_NEAR(out.pose.theta, 0.4f, 1e-3f);
+  EXPECT_GT(out.pose.var[8], varBefore + 0.9f * units::deg2rad(cfg.fallSdDeg) * units::deg2rad(cfg.fallSdDeg));
+  // Standing on the feet the whole time, nothing changes.
+  Localiser still(cfg);
+  still.setPose(500, 300, 0.4f, 100, 0.05f);
+  LocalisationInput s;
+  s.footPressureKg = 4;
+  s.nowUs = 100'000;
+  still.tick(s, out);
+  s.nowUs += 100'000;
+  still.tick(s, out);
+  EXPECT_LT(out.pose.var[8], 0.01f);
+}
+
 TEST_P(BothFilters, BadInputNeverCorruptsTheEstimate) {
   const LocalisationConfig cfg = config(GetParam());
   const FieldModel field(cfg);

@@ -65,6 +65,8 @@ constexpr FloatKey FLOAT_KEYS[] = {
     {"localisation.obstacle.sonarmax", &C::sonarMaxMm, 300, 2540, "sonar echoes beyond this are ignored, mm (§6: < 1 m)"},
     {"localisation.pickup.fsr", &C::pickupFsrKg, 0, 10, "total foot pressure below which the robot is off the ground, kg"},
     {"localisation.pickup.time", &C::pickupTimeS, 0.01f, 10, "time off the ground that means picked up, s"},
+    {"localisation.fall.sd", &C::fallSdMm, 0, 5000, "position sd added when a fall's get-up ends, mm"},
+    {"localisation.fall.sddeg", &C::fallSdDeg, 0, 180, "heading sd added when a fall's get-up ends, deg"},
 };
 constexpr IntKey INT_KEYS[] = {
     {"localisation.lines.minpoints", &C::lineMinPoints, 1, 1000, "§5.3.1.3 fewest line points for a field-line update"},

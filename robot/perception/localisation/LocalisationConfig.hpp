@@ -98,6 +98,12 @@ struct LocalisationConfig {
   // Pick-up by the feet (§5.5: the robot lifted is kidnapped): total FSR below this for so long.
   float pickupFsrKg = 0.5f;
   float pickupTimeS = 0.3f;
+  // A fall and its get-up (DEAD, GETUP_FRONT, GETUP_BACK from Motion) turn and move the robot
+  // by what no odometry reports: when they end, the pose's sd grows by these (0: unchanged).
+  // Realistic tours: after a get-up the heading kept was 59 degrees off, the refusals of the
+  // posts and lines that would have mended it took 3.5-10 s and the particle filter to undo.
+  float fallSdMm = 200;
+  float fallSdDeg = 45;
   // localisation.logfile: one CSV row of the estimates per perception cycle (utils/localisation
   // loc_eval reads it against the simulator's ground truth); empty: none.
   std::string logFile;

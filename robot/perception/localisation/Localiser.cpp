@@ -126,10 +126,15 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   const float cycles = lastUs_ && in.nowUs > lastUs_ ? static_cast<float>(in.nowUs - lastUs_) / CYCLE_US : 1.0f;
   lastUs_ = std::max(lastUs_, in.nowUs);
 
-  // Picked up (§5.5): REF_PICKUP from Motion, or the feet off the ground for a while.
+  // Falling or getting up: Motion's fall guard has the body (§7.4).
+  const bool down = in.action == Body::DEAD || in.action == Body::GETUP_FRONT || in.action == Body::GETUP_BACK;
+  // Picked up (§5.5): REF_PICKUP from Motion, or the feet off the ground for a while, unless the
+  // robot is down: lying there and getting up the feet carry nothing either, and taking that for
+  // a pick-up threw away a pose 0.2 m from the truth (a realistic tour pushed over: the particle
+  // filter then collapsed onto the other end's mirror pose, 3.7 m off for 54 s).
   bool lifted = in.action == Body::REF_PICKUP;
   if (in.footPressureKg >= 0 && std::isfinite(in.footPressureKg)) {
-    if (in.footPressureKg < cfg_.pickupFsrKg) {
+    if (in.footPressureKg < cfg_.pickupFsrKg && !down) {
       if (offGroundSinceUs_ < 0) offGroundSinceUs_ = in.nowUs;
       if (static_cast<float>(in.nowUs - offGroundSinceUs_) * 1e-6f >= cfg_.pickupTimeS) lifted = true;
     } else {
@@ -151,8 +156,9 @@ void Localiser::tick(const LocalisationInput& in, LocalisationState& out) {
   poseUs_ = std::max(poseUs_, in.nowUs);
 
   // [C] no pose updates while lifted, dead or getting up: the camera sees nonsense.
-  const bool skip = lifted || in.action == Body::DEAD || in.action == Body::GETUP_FRONT ||
-                    in.action == Body::GETUP_BACK;
+  const bool skip = lifted || down;
+  if (down_ && !down && !lifted) kf_.widen(cfg_.fallSdMm, units::deg2rad(cfg_.fallSdDeg));
+  down_ = down;
   if (in.frame) {
     rejected_ += static_cast<std::uint64_t>(sanitise(*in.frame, cfg_, obs_));
     if (!skip) {

@@ -67,6 +67,7 @@ class Localiser {
   std::int64_t lastUs_ = 0;
   std::int64_t offGroundSinceUs_ = -1;
   bool pickedUp_ = false;
+  bool down_ = false;  // Motion was falling or getting up (DEAD, GETUP_*) last cycle
   bool converged_ = false;
   // The particle filter was started by the kidnap factor (not a pick-up or the start): the
   // Kalman filter may prove itself right again and call it off.

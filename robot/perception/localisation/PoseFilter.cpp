@@ -25,6 +25,11 @@ void PoseFilter::resetUnknown() {
   P_ = Eigen::Vector3f(sq(FULL_FIELD_SD_MM), sq(FULL_FIELD_SD_MM), sq(ANY_HEADING_SD)).asDiagonal();
 }
 
+void PoseFilter::widen(float sdXY, float sdTheta) {
+  if (!std::isfinite(sdXY) || !std::isfinite(sdTheta)) return;
+  P_ += Eigen::Vector3f(sq(sdXY), sq(sdXY), sq(sdTheta)).asDiagonal();
+}
+
 void PoseFilter::predict(const Odometry& d, float cycles) {
   if (!std::isfinite(d.forward) || !std::isfinite(d.left) || !std::isfinite(d.turn) || !std::isfinite(cycles)) return;
   cycles = std::clamp(cycles, 0.0f, 300.0f);

@@ -31,6 +31,8 @@ class PoseFilter {
   void reset(float x, float y, float theta, float sdXY, float sdTheta);
   // "Anywhere on the field, facing anywhere" (§5.5: REF_PICKUP sets the variance to the field).
   void resetUnknown();
+  // The same mean, less certain: sdXY (mm) and sdTheta (rad) added in quadrature.
+  void widen(float sdXY, float sdTheta);
   // §5.3 process update by an odometry difference over `cycles` 1/30 s perception cycles.
   void predict(const Odometry& delta, float cycles);
 
