@@ -48,6 +48,14 @@ void run(Localiser& l, synth::Scene& scene, const Pose& truth, synth::View v, in
   }
 }
 
+// `cycles` ticks of `in` without frames, 100 ms apart.
+void tickFor(Localiser& l, LocalisationInput& in, LocalisationState& out, int cycles) {
+  for (int i = 0; i < cycles; ++i) {
+    in.nowUs += 100'000;
+    l.tick(in, out);
+  }
+}
+
 }  // namespace
 
 TEST(FieldLineMap, SquaredDistanceToTheNearestLine) {
@@ -425,10 +433,7 @@ TEST_P(BothFilters, FeetOffTheGroundArePickedUp) {
   LocalisationState out;
   LocalisationInput in;
   in.footPressureKg = 0.05f;
-  for (int i = 0; i < 5; ++i) {
-    in.nowUs += 100'000;
-    l.tick(in, out);
-  }
+  tickFor(l, in, out, 5);
   EXPECT_TRUE(l.pickedUp());
   EXPECT_EQ(out.mode, Mode::Particle);
 }
@@ -444,23 +449,18 @@ TEST_P(BothFilters, AFallIsNotAPickUpButLeavesThePoseLessCertain) {
   LocalisationState out;
   LocalisationInput in;
   in.footPressureKg = 4;
-  in.nowUs = 100'000;
-  l.tick(in, out);
+  tickFor(l, in, out, 1);
   const float varBefore = out.pose.var[8];
   in.footPressureKg = 0.05f;
   for (const Body::ActionType a : {Body::DEAD, Body::GETUP_FRONT}) {
     in.action = a;
-    for (int i = 0; i < 20; ++i) {
-      in.nowUs += 100'000;
-      l.tick(in, out);
-      EXPECT_FALSE(l.pickedUp());
-    }
+    tickFor(l, in, out, 20);  // 2 s each, far past the pick-up's 0.3 s
+    EXPECT_FALSE(l.pickedUp());
   }
   EXPECT_EQ(out.mode, Mode::Kalman);
   in.action = Body::WALK;
   in.footPressureKg = 4;
-  in.nowUs += 100'000;
-  l.tick(in, out);
+  tickFor(l, in, out, 1);
   EXPECT_NEAR(out.pose.x, 500, 1);
   EXPECT_NEAR(out.pose.theta, 0.4f, 1e-3f);
   EXPECT_GT(out.pose.var[8], varBefore + 0.9f * units::deg2rad(cfg.fallSdDeg) * units::deg2rad(cfg.fallSdDeg));
@@ -469,10 +469,7 @@ TEST_P(BothFilters, AFallIsNotAPickUpButLeavesThePoseLessCertain) {
   still.setPose(500, 300, 0.4f, 100, 0.05f);
   LocalisationInput s;
   s.footPressureKg = 4;
-  s.nowUs = 100'000;
-  still.tick(s, out);
-  s.nowUs += 100'000;
-  still.tick(s, out);
+  tickFor(still, s, out, 2);
   EXPECT_LT(out.pose.var[8], 0.01f);
 }
 
