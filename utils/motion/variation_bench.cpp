@@ -94,7 +94,8 @@ void forwardWalk(RigOptions o, RobotFigures& out) {
 // Random omni-directional FastWalk commands (as `motion_scenarios random`): falls.
 // headSweep > 0: the head sweeps +-headSweep rad of yaw every 6 s at 0.4 of its speed, 0.15 rad
 // down, as behaviours/roles/tour.py's scan does while it walks (the head is 476 g of the robot's
-// 5 kg; the localisation tours fell where the random walk with a still head did not).
+// 5 kg: the localisation tours fell where the random walk with a still head did not; with the
+// sweep it did not either, utils/motion/README.md, so the head was not the tours' cause).
 int randomWalk(RigOptions o, double seconds, double headSweep) {
   o.x = 0;
   SimRig rig(o);
